@@ -1,0 +1,67 @@
+//! Typed errors: every variant names the parameter, the value given and the accepted range.
+
+use thiserror::Error;
+
+/// Why a fuse computation could not be carried out.
+///
+/// "The wire does not fuse within the time limit" is **not** an error: it is a normal
+/// [`crate::FuseOutcome`] with the peak temperature reached.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum FuseError {
+    /// A numeric input is outside its physical range.
+    #[error("{field} = {value} is out of range: expected {expected}")]
+    OutOfRange {
+        /// Name of the offending field, e.g. `capacitor.esr_ohm`.
+        field: &'static str,
+        /// The value supplied.
+        value: f64,
+        /// The accepted range in words, e.g. `finite and >= 0`.
+        expected: &'static str,
+    },
+    /// A count is outside its accepted range.
+    #[error("{field} = {value} is out of range: expected {expected}")]
+    CountOutOfRange {
+        /// Name of the offending field, e.g. `wires`.
+        field: &'static str,
+        /// The count supplied.
+        value: usize,
+        /// The accepted range in words.
+        expected: &'static str,
+    },
+    /// A material name that is not in the table.
+    #[error("unknown material `{name}`: expected one of {expected}")]
+    UnknownMaterial {
+        /// The name supplied.
+        name: String,
+        /// The accepted names, comma separated.
+        expected: String,
+    },
+    /// A name for an enumerated option (topology, environment, model) that is not known.
+    #[error("{field}: unknown value `{name}`: expected one of {expected}")]
+    UnknownOption {
+        /// Which option was being parsed.
+        field: &'static str,
+        /// The name supplied.
+        name: String,
+        /// The accepted names.
+        expected: &'static str,
+    },
+}
+
+/// Checks that `value` is finite and strictly positive.
+pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, FuseError> {
+    if value.is_finite() && value > 0.0 {
+        Ok(value)
+    } else {
+        Err(FuseError::OutOfRange { field, value, expected: "finite and > 0" })
+    }
+}
+
+/// Checks that `value` is finite and not negative.
+pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64, FuseError> {
+    if value.is_finite() && value >= 0.0 {
+        Ok(value)
+    } else {
+        Err(FuseError::OutOfRange { field, value, expected: "finite and >= 0" })
+    }
+}
