@@ -1,0 +1,30 @@
+//! # vibration — does the fuse-wire stack survive launch?
+//!
+//! Thesis section 2.1.2: the stage stack as a chain of masses joined by the fuse wires acting as
+//! axial springs, `k = N_mech A E / L` (thesis eq 2.3), its natural frequencies and mode shapes for
+//! several boundary conditions (thesis Fig 2-5), and the random-vibration wire load (Miles'
+//! equation on a launch PSD) against the wires' holding strength.
+//!
+//! Everything takes and returns plain values in SI units; there is no I/O here.
+//!
+//! Modules:
+//! - [`interface`]: fuse-wire springs and the stage interface (thesis eq 2.3), optional ceramic
+//!   casing in compression;
+//! - [`chain`]: the lumped spring-mass chain and its boundary conditions (fixed base, free-free,
+//!   bus at the end);
+//! - [`modes`]: the generalised eigenproblem, mass-normalised modes, effective modal masses;
+//! - [`closed_form`]: uniform-chain closed forms (the test oracle).
+//!
+//! Material data (Young's modulus, wire strength) are inputs: the materials table lives in the
+//! `thermal-fuse` crate, and this crate depends on none of ours (DESIGN.md).
+
+pub mod chain;
+pub mod closed_form;
+pub mod error;
+pub mod interface;
+pub mod modes;
+
+pub use chain::{Boundary, Chain};
+pub use error::VibrationError;
+pub use interface::{Interface, StiffnessBound, WireSpring};
+pub use modes::Modes;
