@@ -8,7 +8,7 @@
 use nalgebra::DMatrix;
 
 use crate::error::VibrationError;
-use crate::interface::positive;
+use crate::interface::{Interface, StiffnessBound, positive};
 
 /// How the stack is held.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -122,6 +122,20 @@ impl Chain {
             });
         }
         Self::new(vec![stage_mass_kg; n], vec![stiffness_n_per_m; n], boundary)
+    }
+
+    /// Stages of the given masses (kg, from the bus outwards), every interface built from
+    /// `interface` with the chosen linear stiffness bound.
+    pub fn with_interface(
+        stage_masses_kg: Vec<f64>,
+        interface: &Interface,
+        bound: StiffnessBound,
+        boundary: Boundary,
+    ) -> Result<Self, VibrationError> {
+        interface.validate()?;
+        let k = interface.stiffness_n_per_m(bound);
+        let n = stage_masses_kg.len();
+        Self::new(stage_masses_kg, vec![k; n], boundary)
     }
 
     /// Stage masses from the bus outwards, kg.

@@ -70,9 +70,9 @@ pub struct Interface {
     pub wire: WireSpring,
     /// Staging mechanisms (one wire each) per stage interface; the thesis uses 2 or 4.
     pub mechanisms: u32,
-    /// Compression stiffness of the ceramic casings of the whole interface, N/m, if known.
-    /// Not in the sources: `None` unless the user supplies it.
-    pub casing_stiffness_n_per_m: Option<f64>,
+    /// Compression stiffness of one mechanism's ceramic casing pair, N/m, if known. Not in the
+    /// sources: `None` unless the user supplies it.
+    pub casing_stiffness_per_mechanism_n_per_m: Option<f64>,
     /// Static wire tension of the whole interface from the compressed ejection springs, N.
     pub preload_n: f64,
 }
@@ -89,7 +89,7 @@ impl Interface {
                 expected: "1..=64",
             });
         }
-        if let Some(k) = self.casing_stiffness_n_per_m {
+        if let Some(k) = self.casing_stiffness_per_mechanism_n_per_m {
             positive("casing compression stiffness (N/m)", k)?;
         }
         if !(self.preload_n.is_finite() && self.preload_n >= 0.0) {
@@ -107,11 +107,13 @@ impl Interface {
         f64::from(self.mechanisms) * self.wire.stiffness_n_per_m()
     }
 
-    /// Interface stiffness for the chosen linear bound, N/m; `WithCasing` without a casing
-    /// stiffness is the wires alone.
+    /// Interface stiffness for the chosen linear bound, N/m: `N k_wire` or `N (k_wire + k_casing)`;
+    /// `WithCasing` without a casing stiffness is the wires alone.
     pub fn stiffness_n_per_m(&self, bound: StiffnessBound) -> f64 {
-        match (bound, self.casing_stiffness_n_per_m) {
-            (StiffnessBound::WithCasing, Some(kc)) => self.tension_stiffness_n_per_m() + kc,
+        match (bound, self.casing_stiffness_per_mechanism_n_per_m) {
+            (StiffnessBound::WithCasing, Some(kc)) => {
+                self.tension_stiffness_n_per_m() + f64::from(self.mechanisms) * kc
+            }
             _ => self.tension_stiffness_n_per_m(),
         }
     }
@@ -157,15 +159,15 @@ mod tests {
         let mut i = Interface {
             wire: ss304(),
             mechanisms: 4,
-            casing_stiffness_n_per_m: None,
+            casing_stiffness_per_mechanism_n_per_m: None,
             preload_n: 0.0,
         };
         let k1 = ss304().stiffness_n_per_m();
         assert!((i.tension_stiffness_n_per_m() - 4.0 * k1).abs() < 1e-6 * k1);
         assert_eq!(i.stiffness_n_per_m(StiffnessBound::WithCasing), i.tension_stiffness_n_per_m());
-        i.casing_stiffness_n_per_m = Some(1e7);
+        i.casing_stiffness_per_mechanism_n_per_m = Some(1e7);
         let kc = i.stiffness_n_per_m(StiffnessBound::WithCasing);
-        assert!((kc - (4.0 * k1 + 1e7)).abs() < 1e-6 * kc);
+        assert!((kc - 4.0 * (k1 + 1e7)).abs() < 1e-6 * kc);
         assert!((i.holding_strength_n() - 4.0 * 16.3).abs() < 1e-12);
     }
 
@@ -180,7 +182,7 @@ mod tests {
         let i = Interface {
             wire: ss304(),
             mechanisms: 0,
-            casing_stiffness_n_per_m: None,
+            casing_stiffness_per_mechanism_n_per_m: None,
             preload_n: 0.0,
         };
         assert!(matches!(i.validate(), Err(VibrationError::CountOutOfRange { value: 0, .. })));

@@ -13,7 +13,9 @@
 //! - [`chain`]: the lumped spring-mass chain and its boundary conditions (fixed base, free-free,
 //!   bus at the end);
 //! - [`modes`]: the generalised eigenproblem, mass-normalised modes, effective modal masses;
-//! - [`closed_form`]: uniform-chain closed forms (the test oracle).
+//! - [`closed_form`]: uniform-chain closed forms (the test oracle);
+//! - [`sweep`]: first mode vs stage count for 2 and 4 mechanisms and every boundary condition
+//!   (thesis Fig 2-5) with the >= 100 Hz PASS/FAIL check.
 //!
 //! Material data (Young's modulus, wire strength) are inputs: the materials table lives in the
 //! `thermal-fuse` crate, and this crate depends on none of ours (DESIGN.md).
@@ -23,8 +25,10 @@ pub mod closed_form;
 pub mod error;
 pub mod interface;
 pub mod modes;
+pub mod sweep;
 
 pub use chain::{Boundary, Chain};
 pub use error::VibrationError;
 pub use interface::{Interface, StiffnessBound, WireSpring};
 pub use modes::Modes;
+pub use sweep::{Sweep, SweepConfig, Verdict, first_mode_sweep};
