@@ -1,0 +1,22 @@
+//! Escape trajectories, guidance and orbit-plane changes for stage-based low-thrust propulsion.
+//!
+//! - [`integrator`]: adaptive Dormand-Prince 8(5,3) with dense output, exact stop times and event
+//!   location; `Clone` state, reused by the FMU model's embedded orbit.
+//! - [`dynamics`]: planar two-body motion with thrust and mass flow (thesis 3.3-3.7, 4.34).
+//! - [`pointing`]: angular and velocity pointing (thesis 3.1.1).
+//! - [`escape`]: escape spirals with staging events and escape detection (paper section VI).
+//! - [`s_factor`]: the escape-time scalar factor of paper Table 2 (eqs 24-26).
+
+pub mod dynamics;
+pub mod error;
+pub mod escape;
+pub mod integrator;
+pub mod pointing;
+pub mod s_factor;
+mod tableau;
+
+pub use dynamics::{MU_EARTH, PlanarDynamics, PolarState, R_GEO, ThrustLaw};
+pub use error::TrajectoryError;
+pub use escape::{EscapeProblem, EscapeResult, PropulsionModel, Staging, propagate_escape};
+pub use integrator::{Crossing, Dop853, Event, OdeSystem, Stats, Stop, Tolerances};
+pub use pointing::{PointedThrust, PointingLaw};
