@@ -135,10 +135,7 @@ fn pure_tin_against_200_mohm_does_not_fuse() {
 fn terminal_voltage_dips_by_the_esr_drop_and_recovers() {
     // At t = 0 the terminal voltage is the divider V0 R / (R + ESR) with the cold wire; after
     // release the circuit is open and the terminal voltage equals the capacitor voltage.
-    let opt = SolverOptions {
-        record_traces: true,
-        ..SolverOptions::default()
-    };
+    let opt = SolverOptions { record_traces: true, ..SolverOptions::default() };
     let d = Design::thesis_vacuum_test(0.047);
     let o = run(&d, &opt);
     let tr = o.traces.as_ref().unwrap();
@@ -159,10 +156,7 @@ fn terminal_voltage_dips_by_the_esr_drop_and_recovers() {
 fn lumped_and_1d_agree_in_the_adiabatic_limit() {
     // No surface losses and insulated terminals: every cell sees the same current and heats
     // alike, so the 1-D line must reproduce the lumped node (to the step-pattern level).
-    let lumped = SolverOptions {
-        surface_losses: false,
-        ..SolverOptions::default()
-    };
+    let lumped = SolverOptions { surface_losses: false, ..SolverOptions::default() };
     let mut fv = SolverOptions::finite_volume(30);
     fv.surface_losses = false;
     fv.terminal_heat_sinks = false;
@@ -245,10 +239,7 @@ fn parallel_wires_share_then_the_survivor_takes_the_current() {
         Environment::Vacuum,
     );
     d.wires[1].contact_resistance_ohm = 0.010;
-    let opt = SolverOptions {
-        record_traces: true,
-        ..SolverOptions::default()
-    };
+    let opt = SolverOptions { record_traces: true, ..SolverOptions::default() };
     let o = run(&d, &opt);
     assert_eq!(o.status, FuseStatus::AllReleased);
     let t0 = o.wires[0].release_time_s.unwrap();
