@@ -15,7 +15,11 @@
 //! - [`modes`]: the generalised eigenproblem, mass-normalised modes, effective modal masses;
 //! - [`closed_form`]: uniform-chain closed forms (the test oracle);
 //! - [`sweep`]: first mode vs stage count for 2 and 4 mechanisms and every boundary condition
-//!   (thesis Fig 2-5) with the >= 100 Hz PASS/FAIL check.
+//!   (thesis Fig 2-5) with the >= 100 Hz PASS/FAIL check;
+//! - [`psd`]: launch PSDs (GEVS qualification, 14.1 Grms; user tables) and their exact integrals;
+//! - [`miles`]: Miles' equation;
+//! - [`response`]: all-mode base-excitation random response (modal superposition);
+//! - [`margin`]: 3-sigma interface wire load vs holding strength, margin of safety.
 //!
 //! Material data (Young's modulus, wire strength) are inputs: the materials table lives in the
 //! `thermal-fuse` crate, and this crate depends on none of ours (DESIGN.md).
@@ -24,11 +28,18 @@ pub mod chain;
 pub mod closed_form;
 pub mod error;
 pub mod interface;
+pub mod margin;
+pub mod miles;
 pub mod modes;
+pub mod psd;
+pub mod response;
 pub mod sweep;
 
 pub use chain::{Boundary, Chain};
 pub use error::VibrationError;
 pub use interface::{Interface, StiffnessBound, WireSpring};
+pub use margin::{RandomCheck, RandomSettings, random_vibration_check};
 pub use modes::Modes;
+pub use psd::Psd;
+pub use response::BaseExcitation;
 pub use sweep::{Sweep, SweepConfig, Verdict, first_mode_sweep};
