@@ -6,12 +6,15 @@
 //! - [`pointing`]: angular and velocity pointing (thesis 3.1.1).
 //! - [`escape`]: escape spirals with staging events and escape detection (paper section VI).
 //! - [`s_factor`]: the escape-time scalar factor of paper Table 2 (eqs 24-26).
+//! - [`reference`]: analytical reference trajectory (thesis A.12-A.15), feed-forward thrust
+//!   (4.39-4.44) and thrust reduction factor C (4.46-4.51).
 
 pub mod dynamics;
 pub mod error;
 pub mod escape;
 pub mod integrator;
 pub mod pointing;
+pub mod reference;
 pub mod s_factor;
 mod tableau;
 
