@@ -108,27 +108,14 @@ impl BaseExcitation {
     /// (multiply by the input PSD for the stage's acceleration PSD, g^2/Hz).
     pub fn acceleration_gain2(&self, f_hz: f64) -> Vec<f64> {
         let h = self.modal_h(f_hz);
-        let w2 = (2.0 * std::f64::consts::PI * f_hz).powi(2);
-        self.accel_coef
-            .iter()
-            .map(|c| {
-                let s: Complex<f64> = c.iter().zip(&h).map(|(a, hj)| hj * *a).sum();
-                (Complex::new(1.0, 0.0) + s * w2).norm_sqr()
-            })
-            .collect()
+        self.accel_coef.iter().map(|c| accel_gain2(c, &h, f_hz)).collect()
     }
 
     /// `|F_i(f)|^2`: wire force per g of base acceleration, squared, N^2/g^2, for every
     /// interface (multiply by the input PSD for the force PSD, N^2/Hz).
     pub fn force_gain2(&self, f_hz: f64) -> Vec<f64> {
         let h = self.modal_h(f_hz);
-        self.force_coef
-            .iter()
-            .map(|c| {
-                let s: Complex<f64> = c.iter().zip(&h).map(|(a, hj)| hj * *a).sum();
-                s.norm_sqr()
-            })
-            .collect()
+        self.force_coef.iter().map(|c| force_gain2(c, &h)).collect()
     }
 
     /// RMS stage accelerations and interface forces on `psd`.
@@ -152,11 +139,12 @@ impl BaseExcitation {
                     let fq = mid + half * x;
                     let s = psd.at(fq) * w * half;
                     input += s;
-                    for (o, g) in acc.iter_mut().zip(self.acceleration_gain2(fq)) {
-                        *o += g * s;
+                    let h = self.modal_h(fq);
+                    for (o, c) in acc.iter_mut().zip(&self.accel_coef) {
+                        *o += accel_gain2(c, &h, fq) * s;
                     }
-                    for (o, g) in force.iter_mut().zip(self.force_gain2(fq)) {
-                        *o += g * s;
+                    for (o, c) in force.iter_mut().zip(&self.force_coef) {
+                        *o += force_gain2(c, &h) * s;
                     }
                 }
                 a = b;
@@ -168,4 +156,16 @@ impl BaseExcitation {
             interface_force_rms_n: force.into_iter().map(f64::sqrt).collect(),
         }
     }
+}
+
+/// `|1 + w^2 sum_j c_j H_j|^2` at `f_hz`.
+fn accel_gain2(coef: &[f64], h: &[Complex<f64>], f_hz: f64) -> f64 {
+    let w2 = (2.0 * std::f64::consts::PI * f_hz).powi(2);
+    let s: Complex<f64> = coef.iter().zip(h).map(|(a, hj)| hj * *a).sum();
+    (Complex::new(1.0, 0.0) + s * w2).norm_sqr()
+}
+
+/// `|sum_j c_j H_j|^2`.
+fn force_gain2(coef: &[f64], h: &[Complex<f64>]) -> f64 {
+    coef.iter().zip(h).map(|(a, hj)| hj * *a).sum::<Complex<f64>>().norm_sqr()
 }
