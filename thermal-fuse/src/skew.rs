@@ -52,6 +52,8 @@ pub struct Percentiles {
 pub struct SkewStudy {
     /// Seed of the random streams.
     pub seed: u64,
+    /// Worker threads rayon used (the result does not depend on it).
+    pub threads: usize,
     /// Every sample, in sample order.
     pub samples: Vec<SkewSample>,
     /// Fraction of samples in which every wire released.
@@ -108,6 +110,7 @@ pub fn skew_monte_carlo(
     let skews: Vec<f64> = samples_v.iter().filter_map(|s| s.skew_s).collect();
     Ok(SkewStudy {
         seed,
+        threads: rayon::current_num_threads(),
         fused_fraction: times.len() as f64 / samples as f64,
         release_time_s: percentiles(times),
         skew_s: percentiles(skews),

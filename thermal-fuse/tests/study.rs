@@ -48,7 +48,9 @@ fn skew_monte_carlo_is_seeded_and_thread_count_independent() {
     };
     let a = run(1, 7);
     let b = run(2, 7);
-    assert_eq!(a, b);
+    assert_eq!((a.threads, b.threads), (1, 2));
+    assert_eq!(a.samples, b.samples);
+    assert_eq!((a.release_time_s, a.skew_s), (b.release_time_s, b.skew_s));
     let c = run(2, 8);
     assert_ne!(a.samples, c.samples);
     assert_eq!(a.fused_fraction, 1.0);

@@ -1,0 +1,614 @@
+//! `stagesim fuse`: the fuse-wire release of one stage (thesis sections 2.1, 2.1.1, 2.4.1).
+//!
+//! Runs the capacitor + ESR + fuse-wire transient (lumped or 1-D finite volume), the design check
+//! (holds the load? fuses? how fast, with what energy margin and release skew?) and the bus
+//! charge time; `--survey` prints the material table of thesis Figs 2-3/2-4 instead. `--out DIR`
+//! writes the voltage/current traces (thesis Fig 2-14), the temperature profile at release, the
+//! Fig 2-3 and Fig 2-4 surveys and an ESR sweep.
+
+use crate::Context;
+use crate::plot::{Chart, Kind};
+use crate::scenario::{Scenario, Topology as ScenarioTopology};
+use crate::table::{Table, sig};
+use anyhow::{Context as _, Result, bail};
+use serde_json::{Value, json};
+use thermal_fuse::survey::{self, SurveyInputs};
+use thermal_fuse::{
+    Capacitor, ChargeSource, Design, DesignCheck, Environment, FuseOutcome, FuseStatus, Material,
+    Requirements, SolverOptions, ThermalModel, Tolerances, Topology, Wire,
+};
+
+/// Fuse-wire release: when do the wires of one stage melt, and with what margins?
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Print the material survey (thesis Figs 2-3/2-4: fusing metric, load-sized resistance,
+    /// fuse energy, energy available from a 50 J capacitor) instead of a transient.
+    #[arg(long)]
+    survey: bool,
+    /// Wire material: ss304 ss316 nichrome tin becu al6061 al7075 copper ti64 (default: scenario).
+    #[arg(long, value_name = "NAME")]
+    material: Option<String>,
+    /// Wire diameter, mm (default: scenario).
+    #[arg(long, value_name = "MM")]
+    diameter_mm: Option<f64>,
+    /// Wire free length between the terminals, mm (default: scenario).
+    #[arg(long, value_name = "MM")]
+    length_mm: Option<f64>,
+    /// Number of wires (mechanisms) of the stage (default: scenario).
+    #[arg(long, value_name = "N")]
+    wires: Option<usize>,
+    /// How the wires sit on the capacitor: series | parallel (default: scenario).
+    #[arg(long, value_name = "KIND")]
+    topology: Option<String>,
+    /// Capacitor ESR, mOhm (default: scenario).
+    #[arg(long, value_name = "MOHM")]
+    esr_mohm: Option<f64>,
+    /// Capacitance, F (default: scenario).
+    #[arg(long, value_name = "F")]
+    capacitance_f: Option<f64>,
+    /// Capacitor voltage at the start of fusing, V (default: scenario charge voltage).
+    #[arg(long, value_name = "V")]
+    voltage_v: Option<f64>,
+    /// Lead and contact resistance in series, mOhm (default: scenario; the thesis vacuum test's
+    /// ~100 ms is reproduced with ~47).
+    #[arg(long, value_name = "MOHM")]
+    harness_mohm: Option<f64>,
+    /// Surroundings: vacuum | air.
+    #[arg(long, default_value = "vacuum", value_name = "ENV")]
+    environment: String,
+    /// Thermal model: lumped | 1d.
+    #[arg(long, default_value = "lumped", value_name = "MODEL")]
+    model: String,
+    /// Cells of the 1-D model.
+    #[arg(long, default_value_t = 50, value_name = "N")]
+    cells: usize,
+    /// Time after which an unmelted wire counts as not fused, s.
+    #[arg(long, default_value_t = 5.0, value_name = "S")]
+    time_limit_s: f64,
+    /// Load each wire must hold, N (thesis Fig 2-4: 4 wires x 10 N).
+    #[arg(long, default_value_t = 10.0, value_name = "N")]
+    load_per_wire_n: f64,
+    /// Required safety factor on the wire load.
+    #[arg(long, default_value_t = 1.25)]
+    safety_factor: f64,
+    /// Release-skew Monte Carlo samples (0 = none).
+    #[arg(long, default_value_t = 0, value_name = "N")]
+    skew_samples: usize,
+    /// Seed of the skew Monte Carlo.
+    #[arg(long, default_value_t = 1)]
+    seed: u64,
+    /// One-sigma wire diameter tolerance for the skew Monte Carlo, um.
+    #[arg(long, default_value_t = 2.5, value_name = "UM")]
+    diameter_sigma_um: f64,
+    /// One-sigma contact resistance tolerance for the skew Monte Carlo, mOhm.
+    #[arg(long, default_value_t = 5.0, value_name = "MOHM")]
+    contact_sigma_mohm: f64,
+}
+
+fn scenario_material(s: &Scenario) -> Result<Material> {
+    let id = serde_json::to_value(s.staging.wire_material)?;
+    let id = id.as_str().unwrap_or_default().to_string();
+    id.parse::<Material>().with_context(|| format!("scenario staging.wire_material = {id}"))
+}
+
+/// The stage's fusing circuit from the scenario, with the command-line overrides.
+fn design_from(args: &Args, s: &Scenario) -> Result<Design> {
+    let st = &s.staging;
+    let material = match &args.material {
+        Some(m) => m.parse::<Material>().context("--material")?,
+        None => scenario_material(s)?,
+    };
+    let topology = match &args.topology {
+        Some(t) => t.parse::<Topology>().context("--topology")?,
+        None => match st.wire_topology {
+            ScenarioTopology::Parallel => Topology::Parallel,
+            ScenarioTopology::Series => Topology::Series,
+        },
+    };
+    let environment = args.environment.parse::<Environment>().context("--environment")?;
+    let wires = args.wires.unwrap_or(st.mechanisms_per_stage as usize);
+    if wires == 0 || wires > 64 {
+        bail!("--wires = {wires} is outside the accepted range 1..=64");
+    }
+    let capacitor = Capacitor {
+        capacitance_f: args.capacitance_f.unwrap_or(st.capacitance_f),
+        esr_ohm: args.esr_mohm.map_or(st.esr_ohm, |m| m * 1e-3),
+        initial_voltage_v: args.voltage_v.unwrap_or(st.charge_voltage_v),
+        leakage_resistance_ohm: None,
+    };
+    let wire = Wire {
+        material,
+        diameter_m: args.diameter_mm.unwrap_or(st.wire_diameter_mm) * 1e-3,
+        length_m: args.length_mm.unwrap_or(st.wire_length_mm) * 1e-3,
+        contact_resistance_ohm: 0.0,
+    };
+    let harness = args.harness_mohm.map_or(st.harness_resistance_ohm, |m| m * 1e-3);
+    let design = Design::uniform(capacitor, harness, wire, wires, topology, environment);
+    design.validate().context("fuse design")?;
+    Ok(design)
+}
+
+fn options_from(args: &Args) -> Result<SolverOptions> {
+    let model = match args.model.to_ascii_lowercase().as_str() {
+        "lumped" => ThermalModel::Lumped,
+        "1d" | "1-d" | "fv" => ThermalModel::FiniteVolume { cells: args.cells },
+        other => bail!("--model = {other} is not known: expected lumped | 1d"),
+    };
+    let o = SolverOptions { model, time_limit_s: args.time_limit_s, ..SolverOptions::default() };
+    o.validate().context("solver options")?;
+    Ok(o)
+}
+
+fn ms(t: Option<f64>) -> String {
+    t.map_or("-".to_string(), |t| sig(t * 1e3, 4))
+}
+
+fn status_text(s: FuseStatus) -> &'static str {
+    match s {
+        FuseStatus::AllReleased => "all wires released",
+        FuseStatus::PartiallyReleased => "partially released (string opened)",
+        FuseStatus::NotFused => "does not fuse within the time limit",
+    }
+}
+
+fn model_text(m: ThermalModel) -> String {
+    match m {
+        ThermalModel::Lumped => "lumped".to_string(),
+        ThermalModel::FiniteVolume { cells } => format!("1-D finite volume, {cells} cells"),
+    }
+}
+
+fn outcome_json(o: &FuseOutcome) -> Value {
+    let e = &o.energy;
+    json!({
+        "status": format!("{:?}", o.status),
+        "stage_release_time_s": o.stage_release_time_s(),
+        "release_skew_s": o.release_skew_s(),
+        "end_time_s": o.end_time_s,
+        "final_capacitor_voltage_v": o.final_capacitor_voltage_v,
+        "peak_current_a": o.peak_current_a,
+        "min_terminal_voltage_v": o.min_terminal_voltage_v,
+        "peak_temperature_k": o.peak_temperature_k(),
+        "steps": o.steps,
+        "wires": o.wires.iter().map(|w| json!({
+            "release_time_s": w.release_time_s,
+            "melt_position_m": w.melt_position_m,
+            "peak_temperature_k": w.peak_temperature_k,
+            "joule_heat_j": w.joule_heat_j,
+            "profile_x_m_t_k": w.profile,
+        })).collect::<Vec<_>>(),
+        "energy_j": {
+            "drawn": e.drawn_j, "esr": e.esr_j, "harness": e.harness_j, "contact": e.contact_j,
+            "leakage": e.leakage_j, "wire_joule": e.wire_joule_j, "wire_stored": e.wire_stored_j,
+            "radiated": e.radiated_j, "convected": e.convected_j, "terminals": e.terminals_j,
+            "circuit_residual": e.circuit_residual_j(), "wire_residual": e.wire_residual_j(),
+        },
+        "traces": o.traces.as_ref().map(|t| json!({
+            "time_s": t.time_s,
+            "capacitor_voltage_v": t.capacitor_voltage_v,
+            "terminal_voltage_v": t.terminal_voltage_v,
+            "current_a": t.current_a,
+            "wire_current_a": t.wire_current_a,
+            "wire_peak_temperature_k": t.wire_peak_temperature_k,
+        })),
+    })
+}
+
+fn check_json(c: &DesignCheck) -> Value {
+    json!({
+        "load_per_wire_n": c.load_per_wire_n,
+        "weakest_wire_holding_n": c.weakest_wire_holding_n,
+        "load_margin": c.load_margin,
+        "holds": c.holds,
+        "required_energy_j": c.required_energy_j,
+        "available_energy_j": c.available_energy_j,
+        "energy_margin": c.energy_margin,
+        "fuses": c.fuses,
+        "release_time_s": c.release_time_s,
+        "release_skew_s": c.release_skew_s,
+        "remaining_energy_j": c.remaining_energy_j,
+    })
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args, ctx: &Context) -> Result<()> {
+    if args.survey {
+        return run_survey(ctx);
+    }
+    let design = design_from(args, &ctx.scenario)?;
+    let mut options = options_from(args)?;
+    options.record_traces = true;
+    let req = Requirements {
+        stage_load_n: args.load_per_wire_n * design.wires.len() as f64,
+        load_safety_factor: args.safety_factor,
+    };
+    let c = thermal_fuse::check(&design, &req, &options).context("fuse transient")?;
+    let o = &c.outcome;
+    let st = &ctx.scenario.staging;
+    let charge = thermal_fuse::charge(
+        &design.capacitor,
+        &ChargeSource { bus_power_w: st.charge_power_w, current_limit_a: None, efficiency: 1.0 },
+        0.0,
+        design.capacitor.initial_voltage_v,
+    )
+    .context("charge time")?;
+    let skew = if args.skew_samples > 0 {
+        let tol = Tolerances {
+            diameter_sigma_m: args.diameter_sigma_um * 1e-6,
+            contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
+        };
+        let opt = SolverOptions { record_traces: false, ..options };
+        Some(
+            thermal_fuse::skew_monte_carlo(&design, &tol, args.skew_samples, args.seed, &opt)
+                .context("skew Monte Carlo")?,
+        )
+    } else {
+        None
+    };
+    let w0 = design.wires[0];
+    let assumptions = [
+        "circuit: ideal capacitance + ESR + harness + wires (series string or parallel branches); a melted wire opens its branch".to_string(),
+        format!("thermal model: {}; enthalpy method with latent heat, temperature-dependent resistivity and specific heat (materials table with sources)", model_text(options.model)),
+        format!("environment: {} (radiation with the material's emissivity{}); terminals and surroundings at {:.2} K", design.environment, if design.environment == Environment::Air { ", natural convection Churchill-Chu" } else { "" }, design.ambient_temperature_k),
+        "release: a cross-section fully molten (latent heat absorbed)".to_string(),
+        "charge time: constant bus power, 100 % charger efficiency, from 0 V (the thesis's 19 min at 0.05 W imply ~68 % end-to-end)".to_string(),
+        "design check: wires share the stage load equally; available energy = full discharge through the room-temperature divider".to_string(),
+    ];
+
+    if let Some(dir) = ctx.out_dir()? {
+        write_plots(dir, &design, &options, o)?;
+    }
+
+    if ctx.json {
+        return ctx.print_json(&json!({
+            "inputs": {
+                "material": w0.material.id(), "diameter_m": w0.diameter_m, "length_m": w0.length_m,
+                "wires": design.wires.len(), "topology": design.topology.id(),
+                "environment": design.environment.id(),
+                "capacitance_f": design.capacitor.capacitance_f, "esr_ohm": design.capacitor.esr_ohm,
+                "initial_voltage_v": design.capacitor.initial_voltage_v,
+                "harness_resistance_ohm": design.harness_resistance_ohm,
+                "ambient_temperature_k": design.ambient_temperature_k,
+                "model": model_text(options.model), "time_limit_s": options.time_limit_s,
+                "load_per_wire_n": args.load_per_wire_n, "safety_factor": args.safety_factor,
+                "charge_power_w": st.charge_power_w,
+            },
+            "outcome": outcome_json(o),
+            "check": check_json(&c),
+            "charge": {
+                "time_s": charge.time_s, "bus_energy_j": charge.bus_energy_j,
+                "stored_energy_j": charge.stored_energy_j, "esr_loss_j": charge.esr_loss_j,
+                "average_bus_power_w": charge.average_bus_power_w,
+            },
+            "skew_monte_carlo": skew.as_ref().map(|s| json!({
+                "seed": s.seed, "samples": s.samples.len(), "fused_fraction": s.fused_fraction,
+                "diameter_sigma_m": args.diameter_sigma_um * 1e-6,
+                "contact_resistance_sigma_ohm": args.contact_sigma_mohm * 1e-3,
+                "release_time_s": s.release_time_s.map(|p| json!({"mean": p.mean, "p50": p.p50, "p95": p.p95, "p99": p.p99, "max": p.max})),
+                "skew_s": s.skew_s.map(|p| json!({"mean": p.mean, "p50": p.p50, "p95": p.p95, "p99": p.p99, "max": p.max})),
+            })),
+            "assumptions": assumptions,
+        }));
+    }
+
+    let mut t = Table::new(
+        format!(
+            "fuse release: {} x {} {} mm x {} mm ({}), {} F / {} mOhm at {} V, harness {} mOhm, {}, {}",
+            design.wires.len(),
+            w0.material.name(),
+            sig(w0.diameter_m * 1e3, 3),
+            sig(w0.length_m * 1e3, 3),
+            design.topology,
+            sig(design.capacitor.capacitance_f, 3),
+            sig(design.capacitor.esr_ohm * 1e3, 3),
+            sig(design.capacitor.initial_voltage_v, 3),
+            sig(design.harness_resistance_ohm * 1e3, 3),
+            design.environment,
+            model_text(options.model),
+        ),
+        &["wire", "release ms", "melt at mm", "peak T K", "Joule heat J"],
+    );
+    for (k, w) in o.wires.iter().enumerate() {
+        t.row([
+            (k + 1).to_string(),
+            ms(w.release_time_s),
+            w.melt_position_m.map_or("-".to_string(), |x| sig(x * 1e3, 3)),
+            sig(w.peak_temperature_k, 4),
+            sig(w.joule_heat_j, 4),
+        ]);
+    }
+    t.print();
+    let e = &o.energy;
+    let mut t = Table::new("outcome and energy split (J)", &["quantity", "value"]);
+    t.row(["status".to_string(), status_text(o.status).to_string()]);
+    t.row(["stage release time ms".to_string(), ms(o.stage_release_time_s())]);
+    t.row(["release skew ms".to_string(), ms(o.release_skew_s())]);
+    t.row(["peak current A".to_string(), sig(o.peak_current_a, 4)]);
+    t.row(["min terminal voltage V (ESR dip)".to_string(), sig(o.min_terminal_voltage_v, 4)]);
+    t.row(["final capacitor voltage V".to_string(), sig(o.final_capacitor_voltage_v, 5)]);
+    t.row(["energy drawn".to_string(), sig(e.drawn_j, 4)]);
+    t.row(["  in ESR".to_string(), sig(e.esr_j, 4)]);
+    t.row(["  in harness + contacts".to_string(), sig(e.harness_j + e.contact_j, 4)]);
+    t.row(["  in wires (Joule)".to_string(), sig(e.wire_joule_j, 4)]);
+    t.row(["    stored (sensible + latent)".to_string(), sig(e.wire_stored_j, 4)]);
+    t.row(["    radiated".to_string(), sig(e.radiated_j, 3)]);
+    t.row(["    convected".to_string(), sig(e.convected_j, 3)]);
+    t.row(["    into terminals".to_string(), sig(e.terminals_j, 3)]);
+    t.row(["books residual".to_string(), format!("{:.1e}", e.circuit_residual_j())]);
+    t.print();
+    let mut t = Table::new("design check", &["check", "value", "verdict"]);
+    t.row([
+        "holding load per wire N".to_string(),
+        format!(
+            "{} vs {} x {}",
+            sig(c.weakest_wire_holding_n, 4),
+            args.safety_factor,
+            sig(c.load_per_wire_n, 4)
+        ),
+        format!(
+            "{} (margin {:+.0} %)",
+            if c.holds { "holds" } else { "FAILS" },
+            c.load_margin * 100.0
+        ),
+    ]);
+    t.row([
+        "energy available / full melt J".to_string(),
+        format!("{} / {}", sig(c.available_energy_j, 4), sig(c.required_energy_j, 4)),
+        format!("x {}", sig(c.energy_margin, 3)),
+    ]);
+    t.row([
+        "fuses".to_string(),
+        ms(c.release_time_s) + " ms",
+        if c.fuses { "yes".to_string() } else { "NO".to_string() },
+    ]);
+    t.row(["energy left in capacitor J".to_string(), sig(c.remaining_energy_j, 4), String::new()]);
+    t.row([
+        format!(
+            "charge 0 -> {} V at {} W",
+            sig(design.capacitor.initial_voltage_v, 3),
+            st.charge_power_w
+        ),
+        format!("{} min", sig(charge.time_s / 60.0, 3)),
+        "ideal charger".to_string(),
+    ]);
+    t.print();
+    if let Some(s) = &skew {
+        let mut t = Table::new(
+            format!(
+                "release skew Monte Carlo: {} samples, seed {}, sigma d {} um, sigma R_c {} mOhm; fused {:.1} %",
+                s.samples.len(),
+                s.seed,
+                args.diameter_sigma_um,
+                args.contact_sigma_mohm,
+                s.fused_fraction * 100.0
+            ),
+            &["ms", "mean", "p50", "p95", "p99", "max"],
+        );
+        for (name, p) in [("stage release", s.release_time_s), ("skew", s.skew_s)] {
+            if let Some(p) = p {
+                t.row([
+                    name.to_string(),
+                    ms(Some(p.mean)),
+                    ms(Some(p.p50)),
+                    ms(Some(p.p95)),
+                    ms(Some(p.p99)),
+                    ms(Some(p.max)),
+                ]);
+            }
+        }
+        t.print();
+    }
+    Ok(())
+}
+
+fn run_survey(ctx: &Context) -> Result<()> {
+    let inputs = SurveyInputs::thesis();
+    let rows = thermal_fuse::survey(&inputs).context("material survey")?;
+    if let Some(dir) = ctx.out_dir()? {
+        survey_plots(dir, &inputs, &rows)?;
+    }
+    if ctx.json {
+        return ctx.print_json(&json!({
+            "inputs": {
+                "load_n": inputs.load_n, "safety_factor": inputs.safety_factor,
+                "length_m": inputs.length_m, "t0_k": inputs.t0_k,
+                "capacitor_energy_j": inputs.capacitor_energy_j, "esr_ohm": inputs.esr_ohm,
+            },
+            "rows": rows.iter().map(|r| {
+                let p = r.material.props();
+                json!({
+                    "material": r.material.id(), "name": p.name,
+                    "density_kg_m3": p.density_kg_m3, "specific_heat_j_kg_k": p.specific_heat_nominal_j_kg_k,
+                    "melting_point_k": p.melting_point_k, "latent_heat_j_kg": p.latent_heat_j_kg,
+                    "uts_pa": p.uts_pa, "youngs_modulus_pa": p.youngs_modulus_pa,
+                    "resistivity_20c_ohm_m": p.resistivity.eval(293.15), "emissivity": p.emissivity,
+                    "fusing_metric": r.fusing_metric, "energy_density_j_m3": r.energy_density_j_m3,
+                    "diameter_m": r.diameter_m, "resistance_ohm": r.resistance_ohm,
+                    "sensible_fuse_energy_j": r.sensible_fuse_energy_j,
+                    "full_melt_energy_j": r.full_melt_energy_j,
+                    "available_energy_j": r.available_energy_j,
+                })
+            }).collect::<Vec<_>>(),
+            "assumptions": [
+                "fusing metric thesis eq 2.1 at T0 = 0 C with the nominal room-temperature specific heat",
+                "wire sized to hold the load: area = safety factor x load / UTS (thesis Fig 2-4: 40 N = 4 wires x 10 N, 6.35 mm)",
+                "fuse energy eq 2.2 = Gamma F l (sensible heat only); full melt adds latent heat with c(T) tables",
+                "available energy: full discharge of the capacitor through ESR + wire, E R_w / (R_w + ESR)",
+                "thesis: pure tin Gamma 1.3; with real pure tin UTS ~15 MPa it is ~26 (reported as ours)",
+            ],
+        }));
+    }
+    let mut t = Table::new(
+        format!(
+            "material survey (thesis Figs 2-3/2-4): {} N over {} mm, T0 = 0 C, {} J capacitor",
+            inputs.load_n,
+            inputs.length_m * 1e3,
+            inputs.capacitor_energy_j
+        ),
+        &[
+            "material",
+            "Gamma",
+            "UTS MPa",
+            "rho c dT J/mm3",
+            "d mm",
+            "R mOhm",
+            "E_f J (eq 2.2)",
+            "full melt J",
+            "avail J 200/100 mOhm",
+            "fuses @200",
+        ],
+    );
+    for r in &rows {
+        t.row([
+            r.material.name().to_string(),
+            sig(r.fusing_metric, 3),
+            sig(r.uts_pa / 1e6, 4),
+            sig(r.energy_density_j_m3 / 1e9, 3),
+            sig(r.diameter_m * 1e3, 3),
+            sig(r.resistance_ohm * 1e3, 3),
+            sig(r.sensible_fuse_energy_j, 3),
+            sig(r.full_melt_energy_j, 3),
+            format!("{} / {}", sig(r.available_energy_j[0], 3), sig(r.available_energy_j[1], 3)),
+            if r.available_energy_j[0] > r.full_melt_energy_j { "yes" } else { "no" }.to_string(),
+        ]);
+    }
+    t.print();
+    println!(
+        "thesis: SS304 Gamma ~11, pure tin 1.3 (real pure tin, UTS ~15 MPa, gives ~26); 'fuses' = available > full-melt energy, before losses"
+    );
+    Ok(())
+}
+
+fn write_plots(
+    dir: &std::path::Path,
+    design: &Design,
+    options: &SolverOptions,
+    o: &FuseOutcome,
+) -> Result<()> {
+    if let Some(tr) = &o.traces {
+        let ms_pts = |v: &[f64]| -> Vec<(f64, f64)> {
+            tr.time_s.iter().zip(v).map(|(t, y)| (t * 1e3, *y)).collect()
+        };
+        Chart::new("capacitor and terminal voltage (thesis Fig 2-14)", "time (ms)", "voltage (V)")
+            .line("ideal capacitance", &ms_pts(&tr.capacitor_voltage_v))
+            .line("terminals (after ESR)", &ms_pts(&tr.terminal_voltage_v))
+            .save(&dir.join("fuse_voltage.png"))?;
+        let mut ch = Chart::new("fusing current", "time (ms)", "current (A)")
+            .line("total", &ms_pts(&tr.current_a));
+        for (k, i) in tr.wire_current_a.iter().enumerate().take(4) {
+            ch = ch.dashed(format!("wire {}", k + 1), &ms_pts(i));
+        }
+        ch.save(&dir.join("fuse_current.png"))?;
+        let mut ch = Chart::new("hottest wire temperature", "time (ms)", "temperature (K)");
+        for (k, t) in tr.wire_peak_temperature_k.iter().enumerate().take(4) {
+            ch = ch.line(format!("wire {}", k + 1), &ms_pts(t));
+        }
+        ch.hline(design.wires[0].material.props().melting_point_k, "melting point")
+            .save(&dir.join("fuse_temperature.png"))?;
+    }
+    // Temperature profile at release: from the 1-D model (run it if the table used the lumped one).
+    let profile_outcome;
+    let po = if matches!(options.model, ThermalModel::FiniteVolume { .. }) {
+        o
+    } else {
+        let opt = SolverOptions {
+            model: ThermalModel::FiniteVolume { cells: 50 },
+            record_traces: false,
+            ..*options
+        };
+        profile_outcome = thermal_fuse::release(design, &opt).context("1-D profile")?;
+        &profile_outcome
+    };
+    let mut ch = Chart::new(
+        "temperature along the wire at release (1-D)",
+        "position (mm)",
+        "temperature (K)",
+    );
+    for (k, w) in po.wires.iter().enumerate().take(4) {
+        let pts: Vec<(f64, f64)> = w.profile.iter().map(|(x, t)| (x * 1e3, *t)).collect();
+        ch = ch.line(format!("wire {}", k + 1), &pts);
+    }
+    ch.save(&dir.join("fuse_profile.png"))?;
+    // ESR sweep.
+    let mut pts = Vec::new();
+    let mut peak = Vec::new();
+    for i in 0..30 {
+        let esr = 0.02 * (2.5f64 / 0.02).powf(i as f64 / 29.0);
+        let mut d = design.clone();
+        d.capacitor.esr_ohm = esr;
+        let opt = SolverOptions { record_traces: false, ..*options };
+        let r = thermal_fuse::release(&d, &opt).context("ESR sweep")?;
+        match r.stage_release_time_s() {
+            Some(t) => pts.push((esr * 1e3, t * 1e3)),
+            None => peak.push((esr * 1e3, r.peak_temperature_k())),
+        }
+    }
+    Chart::new("ESR sweep: stage release time", "ESR (mOhm)", "release time (ms)")
+        .log_x()
+        .series("fuses", &pts, Kind::Line)
+        .vline(design.capacitor.esr_ohm * 1e3, "this design")
+        .save(&dir.join("fuse_esr_sweep.png"))?;
+    if !peak.is_empty() {
+        Chart::new(
+            "ESR sweep: peak temperature where it does not fuse",
+            "ESR (mOhm)",
+            "peak temperature (K)",
+        )
+        .log_x()
+        .points("does not fuse", &peak)
+        .hline(design.wires[0].material.props().melting_point_k, "melting point")
+        .save(&dir.join("fuse_esr_sweep_not_fused.png"))?;
+    }
+    let rows = thermal_fuse::survey(&SurveyInputs::thesis()).context("material survey")?;
+    survey_plots(dir, &SurveyInputs::thesis(), &rows)
+}
+
+fn survey_plots(
+    dir: &std::path::Path,
+    inputs: &SurveyInputs,
+    rows: &[thermal_fuse::SurveyRow],
+) -> Result<()> {
+    // Fig 2-3: UTS vs fusing energy density, with the Gamma = 10 line through the origin.
+    let mut ch = Chart::new(
+        "fusing metric (thesis Fig 2-3), T0 = 0 C",
+        "rho c (Tm - T0) (J/mm^3)",
+        "UTS (MPa)",
+    );
+    let xmax = rows.iter().map(|r| r.energy_density_j_m3 / 1e9).fold(0.0, f64::max) * 1.1;
+    for r in rows {
+        ch = ch.points(r.material.name(), &[(r.energy_density_j_m3 / 1e9, r.uts_pa / 1e6)]);
+    }
+    // UTS = rho c dT / Gamma -> MPa = (J/mm^3 x 1e9) / 10 / 1e6.
+    ch = ch.dashed("Gamma = 10", &[(0.0, 0.0), (xmax, xmax * 1e9 / 10.0 / 1e6)]);
+    ch.save(&dir.join("fuse_fig2_3.png"))?;
+    // Fig 2-4: available energy vs wire resistance, with the materials' requirements.
+    let mut ch = Chart::new(
+        format!(
+            "available energy from a {} J capacitor (thesis Fig 2-4)",
+            inputs.capacitor_energy_j
+        ),
+        "wire resistance (mOhm)",
+        "energy (J)",
+    )
+    .log_x()
+    .log_y();
+    let (rmin, rmax) = rows.iter().fold((f64::INFINITY, 0.0f64), |(a, b), r| {
+        (a.min(r.resistance_ohm), b.max(r.resistance_ohm))
+    });
+    for esr in inputs.esr_ohm {
+        let c = survey::available_energy_curve(
+            inputs.capacitor_energy_j,
+            esr,
+            rmin / 3.0,
+            rmax * 3.0,
+            80,
+        )?;
+        let pts: Vec<(f64, f64)> = c.iter().map(|(r, e)| (r * 1e3, *e)).collect();
+        ch = ch.line(format!("ESR {} mOhm", esr * 1e3), &pts);
+    }
+    for r in rows {
+        ch = ch.points(r.material.name(), &[(r.resistance_ohm * 1e3, r.sensible_fuse_energy_j)]);
+    }
+    ch.save(&dir.join("fuse_fig2_4.png"))?;
+    Ok(())
+}
