@@ -1,0 +1,94 @@
+//! `stagesim`: one command line over the stagesim crates.
+//!
+//! Every subcommand reads the same TOML scenario (`--scenario FILE`, default: the embedded 3U
+//! CubeSat / minimum-performance iEPS baseline of paper Table 1), prints a readable table, gives
+//! every number as JSON with `--json`, and writes PNG plots under `--out DIR`.
+
+mod cmd;
+mod context;
+mod plot;
+mod scenario;
+mod table;
+
+use clap::{Parser, Subcommand};
+use std::path::PathBuf;
+
+pub use context::Context;
+
+/// Design tool for stage-based electrospray propulsion on CubeSats.
+///
+/// Stages of electrospray thruster arrays fire one after another; a spent stage is released by
+/// melting its fuse wires with an ultracapacitor discharge and pushed away by springs. stagesim
+/// sizes the stack, checks the release, the vibration modes and the separation, and exports the
+/// propulsion-and-staging behaviour as an FMI 2.0 FMU.
+#[derive(Debug, Parser)]
+#[command(name = "stagesim", version, about, long_about, max_term_width = 100)]
+struct Cli {
+    /// Scenario file (TOML). Default: the embedded 3U CubeSat baseline of paper Table 1; see
+    /// `stagesim scenario --print-default`.
+    #[arg(long, global = true, value_name = "FILE")]
+    scenario: Option<PathBuf>,
+
+    /// Print machine-readable JSON instead of tables.
+    #[arg(long, global = true)]
+    json: bool,
+
+    /// Write plots (PNG) and data files into this folder (created if missing).
+    #[arg(long, global = true, value_name = "DIR")]
+    out: Option<PathBuf>,
+
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Debug, Subcommand)]
+enum Command {
+    /// Print the default scenario, or check a scenario file.
+    Scenario(cmd::scenario::Args),
+    /// Design the stage stack for a Delta-V or escape: stages, mass, volume, time, success, margins.
+    Mission(cmd::mission::Args),
+    /// Thesis Table 4.2: stages and payload for missions to near-Earth asteroids from GEO.
+    Nea(cmd::nea::Args),
+    /// Fuse-wire release: capacitor + ESR + wire transient, design check, material survey.
+    Fuse(cmd::fuse::Args),
+    /// A stage lost thrust: eject now or hold it (paper eqs 17-22), with a Monte Carlo check.
+    Degrade(cmd::degrade::Args),
+    /// Stack modes (thesis Fig 2-5), first-mode check and random-vibration wire-load margin.
+    Modes(cmd::modes::Args),
+    /// Low-thrust escape spiral, paper Table 2 (--s-table), staging, analytical reference.
+    Escape(cmd::escape::Args),
+}
+
+fn main() -> std::process::ExitCode {
+    restore_default_sigpipe();
+    let cli = Cli::parse();
+    let result =
+        Context::new(cli.scenario.as_deref(), cli.json, cli.out.clone()).and_then(|ctx| match &cli
+            .command
+        {
+            Command::Scenario(args) => cmd::scenario::run(args, &ctx),
+            Command::Mission(args) => cmd::mission::run(args, &ctx),
+            Command::Nea(args) => cmd::nea::run(args, &ctx),
+            Command::Fuse(args) => cmd::fuse::run(args, &ctx),
+            Command::Degrade(args) => cmd::degrade::run(args, &ctx),
+            Command::Modes(args) => cmd::modes::run(args, &ctx),
+            Command::Escape(args) => cmd::escape::run(args, &ctx),
+        });
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(err) => {
+            eprintln!("stagesim: error: {err:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}
+
+/// Lets `stagesim ... | head` end quietly: Rust ignores SIGPIPE, which turns a closed pipe into a
+/// panic inside `println!`; the default action ends the process as other command-line tools do.
+fn restore_default_sigpipe() {
+    // SAFETY: called first thing in main, before any other thread exists; SIG_DFL is a valid
+    // disposition for SIGPIPE.
+    unsafe {
+        libc::signal(libc::SIGPIPE, libc::SIG_DFL);
+    }
+}

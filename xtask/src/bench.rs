@@ -1,0 +1,47 @@
+//! `cargo xtask bench`: every benchmark of the project in one table.
+//!
+//! Benchmarks live in `cli/benches/*.rs` (harness = false). Each prints result lines of the form
+//! `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task runs them in release mode
+//! and collects those lines into a table.
+
+use crate::provision;
+use anyhow::{Context, Result, bail};
+use std::path::Path;
+use std::process::Stdio;
+
+/// Runs all benchmarks and prints the table.
+pub fn run(root: &Path) -> Result<()> {
+    let env = provision::setup(root)?;
+    eprintln!("xtask: cargo bench -p stagesim (release)");
+    let out = env
+        .cargo(root)
+        .args(["bench", "-p", "stagesim"])
+        .stderr(Stdio::inherit())
+        .output()
+        .context("starting cargo bench")?;
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    if !out.status.success() {
+        print!("{stdout}");
+        bail!("cargo bench failed ({})", out.status);
+    }
+    let rows: Vec<Vec<&str>> = stdout
+        .lines()
+        .filter_map(|l| l.strip_prefix("BENCH\t"))
+        .map(|l| l.split('\t').collect())
+        .filter(|r: &Vec<&str>| r.len() >= 4)
+        .collect();
+    let cores = std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1);
+    println!("\nbenchmarks ({cores} cores available; medians over repeated runs)\n");
+    if rows.is_empty() {
+        println!("(no benchmarks yet)");
+        return Ok(());
+    }
+    let width = rows.iter().map(|r| r[0].len()).max().unwrap_or(4).max(9);
+    println!("{:<width$}  {:>14}  {:<10}  {:>7}  note", "benchmark", "median", "unit", "threads");
+    for r in &rows {
+        let threads = r.get(3).copied().unwrap_or("");
+        let note = r.get(4).copied().unwrap_or("");
+        println!("{:<width$}  {:>14}  {:<10}  {:>7}  {note}", r[0], r[1], r[2], threads);
+    }
+    Ok(())
+}

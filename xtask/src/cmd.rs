@@ -1,0 +1,90 @@
+//! `cargo xtask test` and `cargo xtask demo`, and the process helpers the tasks share.
+
+use crate::provision::{self, Provisioned};
+use anyhow::{Context, Result, bail};
+use std::path::Path;
+use std::process::Command;
+
+/// Runs `cmd`, failing with `what` and the exit status when it does not succeed.
+pub fn run_checked(cmd: &mut Command, what: &str) -> Result<()> {
+    let status = cmd.status().with_context(|| format!("starting {cmd:?}"))?;
+    if !status.success() {
+        bail!("{what} ({status})");
+    }
+    Ok(())
+}
+
+/// Runs `cmd` and returns its standard output, failing with `what` and its stderr otherwise.
+pub fn run_output(cmd: &mut Command, what: &str) -> Result<String> {
+    let out = cmd.output().with_context(|| format!("starting {cmd:?} ({what})"))?;
+    if !out.status.success() {
+        bail!("{what} failed ({}): {}", out.status, String::from_utf8_lossy(&out.stderr).trim());
+    }
+    Ok(String::from_utf8_lossy(&out.stdout).into_owned())
+}
+
+/// Runs a cargo subcommand with the MuJoCo environment, naming the step in the error.
+fn cargo(root: &Path, env: &Provisioned, args: &[&str], step: &str) -> Result<()> {
+    eprintln!("xtask: cargo {}", args.join(" "));
+    run_checked(env.cargo(root).args(args), &format!("{step} failed"))
+}
+
+/// All tests: formatting, lints, the Rust test suite, the packaged FMU and the Python co-simulation.
+pub fn test(root: &Path) -> Result<()> {
+    let env = provision::setup(root)?;
+    cargo(
+        root,
+        &env,
+        &["fmt", "--all", "--", "--check"],
+        "`cargo fmt --check` (run `cargo fmt --all`)",
+    )?;
+    cargo(
+        root,
+        &env,
+        &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"],
+        "clippy (warnings are errors)",
+    )?;
+    cargo(root, &env, &["test", "--workspace"], "cargo test")?;
+    pytest(root, &env)
+}
+
+/// The Python co-simulation tests; "no tests collected" (exit 5) is not a failure while the
+/// folder holds none.
+fn pytest(root: &Path, env: &Provisioned) -> Result<()> {
+    eprintln!("xtask: pytest cosim-tests/");
+    let status = Command::new(&env.python)
+        .current_dir(root)
+        .args(["-m", "pytest", "-q", "cosim-tests"])
+        .env("STAGESIM_BIN", root.join("target/release/stagesim"))
+        .status()
+        .context("starting pytest")?;
+    match status.code() {
+        Some(0) => Ok(()),
+        Some(5) => {
+            eprintln!("xtask: pytest collected no tests in cosim-tests/ (none written yet)");
+            Ok(())
+        }
+        _ => bail!("pytest cosim-tests/ failed ({status})"),
+    }
+}
+
+/// The main job on the embedded default scenario, with outputs under `out/`.
+pub fn demo(root: &Path) -> Result<()> {
+    let env = provision::setup(root)?;
+    cargo(root, &env, &["build", "--release", "-p", "stagesim"], "release build")?;
+    let bin = root.join("target/release/stagesim");
+    let out = root.join("out");
+    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
+    let default = out.join("default-scenario.toml");
+    let text = run_output(
+        Command::new(&bin).args(["scenario", "--print-default"]),
+        "stagesim scenario --print-default",
+    )?;
+    std::fs::write(&default, text).with_context(|| format!("writing {}", default.display()))?;
+    run_checked(
+        Command::new(&bin).arg("scenario").arg("--check").arg(&default),
+        "stagesim scenario --check on the default scenario",
+    )?;
+    println!("\nDefault scenario: {}", default.display());
+    Ok(())
+}
