@@ -110,10 +110,12 @@ pub fn charge(
         } else {
             2.0
         };
-        let p_term = i * (vc + i * esr);
+        // ESR loss only where there is an ESR (an ideal source at 0 V has i -> infinity).
+        let p_esr = if esr > 0.0 { i * i * esr } else { 0.0 };
+        let p_term = i * vc + p_esr;
         sums[0] += w * dt_dv;
         sums[1] += w * dt_dv * p_term / source.efficiency;
-        sums[2] += w * dt_dv * i * i * esr;
+        sums[2] += w * dt_dv * p_esr;
         sums[3] += w * dt_dv * vc * vc * g_leak;
     }
     let [time_s, bus_energy_j, esr_loss_j, leakage_loss_j] = sums.map(|s| s * h / 3.0);
@@ -148,6 +150,14 @@ mod tests {
         let r = charge(&cap(0.0, None), &src, 0.5, 4.4).unwrap();
         let exact = 4.0 * (4.4f64.powi(2) - 0.25) / (2.0 * 0.05);
         assert!((r.time_s - exact).abs() / exact < 1e-6, "{}", r.time_s);
+        // From empty (infinite ideal current at 0 V is integrable): 774.4 s.
+        let r = charge(&cap(0.0, None), &src, 0.0, 4.4).unwrap();
+        assert!((r.time_s - 774.4).abs() < 1e-3 && r.esr_loss_j == 0.0, "{r:?}");
+        // With the 0.2 Ohm ESR part of the power heats the ESR: slower, and the books close.
+        let r = charge(&cap(0.2, None), &src, 0.0, 4.4).unwrap();
+        assert!(r.time_s > 774.4 && r.esr_loss_j > 0.0);
+        let out = r.stored_energy_j + r.esr_loss_j;
+        assert!((r.bus_energy_j - out).abs() < 1e-6 * r.bus_energy_j, "{r:?}");
     }
 
     #[test]

@@ -93,7 +93,7 @@ impl Wire {
         self.material.props().uts_pa * self.area_m2()
     }
 
-    /// Checks every field; `index` names the wire in the error.
+    /// Checks every field.
     pub fn validate(&self) -> Result<(), FuseError> {
         positive("wire.diameter_m", self.diameter_m)?;
         positive("wire.length_m", self.length_m)?;

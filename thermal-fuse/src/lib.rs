@@ -22,6 +22,21 @@
 //! - [`skew`]: seeded parallel Monte Carlo of the release-time skew under tolerances.
 //! - [`table`]: temperature tables and their enthalpy integral.
 //!
+//! ## Stable entry point
+//! [`release`]`(&Design, &SolverOptions) -> Result<FuseOutcome, FuseError>` is what the staging
+//! timeline (`staging.fuseTime`) and the ejection model (release-time skew) call: per-wire
+//! release times, or the normal [`FuseStatus::NotFused`] outcome with the peak temperature.
+//! The default options (lumped model, 5 s limit) take tens of microseconds.
+//!
+//! ## What the models reproduce (tests/validation.rs, VALIDATION.md fuse rows)
+//! - Gamma(0 C) of SS304 = 11.09 (thesis eq. 2.1), 16.3 N holding load, 1.151 J sensible fuse
+//!   energy (eq. 2.2); a full melt from 20 C needs 1.80 J.
+//! - Thesis vacuum test (4 F, 4.4 V, 0.2 Ohm, one 0.203 x 6.35 mm SS304 wire): lumped model
+//!   79.8 ms / 3.48 J / 4.198 V without leads; with 47 mOhm of leads and contacts 99.4 ms /
+//!   3.88 J / 4.174 V (the thesis: ~100 ms, ~4 J, 4.2 V); the 1-D model is within 3 %.
+//! - ESR 0.1 / 0.5 Ohm: 45.8 / 247.5 ms; 2 Ohm does not fuse (peak ~1595 K lumped).
+//! - Energy books close to round-off (the scheme is conservative by construction).
+//!
 //! ## Example
 //! ```
 //! use thermal_fuse::{Design, SolverOptions, release};
