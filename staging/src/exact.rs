@@ -106,15 +106,18 @@ fn stage_wet_mass(stack: &StageStack, model: FuelModel) -> f64 {
         }
 }
 
+/// Upper bound on the stages the numerical searches try (massless stages never run out).
+pub const MAX_STAGES: u32 = 1_000_000;
+
 /// Largest number of stages that fits on the spacecraft: `k (m_s + fuel) < m0` (a positive
-/// mass is left once all are spent).
+/// mass is left once all are spent), at most [`MAX_STAGES`].
 fn max_stages(stack: &StageStack, model: FuelModel) -> u32 {
     let wet = stage_wet_mass(stack, model);
     if wet <= 0.0 {
-        return u32::MAX;
+        return MAX_STAGES;
     }
     let k = (stack.initial_mass / wet).ceil() - 1.0;
-    k.clamp(0.0, 1e6) as u32
+    k.clamp(0.0, f64::from(MAX_STAGES)) as u32
 }
 
 /// Numerical stage count: the smallest number of stages, each fired for its mean lifetime, whose
