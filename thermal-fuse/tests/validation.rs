@@ -351,3 +351,38 @@ fn invalid_inputs_are_errors_not_panics() {
     let e = release(&Design::thesis_vacuum_test(0.0), &opt).unwrap_err();
     assert!(e.to_string().contains("cells"), "{e}");
 }
+
+#[test]
+fn one_d_steady_state_matches_the_uniform_source_parabola() {
+    // A small, nearly constant current (1e5 F, 21 mV) heats the wire a few kelvin; with the
+    // terminals as heat sinks and no surface loss, the steady mid-span rise is
+    // q''' L^2 / (8 k), q''' = j^2 rho_e (properties at the mean temperature, 1 %), reached after
+    // a few L^2 / (pi^2 alpha) ~ 1 s; at steady state the Joule power leaves through the
+    // terminals.
+    let mut d = Design::thesis_vacuum_test(0.0);
+    d.capacitor.esr_ohm = 0.0;
+    d.capacitor.capacitance_f = 1e5;
+    d.capacitor.initial_voltage_v = 0.0207;
+    let opt = SolverOptions {
+        time_limit_s: 8.0,
+        surface_losses: false,
+        ..SolverOptions::finite_volume(21)
+    };
+    let o = run(&d, &opt);
+    assert_eq!(o.status, FuseStatus::NotFused);
+    let w = &d.wires[0];
+    let p = Material::Ss304.props();
+    let mid = &o.wires[0].profile[10];
+    assert!((mid.0 - SS304_L / 2.0).abs() < 1e-12);
+    let rise = mid.1 - 293.15;
+    let t_mean = 293.15 + 2.0 / 3.0 * rise;
+    let i = d.capacitor.initial_voltage_v / (w.resistance_at(t_mean));
+    let j = i / w.area_m2();
+    let expect = j * j * p.resistivity.eval(t_mean) * SS304_L * SS304_L
+        / (8.0 * p.thermal_conductivity.eval(t_mean));
+    assert!(rise > 3.0 && rel(rise, expect) < 0.01, "{rise} vs {expect}");
+    // Symmetric profile, terminals coldest.
+    let pr = &o.wires[0].profile;
+    assert!((pr[0].1 - pr[20].1).abs() < 1e-9 && pr[0].1 < mid.1);
+    assert!(o.energy.terminals_j > 0.5 * o.energy.wire_joule_j);
+}
