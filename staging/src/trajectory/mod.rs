@@ -8,10 +8,14 @@
 //! - [`s_factor`]: the escape-time scalar factor of paper Table 2 (eqs 24-26).
 //! - [`reference`]: analytical reference trajectory (thesis A.12-A.15), feed-forward thrust
 //!   (4.39-4.44) and thrust reduction factor C (4.46-4.51).
+//! - [`inclination`]: inclination change approximation A.31 against 3-D propagation.
+//! - [`guidance`]: Riccati solver and LQR tracking with thrust saturation (thesis 4.2-4.10).
 
 pub mod dynamics;
 pub mod error;
 pub mod escape;
+pub mod guidance;
+pub mod inclination;
 pub mod integrator;
 pub mod pointing;
 pub mod reference;
