@@ -111,9 +111,11 @@ mod tests {
 
     #[test]
     fn thin_wire_convection_is_conduction_dominated() {
-        // 0.2 mm wire at 600 K in 300 K air: Ra ~ 0.05, Nu ~ 0.6 -> h of order 100 W/(m^2 K).
+        // 0.203 mm wire at 600 K in 300 K air, film 450 K (table midpoints: nu 32.6e-6,
+        // alpha 47.5e-6, Pr 0.687, k 37.25e-3): Ra = 0.0353, Nu = 0.614, h = 112.6 W/(m^2 K)
+        // by hand from Incropera eq. 9.34.
         let h = natural_convection_coefficient(0.203e-3, 600.0, 300.0);
-        assert!(h > 50.0 && h < 250.0, "{h}");
+        assert!((h - 112.6).abs() < 0.5, "{h}");
         // Larger diameter -> smaller h (Nu grows slower than D at small Ra).
         assert!(natural_convection_coefficient(2e-3, 600.0, 300.0) < h);
     }
