@@ -10,8 +10,9 @@
 //! Everything takes and returns plain values in SI units; there is no I/O here.
 pub mod analytic;
 pub mod exact;
-pub mod montecarlo;
 pub mod margins;
+pub mod model;
+pub mod montecarlo;
 pub mod sizing;
 pub mod timing;
 pub mod trajectory;

@@ -1,0 +1,538 @@
+//! The time-domain staged-propulsion model the FMU exports (DESIGN.md `model`, issue 8).
+//!
+//! Sequence: the active stage fires -> it ends (end of life, fuel exhausted, an `ejectCommand`
+//! rising edge, or a policy decision) -> the ultracapacitor charges from bus power -> it
+//! discharges into the stage's fuse wires until they melt (`staging.fuseTime`, thermal-fuse) ->
+//! the stage is released (its dry mass **and** unburnt fuel leave) -> the next stage fires, until
+//! no stage is left ([`StagingState::Exhausted`]).
+//!
+//! Between events every rate is constant (inputs are held over a step), so mass, fuel, firing
+//! time and Delta-V advance in closed form from the last event (`m(t) = m0 - mdot t`,
+//! `dV = c ln(m0 / m)`, paper eq 4's rocket equation) and every event time is exact; the optional
+//! orbit runs on its own natural step sequence ([`orbit`]). Neither depends on the communication
+//! step, and `step` allocates nothing.
+
+pub mod circuit;
+pub mod error;
+pub mod io;
+pub mod orbit;
+pub mod params;
+pub mod policy;
+pub mod predictions;
+
+pub use circuit::Circuit;
+pub use error::ModelError;
+pub use io::{Inputs, Outputs, StagingState, StepReport};
+pub use params::{MAX_STAGES, Parameters, Pointing, Policy, WireMaterial};
+
+use orbit::Orbit;
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+/// Most internal events one `step` may resolve (each stage gives at most four).
+const MAX_EVENTS_PER_STEP: u32 = 8 * MAX_STAGES + 16;
+
+/// Closed-form state at the last event (or input change): everything advances linearly in time
+/// from here, except the Delta-V which follows the rocket equation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Segment {
+    /// Start time, s.
+    t: f64,
+    /// Spacecraft mass, kg.
+    mass: f64,
+    /// Fuel left in the active stage, kg.
+    fuel: f64,
+    /// Operating time of the active stage, s.
+    fire: f64,
+    /// Operating time of all stages, s.
+    total_fire: f64,
+    /// Delta-V so far, m/s.
+    delta_v: f64,
+    /// Thrust, N.
+    thrust: f64,
+    /// Mass flow, kg/s.
+    flow: f64,
+    /// Lifetime consumed per second of time (the duty cycle, or 0).
+    life_rate: f64,
+    /// Capacitor voltage at the start of the segment, V.
+    voltage: f64,
+}
+
+/// The staged-propulsion model: parameters, state, and the embedded orbit. `Clone` is a full,
+/// independent copy (FMU state save/restore).
+#[derive(Debug, Clone)]
+pub struct Model {
+    p: Parameters,
+    c: f64,
+    circuit: Circuit,
+    /// Lifetime of each stage, s.
+    lifetimes: Vec<f64>,
+    /// Planned firing time of each stage, s (infinite = to end of life).
+    planned: Vec<f64>,
+    /// Firing time each stage actually got, s (filled when it stops firing).
+    fired: Vec<f64>,
+    inputs: Inputs,
+    t: f64,
+    state: StagingState,
+    /// Active stage, 0-based (= stage count when exhausted).
+    stage: u32,
+    ejected: u32,
+    seg: Segment,
+    /// End of the current charging or fusing phase, s.
+    phase_end: f64,
+    /// Thrust factor at which the hold-and-eject decision for the active stage was made.
+    hold_zeta: Option<f64>,
+    orbit: Option<Orbit>,
+    escape_reported: bool,
+}
+
+impl Model {
+    /// Validates `p`, solves the staging circuit (fuse and charge times), draws the lifetimes,
+    /// plans the policy, and starts firing stage 1 at t = 0 with default [`Inputs`].
+    ///
+    /// # Errors
+    /// [`ModelError::Parameter`] for a parameter out of range (named, with value and range);
+    /// [`ModelError::DoesNotFuse`] when the capacitor cannot release a stage;
+    /// [`ModelError::Timing`] when the backloaded plan is infeasible (target above capability).
+    pub fn new(p: &Parameters) -> Result<Model, ModelError> {
+        p.validate()?;
+        let circuit = Circuit::solve(p)?;
+        let n = p.stage_count as usize;
+        let mut lifetimes = vec![p.lifetime; n];
+        if p.lifetime_seed != 0 {
+            let mut rng = ChaCha8Rng::seed_from_u64(p.lifetime_seed);
+            for l in &mut lifetimes {
+                let z: f64 = StandardNormal.sample(&mut rng);
+                *l = (p.lifetime + p.lifetime_sigma * z).max(0.0);
+            }
+        }
+        let mut planned = vec![f64::INFINITY; n];
+        policy::plan(p, &mut planned)?;
+        let c = p.exhaust_velocity();
+        let orbit = if p.orbit_enabled {
+            Some(Orbit::new(
+                p.orbit_mu,
+                p.orbit_initial_radius,
+                p.initial_mass,
+                c,
+                p.orbit_pointing.law(),
+                0.0,
+            )?)
+        } else {
+            None
+        };
+        let mut m = Model {
+            p: *p,
+            c,
+            circuit,
+            lifetimes,
+            planned,
+            fired: vec![0.0; n],
+            inputs: Inputs::default(),
+            t: 0.0,
+            state: StagingState::Firing,
+            stage: 0,
+            ejected: 0,
+            seg: Segment {
+                t: 0.0,
+                mass: p.initial_mass,
+                fuel: p.stage_fuel_mass,
+                fire: 0.0,
+                total_fire: 0.0,
+                delta_v: 0.0,
+                thrust: 0.0,
+                flow: 0.0,
+                life_rate: 0.0,
+                voltage: 0.0,
+            },
+            phase_end: f64::INFINITY,
+            hold_zeta: None,
+            orbit,
+            escape_reported: false,
+        };
+        m.rebase()?;
+        Ok(m)
+    }
+
+    /// The parameters the model was built with.
+    pub fn parameters(&self) -> &Parameters {
+        &self.p
+    }
+
+    /// The staging circuit: `fuse_time` is the calculated parameter `staging.fuseTime`, s.
+    pub fn circuit(&self) -> &Circuit {
+        &self.circuit
+    }
+
+    /// `staging.fuseTime`, s.
+    pub fn fuse_time(&self) -> f64 {
+        self.circuit.fuse_time
+    }
+
+    /// Lifetime of each stage (the mean, or the seeded draws), s.
+    pub fn lifetimes(&self) -> &[f64] {
+        &self.lifetimes
+    }
+
+    /// Firing time each stage got so far (the active one: up to its last stop), s.
+    pub fn stage_firing_times(&self) -> &[f64] {
+        &self.fired
+    }
+
+    /// Current model time, s.
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    /// The inputs in force.
+    pub fn inputs(&self) -> &Inputs {
+        &self.inputs
+    }
+
+    /// Current staging state.
+    pub fn staging_state(&self) -> StagingState {
+        self.state
+    }
+
+    /// Sets the inputs at the current time (zero-order hold until the next call). A rising edge
+    /// of `ejectCommand` ends the active stage's firing now; under [`Policy::ImmediateEject`] a
+    /// `thrustFactor` below 1 does too; under [`Policy::HoldAndEject`] it sets the hold time
+    /// (paper eq 22) from the Delta-V achieved.
+    ///
+    /// # Errors
+    /// [`ModelError::Input`] for a NaN, infinite or out-of-range input (the model is unchanged).
+    pub fn set_inputs(&mut self, inputs: &Inputs) -> Result<(), ModelError> {
+        inputs.validate()?;
+        let rising = inputs.eject_command && !self.inputs.eject_command;
+        self.inputs = *inputs;
+        if self.decide(rising)? {
+            return Ok(());
+        }
+        self.rebase()
+    }
+
+    /// Advances from `t` (must be the model time) by `dt >= 0` seconds, resolving every internal
+    /// event inside the step at its exact time.
+    ///
+    /// # Errors
+    /// [`ModelError::Step`] when `t` is not the model time or `dt` is negative or not finite;
+    /// [`ModelError::Orbit`] if the embedded orbit integrator fails.
+    pub fn step(&mut self, t: f64, dt: f64) -> Result<StepReport, ModelError> {
+        if !(t.is_finite() && (t - self.t).abs() <= 1e-9 * self.t.abs().max(1.0)) {
+            return Err(ModelError::Step {
+                name: "t",
+                value: t,
+                range: format!("the model time {} s", self.t),
+            });
+        }
+        if !(dt.is_finite() && dt >= 0.0) {
+            return Err(ModelError::Step {
+                name: "dt",
+                value: dt,
+                range: "finite and >= 0 s".into(),
+            });
+        }
+        let t_end = self.t + dt;
+        let mut report = StepReport::default();
+        let mut guard = 0u32;
+        loop {
+            let t_ev = self.next_event_time();
+            let seg_end = t_ev.min(t_end);
+            if let Some(orbit) = self.orbit.as_mut() {
+                orbit.cover(seg_end, t_ev)?;
+                if let Some(te) = orbit.escape_time()
+                    && !self.escape_reported
+                    && te <= seg_end
+                {
+                    self.escape_reported = true;
+                    report.escape_time = Some(te);
+                    report.events += 1;
+                }
+            }
+            self.t = self.t.max(seg_end);
+            if t_ev > t_end {
+                break;
+            }
+            guard += 1;
+            if guard > MAX_EVENTS_PER_STEP {
+                break;
+            }
+            report.events += 1;
+            self.t = t_ev;
+            self.apply_event(&mut report)?;
+        }
+        self.t = t_end;
+        Ok(report)
+    }
+
+    /// Outputs at the current time.
+    pub fn outputs(&mut self) -> Outputs {
+        let now = self.now();
+        let firing = self.state == StagingState::Firing;
+        let n = self.p.stage_count;
+        let zeta = self.inputs.thrust_factor;
+        let (active_fuel, unfired) = match self.state {
+            StagingState::Firing => (Some(now.fuel), n - self.stage - 1),
+            StagingState::Charging | StagingState::Fusing => (None, n - self.stage - 1),
+            StagingState::Exhausted => (None, 0),
+        };
+        let life_left = if firing {
+            (self.p.lifetime - now.fire).min(self.planned[self.stage as usize] - now.fire)
+        } else {
+            0.0
+        };
+        let mut mass_after = now.mass;
+        if !firing && self.state != StagingState::Exhausted {
+            mass_after -= now.fuel + self.p.stage_dry_mass;
+        }
+        let pred = predictions::predict(&self.p, mass_after, active_fuel, life_left, zeta, unfired);
+        let hold = if firing && zeta < 1.0 && zeta > 0.0 {
+            if self.p.policy == Policy::HoldAndEject {
+                (self.planned[self.stage as usize] - now.fire).max(0.0)
+            } else {
+                policy::hold_time(&self.p, self.stage + 1, now.delta_v, zeta).max(0.0)
+            }
+        } else {
+            0.0
+        };
+        let unfired_fuel = f64::from(unfired) * self.p.stage_fuel_mass;
+        let fuel_on_board =
+            if self.state == StagingState::Exhausted { 0.0 } else { now.fuel + unfired_fuel };
+        let mut o = Outputs {
+            mass: now.mass,
+            fuel_mass: fuel_on_board,
+            thrust: now.thrust,
+            mass_flow: now.flow,
+            acceleration: now.thrust / now.mass,
+            delta_v: now.delta_v,
+            active_stage: if self.state == StagingState::Exhausted { 0 } else { self.stage + 1 },
+            stages_ejected: self.ejected,
+            stage_firing_time: now.fire,
+            total_firing_time: now.total_fire,
+            staging_state: self.state,
+            capacitor_voltage: self.voltage_now(),
+            delta_v_capacity: pred.delta_v_capacity,
+            success_probability: predictions::success_probability(
+                self.p.delta_v_target,
+                now.delta_v,
+                &pred,
+            ),
+            hold_time_required: hold,
+            orbit_r: 0.0,
+            orbit_theta: 0.0,
+            orbit_vr: 0.0,
+            orbit_vtheta: 0.0,
+            orbit_specific_energy: 0.0,
+            orbit_escaped: false,
+        };
+        let t = self.t;
+        if let Some(orbit) = self.orbit.as_mut() {
+            let y = orbit.state_at(t);
+            o.orbit_r = y[0];
+            o.orbit_theta = y[1];
+            o.orbit_vr = y[2];
+            o.orbit_vtheta = y[3];
+            o.orbit_specific_energy = crate::trajectory::dynamics::specific_energy(orbit.mu(), &y);
+            o.orbit_escaped = orbit.escape_time().is_some_and(|te| te <= t);
+        }
+        o
+    }
+
+    /// The closed-form state at the current time.
+    fn now(&self) -> Segment {
+        self.at(self.t)
+    }
+
+    /// The closed-form state at time `t` inside the current segment.
+    fn at(&self, t: f64) -> Segment {
+        let s = &self.seg;
+        let tau = t - s.t;
+        let burnt = s.flow * tau;
+        let mass = s.mass - burnt;
+        let fire = s.life_rate * tau;
+        let delta_v =
+            if burnt > 0.0 { s.delta_v + self.c * (s.mass / mass).ln() } else { s.delta_v };
+        Segment {
+            t,
+            mass,
+            fuel: s.fuel - burnt,
+            fire: s.fire + fire,
+            total_fire: s.total_fire + fire,
+            delta_v,
+            ..*s
+        }
+    }
+
+    /// Capacitor voltage now: rising through the charge as the stored energy grows linearly
+    /// (`V = sqrt(V0^2 + (V1^2 - V0^2) tau / T)`, ideal power-limited charge), at the charge
+    /// voltage while fusing, at the post-fuse voltage otherwise.
+    fn voltage_now(&self) -> f64 {
+        let v0 = self.seg.voltage;
+        match self.state {
+            StagingState::Charging => {
+                let v1 = self.p.charge_voltage;
+                let span = self.phase_end - self.seg.t;
+                let f =
+                    if span > 0.0 { ((self.t - self.seg.t) / span).clamp(0.0, 1.0) } else { 1.0 };
+                (v0 * v0 + (v1 * v1 - v0 * v0) * f).sqrt()
+            }
+            _ => v0,
+        }
+    }
+
+    /// Restarts the closed-form segment at the current time with rates from the inputs.
+    fn rebase(&mut self) -> Result<(), ModelError> {
+        let mut s = self.now();
+        s.t = self.t;
+        let (thrust, life_rate) = if self.state == StagingState::Firing {
+            let on = self.inputs.thrust_enable && self.inputs.throttle > 0.0;
+            if on {
+                let f = self.p.thrust
+                    * self.inputs.throttle
+                    * self.inputs.thrust_factor
+                    * self.p.duty_cycle;
+                (if s.fuel > 0.0 { f } else { 0.0 }, self.p.duty_cycle)
+            } else {
+                (0.0, 0.0)
+            }
+        } else {
+            (0.0, 0.0)
+        };
+        s.thrust = thrust;
+        s.flow = thrust / self.c;
+        s.life_rate = life_rate;
+        self.seg = s;
+        if let Some(orbit) = self.orbit.as_mut()
+            && (orbit.thrust() != thrust || orbit.state_at(self.t)[4] != s.mass)
+        {
+            orbit.restart(self.t, s.mass, thrust)?;
+        }
+        Ok(())
+    }
+
+    /// Time of the next internal event under the current rates (infinite if none).
+    fn next_event_time(&self) -> f64 {
+        let s = &self.seg;
+        match self.state {
+            StagingState::Firing => {
+                let i = self.stage as usize;
+                let stop = self.lifetimes[i].min(self.planned[i]);
+                let mut t = f64::INFINITY;
+                if s.fire >= stop || s.fuel <= 0.0 {
+                    return s.t.max(self.t);
+                }
+                if s.life_rate > 0.0 {
+                    t = t.min(s.t + (stop - s.fire) / s.life_rate);
+                }
+                if s.flow > 0.0 {
+                    t = t.min(s.t + s.fuel / s.flow);
+                }
+                t
+            }
+            StagingState::Charging | StagingState::Fusing => self.phase_end,
+            StagingState::Exhausted => f64::INFINITY,
+        }
+    }
+
+    /// Applies the event at the current time.
+    fn apply_event(&mut self, report: &mut StepReport) -> Result<(), ModelError> {
+        match self.state {
+            StagingState::Firing => {
+                // Exactness: land the firing clock or the fuel on its bound.
+                self.stop_firing()
+            }
+            StagingState::Charging => {
+                self.seg = self.now();
+                self.seg.voltage = self.p.charge_voltage;
+                self.state = StagingState::Fusing;
+                self.phase_end = self.t + self.circuit.fuse_time;
+                self.rebase()
+            }
+            StagingState::Fusing => {
+                let now = self.now();
+                let dropped = self.p.stage_dry_mass + now.fuel.max(0.0);
+                self.seg = Segment {
+                    mass: now.mass - dropped,
+                    fuel: self.p.stage_fuel_mass,
+                    fire: 0.0,
+                    voltage: self.circuit.voltage_after_fuse,
+                    ..now
+                };
+                self.ejected += 1;
+                self.stage += 1;
+                self.hold_zeta = None;
+                report.stages_released += 1;
+                report.last_release_time = Some(self.t);
+                self.phase_end = f64::INFINITY;
+                if self.stage >= self.p.stage_count {
+                    self.state = StagingState::Exhausted;
+                    self.seg.fuel = 0.0;
+                    report.exhausted_time = Some(self.t);
+                } else {
+                    self.state = StagingState::Firing;
+                    self.rebase()?;
+                    self.decide(false)?;
+                    return Ok(());
+                }
+                self.rebase()
+            }
+            StagingState::Exhausted => Ok(()),
+        }
+    }
+
+    /// The policy decisions at the current time (after an input change or at a stage start):
+    /// an eject command, immediate eject on degradation, or the hold-and-eject hold time.
+    /// Returns whether firing was stopped.
+    fn decide(&mut self, eject: bool) -> Result<bool, ModelError> {
+        if self.state != StagingState::Firing {
+            return Ok(false);
+        }
+        let zeta = self.inputs.thrust_factor;
+        if eject || (self.p.policy == Policy::ImmediateEject && zeta < 1.0) {
+            self.stop_firing()?;
+            return Ok(true);
+        }
+        if self.p.policy == Policy::HoldAndEject && zeta < 1.0 && self.hold_zeta != Some(zeta) {
+            self.hold_zeta = Some(zeta);
+            let now = self.now();
+            let t_plus = if zeta > 0.0 {
+                policy::hold_time(&self.p, self.stage + 1, now.delta_v, zeta)
+            } else {
+                f64::INFINITY
+            };
+            if t_plus <= 0.0 {
+                self.stop_firing()?;
+                return Ok(true);
+            }
+            self.planned[self.stage as usize] = now.fire + t_plus;
+        }
+        Ok(false)
+    }
+
+    /// Ends the active stage's firing now and starts charging the capacitor.
+    fn stop_firing(&mut self) -> Result<(), ModelError> {
+        let mut now = self.now();
+        let i = self.stage as usize;
+        // Snap the clock and the fuel onto the bound they reached (rounding of the event time).
+        let stop = self.lifetimes[i].min(self.planned[i]);
+        if (now.fire - stop).abs() <= 1e-9 * stop.max(1.0) {
+            now.fire = stop;
+        }
+        if now.fuel.abs() <= 1e-12 * self.p.stage_fuel_mass.max(1e-30) {
+            now.fuel = 0.0;
+        }
+        self.fired[i] = now.fire;
+        self.seg = now;
+        self.state = StagingState::Charging;
+        let charge = if self.seg.voltage <= 0.0 {
+            self.circuit.charge_time_from_empty
+        } else if self.seg.voltage < self.p.charge_voltage {
+            self.circuit.recharge_time
+        } else {
+            0.0
+        };
+        self.phase_end = self.t + charge;
+        self.rebase()
+    }
+}

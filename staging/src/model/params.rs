@@ -1,0 +1,327 @@
+//! Parameters of the time-domain model: the FMU's parameter table (DESIGN.md "FMU variables"),
+//! in SI units, with their accepted ranges.
+
+use thermal_fuse::Material;
+
+use super::error::ModelError;
+use crate::analytic::{G0, HOUR, StageStack};
+
+/// Largest stage count the model accepts (lifetimes and firing times are kept per stage).
+pub const MAX_STAGES: u32 = 1000;
+
+/// When the active stage is ejected (paper sections II and V.A, thesis section 3.3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Policy {
+    /// Every stage fires until its lifetime ends or its fuel runs out (paper section II).
+    FireToLifetime,
+    /// A stage whose `thrustFactor` drops below 1 is ejected at once (paper section V.A,
+    /// "immediate eject").
+    ImmediateEject,
+    /// A degraded stage keeps firing for `t_n^+` (paper eqs 17-22, computed on board from the
+    /// Delta-V actually achieved), then is ejected.
+    HoldAndEject,
+    /// The optimal firing-time schedule (thesis eqs 3.77-3.86, backloaded): the last stages fire to
+    /// their lifetime, one stage is shortened, unneeded first stages are ejected unfired.
+    BackloadedOptimum,
+}
+
+impl Policy {
+    /// All policies, in FMU enumeration order (1-based index there).
+    pub const ALL: [Policy; 4] = [
+        Policy::FireToLifetime,
+        Policy::ImmediateEject,
+        Policy::HoldAndEject,
+        Policy::BackloadedOptimum,
+    ];
+
+    /// Identifier (`fireToLifetime`, `immediateEject`, `holdAndEject`, `backloadedOptimum`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Policy::FireToLifetime => "fireToLifetime",
+            Policy::ImmediateEject => "immediateEject",
+            Policy::HoldAndEject => "holdAndEject",
+            Policy::BackloadedOptimum => "backloadedOptimum",
+        }
+    }
+}
+
+/// Thrust direction of the embedded orbit (thesis section 3.1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Pointing {
+    /// Thrust along theta-hat (a face kept towards Earth).
+    Angular,
+    /// Thrust along the velocity vector.
+    Velocity,
+}
+
+impl Pointing {
+    /// All pointing laws, in FMU enumeration order.
+    pub const ALL: [Pointing; 2] = [Pointing::Angular, Pointing::Velocity];
+
+    /// Identifier (`angular`, `velocity`).
+    pub fn id(self) -> &'static str {
+        match self {
+            Pointing::Angular => "angular",
+            Pointing::Velocity => "velocity",
+        }
+    }
+
+    /// The trajectory module's pointing law.
+    pub fn law(self) -> crate::trajectory::PointingLaw {
+        match self {
+            Pointing::Angular => crate::trajectory::PointingLaw::Angular,
+            Pointing::Velocity => crate::trajectory::PointingLaw::Velocity,
+        }
+    }
+}
+
+/// Fuse-wire material (thermal-fuse's materials table).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum WireMaterial {
+    /// AISI 304 stainless steel (the thesis's wire).
+    Ss304,
+    /// AISI 316 stainless steel.
+    Ss316,
+    /// Nichrome 80/20.
+    Nichrome8020,
+    /// Pure tin.
+    PureTin,
+    /// Beryllium copper C17200.
+    BeCuC17200,
+    /// Aluminium 6061-T6.
+    Al6061T6,
+    /// Aluminium 7075-T6.
+    Al7075T6,
+    /// Copper C11000.
+    Copper,
+    /// Ti-6Al-4V.
+    Ti6Al4V,
+}
+
+impl WireMaterial {
+    /// All materials, in FMU enumeration order.
+    pub const ALL: [WireMaterial; 9] = [
+        WireMaterial::Ss304,
+        WireMaterial::Ss316,
+        WireMaterial::Nichrome8020,
+        WireMaterial::PureTin,
+        WireMaterial::BeCuC17200,
+        WireMaterial::Al6061T6,
+        WireMaterial::Al7075T6,
+        WireMaterial::Copper,
+        WireMaterial::Ti6Al4V,
+    ];
+
+    /// The thermal-fuse material.
+    pub fn material(self) -> Material {
+        match self {
+            WireMaterial::Ss304 => Material::Ss304,
+            WireMaterial::Ss316 => Material::Ss316,
+            WireMaterial::Nichrome8020 => Material::Nichrome8020,
+            WireMaterial::PureTin => Material::PureTin,
+            WireMaterial::BeCuC17200 => Material::BeCuC17200,
+            WireMaterial::Al6061T6 => Material::Al6061T6,
+            WireMaterial::Al7075T6 => Material::Al7075T6,
+            WireMaterial::Copper => Material::Copper,
+            WireMaterial::Ti6Al4V => Material::Ti6Al4V,
+        }
+    }
+
+    /// Identifier, thermal-fuse's material id.
+    pub fn id(self) -> &'static str {
+        self.material().id()
+    }
+}
+
+/// Every parameter of DESIGN.md's FMU table except the calculated `staging.fuseTime` (which
+/// [`crate::model::Model::new`] computes with thermal-fuse and reports as
+/// [`crate::model::Model::fuse_time`]). SI units.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Parameters {
+    /// `spacecraft.initialMass`: wet mass at t = 0 including the whole stack, kg.
+    pub initial_mass: f64,
+    /// `stage.count`: number of stages, 1..=[`MAX_STAGES`].
+    pub stage_count: u32,
+    /// `stage.dryMass`: dry mass of one stage, dropped at its ejection, kg.
+    pub stage_dry_mass: f64,
+    /// `stage.fuelMass`: fuel loaded in one stage, kg (unburnt fuel leaves with the stage).
+    pub stage_fuel_mass: f64,
+    /// `stage.lifetime`: mean stage lifetime (operating time), s.
+    pub lifetime: f64,
+    /// `stage.lifetimeSigma`: standard deviation of the lifetime, s (paper eq 13).
+    pub lifetime_sigma: f64,
+    /// `stage.lifetimeSeed`: 0 = every stage lives the mean lifetime; otherwise lifetimes are
+    /// seeded normal draws `N(L, sigma^2)` truncated at 0 (ChaCha8).
+    pub lifetime_seed: u64,
+    /// `thruster.thrust`: thrust of the active stage at full throttle, N.
+    pub thrust: f64,
+    /// `thruster.specificImpulse`: s (`c = Isp g0`, paper eq 4).
+    pub specific_impulse: f64,
+    /// `thruster.dutyCycle`: fraction of time the thruster fires, (0, 1]; modelled as reduced
+    /// continuous thrust (margins paper), consuming lifetime at the same fraction.
+    pub duty_cycle: f64,
+    /// `mission.deltaVTarget`: mission Delta-V, m/s.
+    pub delta_v_target: f64,
+    /// `mission.successSigmas`: `k` of the k-sigma worst case (paper eqs 16, 19).
+    pub success_sigmas: f64,
+    /// `staging.policy`.
+    pub policy: Policy,
+    /// `staging.capacitance`: ultracapacitor capacitance, F.
+    pub capacitance: f64,
+    /// `staging.esr`: equivalent series resistance, Ohm.
+    pub esr: f64,
+    /// `staging.chargeVoltage`: voltage the capacitor is charged to before fusing, V.
+    pub charge_voltage: f64,
+    /// `staging.chargePower`: bus power drawn while charging, W.
+    pub charge_power: f64,
+    /// `staging.wireMaterial`.
+    pub wire_material: WireMaterial,
+    /// `staging.wireDiameter`: m.
+    pub wire_diameter: f64,
+    /// `staging.wireLength`: free length between the terminals, m.
+    pub wire_length: f64,
+    /// `staging.wiresPerStage`: one wire per mechanism, wired in parallel, 1..=64.
+    pub wires_per_stage: u32,
+    /// `orbit.enabled`: integrate the embedded planar orbit.
+    pub orbit_enabled: bool,
+    /// `orbit.mu`: gravitational parameter, m^3/s^2.
+    pub orbit_mu: f64,
+    /// `orbit.initialRadius`: radius of the initial circular orbit, m.
+    pub orbit_initial_radius: f64,
+    /// `orbit.pointing`.
+    pub orbit_pointing: Pointing,
+}
+
+impl Default for Parameters {
+    fn default() -> Self {
+        Self::baseline()
+    }
+}
+
+/// Range check helper: `lo <= v <= hi` (or strict ends), finite.
+fn check(name: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ModelError> {
+    if value.is_finite() && ok { Ok(()) } else { Err(ModelError::Parameter { name, value, range }) }
+}
+
+impl Parameters {
+    /// The default scenario (DESIGN.md, paper Table 1): 4 kg, 8 stages of 0.1 kg dry mass with
+    /// `F L / c` = 0.1175 kg of fuel, 0.64 mN, 1000 s, 500 h (sigma 50 h, mean lifetimes),
+    /// fire to lifetime, target = GEO escape Delta-V (paper eq 27 with angular pointing:
+    /// 2695 m/s), 3 sigma; 4 F / 0.2 Ohm capacitor charged to 4.4 V at 0.05 W (thesis Fig 2-13);
+    /// SS304 wires 0.203 mm x 6.35 mm, 2 per stage; orbit off, GEO radius, angular pointing.
+    pub fn baseline() -> Self {
+        let s = StageStack::baseline();
+        Parameters {
+            initial_mass: s.initial_mass,
+            stage_count: s.stages,
+            stage_dry_mass: s.stage_dry_mass,
+            stage_fuel_mass: s.fuel_per_stage,
+            lifetime: s.lifetime,
+            lifetime_sigma: s.lifetime_sigma,
+            lifetime_seed: 0,
+            thrust: s.thrust,
+            specific_impulse: s.specific_impulse,
+            duty_cycle: 1.0,
+            delta_v_target: 2695.0,
+            success_sigmas: 3.0,
+            policy: Policy::FireToLifetime,
+            capacitance: 4.0,
+            esr: 0.2,
+            charge_voltage: 4.4,
+            charge_power: 0.05,
+            wire_material: WireMaterial::Ss304,
+            wire_diameter: 0.203e-3,
+            wire_length: 6.35e-3,
+            wires_per_stage: 2,
+            orbit_enabled: false,
+            orbit_mu: crate::trajectory::MU_EARTH,
+            orbit_initial_radius: crate::trajectory::R_GEO,
+            orbit_pointing: Pointing::Angular,
+        }
+    }
+
+    /// Exhaust velocity `c = Isp g0`, m/s (paper eq 4).
+    pub fn exhaust_velocity(&self) -> f64 {
+        self.specific_impulse * G0
+    }
+
+    /// The stack as the analytical framework sees it (mean lifetime, full thrust).
+    pub fn stack(&self) -> StageStack {
+        StageStack {
+            initial_mass: self.initial_mass,
+            stages: self.stage_count,
+            stage_dry_mass: self.stage_dry_mass,
+            fuel_per_stage: self.stage_fuel_mass,
+            thrust: self.thrust,
+            specific_impulse: self.specific_impulse,
+            lifetime: self.lifetime,
+            lifetime_sigma: self.lifetime_sigma,
+        }
+    }
+
+    /// Checks every parameter and their combination; the error names the parameter (FMU name),
+    /// the value and the accepted range.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let p = self;
+        check("spacecraft.initialMass", p.initial_mass, p.initial_mass > 0.0, "(0, inf) kg")?;
+        if !(1..=MAX_STAGES).contains(&p.stage_count) {
+            return Err(ModelError::Parameter {
+                name: "stage.count",
+                value: f64::from(p.stage_count),
+                range: "1..=1000",
+            });
+        }
+        check("stage.dryMass", p.stage_dry_mass, p.stage_dry_mass >= 0.0, "[0, inf) kg")?;
+        check("stage.fuelMass", p.stage_fuel_mass, p.stage_fuel_mass >= 0.0, "[0, inf) kg")?;
+        check("stage.lifetime", p.lifetime, p.lifetime > 0.0, "(0, inf) s")?;
+        check("stage.lifetimeSigma", p.lifetime_sigma, p.lifetime_sigma >= 0.0, "[0, inf) s")?;
+        check("thruster.thrust", p.thrust, p.thrust > 0.0, "(0, inf) N")?;
+        check(
+            "thruster.specificImpulse",
+            p.specific_impulse,
+            p.specific_impulse > 0.0,
+            "(0, inf) s",
+        )?;
+        check(
+            "thruster.dutyCycle",
+            p.duty_cycle,
+            p.duty_cycle > 0.0 && p.duty_cycle <= 1.0,
+            "(0, 1]",
+        )?;
+        check("mission.deltaVTarget", p.delta_v_target, p.delta_v_target > 0.0, "(0, inf) m/s")?;
+        check("mission.successSigmas", p.success_sigmas, p.success_sigmas >= 0.0, "[0, inf)")?;
+        check("staging.capacitance", p.capacitance, p.capacitance > 0.0, "(0, inf) F")?;
+        check("staging.esr", p.esr, p.esr >= 0.0, "[0, inf) Ohm")?;
+        check("staging.chargeVoltage", p.charge_voltage, p.charge_voltage > 0.0, "(0, inf) V")?;
+        check("staging.chargePower", p.charge_power, p.charge_power > 0.0, "(0, inf) W")?;
+        check("staging.wireDiameter", p.wire_diameter, p.wire_diameter > 0.0, "(0, inf) m")?;
+        check("staging.wireLength", p.wire_length, p.wire_length > 0.0, "(0, inf) m")?;
+        if !(1..=64).contains(&p.wires_per_stage) {
+            return Err(ModelError::Parameter {
+                name: "staging.wiresPerStage",
+                value: f64::from(p.wires_per_stage),
+                range: "1..=64",
+            });
+        }
+        check("orbit.mu", p.orbit_mu, p.orbit_mu > 0.0, "(0, inf) m^3/s^2")?;
+        check(
+            "orbit.initialRadius",
+            p.orbit_initial_radius,
+            p.orbit_initial_radius > 0.0,
+            "(0, inf) m",
+        )?;
+        // Combination: the bus must keep a positive mass after every stage (dry + fuel) is gone.
+        let stack_mass = f64::from(p.stage_count) * (p.stage_dry_mass + p.stage_fuel_mass);
+        if stack_mass >= p.initial_mass {
+            return Err(ModelError::Parameter {
+                name: "spacecraft.initialMass",
+                value: p.initial_mass,
+                range: "greater than stage.count x (stage.dryMass + stage.fuelMass)",
+            });
+        }
+        Ok(())
+    }
+}
+
+/// Lifetime of one hour in seconds (re-exported for callers that quote hours).
+pub const HOUR_S: f64 = HOUR;

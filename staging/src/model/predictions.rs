@@ -1,0 +1,62 @@
+//! On-board predictions from the current state: Delta-V capacity of the remaining stages and the
+//! probability of reaching the mission Delta-V (paper eqs 13-16).
+
+use super::params::Parameters;
+use crate::analytic::normal_cdf;
+
+/// What the remaining stages can still give.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Prediction {
+    /// Expected further Delta-V, m/s.
+    pub delta_v_capacity: f64,
+    /// Standard deviation of the further Delta-V from the unfired stages' lifetimes, m/s
+    /// (paper eq 15 with each stage at its own mass).
+    pub delta_v_sigma: f64,
+}
+
+/// Capacity from mass `mass` (kg): the active stage (if `active_fuel` is `Some`) fires its
+/// remaining mean life `active_life` (s) at `zeta F` or until its fuel is gone, then each of
+/// `unfired` stages fires its mean life at `F` or until its fuel is gone; each drops its dry mass
+/// and unburnt fuel (rocket equation per arc).
+pub fn predict(
+    p: &Parameters,
+    mass: f64,
+    active_fuel: Option<f64>,
+    active_life: f64,
+    zeta: f64,
+    unfired: u32,
+) -> Prediction {
+    let c = p.exhaust_velocity();
+    let mut m = mass;
+    let mut dv = 0.0;
+    let mut var = 0.0;
+    if let Some(fuel) = active_fuel {
+        let b = (zeta * p.thrust * active_life.max(0.0) / c).min(fuel);
+        if b > 0.0 {
+            dv += c * (m / (m - b)).ln();
+        }
+        m -= fuel + p.stage_dry_mass;
+    }
+    let burn = (p.thrust * p.lifetime / c).min(p.stage_fuel_mass);
+    for _ in 0..unfired {
+        if burn > 0.0 {
+            dv += c * (m / (m - burn)).ln();
+        }
+        let s = p.thrust * p.lifetime_sigma / m;
+        var += s * s;
+        m -= p.stage_fuel_mass + p.stage_dry_mass;
+    }
+    Prediction { delta_v_capacity: dv, delta_v_sigma: var.sqrt() }
+}
+
+/// Probability that `achieved + N(capacity, sigma^2) >= target` (paper eq 16's success level).
+pub fn success_probability(target: f64, achieved: f64, pred: &Prediction) -> f64 {
+    let margin = achieved + pred.delta_v_capacity - target;
+    if pred.delta_v_sigma > 0.0 {
+        normal_cdf(margin / pred.delta_v_sigma)
+    } else if margin >= 0.0 {
+        1.0
+    } else {
+        0.0
+    }
+}
