@@ -15,9 +15,9 @@
 //! - [`transient`]: the fusing transient, lumped or 1-D finite volume with enthalpy method:
 //!   [`release`] answers "when does each wire release?" ([`FuseOutcome`]).
 //! - [`heat_loss`]: radiation and natural convection from the wire surface.
-//! - [`survey`]: fusing metric (thesis eqs 2.1-2.2, Fig 2-3), load sizing and available energy
+//! - [`survey`](mod@survey): fusing metric (thesis eqs 2.1-2.2, Fig 2-3), load sizing and available energy
 //!   (Fig 2-4).
-//! - [`check`]: the design check (holds? fuses? how fast, what margins, what skew?).
+//! - [`check`](mod@check): the design check (holds? fuses? how fast, what margins, what skew?).
 //! - [`charging`]: charging the capacitor from bus power (thesis Fig 2-13).
 //! - [`skew`]: seeded parallel Monte Carlo of the release-time skew under tolerances.
 //! - [`table`]: temperature tables and their enthalpy integral.
