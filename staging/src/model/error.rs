@@ -54,9 +54,6 @@ pub enum ModelError {
     /// thermal-fuse rejected the circuit or the charge.
     #[error("staging circuit: {0}")]
     Fuse(#[from] thermal_fuse::FuseError),
-    /// The analytic policy (backloaded schedule) could not be built.
-    #[error("staging policy: {0}")]
-    Timing(#[from] crate::timing::TimingError),
     /// The embedded orbit integrator failed.
     #[error("embedded orbit: {0}")]
     Orbit(#[from] crate::trajectory::TrajectoryError),

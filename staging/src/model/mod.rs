@@ -94,7 +94,7 @@ impl Model {
     /// # Errors
     /// [`ModelError::Parameter`] for a parameter out of range (named, with value and range);
     /// [`ModelError::DoesNotFuse`] when the capacitor cannot release a stage;
-    /// [`ModelError::Timing`] when the backloaded plan is infeasible (target above capability).
+    /// [`ModelError::Parameter`] (`mission.deltaVTarget`) when the backloaded plan cannot reach it.
     pub fn new(p: &Parameters) -> Result<Model, ModelError> {
         p.validate()?;
         let circuit = Circuit::solve(p)?;
@@ -152,6 +152,7 @@ impl Model {
             escape_reported: false,
         };
         m.rebase()?;
+        m.decide(false)?;
         Ok(m)
     }
 
@@ -489,7 +490,9 @@ impl Model {
             return Ok(false);
         }
         let zeta = self.inputs.thrust_factor;
-        if eject || (self.p.policy == Policy::ImmediateEject && zeta < 1.0) {
+        let i = self.stage as usize;
+        let done = self.now().fire >= self.lifetimes[i].min(self.planned[i]);
+        if eject || done || (self.p.policy == Policy::ImmediateEject && zeta < 1.0) {
             self.stop_firing()?;
             return Ok(true);
         }

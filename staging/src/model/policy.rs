@@ -2,8 +2,8 @@
 //! Delta-V actually achieved in place of eqs 17-18) and the backloaded firing plan (thesis eqs
 //! 3.77-3.86).
 
+use super::error::ModelError;
 use super::params::{Parameters, Policy};
-use crate::timing::{TimingProblem, optimal_schedule};
 
 /// Further firing time `t_n^+` (s, lifetime units) the degraded stage `n` (1-based) must give at
 /// `zeta F` for the `k`-sigma worst case of the remaining stages to reach the target, given the
@@ -27,21 +27,49 @@ pub fn hold_time(p: &Parameters, stage: u32, achieved_delta_v: f64, zeta: f64) -
 }
 
 /// Planned firing time of every stage (s, lifetime units; infinite = until end of life or fuel).
-/// Only [`Policy::BackloadedOptimum`] plans ahead: the LP optimum on the mean lifetimes (fuel
-/// neglected, as in the thesis).
-pub fn plan(p: &Parameters, out: &mut [f64]) -> Result<(), crate::timing::TimingError> {
+/// Only [`Policy::BackloadedOptimum`] plans ahead. It has the structure of the thesis's LP optimum
+/// (eqs 3.80-3.86, Delta-V bought from the lightest, last stages first): stages `j+1..N` fire
+/// their mean lifetime, stage `j` fires just long enough, stages `1..j-1` are ejected unfired.
+/// Unlike [`crate::timing::optimal_schedule`] (fuel neglected) it uses the model's own mass
+/// bookkeeping: an ejected stage takes its dry mass and all its unburnt fuel, so the mass after
+/// stage `i` is `m_i - m_s - fuel` whatever it burnt, and the plan reaches the target exactly.
+///
+/// # Errors
+/// [`ModelError::Parameter`] naming `mission.deltaVTarget` when even every stage fired to its
+/// lifetime does not reach it.
+pub fn plan(p: &Parameters, out: &mut [f64]) -> Result<(), ModelError> {
     out.fill(f64::INFINITY);
-    if p.policy == Policy::BackloadedOptimum {
-        let problem = TimingProblem {
-            initial_mass_kg: p.initial_mass,
-            stage_dry_mass_kg: p.stage_dry_mass,
-            thrust_n: p.thrust,
-            lifetime_s: p.lifetime,
-            stages: p.stage_count as usize,
-            delta_v_m_s: p.delta_v_target,
-        };
-        let schedule = optimal_schedule(&problem)?;
-        out.copy_from_slice(&schedule.firing_times_s);
+    if p.policy != Policy::BackloadedOptimum {
+        return Ok(());
     }
-    Ok(())
+    let n = out.len();
+    let c = p.exhaust_velocity();
+    let wet = p.stage_dry_mass + p.stage_fuel_mass;
+    let full_burn = (p.thrust * p.lifetime / c).min(p.stage_fuel_mass);
+    // Delta-V of stage i (0-based) fired in full when stages 0..i were all on board before it.
+    let full_dv = |i: usize| {
+        let m = p.initial_mass - i as f64 * wet;
+        c * (m / (m - full_burn)).ln()
+    };
+    let mut later = 0.0;
+    for j in (0..n).rev() {
+        let dv_j = full_dv(j);
+        if later + dv_j >= p.delta_v_target {
+            let m = p.initial_mass - j as f64 * wet;
+            let need = p.delta_v_target - later;
+            let burn = -m * (-need / c).exp_m1();
+            out[..j].fill(0.0);
+            out[j] = (burn * c / p.thrust).min(p.lifetime);
+            for t in &mut out[j + 1..] {
+                *t = p.lifetime;
+            }
+            return Ok(());
+        }
+        later += dv_j;
+    }
+    Err(ModelError::Parameter {
+        name: "mission.deltaVTarget",
+        value: p.delta_v_target,
+        range: "at most the Delta-V of every stage fired to its lifetime (backloaded policy)",
+    })
 }
