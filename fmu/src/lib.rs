@@ -3,3 +3,898 @@
 //! Wraps `staging::model` behind the FMI 2.0 C ABI (`fmi2Instantiate` … `fmi2FreeInstance`, state
 //! save/restore and serialization), with the modelDescription.xml generated from the same variable
 //! table the code uses.
+//!
+//! - [`ffi`]: the standard's C types; [`vars`]: the variable table (value references, types,
+//!   causality, units, ranges, descriptions, enumerations) and how each variable is read and written;
+//! - [`sim`]: parameters, inputs and the model, with the versioned byte form of a state;
+//! - [`instance`]: the Co-Simulation state machine; [`log`]: messages to the importer's logger;
+//! - [`xml`]: modelDescription.xml and the GUID, both from the table.
+//!
+//! The exported symbols are exactly the FMI 2.0 common and Co-Simulation functions (`fmi2*`);
+//! the unsupported optional ones (directional derivatives, input/output derivatives, asynchronous
+//! steps) are present and return fmi2Error with the reason in the log. Every export runs inside
+//! `catch_unwind`, checks its pointers, and returns fmi2Error with a logged message on misuse.
+
+pub mod ffi;
+pub mod instance;
+pub mod log;
+pub mod sim;
+pub mod vars;
+pub mod xml;
+
+use ffi::*;
+use instance::{Instance, Op, Snapshot, ValueType};
+use std::ffi::{CStr, c_int};
+use std::panic::{AssertUnwindSafe, catch_unwind};
+
+/// modelDescription.xml of the packaged FMU: the table, and as default experiment the baseline's
+/// GEO escape (stop time = the model's escape time rounded up to a whole day).
+///
+/// # Errors
+/// When the baseline does not escape (a model defect) or the XML cannot be written.
+pub fn model_description_xml() -> Result<String, String> {
+    let escape = sim::baseline_escape_time()
+        .map_err(|e| format!("running the baseline escape: {e}"))?
+        .ok_or("the baseline does not escape within ten years")?;
+    let day = 86_400.0;
+    let experiment = xml::DefaultExperiment {
+        start: 0.0,
+        stop: (escape / day).ceil() * day,
+        step: xml::DEFAULT_STEP_SIZE,
+    };
+    xml::model_description(experiment).map_err(|e| format!("writing modelDescription.xml: {e}"))
+}
+
+/// Marks a live instance handle; cleared when it is freed.
+const HANDLE_MAGIC: u64 = 0x5354_4753_494d_464d;
+
+/// What an `fmi2Component` points to.
+struct Handle {
+    magic: u64,
+    inst: Instance,
+}
+
+/// Runs `f` on the instance behind `c`, with panics caught and turned into a logged fmi2Error.
+///
+/// # Safety
+/// `c` must be NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
+unsafe fn with(c: fmi2Component, function: &str, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2Status {
+    if c.is_null() {
+        return fmi2Status::fmi2Error;
+    }
+    // SAFETY: the caller passes a handle from fmi2Instantiate (the magic guards against some
+    // foreign pointers, e.g. an FMU state passed as the component).
+    let h = unsafe { &mut *(c as *mut Handle) };
+    if h.magic != HANDLE_MAGIC {
+        return fmi2Status::fmi2Error;
+    }
+    let inst = &mut h.inst;
+    inst.trace(function);
+    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+        Ok(status) => status,
+        Err(_) => catch_unwind(AssertUnwindSafe(|| inst.fail(function, "internal error (panic caught)")))
+            .unwrap_or(fmi2Status::fmi2Error),
+    }
+}
+
+/// `&[T]` of `n` elements at `p`; NULL is accepted only for `n == 0`.
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` valid elements.
+unsafe fn slice<'a, T>(p: *const T, n: usize, what: &str) -> Op<&'a [T]> {
+    if n == 0 {
+        return Ok(&[]);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL with {n} element(s)"));
+    }
+    // SAFETY: non-NULL and, by the FMI contract, `n` elements long.
+    Ok(unsafe { std::slice::from_raw_parts(p, n) })
+}
+
+/// `&mut [T]` version of [`slice`].
+///
+/// # Safety
+/// A non-NULL `p` must point to `n` writable elements.
+unsafe fn slice_mut<'a, T>(p: *mut T, n: usize, what: &str) -> Op<&'a mut [T]> {
+    if n == 0 {
+        return Ok(&mut []);
+    }
+    if p.is_null() {
+        return Err(format!("{what} is NULL with {n} element(s)"));
+    }
+    // SAFETY: as above, writable by the FMI contract.
+    Ok(unsafe { std::slice::from_raw_parts_mut(p, n) })
+}
+
+/// A C string argument as Rust text (lossy), or an error naming it when NULL.
+///
+/// # Safety
+/// A non-NULL `p` must be NUL-terminated.
+unsafe fn text(p: fmi2String, what: &str) -> Op<String> {
+    if p.is_null() {
+        return Err(format!("{what} is NULL"));
+    }
+    // SAFETY: non-NULL and NUL-terminated by the FMI contract.
+    Ok(unsafe { CStr::from_ptr(p) }.to_string_lossy().into_owned())
+}
+
+// ------------------------------------------------------------------------------------------------
+// Common functions
+// ------------------------------------------------------------------------------------------------
+
+/// `fmi2GetTypesPlatform`: `"default"`.
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetTypesPlatform() -> fmi2String {
+    c"default".as_ptr()
+}
+
+/// `fmi2GetVersion`: `"2.0"`.
+#[unsafe(no_mangle)]
+pub extern "C" fn fmi2GetVersion() -> fmi2String {
+    c"2.0".as_ptr()
+}
+
+/// `fmi2SetDebugLogging`: switches the debug categories (`logEvents`, `logCalls`) on or off.
+///
+/// # Safety
+/// FMI contract: `c` from fmi2Instantiate; `categories` holds `n` C strings.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetDebugLogging(
+    c: fmi2Component,
+    logging_on: fmi2Boolean,
+    n: usize,
+    categories: *const fmi2String,
+) -> fmi2Status {
+    let f = "fmi2SetDebugLogging";
+    // SAFETY: FMI contract on every pointer.
+    unsafe {
+        with(c, f, |inst| {
+            let r = (|| {
+                let list = slice(categories, n, "categories")?;
+                let names = list.iter().map(|p| text(*p, "category")).collect::<Op<Vec<String>>>()?;
+                inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
+            })();
+            inst.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2Instantiate`: a Co-Simulation instance with default parameters, or NULL (with a logged
+/// reason) for a wrong type or GUID, a NULL or empty name, or NULL callbacks.
+///
+/// # Safety
+/// FMI contract: strings NUL-terminated or NULL, `functions` NULL or valid for the instance's life.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Instantiate(
+    instance_name: fmi2String,
+    fmu_type: c_int,
+    fmu_guid: fmi2String,
+    _fmu_resource_location: fmi2String,
+    functions: *const fmi2CallbackFunctions,
+    _visible: fmi2Boolean,
+    logging_on: fmi2Boolean,
+) -> fmi2Component {
+    let made = catch_unwind(AssertUnwindSafe(|| {
+        if functions.is_null() {
+            return std::ptr::null_mut();
+        }
+        // SAFETY: non-NULL and valid by the FMI contract; copied (it is a plain struct).
+        let cb = unsafe { *functions };
+        // SAFETY: FMI contract on the string arguments.
+        let name = unsafe { text(instance_name, "instanceName") }.unwrap_or_default();
+        let logger = log::Logger::new(cb.logger, cb.componentEnvironment, &name);
+        let fail = |m: String| {
+            logger.error(&format!("fmi2Instantiate: {m}"));
+            std::ptr::null_mut()
+        };
+        if name.is_empty() {
+            return fail("instanceName is NULL or empty".into());
+        }
+        if fmu_type != fmi2Type::fmi2CoSimulation as c_int {
+            return fail(format!(
+                "fmuType = {fmu_type}: this FMU supports only Co-Simulation (fmi2CoSimulation = 1)"
+            ));
+        }
+        // SAFETY: FMI contract.
+        let guid = match unsafe { text(fmu_guid, "fmuGUID") } {
+            Ok(g) => g,
+            Err(m) => return fail(m),
+        };
+        let ours = xml::guid();
+        if guid != ours {
+            return fail(format!("fmuGUID = {guid} does not match this FMU's GUID {ours}"));
+        }
+        let mut inst = Instance::new(logger);
+        if logging_on != FMI2_FALSE {
+            let _ = inst.set_debug_logging(true, &[]);
+        }
+        Box::into_raw(Box::new(Handle { magic: HANDLE_MAGIC, inst })) as fmi2Component
+    }));
+    made.unwrap_or(std::ptr::null_mut())
+}
+
+/// `fmi2FreeInstance`: frees the instance and every FMU state it handed out. NULL is a no-op.
+///
+/// # Safety
+/// `c` NULL or from fmi2Instantiate, not used afterwards.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
+    if c.is_null() {
+        return;
+    }
+    let _ = catch_unwind(AssertUnwindSafe(|| {
+        let h = c as *mut Handle;
+        // SAFETY: a handle from fmi2Instantiate, freed exactly once (the magic is cleared first so
+        // a second free of the same still-mapped block is refused).
+        unsafe {
+            if (*h).magic != HANDLE_MAGIC {
+                return;
+            }
+            (*h).magic = 0;
+            drop(Box::from_raw(h));
+        }
+    }));
+}
+
+/// `fmi2SetupExperiment`: the start time (tolerance and stop time are not needed: every event is
+/// resolved exactly and the model runs past any stop time).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetupExperiment(
+    c: fmi2Component,
+    _tolerance_defined: fmi2Boolean,
+    _tolerance: fmi2Real,
+    start_time: fmi2Real,
+    _stop_time_defined: fmi2Boolean,
+    _stop_time: fmi2Real,
+) -> fmi2Status {
+    let f = "fmi2SetupExperiment";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.setup_experiment(start_time);
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2EnterInitializationMode`.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2EnterInitializationMode";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.enter_initialization();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2ExitInitializationMode`: validates the parameters (ranges and combination) and builds the
+/// model.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2ExitInitializationMode";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.exit_initialization();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2Terminate`.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
+    let f = "fmi2Terminate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.terminate();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2Reset`: back to the instantiated state with default parameters and inputs.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, "fmi2Reset", |i| {
+            i.reset();
+            fmi2Status::fmi2OK
+        })
+    }
+}
+
+/// Shared body of the three numeric getters.
+///
+/// # Safety
+/// FMI contract on `vr` (`nvr` elements).
+unsafe fn get_values<T: Copy>(
+    c: fmi2Component,
+    f: &str,
+    ty: ValueType,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut T,
+    convert: impl Fn(f64) -> T,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                let vrs = slice(vr, nvr, "vr")?;
+                let out = slice_mut(value, nvr, "value")?;
+                let mut buf = [0.0f64; 64];
+                for (chunk_vr, chunk_out) in vrs.chunks(64).zip(out.chunks_mut(64)) {
+                    let b = &mut buf[..chunk_vr.len()];
+                    i.get(ty, chunk_vr, b)?;
+                    for (o, x) in chunk_out.iter_mut().zip(b.iter()) {
+                        *o = convert(*x);
+                    }
+                }
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// Shared body of the three numeric setters.
+///
+/// # Safety
+/// FMI contract on `vr` and `value` (`nvr` elements).
+unsafe fn set_values<T: Copy>(
+    c: fmi2Component,
+    f: &str,
+    ty: ValueType,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const T,
+    convert: impl Fn(T) -> f64,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                let vrs = slice(vr, nvr, "vr")?;
+                let vals = slice(value, nvr, "value")?;
+                let mut buf = [0.0f64; 64];
+                for (chunk_vr, chunk_val) in vrs.chunks(64).zip(vals.chunks(64)) {
+                    let b = &mut buf[..chunk_vr.len()];
+                    for (o, x) in b.iter_mut().zip(chunk_val) {
+                        *o = convert(*x);
+                    }
+                    i.set(ty, chunk_vr, b)?;
+                }
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2GetReal`.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { get_values(c, "fmi2GetReal", ValueType::Real, vr, nvr, value, |x| x) }
+}
+
+/// `fmi2GetInteger` (Integer and Enumeration variables).
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { get_values(c, "fmi2GetInteger", ValueType::Integer, vr, nvr, value, |x| x as fmi2Integer) }
+}
+
+/// `fmi2GetBoolean`.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        get_values(c, "fmi2GetBoolean", ValueType::Boolean, vr, nvr, value, |x| {
+            if x != 0.0 { FMI2_TRUE } else { FMI2_FALSE }
+        })
+    }
+}
+
+/// `fmi2GetString`: the FMU has no String variables, so any value reference is unknown.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { no_strings(c, "fmi2GetString", vr, nvr) }
+}
+
+/// `fmi2SetReal`.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetReal(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { set_values(c, "fmi2SetReal", ValueType::Real, vr, nvr, value, |x| x) }
+}
+
+/// `fmi2SetInteger` (Integer and Enumeration variables).
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetInteger(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { set_values(c, "fmi2SetInteger", ValueType::Integer, vr, nvr, value, f64::from) }
+}
+
+/// `fmi2SetBoolean`.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetBoolean(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    value: *const fmi2Boolean,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        set_values(c, "fmi2SetBoolean", ValueType::Boolean, vr, nvr, value, |x| {
+            if x != FMI2_FALSE { 1.0 } else { 0.0 }
+        })
+    }
+}
+
+/// `fmi2SetString`: the FMU has no String variables, so any value reference is unknown.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetString(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+    _value: *const fmi2String,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { no_strings(c, "fmi2SetString", vr, nvr) }
+}
+
+/// String access: OK for an empty list, otherwise the first value reference is unknown.
+///
+/// # Safety
+/// FMI contract on `vr`.
+unsafe fn no_strings(c: fmi2Component, f: &str, vr: *const fmi2ValueReference, nvr: usize) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = slice(vr, nvr, "vr").and_then(|vrs| match vrs.first() {
+                None => Ok(()),
+                Some(v) => Err(format!("unknown value reference {v}: this FMU has no String variables")),
+            });
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2GetFMUstate`: a full copy of the instance (`*state` NULL: a new one; otherwise that state,
+/// which must be one of this instance's, is overwritten).
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = "fmi2GetFMUstate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                if state.is_null() {
+                    return Err("FMUstate pointer is NULL".to_string());
+                }
+                let p = i.get_state(*state as *mut Snapshot)?;
+                *state = p as fmi2FMUstate;
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2SetFMUstate`: restores a state of this instance (state machine included).
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
+    let f = "fmi2SetFMUstate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.set_state(state as *mut Snapshot);
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2FreeFMUstate`: frees the state and sets `*state` to NULL.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+    let f = "fmi2FreeFMUstate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                if state.is_null() {
+                    return Err("FMUstate pointer is NULL".to_string());
+                }
+                i.free_state(*state as *mut Snapshot)?;
+                *state = std::ptr::null_mut();
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2SerializedFMUstateSize`: bytes [`fmi2SerializeFMUstate`] writes for `state`.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    size: *mut usize,
+) -> fmi2Status {
+    let f = "fmi2SerializedFMUstateSize";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                if size.is_null() {
+                    return Err("size pointer is NULL".to_string());
+                }
+                *size = i.serialize(state as *mut Snapshot)?.len();
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2SerializeFMUstate`: the versioned bytes of `state` (`size` must be the size reported by
+/// [`fmi2SerializedFMUstateSize`]).
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SerializeFMUstate(
+    c: fmi2Component,
+    state: fmi2FMUstate,
+    bytes: *mut fmi2Byte,
+    size: usize,
+) -> fmi2Status {
+    let f = "fmi2SerializeFMUstate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                let data = i.serialize(state as *mut Snapshot)?;
+                if data.len() != size {
+                    return Err(format!(
+                        "size = {size} bytes: the state needs exactly {} bytes (fmi2SerializedFMUstateSize)",
+                        data.len()
+                    ));
+                }
+                let out = slice_mut(bytes as *mut u8, size, "serializedState")?;
+                out.copy_from_slice(&data);
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2DeSerializeFMUstate`: a new state from bytes; anything but this FMU's bytes is rejected.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
+    c: fmi2Component,
+    bytes: *const fmi2Byte,
+    size: usize,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
+    let f = "fmi2DeSerializeFMUstate";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = (|| {
+                if state.is_null() {
+                    return Err("FMUstate pointer is NULL".to_string());
+                }
+                let data = slice(bytes as *const u8, size, "serializedState")?;
+                let p = i.deserialize(data)?;
+                *state = p as fmi2FMUstate;
+                Ok(())
+            })();
+            i.finish(f, r)
+        })
+    }
+}
+
+/// Logs that `function` is not supported, with `why`, and returns fmi2Error.
+///
+/// # Safety
+/// FMI contract on `c`.
+unsafe fn unsupported(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { with(c, function, |i| i.fail(function, &format!("not supported: {why}"))) }
+}
+
+/// `fmi2GetDirectionalDerivative`: not supported (providesDirectionalDerivative = false).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
+    c: fmi2Component,
+    _v_unknown: *const fmi2ValueReference,
+    _n_unknown: usize,
+    _v_known: *const fmi2ValueReference,
+    _n_known: usize,
+    _dv_known: *const fmi2Real,
+    _dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        unsupported(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false")
+    }
+}
+
+// ------------------------------------------------------------------------------------------------
+// Co-Simulation functions
+// ------------------------------------------------------------------------------------------------
+
+/// `fmi2SetRealInputDerivatives`: not supported (canInterpolateInputs = false; inputs are held).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *const fmi2Real,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        unsupported(
+            c,
+            "fmi2SetRealInputDerivatives",
+            "canInterpolateInputs is false: inputs are held constant over a step",
+        )
+    }
+}
+
+/// `fmi2GetRealOutputDerivatives`: not supported (maxOutputDerivativeOrder = 0).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
+    c: fmi2Component,
+    _vr: *const fmi2ValueReference,
+    _nvr: usize,
+    _order: *const fmi2Integer,
+    _value: *mut fmi2Real,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { unsupported(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0") }
+}
+
+/// `fmi2DoStep`: advances from `t` (must be the FMU time) by `h > 0` seconds, resolving every
+/// staging event and the escape inside the step.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2DoStep(
+    c: fmi2Component,
+    t: fmi2Real,
+    h: fmi2Real,
+    _no_set_fmu_state_prior: fmi2Boolean,
+) -> fmi2Status {
+    let f = "fmi2DoStep";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = i.do_step(t, h);
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2CancelStep`: not supported (steps are synchronous; canRunAsynchronuously = false).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        unsupported(c, "fmi2CancelStep", "canRunAsynchronuously is false: there is no step to cancel")
+    }
+}
+
+/// `fmi2GetStatus`: not supported (fmi2DoStep never returns fmi2Pending).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStatus(
+    c: fmi2Component,
+    _kind: fmi2StatusKind,
+    _value: *mut fmi2Status,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe { unsupported(c, "fmi2GetStatus", "fmi2DoStep is synchronous and never returns fmi2Pending") }
+}
+
+/// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the FMU time; other kinds are errors.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetRealStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    let f = "fmi2GetRealStatus";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = if value.is_null() {
+                Err("value pointer is NULL".to_string())
+            } else if kind == FMI2_LAST_SUCCESSFUL_TIME {
+                *value = i.time();
+                Ok(())
+            } else {
+                Err(format!("status kind {kind}: only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status"))
+            };
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2GetIntegerStatus`: FMI 2.0 defines no Integer status kind.
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetIntegerStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2Integer,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        unsupported(c, "fmi2GetIntegerStatus", &format!("status kind {kind}: FMI 2.0 defines no Integer status"))
+    }
+}
+
+/// `fmi2GetBooleanStatus`: `fmi2Terminated` is false (the FMU never ends a simulation itself);
+/// other kinds are errors.
+///
+/// # Safety
+/// FMI contract on every pointer.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetBooleanStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    value: *mut fmi2Boolean,
+) -> fmi2Status {
+    let f = "fmi2GetBooleanStatus";
+    // SAFETY: FMI contract.
+    unsafe {
+        with(c, f, |i| {
+            let r = if value.is_null() {
+                Err("value pointer is NULL".to_string())
+            } else if kind == FMI2_TERMINATED {
+                *value = FMI2_FALSE;
+                Ok(())
+            } else {
+                Err(format!("status kind {kind}: only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status"))
+            };
+            i.finish(f, r)
+        })
+    }
+}
+
+/// `fmi2GetStringStatus`: not supported (fmi2PendingStatus needs asynchronous steps).
+///
+/// # Safety
+/// FMI contract on `c`.
+#[unsafe(no_mangle)]
+pub unsafe extern "C" fn fmi2GetStringStatus(
+    c: fmi2Component,
+    kind: fmi2StatusKind,
+    _value: *mut fmi2String,
+) -> fmi2Status {
+    // SAFETY: FMI contract.
+    unsafe {
+        unsupported(
+            c,
+            "fmi2GetStringStatus",
+            &format!("status kind {kind}: fmi2PendingStatus needs asynchronous steps, which this FMU does not do"),
+        )
+    }
+}

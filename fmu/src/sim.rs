@@ -1,0 +1,371 @@
+//! The simulation an FMU instance holds: parameters, inputs and the `staging::model::Model` built
+//! from them, read and written through the variable table, plus the explicit, versioned byte form
+//! of all of it (`fmi2SerializeFMUstate`).
+//!
+//! The byte form stores the parameters, the start time and the run-length-encoded sequence of
+//! `(inputs, step size)` the model was advanced with; deserializing rebuilds the model and replays
+//! that sequence, which reproduces the state bit for bit because the model is deterministic. The
+//! bytes end with the time and every output value reached, which the replay must match exactly,
+//! and an FNV-1a checksum, so truncated, altered or foreign bytes are rejected.
+
+use crate::vars::{self, Access, Causality, Kind, VARIABLES, Variable};
+use staging::model::{Inputs, Model, Parameters, StepReport};
+use thiserror::Error;
+
+/// Why a value could not be read or written, the model could not be built or stepped, or bytes
+/// could not be deserialized. The text names the variable, the value and the accepted range.
+#[derive(Debug, Clone, PartialEq, Error)]
+pub enum SimError {
+    /// A value or call was rejected (message for the importer's log).
+    #[error("{0}")]
+    Rejected(String),
+    /// The model refused the parameters, inputs or step.
+    #[error("{0}")]
+    Model(#[from] staging::model::ModelError),
+    /// Serialized bytes are not a state of this FMU.
+    #[error("serialized FMU state rejected: {0}")]
+    Bytes(String),
+}
+
+/// One run of equal steps with equal inputs.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Segment {
+    inputs: Inputs,
+    dt: f64,
+    count: u64,
+}
+
+/// Parameters, inputs, the model and its step history.
+#[derive(Clone, Debug)]
+pub struct Sim {
+    params: Parameters,
+    inputs: Inputs,
+    /// Built from `params` on first need; `None` after a parameter change.
+    model: Option<Model>,
+    /// FMU time of model time 0 (`fmi2SetupExperiment` startTime), s.
+    start_time: f64,
+    history: Vec<Segment>,
+}
+
+impl Default for Sim {
+    fn default() -> Self {
+        Sim::new()
+    }
+}
+
+/// Magic bytes at the start of a serialized state.
+const MAGIC: &[u8; 8] = b"STGSFMU\0";
+/// Version of the byte layout; bump on any change.
+pub const FORMAT_VERSION: u32 = 1;
+
+impl Sim {
+    /// Default parameters ([`vars::default_parameters`]) and inputs, no model yet, start time 0.
+    pub fn new() -> Sim {
+        Sim {
+            params: vars::default_parameters(),
+            inputs: Inputs::default(),
+            model: None,
+            start_time: 0.0,
+            history: Vec::new(),
+        }
+    }
+
+    /// The current parameters.
+    pub fn params(&self) -> &Parameters {
+        &self.params
+    }
+
+    /// Sets the start time (FMU time of the model's t = 0), s.
+    pub fn set_start_time(&mut self, t: f64) -> Result<(), SimError> {
+        if !t.is_finite() {
+            return Err(SimError::Rejected(format!("startTime = {t} s is not finite")));
+        }
+        self.start_time = t;
+        Ok(())
+    }
+
+    /// Whether the model has been built and advanced (parameters are then frozen).
+    pub fn started(&self) -> bool {
+        !self.history.is_empty()
+    }
+
+    /// Builds the model from the parameters if needed (validating them and their combination).
+    pub fn ensure_model(&mut self) -> Result<&mut Model, SimError> {
+        if self.model.is_none() {
+            self.params.validate()?;
+            self.model = Some(Model::new(&self.params)?);
+        }
+        match self.model.as_mut() {
+            Some(m) => Ok(m),
+            None => Err(SimError::Rejected("model not built".into())),
+        }
+    }
+
+    /// FMU time, s.
+    pub fn time(&self) -> f64 {
+        self.start_time + self.model.as_ref().map_or(0.0, Model::time)
+    }
+
+    /// The value of `var` (f64 form of the table). Outputs and the fuse time build the model.
+    pub fn get(&mut self, var: &Variable) -> Result<f64, SimError> {
+        Ok(match var.access {
+            Access::Param { get, .. } => get(&self.params),
+            Access::Input { get, .. } => get(&self.inputs),
+            Access::FuseTime => self.ensure_model()?.fuse_time(),
+            Access::Output(get) => get(&self.ensure_model()?.outputs()),
+        })
+    }
+
+    /// Writes `var` after the table's range check; parameters only while the model has not been
+    /// stepped. A parameter change discards the built model.
+    pub fn set(&mut self, var: &Variable, value: f64) -> Result<(), SimError> {
+        vars::check(var, value).map_err(SimError::Rejected)?;
+        match var.access {
+            Access::Param { set, .. } => {
+                if self.started() {
+                    return Err(SimError::Rejected(format!(
+                        "{} is a fixed parameter: it can only be set before fmi2ExitInitializationMode",
+                        var.name
+                    )));
+                }
+                set(&mut self.params, value);
+                self.model = None;
+            }
+            Access::Input { set, .. } => {
+                let mut next = self.inputs;
+                set(&mut next, value);
+                next.validate()?;
+                self.inputs = next;
+            }
+            Access::FuseTime | Access::Output(_) => {
+                return Err(SimError::Rejected(format!(
+                    "{} is a{} {}: it cannot be set",
+                    var.name,
+                    if var.causality == Causality::Output { "n" } else { "" },
+                    var.causality.name()
+                )));
+            }
+        }
+        Ok(())
+    }
+
+    /// Advances the model by `dt` seconds with the current inputs; every internal event inside the
+    /// step is resolved by the model.
+    pub fn step(&mut self, dt: f64) -> Result<StepReport, SimError> {
+        let inputs = self.inputs;
+        let model = self.ensure_model()?;
+        // Only a change reaches the model: `set_inputs` starts a new closed-form segment, and
+        // re-basing at every communication point would tie the rounding to the step size.
+        if *model.inputs() != inputs {
+            model.set_inputs(&inputs)?;
+        }
+        let report = model.step(model.time(), dt)?;
+        match self.history.last_mut() {
+            Some(s) if s.inputs == inputs && s.dt.to_bits() == dt.to_bits() => s.count += 1,
+            _ => self.history.push(Segment { inputs, dt, count: 1 }),
+        }
+        Ok(report)
+    }
+
+    /// The explicit byte form (see the module doc). `tag` is a byte the caller stores with it
+    /// (the instance's state-machine state).
+    pub fn to_bytes(&mut self, tag: u8) -> Result<Vec<u8>, SimError> {
+        let mut out = Vec::with_capacity(256 + 48 * self.history.len());
+        out.extend_from_slice(MAGIC);
+        out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+        let guid = crate::xml::guid();
+        out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+        out.extend_from_slice(guid.as_bytes());
+        out.push(tag);
+        put(&mut out, self.start_time);
+        let params: Vec<&Variable> = param_rows().collect();
+        out.extend_from_slice(&(params.len() as u32).to_le_bytes());
+        for v in params {
+            put(&mut out, self.get(v)?);
+        }
+        put_inputs(&mut out, &self.inputs);
+        out.extend_from_slice(&(self.history.len() as u32).to_le_bytes());
+        for s in &self.history {
+            put_inputs(&mut out, &s.inputs);
+            put(&mut out, s.dt);
+            out.extend_from_slice(&s.count.to_le_bytes());
+        }
+        let check = self.fingerprint()?;
+        out.extend_from_slice(&(check.len() as u32).to_le_bytes());
+        for x in check {
+            put(&mut out, x);
+        }
+        let sum = fnv1a(&out);
+        out.extend_from_slice(&sum.to_le_bytes());
+        Ok(out)
+    }
+
+    /// Rebuilds a simulation from [`Sim::to_bytes`] output, returning it and the tag.
+    pub fn from_bytes(bytes: &[u8]) -> Result<(Sim, u8), SimError> {
+        let bad = |why: &str| SimError::Bytes(why.to_string());
+        if bytes.len() < MAGIC.len() + 4 + 8 {
+            return Err(bad(&format!("{} bytes is too short for a state", bytes.len())));
+        }
+        let (body, sum) = bytes.split_at(bytes.len() - 8);
+        let mut r = Reader { bytes: body, pos: 0 };
+        if r.take(8)? != MAGIC {
+            return Err(bad("wrong magic bytes: not a StagedPropulsion FMU state"));
+        }
+        let version = r.u32()?;
+        if version != FORMAT_VERSION {
+            return Err(bad(&format!("format version {version}, this FMU reads version {FORMAT_VERSION}")));
+        }
+        if u64::from_le_bytes(sum.try_into().map_err(|_| bad("checksum"))?) != fnv1a(body) {
+            return Err(bad("checksum mismatch: the bytes were altered or truncated"));
+        }
+        let glen = r.u32()? as usize;
+        let guid = r.take(glen)?;
+        if guid != crate::xml::guid().as_bytes() {
+            return Err(bad("GUID differs: the state belongs to another version of the FMU"));
+        }
+        let tag = r.take(1)?[0];
+        let mut sim = Sim::new();
+        sim.set_start_time(r.f64()?)?;
+        let n = r.u32()? as usize;
+        let params: Vec<&Variable> = param_rows().collect();
+        if n != params.len() {
+            return Err(bad(&format!("{n} parameters, expected {}", params.len())));
+        }
+        for v in params {
+            let x = r.f64()?;
+            sim.set(v, x).map_err(|e| bad(&e.to_string()))?;
+        }
+        sim.inputs = r.inputs()?;
+        let segments = r.u32()? as usize;
+        // Each segment takes 48 bytes; refuse counts the remaining bytes cannot hold.
+        if segments > (r.bytes.len() - r.pos) / 48 {
+            return Err(bad("segment count exceeds the data"));
+        }
+        let live_inputs = sim.inputs;
+        let mut segs = Vec::with_capacity(segments);
+        for _ in 0..segments {
+            let inputs = r.inputs()?;
+            let dt = r.f64()?;
+            let count = u64::from_le_bytes(r.take(8)?.try_into().map_err(|_| bad("count"))?);
+            segs.push(Segment { inputs, dt, count });
+        }
+        for s in segs {
+            sim.inputs = s.inputs;
+            for _ in 0..s.count {
+                sim.step(s.dt).map_err(|e| bad(&format!("replay failed: {e}")))?;
+            }
+        }
+        sim.inputs = live_inputs;
+        let k = r.u32()? as usize;
+        let mut want = Vec::with_capacity(k.min(1024));
+        for _ in 0..k {
+            want.push(r.f64()?);
+        }
+        if r.pos != r.bytes.len() {
+            return Err(bad("trailing bytes"));
+        }
+        let got = sim.fingerprint()?;
+        if got.len() != want.len() || got.iter().zip(&want).any(|(a, b)| a.to_bits() != b.to_bits()) {
+            return Err(bad("replay does not reproduce the stored outputs"));
+        }
+        Ok((sim, tag))
+    }
+
+    /// Time and every output value (bitwise-compared after a replay); empty-model states give
+    /// just the time.
+    fn fingerprint(&mut self) -> Result<Vec<f64>, SimError> {
+        let mut v = vec![self.time()];
+        if self.model.is_some() {
+            for var in VARIABLES.iter().filter(|v| matches!(v.access, Access::Output(_))) {
+                v.push(self.get(var)?);
+            }
+        }
+        Ok(v)
+    }
+}
+
+fn param_rows() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| matches!(v.access, Access::Param { .. }))
+}
+
+fn input_rows() -> impl Iterator<Item = &'static Variable> {
+    VARIABLES.iter().filter(|v| matches!(v.access, Access::Input { .. }))
+}
+
+fn put(out: &mut Vec<u8>, x: f64) {
+    out.extend_from_slice(&x.to_le_bytes());
+}
+
+fn put_inputs(out: &mut Vec<u8>, inputs: &Inputs) {
+    for v in input_rows() {
+        if let Access::Input { get, .. } = v.access {
+            put(out, get(inputs));
+        }
+    }
+}
+
+/// FNV-1a, 64 bit: a checksum against accidental corruption (not a cryptographic seal).
+fn fnv1a(bytes: &[u8]) -> u64 {
+    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
+}
+
+struct Reader<'a> {
+    bytes: &'a [u8],
+    pos: usize,
+}
+
+impl<'a> Reader<'a> {
+    fn take(&mut self, n: usize) -> Result<&'a [u8], SimError> {
+        if n > self.bytes.len() - self.pos {
+            return Err(SimError::Bytes(format!("truncated at byte {}", self.pos)));
+        }
+        let s = &self.bytes[self.pos..self.pos + n];
+        self.pos += n;
+        Ok(s)
+    }
+    fn u32(&mut self) -> Result<u32, SimError> {
+        let b = self.take(4)?;
+        Ok(u32::from_le_bytes([b[0], b[1], b[2], b[3]]))
+    }
+    fn f64(&mut self) -> Result<f64, SimError> {
+        let b = self.take(8)?;
+        let mut a = [0u8; 8];
+        a.copy_from_slice(b);
+        Ok(f64::from_le_bytes(a))
+    }
+    fn inputs(&mut self) -> Result<Inputs, SimError> {
+        let mut inputs = Inputs::default();
+        for v in input_rows() {
+            let x = self.f64()?;
+            vars::check(v, x).map_err(SimError::Bytes)?;
+            if let Access::Input { set, .. } = v.access {
+                set(&mut inputs, x);
+            }
+        }
+        Ok(inputs)
+    }
+}
+
+/// The baseline's GEO escape time (the default experiment's stop time before rounding), s: the
+/// default parameters run in one-day steps until `orbit.escaped`, the model resolving the escape
+/// instant inside the step. `None` if it does not escape within ten years.
+pub fn baseline_escape_time() -> Result<Option<f64>, SimError> {
+    let mut sim = Sim::new();
+    let day = 86_400.0;
+    for _ in 0..3650 {
+        let report = sim.step(day)?;
+        if let Some(t) = report.escape_time {
+            return Ok(Some(t));
+        }
+    }
+    Ok(None)
+}
+
+/// Whether `var` is read through `fmi2GetReal` (`Real`), `fmi2GetInteger` (`Integer` and
+/// enumerations) or `fmi2GetBoolean`.
+pub fn kind_matches(var: &Variable, want: Kind) -> bool {
+    match (var.kind, want) {
+        (Kind::Enumeration(_), Kind::Integer) => true,
+        (a, b) => std::mem::discriminant(&a) == std::mem::discriminant(&b),
+    }
+}

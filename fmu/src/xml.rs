@@ -1,0 +1,298 @@
+//! modelDescription.xml, written with quick-xml from [`crate::vars::VARIABLES`] (FMI 2.0 section
+//! 2.2): Co-Simulation capabilities, unit definitions with display units, enumeration types, log
+//! categories, the default experiment, every variable and the model structure. The GUID is a
+//! name-based UUID of the table, so it changes whenever the interface does.
+
+use crate::log::Category;
+use crate::vars::{
+    self, Access, Causality, ENUM_TYPES, Kind, UNITS, VARIABLES, Variable, default_parameters,
+};
+use quick_xml::Writer;
+use quick_xml::events::{BytesDecl, Event};
+use staging::model::Inputs;
+use std::fmt::Write as _;
+use std::io;
+
+/// `modelName` and `modelIdentifier` (the shared library is `<modelIdentifier>.so`).
+pub const MODEL_IDENTIFIER: &str = "StagedPropulsion";
+
+/// Communication step size of the default experiment, s. The model resolves every event inside a
+/// step, so results do not depend on it; one hour keeps an importer's recorded output small.
+pub const DEFAULT_STEP_SIZE: f64 = 3600.0;
+
+/// The start value of a row as the XML writes it (`None` for outputs and calculated values).
+pub fn start_value(var: &Variable) -> Option<f64> {
+    match var.access {
+        Access::Param { get, .. } => Some(get(&default_parameters())),
+        Access::Input { get, .. } => Some(get(&Inputs::default())),
+        Access::FuseTime | Access::Output(_) => None,
+    }
+}
+
+/// The table in a canonical text form: everything an importer can see of the interface.
+fn canonical_table() -> String {
+    let mut s = String::new();
+    for v in &VARIABLES {
+        let _ = write!(
+            s,
+            "{}|{}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?};",
+            v.name,
+            v.vr,
+            v.kind.name(),
+            v.causality.name(),
+            v.variability.name(),
+            v.unit,
+            v.min,
+            v.max,
+            start_value(v),
+            match v.kind {
+                Kind::Enumeration(e) => Some((e.name, e.items.iter().map(|i| i.0).collect::<Vec<_>>())),
+                _ => None,
+            }
+        );
+    }
+    s
+}
+
+/// The FMU's GUID: the name-based (SHA-1, version 5) UUID of the canonical variable table.
+pub fn guid() -> String {
+    let name = format!("{MODEL_IDENTIFIER}:{}", canonical_table());
+    format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, name.as_bytes()))
+}
+
+/// The default experiment `(start, stop, step)` in s.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct DefaultExperiment {
+    /// Start time, s.
+    pub start: f64,
+    /// Stop time, s: the baseline's GEO escape time (computed by running the model, see
+    /// [`crate::sim::baseline_escape_time`]) rounded up to a whole day.
+    pub stop: f64,
+    /// Communication step, s.
+    pub step: f64,
+}
+
+/// Formats a real for an XML attribute (shortest representation that round-trips).
+fn real(v: f64) -> String {
+    format!("{v}")
+}
+
+/// modelDescription.xml for the given default experiment.
+pub fn model_description(experiment: DefaultExperiment) -> io::Result<String> {
+    let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
+    w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
+    let guid = guid();
+    let tool = format!("stagesim fmu {}", env!("CARGO_PKG_VERSION"));
+    w.create_element("fmiModelDescription")
+        .with_attributes([
+            ("fmiVersion", "2.0"),
+            ("modelName", MODEL_IDENTIFIER),
+            ("guid", guid.as_str()),
+            (
+                "description",
+                "Stage-based electrospray propulsion: staged firing, capacitor-fused stage release, \
+                 staging policies, Delta-V and success predictions, optional planar orbit (paper, thesis)",
+            ),
+            ("generationTool", tool.as_str()),
+            ("version", env!("CARGO_PKG_VERSION")),
+            ("variableNamingConvention", "structured"),
+            ("numberOfEventIndicators", "0"),
+        ])
+        .write_inner_content(|w| {
+            w.create_element("CoSimulation")
+                .with_attributes([
+                    ("modelIdentifier", MODEL_IDENTIFIER),
+                    ("needsExecutionTool", "false"),
+                    ("canHandleVariableCommunicationStepSize", "true"),
+                    ("canInterpolateInputs", "false"),
+                    ("maxOutputDerivativeOrder", "0"),
+                    ("canRunAsynchronuously", "false"),
+                    ("canBeInstantiatedOnlyOncePerProcess", "false"),
+                    ("canNotUseMemoryManagementFunctions", "true"),
+                    ("canGetAndSetFMUstate", "true"),
+                    ("canSerializeFMUstate", "true"),
+                    ("providesDirectionalDerivative", "false"),
+                ])
+                .write_empty()?;
+            write_units(w)?;
+            write_types(w)?;
+            w.create_element("LogCategories").write_inner_content(|w| {
+                for c in Category::ALL {
+                    w.create_element("Category")
+                        .with_attributes([("name", c.name()), ("description", c.description())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+            w.create_element("DefaultExperiment")
+                .with_attributes([
+                    ("startTime", real(experiment.start).as_str()),
+                    ("stopTime", real(experiment.stop).as_str()),
+                    ("stepSize", real(experiment.step).as_str()),
+                ])
+                .write_empty()?;
+            w.create_element("ModelVariables").write_inner_content(|w| {
+                for v in &VARIABLES {
+                    write_variable(w, v)?;
+                }
+                Ok(())
+            })?;
+            write_structure(w)
+        })?;
+    let mut text = String::from_utf8(w.into_inner())
+        .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
+    text.push('\n');
+    Ok(text)
+}
+
+fn write_units(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("UnitDefinitions").write_inner_content(|w| {
+        for u in &UNITS {
+            w.create_element("Unit").with_attribute(("name", u.name)).write_inner_content(|w| {
+                let mut base = w.create_element("BaseUnit");
+                for (name, exp) in ["kg", "m", "s", "A"].iter().zip(u.base) {
+                    if exp != 0 {
+                        base = base.with_attribute((*name, exp.to_string().as_str()));
+                    }
+                }
+                if u.name == "rad" {
+                    base = base.with_attribute(("rad", "1"));
+                }
+                base.write_empty()?;
+                for (name, factor) in u.display {
+                    w.create_element("DisplayUnit")
+                        .with_attributes([("name", *name), ("factor", real(*factor).as_str())])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    w.create_element("TypeDefinitions").write_inner_content(|w| {
+        for t in ENUM_TYPES {
+            w.create_element("SimpleType")
+                .with_attributes([("name", t.name), ("description", t.description)])
+                .write_inner_content(|w| {
+                    w.create_element("Enumeration").write_inner_content(|w| {
+                        for (i, (name, desc)) in t.items.iter().enumerate() {
+                            w.create_element("Item")
+                                .with_attributes([
+                                    ("name", *name),
+                                    ("value", (i + 1).to_string().as_str()),
+                                    ("description", *desc),
+                                ])
+                                .write_empty()?;
+                        }
+                        Ok(())
+                    })?;
+                    Ok(())
+                })?;
+        }
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+    let vr = v.vr.to_string();
+    let mut sv = w.create_element("ScalarVariable").with_attributes([
+        ("name", v.name),
+        ("valueReference", vr.as_str()),
+        ("description", v.description),
+        ("causality", v.causality.name()),
+        ("variability", v.variability.name()),
+    ]);
+    match v.causality {
+        Causality::Parameter => sv = sv.with_attribute(("initial", "exact")),
+        Causality::CalculatedParameter | Causality::Output => {
+            sv = sv.with_attribute(("initial", "calculated"))
+        }
+        Causality::Input => {}
+    }
+    let start = start_value(v);
+    sv.write_inner_content(|w| {
+        let mut attrs: Vec<(&str, String)> = Vec::new();
+        let element = match v.kind {
+            Kind::Real => {
+                if let Some(u) = v.unit {
+                    attrs.push(("unit", u.to_string()));
+                }
+                if let Some(d) = v.display_unit {
+                    attrs.push(("displayUnit", d.to_string()));
+                }
+                for (key, val) in [("min", v.min), ("max", v.max), ("nominal", v.nominal)] {
+                    if let Some(x) = val {
+                        attrs.push((key, real(x)));
+                    }
+                }
+                if let Some(s) = start {
+                    attrs.push(("start", real(s)));
+                }
+                "Real"
+            }
+            Kind::Integer => {
+                for (key, val) in [("min", v.min), ("max", v.max)] {
+                    if let Some(x) = val {
+                        attrs.push((key, format!("{}", x as i64)));
+                    }
+                }
+                if let Some(s) = start {
+                    attrs.push(("start", format!("{}", s as i64)));
+                }
+                "Integer"
+            }
+            Kind::Boolean => {
+                if let Some(s) = start {
+                    attrs.push(("start", (s != 0.0).to_string()));
+                }
+                "Boolean"
+            }
+            Kind::Enumeration(t) => {
+                attrs.push(("declaredType", t.name.to_string()));
+                if let Some(s) = start {
+                    attrs.push(("start", format!("{}", s as i64)));
+                }
+                "Enumeration"
+            }
+        };
+        w.create_element(element)
+            .with_attributes(attrs.iter().map(|(k, v)| (*k, v.as_str())))
+            .write_empty()?;
+        Ok(())
+    })?;
+    Ok(())
+}
+
+fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let outputs: Vec<String> = VARIABLES
+        .iter()
+        .filter(|v| v.causality == Causality::Output)
+        .map(|v| vars::index(v).to_string())
+        .collect();
+    let initial: Vec<String> = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
+        .map(|v| vars::index(v).to_string())
+        .collect();
+    w.create_element("ModelStructure").write_inner_content(|w| {
+        w.create_element("Outputs").write_inner_content(|w| {
+            for i in &outputs {
+                w.create_element("Unknown").with_attribute(("index", i.as_str())).write_empty()?;
+            }
+            Ok(())
+        })?;
+        w.create_element("InitialUnknowns").write_inner_content(|w| {
+            for i in &initial {
+                w.create_element("Unknown").with_attribute(("index", i.as_str())).write_empty()?;
+            }
+            Ok(())
+        })?;
+        Ok(())
+    })?;
+    Ok(())
+}
