@@ -4,7 +4,7 @@
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Uniform};
-use staging::model::{Model, Outputs, Parameters};
+use staging::model::{Inputs, Model, Outputs, Parameters};
 
 const DAY: f64 = 86_400.0;
 
@@ -43,6 +43,8 @@ fn fixed_steps(p: &Parameters, n: u32, dt: f64) -> Outputs {
     let mut m = Model::new(p).unwrap();
     let mut t = 0.0;
     for k in 1..=n {
+        // An importer sets the (unchanged) inputs before every step: that must not perturb.
+        m.set_inputs(&Inputs::default()).unwrap();
         m.step(t, dt).unwrap();
         t = f64::from(k) * dt;
     }
@@ -65,6 +67,7 @@ fn ten_days_in_one_step_or_14400_minutes_orbit_on() {
     // The orbit runs its own step sequence; communication points only read the dense output.
     assert_agree(&a, &b, 1e-9);
     assert!(a.orbit_r > p.orbit_initial_radius);
+    println!("orbit.r: {} m vs {} m (diff {:e} m)", a.orbit_r, b.orbit_r, a.orbit_r - b.orbit_r);
 }
 
 #[test]

@@ -84,6 +84,8 @@ pub struct Model {
     /// Thrust factor at which the hold-and-eject decision for the active stage was made.
     hold_zeta: Option<f64>,
     orbit: Option<Orbit>,
+    /// Orbit state at the model time (read from the dense output after every step).
+    orbit_now: [f64; 5],
     escape_reported: bool,
 }
 
@@ -148,6 +150,7 @@ impl Model {
             },
             phase_end: f64::INFINITY,
             hold_zeta: None,
+            orbit_now: [0.0; 5],
             orbit,
             escape_reported: false,
         };
@@ -210,7 +213,7 @@ impl Model {
         if self.decide(rising)? {
             return Ok(());
         }
-        self.rebase()
+        self.rebase_if_changed(false)
     }
 
     /// Advances from `t` (must be the model time) by `dt >= 0` seconds, resolving every internal
@@ -264,11 +267,12 @@ impl Model {
             self.apply_event(&mut report)?;
         }
         self.t = t_end;
+        self.refresh_orbit();
         Ok(report)
     }
 
     /// Outputs at the current time.
-    pub fn outputs(&mut self) -> Outputs {
+    pub fn outputs(&self) -> Outputs {
         let now = self.now();
         let firing = self.state == StagingState::Firing;
         let n = self.p.stage_count;
@@ -328,8 +332,8 @@ impl Model {
             orbit_escaped: false,
         };
         let t = self.t;
-        if let Some(orbit) = self.orbit.as_mut() {
-            let y = orbit.state_at(t);
+        if let Some(orbit) = self.orbit.as_ref() {
+            let y = self.orbit_now;
             o.orbit_r = y[0];
             o.orbit_theta = y[1];
             o.orbit_vr = y[2];
@@ -338,6 +342,14 @@ impl Model {
             o.orbit_escaped = orbit.escape_time().is_some_and(|te| te <= t);
         }
         o
+    }
+
+    /// Caches the orbit state at the model time.
+    fn refresh_orbit(&mut self) {
+        let t = self.t;
+        if let Some(orbit) = self.orbit.as_mut() {
+            self.orbit_now = orbit.state_at(t);
+        }
     }
 
     /// The closed-form state at the current time.
@@ -382,33 +394,49 @@ impl Model {
         }
     }
 
-    /// Restarts the closed-form segment at the current time with rates from the inputs.
+    /// Thrust (N) and lifetime rate the inputs give in the current state.
+    fn rates(&self, fuel: f64) -> (f64, f64) {
+        let on = self.state == StagingState::Firing
+            && self.inputs.thrust_enable
+            && self.inputs.throttle > 0.0;
+        if !on {
+            return (0.0, 0.0);
+        }
+        let f =
+            self.p.thrust * self.inputs.throttle * self.inputs.thrust_factor * self.p.duty_cycle;
+        (if fuel > 0.0 { f } else { 0.0 }, self.p.duty_cycle)
+    }
+
+    /// Restarts the closed-form segment at the current time with rates from the inputs, unless
+    /// they are unchanged (so holding the same inputs never perturbs the solution). The orbit is
+    /// restarted when its thrust changes or, with `mass_jump`, when a stage was dropped.
+    fn rebase_if_changed(&mut self, mass_jump: bool) -> Result<(), ModelError> {
+        let (thrust, life_rate) = self.rates(self.now().fuel);
+        if !mass_jump && thrust == self.seg.thrust && life_rate == self.seg.life_rate {
+            return Ok(());
+        }
+        self.rebase_with(mass_jump)
+    }
+
+    /// Restarts the closed-form segment at the current time (see [`Model::rebase_if_changed`]).
     fn rebase(&mut self) -> Result<(), ModelError> {
+        self.rebase_with(false)
+    }
+
+    fn rebase_with(&mut self, mass_jump: bool) -> Result<(), ModelError> {
         let mut s = self.now();
         s.t = self.t;
-        let (thrust, life_rate) = if self.state == StagingState::Firing {
-            let on = self.inputs.thrust_enable && self.inputs.throttle > 0.0;
-            if on {
-                let f = self.p.thrust
-                    * self.inputs.throttle
-                    * self.inputs.thrust_factor
-                    * self.p.duty_cycle;
-                (if s.fuel > 0.0 { f } else { 0.0 }, self.p.duty_cycle)
-            } else {
-                (0.0, 0.0)
-            }
-        } else {
-            (0.0, 0.0)
-        };
+        let (thrust, life_rate) = self.rates(s.fuel);
         s.thrust = thrust;
         s.flow = thrust / self.c;
         s.life_rate = life_rate;
         self.seg = s;
         if let Some(orbit) = self.orbit.as_mut()
-            && (orbit.thrust() != thrust || orbit.state_at(self.t)[4] != s.mass)
+            && (mass_jump || orbit.thrust() != thrust)
         {
             orbit.restart(self.t, s.mass, thrust)?;
         }
+        self.refresh_orbit();
         Ok(())
     }
 
@@ -472,11 +500,11 @@ impl Model {
                     report.exhausted_time = Some(self.t);
                 } else {
                     self.state = StagingState::Firing;
-                    self.rebase()?;
+                    self.rebase_with(true)?;
                     self.decide(false)?;
                     return Ok(());
                 }
-                self.rebase()
+                self.rebase_with(true)
             }
             StagingState::Exhausted => Ok(()),
         }
