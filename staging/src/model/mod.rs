@@ -11,6 +11,16 @@
 //! `dV = c ln(m0 / m)`, paper eq 4's rocket equation) and every event time is exact; the optional
 //! orbit runs on its own natural step sequence ([`orbit`]). Neither depends on the communication
 //! step, and `step` allocates nothing.
+//!
+//! API (what the `fmu` crate uses): [`Parameters`] (`baseline()`, `validate()`), [`Inputs`]
+//! (`validate()`), [`Model::new`] (validates, solves the staging circuit with thermal-fuse: the
+//! calculated parameter `staging.fuseTime` is [`Model::fuse_time`]), [`Model::set_inputs`]
+//! (zero-order hold from the current time; an unchanged input set is a no-op),
+//! [`Model::step`]`(t, dt)` (`t` must be [`Model::time`]), [`Model::outputs`] and `Clone`.
+//! Conventions: `thrustFactor` describes the active stage (the importer restores it to 1 when
+//! `activeStage` changes, otherwise the next stage is taken as degraded too); the capacitor is
+//! launched discharged, so the first charge is the longest; lifetimes are operating time, consumed
+//! at the duty cycle while `thrustEnable` and `throttle > 0`.
 
 pub mod circuit;
 pub mod error;
@@ -260,7 +270,11 @@ impl Model {
             }
             guard += 1;
             if guard > MAX_EVENTS_PER_STEP {
-                break;
+                return Err(ModelError::Step {
+                    name: "dt",
+                    value: dt,
+                    range: format!("a step resolving at most {MAX_EVENTS_PER_STEP} events"),
+                });
             }
             report.events += 1;
             self.t = t_ev;
@@ -527,10 +541,11 @@ impl Model {
         if self.p.policy == Policy::HoldAndEject && zeta < 1.0 && self.hold_zeta != Some(zeta) {
             self.hold_zeta = Some(zeta);
             let now = self.now();
+            // A stage with no thrust left has nothing to hold for: eject it.
             let t_plus = if zeta > 0.0 {
                 policy::hold_time(&self.p, self.stage + 1, now.delta_v, zeta)
             } else {
-                f64::INFINITY
+                0.0
             };
             if t_plus <= 0.0 {
                 self.stop_firing()?;
