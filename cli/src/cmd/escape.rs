@@ -1,0 +1,427 @@
+//! `stagesim escape`: the low-thrust escape spiral from the scenario's circular orbit (thesis
+//! section 3.1, paper section VI), unstaged and staged, against the closed forms of paper eqs
+//! 25-29; `--s-table` reproduces paper Table 2; the analytical reference and its thrust reduction
+//! factor (thesis A.12-A.15, 4.46-4.51) are reported alongside.
+
+use crate::Context;
+use crate::plot::Chart;
+use crate::scenario::Pointing;
+use crate::table::{Table, sig};
+use anyhow::{Context as _, Result};
+use serde_json::{Value, json};
+use staging::analytic::escape::{
+    Pointing as AnalyticPointing, escape_delta_v, escape_firing_time_ratio, escape_time,
+};
+use staging::analytic::stack::StageStack;
+use staging::trajectory::dynamics::{MOON_ORBIT_RADIUS, PolarState, THETA, VR, VTHETA};
+use staging::trajectory::escape::{
+    EscapeProblem, EscapeResult, PropulsionModel, Staging, propagate_escape,
+    propagate_escape_observed,
+};
+use staging::trajectory::integrator::Tolerances;
+use staging::trajectory::reference::{
+    ReductionMassFlow, ReductionProblem, ReductionStaging, ReferenceTrajectory,
+};
+use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
+use staging::trajectory::{PointingLaw, dynamics};
+use std::fmt::Write as _;
+use std::path::Path;
+
+const HOUR: f64 = 3600.0;
+
+/// Thrust pointing law on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Law {
+    /// Thrust along theta-hat (a face kept towards Earth).
+    Angular,
+    /// Thrust along the velocity.
+    Velocity,
+}
+
+/// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Pointing law (default: the scenario's `orbit.pointing`).
+    #[arg(long, value_enum)]
+    law: Option<Law>,
+
+    /// Also fly the scenario's stack: each stage fires for its lifetime, then its dry mass and any
+    /// unburnt fuel are dropped and the next one fires.
+    #[arg(long)]
+    staged: bool,
+
+    /// Constant propulsive acceleration F/m0 without mass loss (the paper Table 2 model) instead
+    /// of constant thrust with mass flow F/c.
+    #[arg(long)]
+    constant_acceleration: bool,
+
+    /// Print paper Table 2 (escape scalar factor S, both laws) next to the propagated values.
+    #[arg(long)]
+    s_table: bool,
+
+    /// Integrator tolerance, relative and absolute on the SI state.
+    #[arg(long, default_value_t = 1e-10, value_name = "TOL")]
+    rtol: f64,
+}
+
+/// Runs the subcommand.
+pub fn run(args: &Args, ctx: &Context) -> Result<()> {
+    if args.s_table {
+        return s_table(args, ctx);
+    }
+    let s = &ctx.scenario;
+    let law = match args.law {
+        Some(Law::Angular) => PointingLaw::Angular,
+        Some(Law::Velocity) => PointingLaw::Velocity,
+        None => match s.orbit.pointing {
+            Pointing::Angular => PointingLaw::Angular,
+            Pointing::Velocity => PointingLaw::Velocity,
+        },
+    };
+    // Duty cycle and throttle act as a reduced continuous thrust (margins paper, section 3).
+    let thrust = s.thrust_n() * s.thruster.throttle * s.thruster.duty_cycle;
+    let tolerances = Tolerances::new(args.rtol, args.rtol).context("--rtol")?;
+    let problem = EscapeProblem {
+        mu: s.orbit.mu_m3_s2,
+        r0: s.initial_radius_m(),
+        m0: s.spacecraft.initial_mass_kg,
+        thrust,
+        exhaust_velocity: s.exhaust_velocity_m_s(),
+        pointing: law,
+        model: if args.constant_acceleration {
+            PropulsionModel::ConstantAcceleration
+        } else {
+            PropulsionModel::MassLoss
+        },
+        staging: None,
+        tolerances,
+        max_time: 30.0 * 365.25 * 86_400.0,
+    };
+    let staging = Staging {
+        stages: s.stages.count,
+        dry_mass: s.stages.dry_mass_kg,
+        fuel_mass: s.fuel_mass_kg(),
+        lifetime: s.lifetime_s(),
+    };
+    let unstaged = propagate_escape(&problem).context("unstaged escape propagation")?;
+    let staged = if args.staged {
+        let p = EscapeProblem { staging: Some(staging), ..problem };
+        Some(propagate_escape(&p).context("staged escape propagation")?)
+    } else {
+        None
+    };
+
+    // Closed forms: paper eqs 25-26 with the converged S of the law, eq 29 for the stack.
+    let a_p = problem.initial_acceleration();
+    let s_paper = match law {
+        PointingLaw::Angular => AnalyticPointing::Angular,
+        PointingLaw::Velocity => AnalyticPointing::Velocity,
+    }
+    .scale_factor();
+    let t_eq25 = escape_time(problem.mu, problem.r0, a_p, s_paper).ok();
+    let dv_eq26 = escape_delta_v(problem.mu, problem.r0, a_p, s_paper).ok();
+    let stack = StageStack {
+        initial_mass: problem.m0,
+        stages: staging.stages,
+        stage_dry_mass: staging.dry_mass,
+        fuel_per_stage: staging.fuel_mass,
+        thrust,
+        specific_impulse: s.thruster.specific_impulse_s,
+        lifetime: staging.lifetime,
+        lifetime_sigma: s.lifetime_sigma_s(),
+    };
+    let tau_eq29 = escape_firing_time_ratio(&stack, problem.mu, problem.r0, s_paper).ok();
+    let tau_num = staged.as_ref().map(|st| st.firing_time / unstaged.firing_time);
+
+    // Analytical reference (thesis A.12-A.15) and its thrust reduction factor (4.46-4.51).
+    let reference = ReferenceTrajectory::new(problem.mu, problem.r0, a_p)?;
+    let reduction = |flow, staged: bool| {
+        ReductionProblem {
+            mu: problem.mu,
+            r0: problem.r0,
+            m0: problem.m0,
+            thrust,
+            exhaust_velocity: problem.exhaust_velocity,
+            mass_flow: flow,
+            staging: staged.then_some(ReductionStaging {
+                stages: staging.stages,
+                dry_mass: staging.dry_mass,
+                fuel_mass: staging.fuel_mass,
+            }),
+        }
+        .solve()
+    };
+    let c_phys = reduction(ReductionMassFlow::Magnitude, false).ok();
+    let c_printed = reduction(ReductionMassFlow::PrintedSum, false).ok();
+    let c_staged = reduction(ReductionMassFlow::Magnitude, true).ok();
+
+    if let Some(dir) = ctx.out_dir()? {
+        write_outputs(dir, &problem, staged.as_ref().map(|_| staging), &reference)?;
+    }
+
+    let run_json = |r: &EscapeResult| {
+        json!({
+            "escaped": r.escaped,
+            "escape_time_s": r.time,
+            "escape_time_h": r.time / HOUR,
+            "firing_time_s": r.firing_time,
+            "final_mass_kg": r.final_mass,
+            "delta_v_m_s": r.delta_v,
+            "revolutions": r.revolutions,
+            "final_state": state_json(&r.final_state),
+            "stages": r.stages.iter().map(|s| json!({
+                "index": s.index, "start_s": s.start, "end_s": s.end,
+                "mass_at_end_kg": s.mass_at_end, "unburnt_fuel_kg": s.unburnt_fuel,
+                "reason": format!("{:?}", s.reason),
+            })).collect::<Vec<_>>(),
+            "rhs_evaluations": r.stats.rhs_evaluations,
+            "accepted_steps": r.stats.accepted_steps,
+            "rejected_steps": r.stats.rejected_steps,
+        })
+    };
+    let red_json = |r: &Option<staging::trajectory::reference::ThrustReduction>| match r {
+        None => Value::Null,
+        Some(r) => json!({
+            "c": r.c, "a_p_m_s2": r.a_p, "escape_time_s": r.escape_time,
+            "escape_time_h": r.escape_time / HOUR, "final_mass_kg": r.final_mass,
+            "final_thrust_n": r.final_thrust, "stages_dropped": r.stages_dropped,
+            "last_stage_fuel_shortfall_kg": r.fuel_shortfall,
+        }),
+    };
+    if ctx.json {
+        return ctx.print_json(&json!({
+            "assumptions": {
+                "pointing": law.name(),
+                "model": if args.constant_acceleration { "constant acceleration F/m0, no mass loss" } else { "constant thrust, mass flow F/c" },
+                "thrust_n": thrust,
+                "thrust_note": "scenario thrust x throttle x duty cycle (duty cycle as reduced continuous thrust)",
+                "mu_m3_s2": problem.mu,
+                "r0_m": problem.r0,
+                "m0_kg": problem.m0,
+                "exhaust_velocity_m_s": problem.exhaust_velocity,
+                "rtol": args.rtol,
+                "atol_si": args.rtol,
+                "escape": "specific energy >= 0, located by the integrator's event search",
+                "staging": "stage fires for its lifetime, dry mass and unburnt fuel dropped instantly",
+                "s_paper": s_paper,
+            },
+            "gamma": problem.gamma(),
+            "eq25_escape_time_s": t_eq25,
+            "eq26_delta_v_m_s": dv_eq26,
+            "eq29_firing_time_ratio": tau_eq29,
+            "unstaged": run_json(&unstaged),
+            "staged": staged.as_ref().map(run_json),
+            "firing_time_ratio_propagated": tau_num,
+            "reference": {
+                "escape_time_c1_s": reference.escape_time(),
+                "thrust_reduction_physical": red_json(&c_phys),
+                "thrust_reduction_printed_eq_4_48": red_json(&c_printed),
+                "thrust_reduction_staged_physical": red_json(&c_staged),
+            },
+        }));
+    }
+
+    let title = format!(
+        "Escape from r0 = {} km, {} pointing, {}",
+        sig(problem.r0 / 1e3, 6),
+        law.name(),
+        if args.constant_acceleration {
+            "constant acceleration"
+        } else {
+            "constant thrust with mass loss"
+        }
+    );
+    let mut t = Table::new(title, &["quantity", "unstaged", "staged", "closed form", "unit"]);
+    let st = |f: &dyn Fn(&EscapeResult) -> String| staged.as_ref().map(f).unwrap_or_default();
+    let opt = |v: Option<f64>, d: usize| v.map(|v| sig(v, d)).unwrap_or_else(|| "-".into());
+    t.row(["gamma (a_p / g at r0)", &sig(problem.gamma(), 4), "", "", ""])
+        .row(["escaped", &unstaged.escaped.to_string(), &st(&|r| r.escaped.to_string()), "", ""])
+        .row([
+            "escape time",
+            &sig(unstaged.time / HOUR, 5),
+            &st(&|r| sig(r.time / HOUR, 5)),
+            &format!("{} (eq 25)", opt(t_eq25.map(|t| t / HOUR), 5)),
+            "h",
+        ])
+        .row([
+            "Delta-V",
+            &sig(unstaged.delta_v, 5),
+            &st(&|r| sig(r.delta_v, 5)),
+            &format!("{} (eq 26)", opt(dv_eq26, 5)),
+            "m/s",
+        ])
+        .row(["final mass", &sig(unstaged.final_mass, 5), &st(&|r| sig(r.final_mass, 5)), "", "kg"])
+        .row([
+            "revolutions",
+            &sig(unstaged.revolutions, 4),
+            &st(&|r| sig(r.revolutions, 4)),
+            "",
+            "",
+        ])
+        .row(["stages fired", "1", &st(&|r| r.stages.len().to_string()), "", ""])
+        .row([
+            "firing-time ratio staged/unstaged",
+            "",
+            &opt(tau_num, 4),
+            &format!("{} (eq 29)", opt(tau_eq29, 4)),
+            "",
+        ])
+        .row([
+            "RHS evaluations",
+            &unstaged.stats.rhs_evaluations.to_string(),
+            &st(&|r| r.stats.rhs_evaluations.to_string()),
+            "",
+            "",
+        ]);
+    t.print();
+
+    let mut r = Table::new(
+        "Analytical reference (thesis A.12-A.15) with feed-forward thrust (4.43-4.44)",
+        &["quantity", "value", "unit"],
+    );
+    r.row(["reference escape time, C = 1 (eq 4.47)", &sig(reference.escape_time() / HOUR, 5), "h"]);
+    for (name, c) in [
+        ("C unstaged, physical mass flow |F|/c", &c_phys),
+        ("C unstaged, eq 4.48 as printed (F_r+F_theta)/c", &c_printed),
+        ("C staged (fuel-limited stages), physical", &c_staged),
+    ] {
+        if let Some(c) = c {
+            r.row([name, &sig(c.c, 4), ""]);
+            r.row(["  reference escape time at that C", &sig(c.escape_time / HOUR, 5), "h"]);
+        }
+    }
+    r.print();
+    if let Some(dir) = &ctx.out {
+        println!("plots and trajectory.csv written to {}", dir.display());
+    }
+    Ok(())
+}
+
+fn state_json(y: &PolarState) -> Value {
+    json!({
+        "r_m": y[0], "theta_rad": y[THETA], "v_r_m_s": y[VR], "v_theta_m_s": y[VTHETA], "mass_kg": y[4],
+    })
+}
+
+/// `--s-table`: paper Table 2 against propagation (constant acceleration, dimensionless units).
+fn s_table(args: &Args, ctx: &Context) -> Result<()> {
+    let tol = args.rtol.min(1e-11);
+    let mut rows = Vec::new();
+    for (gamma, s_ang, s_vel) in PAPER_TABLE_2 {
+        let a = s_factor(gamma, PointingLaw::Angular, tol)?;
+        let v = s_factor(gamma, PointingLaw::Velocity, tol)?;
+        rows.push((gamma, a, s_ang, v, s_vel));
+    }
+    if ctx.json {
+        return ctx.print_json(&json!({
+            "assumptions": {
+                "model": "constant propulsive acceleration, no mass loss, circular start, stop at specific energy = 0",
+                "units": "mu = r0 = 1",
+                "rtol": tol,
+                "equation": "S = (1 - a_p t_esc / v0) / gamma^(1/4) (paper eq 24)",
+            },
+            "rows": rows.iter().map(|(g, a, sa, v, sv)| json!({
+                "gamma": g,
+                "angular": {"s": a.s, "paper": sa, "revolutions": a.revolutions, "rhs_evaluations": a.stats.rhs_evaluations},
+                "velocity": {"s": v.s, "paper": sv, "revolutions": v.revolutions, "rhs_evaluations": v.stats.rhs_evaluations},
+            })).collect::<Vec<_>>(),
+        }));
+    }
+    let mut t = Table::new(
+        "Paper Table 2: escape-time scalar factor S (constant acceleration, eq 24)",
+        &["gamma", "angular", "paper", "diff", "velocity", "paper", "diff", "revolutions"],
+    );
+    for (g, a, sa, v, sv) in &rows {
+        t.row([
+            format!("{g:e}"),
+            format!("{:.5}", a.s),
+            format!("{sa:.4}"),
+            format!("{:+.5}", a.s - sa),
+            format!("{:.5}", v.s),
+            format!("{sv:.4}"),
+            format!("{:+.5}", v.s - sv),
+            sig(a.revolutions, 4),
+        ]);
+    }
+    t.print();
+    Ok(())
+}
+
+/// Trajectory CSV and PNG plots for `--out`: spiral with the Moon's orbit (thesis Fig 3-2), r(t)
+/// against the analytical reference (A.12), thrust components.
+fn write_outputs(
+    dir: &Path,
+    problem: &EscapeProblem,
+    staging: Option<Staging>,
+    reference: &ReferenceTrajectory,
+) -> Result<()> {
+    // Re-run with a step limit of 1/90 of the initial period so the plotted spiral is smooth.
+    let period = std::f64::consts::TAU * (problem.r0.powi(3) / problem.mu).sqrt();
+    let mut p = *problem;
+    p.staging = staging;
+    p.tolerances = p.tolerances.with_max_step(period / 90.0)?;
+    let mut samples: Vec<(f64, PolarState, u32)> = Vec::new();
+    let mut push = |t: f64, y: &PolarState, stage: u32| samples.push((t, *y, stage));
+    let y0 = dynamics::circular_state(p.mu, p.r0, p.m0);
+    push(0.0, &y0, 1);
+    propagate_escape_observed(&p, &mut push)?;
+
+    let mut csv = String::from(
+        "t_s,stage,r_m,theta_rad,v_r_m_s,v_theta_m_s,mass_kg,x_m,y_m,specific_energy_j_kg,f_r_n,f_theta_n,r_reference_m\n",
+    );
+    let mut xy = Vec::with_capacity(samples.len());
+    let mut rt = Vec::with_capacity(samples.len());
+    let mut rref = Vec::with_capacity(samples.len());
+    let mut fr = Vec::with_capacity(samples.len());
+    let mut ft = Vec::with_capacity(samples.len());
+    let t_ref_end = reference.escape_time();
+    for (t, y, stage) in &samples {
+        let (x, yy) = (y[0] * y[THETA].cos(), y[0] * y[THETA].sin());
+        let d = p.pointing.direction(y);
+        let f = [p.thrust * d[0], p.thrust * d[1]];
+        let r_ref = if *t <= t_ref_end { reference.state(*t)[0] } else { f64::NAN };
+        let _ = writeln!(
+            csv,
+            "{t},{stage},{},{},{},{},{},{x},{yy},{},{},{},{r_ref}",
+            y[0],
+            y[THETA],
+            y[VR],
+            y[VTHETA],
+            y[4],
+            dynamics::specific_energy(p.mu, y),
+            f[0],
+            f[1],
+        );
+        xy.push((x / 1e3, yy / 1e3));
+        rt.push((t / HOUR, y[0] / 1e3));
+        if r_ref.is_finite() {
+            rref.push((t / HOUR, r_ref / 1e3));
+        }
+        fr.push((t / HOUR, f[0] * 1e3));
+        ft.push((t / HOUR, f[1] * 1e3));
+    }
+    std::fs::write(dir.join("trajectory.csv"), csv).context("writing trajectory.csv")?;
+    let moon: Vec<(f64, f64)> = (0..=360)
+        .map(|i| {
+            let a = f64::from(i).to_radians();
+            (MOON_ORBIT_RADIUS / 1e3 * a.cos(), MOON_ORBIT_RADIUS / 1e3 * a.sin())
+        })
+        .collect();
+    let reach = xy.iter().map(|(x, y)| x.abs().max(y.abs())).fold(0.0, f64::max);
+    let extent = (MOON_ORBIT_RADIUS / 1e3).max(reach) * 1.05;
+    Chart::new("Escape spiral (thesis Fig 3-2)", "x (km)", "y (km)")
+        .line("spacecraft", &xy)
+        .dashed("Moon's orbit", &moon)
+        .x_range(-extent, extent)
+        .y_range(-extent, extent)
+        .save(&dir.join("escape_spiral.png"))?;
+    Chart::new("Orbit radius", "time (h)", "r (km)")
+        .line("propagated", &rt)
+        .dashed("analytical reference A.12 (a_p = F/m0)", &rref)
+        .save(&dir.join("escape_radius.png"))?;
+    Chart::new("Thrust components", "time (h)", "thrust (mN)")
+        .line("F_theta", &ft)
+        .line("F_r", &fr)
+        .save(&dir.join("escape_thrust.png"))?;
+    Ok(())
+}
