@@ -1,0 +1,727 @@
+//! `stagesim modes`: natural frequencies and mode shapes of the stage stack held by its fuse
+//! wires (thesis section 2.1.2, eq 2.3), the first-mode check vs stage count for 2 and 4
+//! mechanisms and every boundary condition (thesis Fig 2-5), and the random-vibration wire-load
+//! margin of safety (Miles' equation and all-mode superposition on a launch PSD).
+//!
+//! Inputs come from the scenario: wire material (Young's modulus and UTS from the thermal-fuse
+//! materials table), wire diameter and length, mechanisms per stage, stage masses (wet at launch,
+//! or dry with `--dry`), bus mass = spacecraft initial mass - wet stack, preload from the
+//! ejection springs, the first-mode requirement and Q. `--out DIR` writes
+//! `modes_fig_2_5.png`, `modes_shapes.png` and `modes_psd_response.png`.
+
+use crate::Context;
+use crate::plot::Chart;
+use crate::scenario::Scenario;
+use crate::table::{Table, sig};
+use anyhow::{Context as _, Result, bail};
+use serde_json::{Value, json};
+use std::path::Path;
+use thermal_fuse::Material;
+use vibration::margin::{RandomCheck, RandomSettings, random_vibration_check};
+use vibration::sweep::{Sweep, SweepConfig, first_mode_sweep};
+use vibration::{
+    BaseExcitation, Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring,
+};
+
+/// Boundary condition of the detailed mode table.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum BoundaryArg {
+    /// Stack on a rigid spacecraft (the thesis' worst case).
+    Fixed,
+    /// The stack alone, free-free.
+    Free,
+    /// The stack on a bus of finite mass, all free.
+    Bus,
+}
+
+/// Stack modes, first-mode check (thesis Fig 2-5) and random-vibration wire-load margin.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Fuse-wire mechanisms per stage interface (default: scenario).
+    #[arg(long, value_name = "N")]
+    mechanisms: Option<u32>,
+    /// Number of stages of the detailed analysis (default: scenario).
+    #[arg(long, value_name = "N")]
+    stages: Option<usize>,
+    /// Boundary condition of the mode table and mode-shape plot (the check covers all three).
+    #[arg(long, value_enum, default_value = "fixed")]
+    boundary: BoundaryArg,
+    /// Use dry stage masses instead of wet (launch) masses.
+    #[arg(long)]
+    dry: bool,
+    /// Bus mass for `--boundary bus`, kg (default: spacecraft initial mass - wet stack).
+    #[arg(long, value_name = "KG")]
+    bus_mass_kg: Option<f64>,
+    /// Largest stage count of the Fig 2-5 sweep.
+    #[arg(long, default_value_t = 10, value_name = "N")]
+    sweep_max: usize,
+    /// Ceramic-casing compression stiffness per mechanism, N/m (not in the sources; when given,
+    /// the tension+casing upper bound is reported beside the tension-only one).
+    #[arg(long, value_name = "N/M")]
+    casing_stiffness_n_per_m: Option<f64>,
+    /// First-mode requirement, Hz (default: scenario requirements.first_mode_hz).
+    #[arg(long, value_name = "HZ")]
+    requirement_hz: Option<f64>,
+    /// Modal quality factor Q = 1/(2 zeta) (default: scenario requirements.q_factor).
+    #[arg(long, value_name = "Q")]
+    q: Option<f64>,
+    /// Launch PSD as a table: one `frequency_Hz  PSD_g2_per_Hz` pair per line (whitespace or
+    /// comma separated, `#` comments). Default: the GEVS qualification profile (14.1 Grms).
+    #[arg(long, value_name = "FILE")]
+    psd: Option<std::path::PathBuf>,
+    /// Peak-to-RMS multiple of the wire load.
+    #[arg(long, default_value_t = 3.0, value_name = "SIGMA")]
+    sigma: f64,
+    /// Factor of safety on the peak wire load in the margin (as `stagesim fuse`).
+    #[arg(long, default_value_t = 1.25)]
+    factor_of_safety: f64,
+}
+
+/// Everything the analysis takes from the scenario and the flags, in SI units.
+struct Inputs {
+    material: Material,
+    wire: WireSpring,
+    interface: Interface,
+    stages: usize,
+    stage_mass_kg: f64,
+    wet_stage_mass_kg: f64,
+    bus_mass_kg: f64,
+    boundary: Boundary,
+    requirement_hz: f64,
+    settings: RandomSettings,
+    psd: Psd,
+    psd_source: String,
+}
+
+fn scenario_material(s: &Scenario) -> Result<Material> {
+    let id = serde_json::to_value(s.staging.wire_material)?;
+    let id = id.as_str().unwrap_or_default().to_string();
+    id.parse::<Material>().with_context(|| format!("scenario staging.wire_material = {id}"))
+}
+
+/// Reads a two-column PSD table (Hz, g^2/Hz).
+fn read_psd(path: &Path) -> Result<Psd> {
+    let text = std::fs::read_to_string(path)
+        .with_context(|| format!("reading the PSD file {}", path.display()))?;
+    let mut points = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let cols: Vec<&str> =
+            line.split(|c: char| c == ',' || c.is_whitespace()).filter(|c| !c.is_empty()).collect();
+        if cols.len() != 2 {
+            bail!(
+                "PSD file {} line {}: expected two numbers (Hz, g^2/Hz), found {:?}",
+                path.display(),
+                n + 1,
+                line
+            );
+        }
+        let parse = |c: &str| {
+            c.parse::<f64>().with_context(|| {
+                format!("PSD file {} line {}: {c:?} is not a number", path.display(), n + 1)
+            })
+        };
+        points.push((parse(cols[0])?, parse(cols[1])?));
+    }
+    Psd::new(&points).with_context(|| format!("PSD file {}", path.display()))
+}
+
+fn inputs_from(args: &Args, s: &Scenario) -> Result<Inputs> {
+    let material = scenario_material(s)?;
+    let props = material.props();
+    let st = &s.staging;
+    let mut wire = WireSpring {
+        youngs_modulus_pa: props.youngs_modulus_pa,
+        diameter_m: st.wire_diameter_mm * 1e-3,
+        length_m: st.wire_length_mm * 1e-3,
+        holding_strength_n: 0.0,
+    };
+    wire.holding_strength_n = props.uts_pa * wire.area_m2();
+    let sp = &s.springs;
+    let preload_n =
+        f64::from(sp.per_interface) * sp.stiffness_n_per_m * sp.preload_compression_mm * 1e-3;
+    let interface = Interface {
+        wire,
+        mechanisms: args.mechanisms.unwrap_or(st.mechanisms_per_stage),
+        casing_stiffness_per_mechanism_n_per_m: args.casing_stiffness_n_per_m,
+        preload_n,
+    };
+    interface.validate().context("stage interface")?;
+    let stages = args.stages.unwrap_or(s.stages.count as usize);
+    let wet = s.stages.dry_mass_kg + s.fuel_mass_kg();
+    let stage_mass_kg = if args.dry { s.stages.dry_mass_kg } else { wet };
+    let bus_mass_kg = match args.bus_mass_kg {
+        Some(m) => m,
+        None => s.spacecraft.initial_mass_kg - s.stack_mass_kg(),
+    };
+    if !(bus_mass_kg.is_finite() && bus_mass_kg > 0.0) {
+        bail!(
+            "bus mass = {bus_mass_kg} kg (spacecraft initial mass - wet stack) must be > 0: \
+             give --bus-mass-kg"
+        );
+    }
+    let boundary = match args.boundary {
+        BoundaryArg::Fixed => Boundary::FixedBase,
+        BoundaryArg::Free => Boundary::FreeFree,
+        BoundaryArg::Bus => Boundary::BusAtEnd { bus_mass_kg },
+    };
+    let settings = RandomSettings {
+        quality_factor: args.q.unwrap_or(s.requirements.q_factor),
+        sigma_multiple: args.sigma,
+        factor_of_safety: args.factor_of_safety,
+    };
+    let (psd, psd_source) = match &args.psd {
+        Some(p) => (read_psd(p)?, p.display().to_string()),
+        None => (Psd::gevs_qualification(), "GEVS qualification (default)".to_string()),
+    };
+    Ok(Inputs {
+        material,
+        wire,
+        interface,
+        stages,
+        stage_mass_kg,
+        wet_stage_mass_kg: wet,
+        bus_mass_kg,
+        boundary,
+        requirement_hz: args.requirement_hz.unwrap_or(s.requirements.first_mode_hz),
+        settings,
+        psd,
+        psd_source,
+    })
+}
+
+/// The three boundary conditions, in report order.
+fn boundaries(bus_mass_kg: f64) -> [Boundary; 3] {
+    [Boundary::FixedBase, Boundary::FreeFree, Boundary::BusAtEnd { bus_mass_kg }]
+}
+
+fn opt_hz(f: Option<f64>) -> String {
+    f.map_or("-".to_string(), |f| sig(f, 4))
+}
+
+fn boundary_text(b: Boundary) -> &'static str {
+    match b {
+        Boundary::FixedBase => "fixed base (rigid spacecraft)",
+        Boundary::FreeFree => "free-free (stack alone)",
+        Boundary::BusAtEnd { .. } => "bus at the end (free)",
+    }
+}
+
+/// Runs `stagesim modes`.
+pub fn run(args: &Args, ctx: &Context) -> Result<()> {
+    let inp = inputs_from(args, &ctx.scenario)?;
+    let chain = Chain::with_interface(
+        vec![inp.stage_mass_kg; inp.stages],
+        &inp.interface,
+        StiffnessBound::TensionOnly,
+        inp.boundary,
+    )
+    .context("stack model")?;
+    let modes = chain.modes().context("eigen-solve")?;
+    let casing_modes = match inp.interface.casing_stiffness_per_mechanism_n_per_m {
+        Some(_) => Some(
+            Chain::with_interface(
+                vec![inp.stage_mass_kg; inp.stages],
+                &inp.interface,
+                StiffnessBound::WithCasing,
+                inp.boundary,
+            )?
+            .modes()?,
+        ),
+        None => None,
+    };
+    // First-mode check at the chosen stage count, every boundary condition.
+    let mut checks = Vec::new();
+    for b in boundaries(inp.bus_mass_kg) {
+        let first = |bound| -> Result<Option<f64>> {
+            Ok(Chain::with_interface(
+                vec![inp.stage_mass_kg; inp.stages],
+                &inp.interface,
+                bound,
+                b,
+            )?
+            .modes()?
+            .first_elastic_hz())
+        };
+        let lo = first(StiffnessBound::TensionOnly)?;
+        let hi = match inp.interface.casing_stiffness_per_mechanism_n_per_m {
+            Some(_) => first(StiffnessBound::WithCasing)?,
+            None => None,
+        };
+        checks.push((b, lo, hi));
+    }
+    let sweep = first_mode_sweep(&SweepConfig {
+        stage_mass_kg: inp.stage_mass_kg,
+        wire: inp.wire,
+        casing_stiffness_per_mechanism_n_per_m: inp
+            .interface
+            .casing_stiffness_per_mechanism_n_per_m,
+        bus_mass_kg: inp.bus_mass_kg,
+        max_stages: args.sweep_max,
+        mechanisms: vec![2, 4],
+        requirement_hz: inp.requirement_hz,
+    })
+    .context("Fig 2-5 sweep")?;
+    let random = random_vibration_check(
+        &vec![inp.stage_mass_kg; inp.stages],
+        &inp.interface,
+        &inp.psd,
+        inp.settings,
+    )
+    .context("random-vibration check")?;
+
+    if let Some(dir) = ctx.out_dir()? {
+        plot_sweep(&sweep, inp.requirement_hz, &dir.join("modes_fig_2_5.png"))?;
+        plot_shapes(&chain, &modes, &dir.join("modes_shapes.png"))?;
+        plot_psd_response(&inp, &random, &dir.join("modes_psd_response.png"))?;
+    }
+    if ctx.json {
+        return ctx.print_json(&to_json(
+            &inp,
+            &modes,
+            casing_modes.as_ref(),
+            &checks,
+            &sweep,
+            &random,
+        ));
+    }
+    print_tables(&inp, &modes, casing_modes.as_ref(), &checks, &sweep, &random);
+    if let Some(dir) = &ctx.out {
+        println!(
+            "plots: {}/modes_fig_2_5.png, modes_shapes.png, modes_psd_response.png",
+            dir.display()
+        );
+    }
+    Ok(())
+}
+
+fn print_tables(
+    inp: &Inputs,
+    modes: &Modes,
+    casing: Option<&Modes>,
+    checks: &[(Boundary, Option<f64>, Option<f64>)],
+    sweep: &Sweep,
+    random: &RandomCheck,
+) {
+    let mut t = Table::new("Stack model (thesis section 2.1.2, eq 2.3)", &["input", "value"]);
+    t.row([
+        "wire".to_string(),
+        format!(
+            "{} d {} mm x L {} mm, E {} GPa, holds {} N",
+            inp.material.props().name,
+            sig(inp.wire.diameter_m * 1e3, 3),
+            sig(inp.wire.length_m * 1e3, 3),
+            sig(inp.wire.youngs_modulus_pa * 1e-9, 3),
+            sig(inp.wire.holding_strength_n, 3)
+        ),
+    ]);
+    t.row(["k per wire A E / L (N/m)".to_string(), sig(inp.wire.stiffness_n_per_m(), 4)]);
+    t.row(["mechanisms per stage".to_string(), inp.interface.mechanisms.to_string()]);
+    t.row([
+        "interface k = N A E / L (N/m)".to_string(),
+        sig(inp.interface.tension_stiffness_n_per_m(), 4),
+    ]);
+    if let Some(kc) = inp.interface.casing_stiffness_per_mechanism_n_per_m {
+        t.row(["casing k per mechanism (N/m)".to_string(), sig(kc, 4)]);
+    }
+    t.row([
+        format!(
+            "stage mass, {} (kg)",
+            if inp.stage_mass_kg < inp.wet_stage_mass_kg { "dry" } else { "wet" }
+        ),
+        sig(inp.stage_mass_kg, 4),
+    ]);
+    t.row(["stages".to_string(), inp.stages.to_string()]);
+    t.row(["bus mass (kg)".to_string(), sig(inp.bus_mass_kg, 4)]);
+    t.row(["wire preload per interface (N)".to_string(), sig(inp.interface.preload_n, 3)]);
+    t.print();
+
+    let title =
+        format!("Natural frequencies, {} stages, {}", inp.stages, boundary_text(inp.boundary));
+    let mut header = vec!["mode", "f tension-only (Hz)"];
+    if casing.is_some() {
+        header.push("f tension+casing (Hz)");
+    }
+    header.push("effective mass (%)");
+    let mut t = Table::new(title, &header);
+    for j in 0..modes.len() {
+        let mut row = vec![
+            (j + 1).to_string(),
+            if j < modes.rigid_body_modes {
+                "0 (rigid)".to_string()
+            } else {
+                sig(modes.frequencies_hz[j], 5)
+            },
+        ];
+        if let Some(c) = casing {
+            row.push(if j < c.rigid_body_modes {
+                "0 (rigid)".to_string()
+            } else {
+                sig(c.frequencies_hz[j], 5)
+            });
+        }
+        row.push(sig(100.0 * modes.effective_mass_fraction[j], 4));
+        t.row(row);
+    }
+    let mut sum_row = vec!["sum".to_string(), String::new()];
+    if casing.is_some() {
+        sum_row.push(String::new());
+    }
+    sum_row.push(sig(100.0 * modes.effective_mass_fraction_sum(), 6));
+    t.row(sum_row);
+    t.print();
+
+    let mut t = Table::new(
+        format!(
+            "First-mode check, {} stages, {} mechanisms, requirement >= {} Hz",
+            inp.stages,
+            inp.interface.mechanisms,
+            sig(inp.requirement_hz, 4)
+        ),
+        &["boundary", "f1 tension-only (Hz)", "check", "f1 tension+casing (Hz)", "check"],
+    );
+    for &(b, lo, hi) in checks {
+        let v = vibration::Verdict::judge(lo, inp.requirement_hz);
+        let vh = hi.map(|h| vibration::Verdict::judge(Some(h), inp.requirement_hz).label());
+        t.row([
+            boundary_text(b).to_string(),
+            opt_hz(lo),
+            v.label().to_string(),
+            opt_hz(hi),
+            vh.unwrap_or("-").to_string(),
+        ]);
+    }
+    t.print();
+
+    let mut header = vec!["stages".to_string()];
+    let series = sweep.series();
+    for s in &series {
+        header.push(format!("{} mech {}", s.mechanisms, s.boundary.label()));
+    }
+    let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
+    let max_n = sweep.cases.iter().map(|c| c.stages).max().unwrap_or(0);
+    let mut t = Table::new(
+        format!(
+            "Thesis Fig 2-5: first mode (Hz, tension-only) vs stages; * = below {} Hz",
+            sig(sweep.requirement_hz, 4)
+        ),
+        &hdr,
+    );
+    for n in 1..=max_n {
+        let mut row = vec![n.to_string()];
+        for s in &series {
+            let c = sweep.case(n, s.mechanisms, s.boundary.label());
+            row.push(c.map_or("-".to_string(), |c| match c.first_mode_hz {
+                None => "n/a".to_string(),
+                Some(f) => format!("{}{}", sig(f, 4), if c.verdict.passes() { "" } else { "*" }),
+            }));
+        }
+        t.row(row);
+    }
+    t.print();
+    let mut t = Table::new(
+        "Thesis claim \"first mode always > 100 Hz\" per case",
+        &["mechanisms", "boundary", "min f1 (Hz)", "at stages", "first failing", "verdict"],
+    );
+    for s in &series {
+        t.row([
+            s.mechanisms.to_string(),
+            boundary_text(s.boundary).to_string(),
+            opt_hz(s.min_first_mode_hz),
+            s.stages_at_min.map_or("-".into(), |n| n.to_string()),
+            s.first_failing_stages.map_or("-".into(), |n| n.to_string()),
+            if s.all_pass { "PASS" } else { "FAIL" }.to_string(),
+        ]);
+    }
+    t.print();
+
+    let mut t = Table::new(
+        format!(
+            "Random vibration, fixed base, {} ({} Grms), Q {}, {} sigma",
+            inp.psd_source,
+            sig(random.input_grms, 3),
+            sig(random.settings.quality_factor, 3),
+            sig(random.settings.sigma_multiple, 2)
+        ),
+        &["quantity", "value"],
+    );
+    t.row(["first mode (Hz)".to_string(), sig(random.first_mode_hz, 4)]);
+    t.row(["PSD at first mode (g^2/Hz)".to_string(), sig(random.psd_at_first_mode_g2_per_hz, 3)]);
+    t.row(["Miles response (g rms)".to_string(), sig(random.miles_grms, 4)]);
+    t.row([
+        format!("Miles peak, {} sigma (g)", sig(random.settings.sigma_multiple, 2)),
+        sig(random.miles_peak_g, 4),
+    ]);
+    t.row([
+        "outer stage, all modes (g rms)".to_string(),
+        sig(*random.modal.stage_acceleration_grms.last().unwrap_or(&f64::NAN), 4),
+    ]);
+    t.print();
+    let mut t = Table::new(
+        format!(
+            "Wire load vs holding strength (factor of safety {}); interface i holds stage i and all outboard",
+            sig(random.settings.factor_of_safety, 3)
+        ),
+        &[
+            "interface",
+            "mass held (kg)",
+            "Miles load (N)",
+            "modal load (N)",
+            "preload (N)",
+            "peak/wire (N)",
+            "strength/wire (N)",
+            "MS",
+        ],
+    );
+    for m in &random.interfaces {
+        t.row([
+            format!("{}", m.stage + 1),
+            sig(m.supported_mass_kg, 4),
+            sig(m.miles_load_n, 4),
+            sig(m.modal_load_n, 4),
+            sig(m.preload_n, 3),
+            sig(m.peak_tension_per_wire_n, 4),
+            sig(inp.wire.holding_strength_n, 3),
+            sig(m.margin_of_safety, 3),
+        ]);
+    }
+    t.print();
+    println!(
+        "minimum margin of safety {} at interface {} (bus side = 1): {}",
+        sig(random.min_margin_of_safety, 3),
+        random.governing_stage + 1,
+        if random.min_margin_of_safety >= 0.0 {
+            "the wires hold"
+        } else {
+            "the wires alone do NOT hold the random-vibration load"
+        }
+    );
+    if inp.boundary != Boundary::FixedBase {
+        println!(
+            "note: the random-vibration check always uses the fixed base (base excitation needs a \
+             shaking spacecraft); --boundary only selects the mode table."
+        );
+    }
+}
+
+fn modes_json(m: &Modes) -> Value {
+    json!({
+        "boundary": m.boundary.label(),
+        "rigid_body_modes": m.rigid_body_modes,
+        "frequencies_hz": m.frequencies_hz,
+        "eigenvalues_rad2_per_s2": m.eigenvalues_rad2_per_s2,
+        "effective_mass_kg": m.effective_mass_kg,
+        "effective_mass_fraction": m.effective_mass_fraction,
+        "effective_mass_fraction_sum": m.effective_mass_fraction_sum(),
+        "participation_kg_sqrt": m.participation_kg_sqrt,
+        "mode_shapes_kg_minus_half": (0..m.len()).map(|j| m.shape(j)).collect::<Vec<_>>(),
+    })
+}
+
+fn to_json(
+    inp: &Inputs,
+    modes: &Modes,
+    casing: Option<&Modes>,
+    checks: &[(Boundary, Option<f64>, Option<f64>)],
+    sweep: &Sweep,
+    random: &RandomCheck,
+) -> Value {
+    json!({
+        "assumptions": {
+            "model": "lumped spring-mass chain, one mass per stage, interface k = N A E / L (thesis eq 2.3); wires carry tension and compression (tension-only bound); casing in parallel = upper bound",
+            "material": inp.material.props().name,
+            "youngs_modulus_pa": inp.wire.youngs_modulus_pa,
+            "wire_diameter_m": inp.wire.diameter_m,
+            "wire_length_m": inp.wire.length_m,
+            "wire_area_m2": inp.wire.area_m2(),
+            "wire_stiffness_n_per_m": inp.wire.stiffness_n_per_m(),
+            "wire_holding_strength_n": inp.wire.holding_strength_n,
+            "mechanisms_per_stage": inp.interface.mechanisms,
+            "interface_stiffness_n_per_m": inp.interface.tension_stiffness_n_per_m(),
+            "casing_stiffness_per_mechanism_n_per_m": inp.interface.casing_stiffness_per_mechanism_n_per_m,
+            "stage_mass_kg": inp.stage_mass_kg,
+            "stage_mass_basis": if inp.stage_mass_kg < inp.wet_stage_mass_kg { "dry" } else { "wet" },
+            "stages": inp.stages,
+            "bus_mass_kg": inp.bus_mass_kg,
+            "preload_per_interface_n": inp.interface.preload_n,
+            "requirement_hz": inp.requirement_hz,
+            "psd": inp.psd_source,
+            "psd_points_hz_g2_per_hz": inp.psd.points(),
+            "quality_factor": random.settings.quality_factor,
+            "sigma_multiple": random.settings.sigma_multiple,
+            "factor_of_safety": random.settings.factor_of_safety,
+            "random_vibration_boundary": "fixed",
+        },
+        "modes": modes_json(modes),
+        "modes_with_casing": casing.map(modes_json),
+        "first_mode_check": checks.iter().map(|&(b, lo, hi)| json!({
+            "boundary": b.label(),
+            "first_mode_hz": lo,
+            "verdict": vibration::Verdict::judge(lo, inp.requirement_hz).label(),
+            "first_mode_with_casing_hz": hi,
+            "verdict_with_casing": hi.map(|h| vibration::Verdict::judge(Some(h), inp.requirement_hz).label()),
+        })).collect::<Vec<_>>(),
+        "fig_2_5_sweep": {
+            "requirement_hz": sweep.requirement_hz,
+            "cases": sweep.cases.iter().map(|c| json!({
+                "stages": c.stages,
+                "mechanisms": c.mechanisms,
+                "boundary": c.boundary.label(),
+                "first_mode_hz": c.first_mode_hz,
+                "first_mode_with_casing_hz": c.first_mode_with_casing_hz,
+                "verdict": c.verdict.label(),
+                "verdict_with_casing": c.verdict_with_casing.map(|v| v.label()),
+            })).collect::<Vec<_>>(),
+            "series": sweep.series().iter().map(|s| json!({
+                "mechanisms": s.mechanisms,
+                "boundary": s.boundary.label(),
+                "min_first_mode_hz": s.min_first_mode_hz,
+                "stages_at_min": s.stages_at_min,
+                "first_failing_stages": s.first_failing_stages,
+                "all_pass": s.all_pass,
+            })).collect::<Vec<_>>(),
+        },
+        "random_vibration": {
+            "input_grms": random.input_grms,
+            "frequencies_hz": random.frequencies_hz,
+            "first_mode_hz": random.first_mode_hz,
+            "psd_at_first_mode_g2_per_hz": random.psd_at_first_mode_g2_per_hz,
+            "miles_grms": random.miles_grms,
+            "miles_peak_g": random.miles_peak_g,
+            "stage_acceleration_grms_all_modes": random.modal.stage_acceleration_grms,
+            "interface_force_rms_n_all_modes": random.modal.interface_force_rms_n,
+            "interfaces": random.interfaces.iter().map(|m| json!({
+                "interface": m.stage + 1,
+                "supported_mass_kg": m.supported_mass_kg,
+                "miles_load_n": m.miles_load_n,
+                "modal_load_n": m.modal_load_n,
+                "preload_n": m.preload_n,
+                "peak_tension_n": m.peak_tension_n,
+                "peak_tension_per_wire_n": m.peak_tension_per_wire_n,
+                "holding_strength_n": m.holding_strength_n,
+                "margin_of_safety_miles": m.margin_of_safety_miles,
+                "margin_of_safety_modal": m.margin_of_safety_modal,
+                "margin_of_safety": m.margin_of_safety,
+            })).collect::<Vec<_>>(),
+            "min_margin_of_safety": random.min_margin_of_safety,
+            "governing_interface": random.governing_stage + 1,
+        },
+    })
+}
+
+fn plot_sweep(sweep: &Sweep, requirement_hz: f64, path: &Path) -> Result<()> {
+    let mut chart = Chart::new(
+        "First mode vs number of stages (thesis Fig 2-5)",
+        "number of stages",
+        "first mode (Hz)",
+    );
+    for s in sweep.series() {
+        let pts: Vec<(f64, f64)> = sweep
+            .cases
+            .iter()
+            .filter(|c| c.mechanisms == s.mechanisms && c.boundary == s.boundary)
+            .filter_map(|c| c.first_mode_hz.map(|f| (c.stages as f64, f)))
+            .collect();
+        chart = chart.line(format!("{} mech, {}", s.mechanisms, boundary_text(s.boundary)), &pts);
+        let hi: Vec<(f64, f64)> = sweep
+            .cases
+            .iter()
+            .filter(|c| c.mechanisms == s.mechanisms && c.boundary == s.boundary)
+            .filter_map(|c| c.first_mode_with_casing_hz.map(|f| (c.stages as f64, f)))
+            .collect();
+        if !hi.is_empty() {
+            chart = chart
+                .dashed(format!("{} mech, {}, +casing", s.mechanisms, s.boundary.label()), &hi);
+        }
+    }
+    chart.hline(requirement_hz, format!("requirement {} Hz", sig(requirement_hz, 4))).save(path)
+}
+
+fn plot_shapes(chain: &Chain, modes: &Modes, path: &Path) -> Result<()> {
+    let fixed = chain.boundary() == Boundary::FixedBase;
+    let mut chart = Chart::new(
+        format!("Mode shapes, {} stages, {}", chain.stages(), boundary_text(chain.boundary())),
+        if matches!(chain.boundary(), Boundary::BusAtEnd { .. }) {
+            "position in stack (0 = bus, i = stage i)"
+        } else {
+            "position in stack (0 = base, i = stage i)"
+        },
+        "axial displacement (normalised to max 1)",
+    );
+    let first_pos = if matches!(chain.boundary(), Boundary::FreeFree) { 1.0 } else { 0.0 };
+    for j in modes.rigid_body_modes..modes.len().min(modes.rigid_body_modes + 4) {
+        let shape = modes.shape(j);
+        let max = shape.iter().fold(0.0_f64, |a, v| a.max(v.abs()));
+        let mut pts = Vec::new();
+        if fixed {
+            pts.push((0.0, 0.0));
+        }
+        for (i, v) in shape.iter().enumerate() {
+            pts.push((first_pos + i as f64 + if fixed { 1.0 } else { 0.0 }, v / max));
+        }
+        chart =
+            chart.line(format!("mode {} ({} Hz)", j + 1, sig(modes.frequencies_hz[j], 4)), &pts);
+    }
+    chart.save(path)
+}
+
+fn plot_psd_response(inp: &Inputs, random: &RandomCheck, path: &Path) -> Result<()> {
+    let chain = Chain::with_interface(
+        vec![inp.stage_mass_kg; inp.stages],
+        &inp.interface,
+        StiffnessBound::TensionOnly,
+        Boundary::FixedBase,
+    )?;
+    let modes = chain.modes()?;
+    let base = BaseExcitation::new(&chain, &modes, inp.settings.quality_factor)?;
+    let (lo, hi) = inp.psd.band_hz();
+    let n = 1500;
+    let mut freqs: Vec<f64> = (0..=n).map(|i| lo * (hi / lo).powf(i as f64 / n as f64)).collect();
+    freqs.extend(random.frequencies_hz.iter().copied().filter(|f| *f > lo && *f < hi));
+    freqs.sort_by(f64::total_cmp);
+    let input: Vec<(f64, f64)> = freqs.iter().map(|&f| (f, inp.psd.at(f))).collect();
+    let mut outer = Vec::new();
+    let mut inner = Vec::new();
+    for &f in &freqs {
+        let g = base.acceleration_gain2(f);
+        let s = inp.psd.at(f);
+        inner.push((f, g[0] * s));
+        outer.push((f, g[g.len() - 1] * s));
+    }
+    // Show three decades below the input's lowest level; deep anti-resonances are clipped.
+    let fold = |pts: &[(f64, f64)], init: f64, pick: fn(f64, f64) -> f64| {
+        pts.iter().map(|p| p.1).filter(|v| *v > 0.0).fold(init, pick)
+    };
+    let y_lo = 1e-3 * fold(&input, f64::INFINITY, f64::min);
+    let y_hi = 2.0 * fold(&outer, fold(&input, 0.0, f64::max), f64::max);
+    Chart::new(
+        format!(
+            "Input PSD ({} Grms) and stage response, fixed base, Q {}",
+            sig(random.input_grms, 3),
+            sig(inp.settings.quality_factor, 3)
+        ),
+        "frequency (Hz)",
+        "acceleration PSD (g^2/Hz)",
+    )
+    .line(format!("input: {}", inp.psd_source), &input)
+    .line(
+        format!(
+            "outer stage {} ({} g rms)",
+            inp.stages,
+            sig(*random.modal.stage_acceleration_grms.last().unwrap_or(&f64::NAN), 3)
+        ),
+        &outer,
+    )
+    .dashed(
+        format!("stage 1 on the bus ({} g rms)", sig(random.modal.stage_acceleration_grms[0], 3)),
+        &inner,
+    )
+    .vline(random.first_mode_hz, format!("first mode {} Hz", sig(random.first_mode_hz, 4)))
+    .y_range(y_lo, y_hi)
+    .log_x()
+    .log_y()
+    .save(path)
+}
