@@ -1,0 +1,117 @@
+//! `stagesim report` end to end: the default and target scenarios produce a complete review, and a
+//! deliberately bad design (12 stages on 2 mechanisms, a 2 Ohm ESR) fails the checks it should.
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn report(scenario: Option<&Path>, name: &str) -> (Value, PathBuf) {
+    let dir = std::env::temp_dir().join(format!("stagesim-report-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    let mut cmd = Command::new(env!("CARGO_BIN_EXE_stagesim"));
+    if let Some(s) = scenario {
+        cmd.arg("--scenario").arg(s);
+    }
+    let out =
+        cmd.arg("--out").arg(&dir).args(["report", "--quick"]).output().expect("stagesim runs");
+    assert!(
+        out.status.success(),
+        "stagesim report failed: {}\n{}",
+        out.status,
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let json: Value = serde_json::from_slice(
+        &std::fs::read(dir.join("report.json")).expect("report.json written"),
+    )
+    .expect("report.json is JSON");
+    (json, dir)
+}
+
+fn verdict_of<'a>(json: &'a Value, name_starts: &str) -> Vec<&'a str> {
+    json["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["name"].as_str().unwrap().starts_with(name_starts))
+        .map(|c| c["verdict"].as_str().unwrap())
+        .collect()
+}
+
+fn assert_complete(json: &Value, dir: &Path) {
+    let checks = json["checks"].as_array().expect("checks");
+    assert!(checks.len() >= 10, "only {} checks", checks.len());
+    for c in checks {
+        let v = c["verdict"].as_str().unwrap();
+        assert!(["PASS", "WARN", "FAIL"].contains(&v), "verdict {v}");
+        assert!(
+            !c["value"].as_str().unwrap().starts_with("not evaluated"),
+            "check {} was not evaluated: {}",
+            c["name"],
+            c["value"]
+        );
+        assert!(!c["source"].as_str().unwrap().is_empty(), "check {} names no source", c["name"]);
+    }
+    for (key, s) in json["sections"].as_object().unwrap() {
+        assert!(s["error"].is_null(), "section {key} failed: {}", s["error"]);
+    }
+    let html = std::fs::read_to_string(dir.join("index.html")).expect("index.html");
+    assert!(
+        html.contains("Design checks") && html.contains("<img src="),
+        "index.html lacks checks or figures"
+    );
+    assert!(
+        !html.contains("http://") && !html.contains("https://"),
+        "index.html must not need the network"
+    );
+    for fig in json["sections"]
+        .as_object()
+        .unwrap()
+        .values()
+        .flat_map(|s| s["figures"].as_array().unwrap())
+    {
+        assert!(dir.join(fig.as_str().unwrap()).is_file(), "figure {fig} missing");
+    }
+}
+
+#[test]
+fn default_scenario_review() {
+    let (json, dir) = report(None, "default");
+    assert_complete(&json, &dir);
+    // Paper Table 1 baseline: 8 stages reach GEO escape (paper section VI, eq 27: 7.55 stages).
+    assert_eq!(verdict_of(&json, "Delta-V capability"), ["PASS"]);
+    // thesis Table 3.2: the 8-stage stack is 1.9U of a 3U spacecraft.
+    assert_eq!(verdict_of(&json, "Stack volume"), ["PASS"]);
+    // The vacuum-test capacitor fuses SS304 wires (thesis 2.4.1).
+    assert_eq!(verdict_of(&json, "Capacitor fuses"), ["PASS"]);
+    // VALIDATION.md: wet stages on a fixed base with 2 mechanisms fall below 100 Hz from 8 stages.
+    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["FAIL"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn target_scenario_review() {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/3u-target.toml");
+    let (json, dir) = report(Some(&path), "target");
+    assert_complete(&json, &dir);
+    assert_eq!(verdict_of(&json, "Delta-V capability"), ["PASS"]);
+    // Two stages are a short, stiff stack.
+    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["PASS"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn bad_design_fails_where_it_should() {
+    let text = include_str!("../../scenarios/3u-minimum.toml")
+        .replacen("count = 8 ", "count = 12 ", 1)
+        .replacen("esr_ohm = 0.2 ", "esr_ohm = 2.0 ", 1);
+    assert!(text.contains("count = 12 ") && text.contains("esr_ohm = 2.0 "));
+    let path = std::env::temp_dir().join(format!("stagesim-bad-{}.toml", std::process::id()));
+    std::fs::write(&path, text).unwrap();
+    let (json, dir) = report(Some(&path), "bad");
+    // VALIDATION.md: a 2 Ohm ESR does not fuse the wires.
+    assert_eq!(verdict_of(&json, "Capacitor fuses"), ["FAIL"]);
+    // 12 wet stages on 2 mechanisms, fixed base: well below 100 Hz.
+    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["FAIL"]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::remove_file(&path).unwrap();
+}
