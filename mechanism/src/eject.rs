@@ -1,0 +1,389 @@
+//! Spring ejection of one stage in MuJoCo: each fuse wire released at its own time (its `connect`
+//! equality deactivated), compression springs push, the stage separates from the remaining stack.
+//!
+//! Solver: Euler (semi-implicit) at the model's timestep (1e-4 s by default, see
+//! [`crate::mjcf::EJECTION_TIMESTEP_S`]), Newton constraint solver, tolerance 1e-12; zero gravity.
+//! Internal forces only, so the total linear momentum stays at its initial zero; the spring energy
+//! released becomes kinetic energy (the books are reported).
+
+use mujoco_rs::prelude::*;
+use mujoco_rs::wrappers::mj_model::MjtObjBase;
+use parry3d_f64::math::{Pose, Rotation, Vector};
+use parry3d_f64::shape::Cuboid;
+
+use crate::design::StackDesign;
+use crate::error::{MechanismError, check_positive, check_range};
+use crate::mjcf::{EJECTION_TIMESTEP_S, EjectionLayout, ejection_mjcf, read_ejection_layout};
+
+/// Clearance distances timed by [`EjectionResult::time_to_clear_s`], m.
+pub const CLEAR_DISTANCES_M: [f64; 2] = [0.1, 1.0];
+
+/// What to simulate.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EjectionSettings {
+    /// Release time of each wire, s, in the order of [`EjectionLayout::wires`] (`wire_k_a`, ...).
+    pub release_times_s: Vec<f64>,
+    /// Simulated span, s (from t = 0).
+    pub duration_s: f64,
+    /// Keep a trajectory sample every this many steps (0: none).
+    pub sample_every: usize,
+}
+
+/// One sample of the trajectory (bus frame at t = 0; z is the stack axis).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrajectorySample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Stage centre-of-mass position, m.
+    pub stage_com_m: [f64; 3],
+    /// Bus (remaining stack) centre-of-mass position, m.
+    pub bus_com_m: [f64; 3],
+    /// Stage tilt: angle between its z axis and the world z axis, rad.
+    pub stage_tilt_rad: f64,
+    /// parry3d distance between stage and lower-body boxes, m.
+    pub clearance_m: f64,
+}
+
+/// Result of one ejection.
+#[derive(Debug, Clone, PartialEq)]
+pub struct EjectionResult {
+    /// Timestep used, s.
+    pub timestep_s: f64,
+    /// First and last wire release, s.
+    pub release_window_s: [f64; 2],
+    /// Stage centre-of-mass velocity change, m/s (world axes).
+    pub stage_delta_v_m_s: [f64; 3],
+    /// Bus (remaining stack) centre-of-mass velocity change, m/s.
+    pub bus_delta_v_m_s: [f64; 3],
+    /// Relative separation velocity along the stack axis (stage minus bus, z), m/s.
+    pub separation_velocity_m_s: f64,
+    /// Magnitude of the relative centre-of-mass velocity, m/s.
+    pub relative_speed_m_s: f64,
+    /// Stage angular velocity at the end, deg/s, per stage body axis.
+    pub stage_tip_off_deg_s: [f64; 3],
+    /// Bus angular velocity at the end, deg/s, per bus body axis.
+    pub bus_tip_off_deg_s: [f64; 3],
+    /// Time at which the clearance first exceeds each of [`CLEAR_DISTANCES_M`], s (None: not in span).
+    pub time_to_clear_s: [Option<f64>; 2],
+    /// Minimum parry3d clearance from the first release to the end, m.
+    pub min_clearance_m: f64,
+    /// Minimum MuJoCo `mj_geomDistance` clearance over the same samples, m.
+    pub min_clearance_mujoco_m: f64,
+    /// Largest |parry3d - MuJoCo| distance over the run (both capped at 2 m), m.
+    pub clearance_disagreement_m: f64,
+    /// Whether stage and lower body touched after the first release.
+    pub recontact: bool,
+    /// Time at which the switch gap grew by more than the plunger travel, s.
+    pub switch_close_time_s: Option<f64>,
+    /// Time at which the last spring reached its free length, s.
+    pub springs_free_time_s: Option<f64>,
+    /// Spring energy stored at the first release, J (`sum k (L0 - L)^2 / 2` at the actual lengths).
+    pub spring_energy_j: f64,
+    /// Kinetic energy at the end, J (MuJoCo `mj_energyVel`).
+    pub kinetic_energy_j: f64,
+    /// Total energy drift after the last release, relative to the spring energy.
+    pub energy_error_rel: f64,
+    /// Largest |total linear momentum| over the run relative to the stage's final momentum.
+    pub momentum_error_rel: f64,
+    /// Stage mass, kg.
+    pub stage_mass_kg: f64,
+    /// Remaining stack mass (bus subtree), kg.
+    pub bus_mass_kg: f64,
+    /// Samples (empty unless requested).
+    pub trajectory: Vec<TrajectorySample>,
+}
+
+/// A loaded ejection model, ready to run.
+pub struct EjectionModel {
+    model: MjModel,
+    layout: EjectionLayout,
+    file: String,
+}
+
+impl std::fmt::Debug for EjectionModel {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("EjectionModel")
+            .field("file", &self.file)
+            .field("layout", &self.layout)
+            .finish()
+    }
+}
+
+fn load(xml: &str, file: &str) -> Result<MjModel, MechanismError> {
+    MjModel::from_xml_string(xml)
+        .map_err(|e| MechanismError::MujocoLoad { file: file.to_string(), message: e.to_string() })
+}
+
+/// Load `xml` in MuJoCo only to see that it compiles; MuJoCo's message names `file`.
+pub fn check_loads(xml: &str, file: &str) -> Result<(), MechanismError> {
+    load(xml, file).map(|_| ())
+}
+
+impl EjectionModel {
+    /// Generate the ejection model of `stage` (1-based) from `design` at `timestep_s` and load it.
+    pub fn from_design(
+        design: &StackDesign,
+        stage: usize,
+        timestep_s: f64,
+    ) -> Result<Self, MechanismError> {
+        let xml = ejection_mjcf(design, stage, timestep_s)?;
+        Self::from_mjcf(&xml, "<generated>")
+    }
+
+    /// The default-timestep model of `stage`.
+    pub fn from_design_default(design: &StackDesign, stage: usize) -> Result<Self, MechanismError> {
+        Self::from_design(design, stage, EJECTION_TIMESTEP_S)
+    }
+
+    /// Load an (edited) MJCF text; `file` names it in errors. Elements are found by name.
+    pub fn from_mjcf(xml: &str, file: &str) -> Result<Self, MechanismError> {
+        let layout = read_ejection_layout(xml, file)?;
+        let model = load(xml, file)?;
+        Ok(Self { model, layout, file: file.to_string() })
+    }
+
+    /// The elements found.
+    pub fn layout(&self) -> &EjectionLayout {
+        &self.layout
+    }
+
+    fn id(
+        &self,
+        kind: MjtObjBase,
+        what: &'static str,
+        name: &str,
+    ) -> Result<usize, MechanismError> {
+        self.model.name_to_id(kind, name).ok_or_else(|| MechanismError::MissingElement {
+            file: self.file.clone(),
+            kind: what,
+            name: name.to_string(),
+            why: "compiled model lookup",
+        })
+    }
+
+    /// Run the ejection with `settings`.
+    pub fn run(&self, settings: &EjectionSettings) -> Result<EjectionResult, MechanismError> {
+        let l = &self.layout;
+        if settings.release_times_s.len() != l.wires.len() {
+            return Err(MechanismError::Parameter {
+                name: "release_times_s (count)".into(),
+                value: settings.release_times_s.len() as f64,
+                expected: format!("one per wire: {}", l.wires.len()),
+            });
+        }
+        for (w, t) in l.wires.iter().zip(&settings.release_times_s) {
+            check_range(&format!("release_times_s[{w}]"), *t, 0.0, settings.duration_s)?;
+        }
+        check_positive("duration_s", settings.duration_s)?;
+        let m = &self.model;
+        let dt = m.opt().timestep;
+        let stage_name = format!("stage_{}", l.stage);
+        let sb = self.id(MjtObjBase::mjOBJ_BODY, "body", &stage_name)?;
+        let bb = self.id(MjtObjBase::mjOBJ_BODY, "body", "bus")?;
+        let sg = self.id(MjtObjBase::mjOBJ_GEOM, "geom", &format!("{stage_name}_geom"))?;
+        let lg = self.id(MjtObjBase::mjOBJ_GEOM, "geom", &format!("{}_geom", l.lower))?;
+        let sw_u = self.id(MjtObjBase::mjOBJ_SITE, "site", &format!("switch_{}_upper", l.stage))?;
+        let sw_l = self.id(MjtObjBase::mjOBJ_SITE, "site", &format!("switch_{}_lower", l.stage))?;
+        let eqs: Vec<usize> = l
+            .wires
+            .iter()
+            .map(|w| self.id(MjtObjBase::mjOBJ_EQUALITY, "equality", w))
+            .collect::<Result<_, _>>()?;
+        let tens: Vec<usize> = l
+            .springs
+            .iter()
+            .map(|w| self.id(MjtObjBase::mjOBJ_TENDON, "tendon", w))
+            .collect::<Result<_, _>>()?;
+        let lower_body = m.geom_bodyid()[lg] as usize;
+        let m_stage = m.body_subtreemass()[sb];
+        let m_bus = m.body_subtreemass()[bb];
+        let half_s = m.geom_size()[sg];
+        let half_l = m.geom_size()[lg];
+        let cub_s = Cuboid::new(Vector::new(half_s[0], half_s[1], half_s[2]));
+        let cub_l = Cuboid::new(Vector::new(half_l[0], half_l[1], half_l[2]));
+        let k: Vec<f64> = tens.iter().map(|&t| m.tendon_stiffness()[t]).collect();
+        let l0: Vec<f64> = tens.iter().map(|&t| m.tendon_lengthspring()[t][0]).collect();
+
+        let mut d = MjData::new(m);
+        d.forward();
+        let switch_gap0 = dist3(d.site_xpos()[sw_u], d.site_xpos()[sw_l]);
+        let mut order: Vec<usize> = (0..eqs.len()).collect();
+        order.sort_by(|a, b| settings.release_times_s[*a].total_cmp(&settings.release_times_s[*b]));
+        let t_first = settings.release_times_s[order[0]];
+        let t_last = settings.release_times_s[*order.last().unwrap_or(&0)];
+        let steps = (settings.duration_s / dt).round() as usize;
+
+        let spring_energy = |d: &MjData<&MjModel>| -> f64 {
+            tens.iter()
+                .enumerate()
+                .map(|(i, &t)| {
+                    let c = (l0[i] - d.ten_length()[t]).max(0.0);
+                    0.5 * k[i] * c * c
+                })
+                .sum()
+        };
+        let mut next = 0usize;
+        let mut released_any = false;
+        let mut e_spring = 0.0;
+        let mut v0_s = [0.0; 3];
+        let mut v0_b = [0.0; 3];
+        let mut min_clear = f64::INFINITY;
+        let mut min_clear_mj = f64::INFINITY;
+        let mut disagree: f64 = 0.0;
+        let mut clear_t: [Option<f64>; 2] = [None, None];
+        let mut recontact = false;
+        let mut switch_t = None;
+        let mut springs_free_t = None;
+        let mut e_total_after_last: Option<f64> = None;
+        let mut e_drift: f64 = 0.0;
+        let mut p_max: f64 = 0.0;
+        let mut traj = Vec::new();
+        for step in 0..=steps {
+            let t = d.time();
+            // Release every wire whose time has come (before this step's dynamics).
+            while next < order.len() && settings.release_times_s[order[next]] <= t + 0.5 * dt {
+                if !released_any {
+                    d.forward();
+                    d.subtree_vel();
+                    e_spring = spring_energy(&d);
+                    v0_s = d.subtree_linvel()[sb];
+                    v0_b = d.subtree_linvel()[bb];
+                    released_any = true;
+                }
+                d.eq_active_mut()[eqs[order[next]]] = false;
+                next += 1;
+            }
+            if released_any {
+                d.forward();
+                d.subtree_vel();
+                if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
+                    return Err(MechanismError::Diverged { time_s: t, engine: "MuJoCo" });
+                }
+                let ps = pose(d.geom_xpos()[sg], d.xquat()[sb]);
+                let pl = pose(d.geom_xpos()[lg], d.xquat()[lower_body]);
+                let c = parry3d_f64::query::distance(&ps, &cub_s, &pl, &cub_l)
+                    .map(|r| r.distance)
+                    .unwrap_or(f64::NAN);
+                let c_mj = d.geom_distance(sg, lg, 2.0, None);
+                min_clear = min_clear.min(c);
+                min_clear_mj = min_clear_mj.min(c_mj);
+                disagree = disagree.max((c.min(2.0) - c_mj.min(2.0)).abs());
+                for (j, dist) in CLEAR_DISTANCES_M.iter().enumerate() {
+                    if clear_t[j].is_none() && c >= *dist {
+                        clear_t[j] = Some(t);
+                    }
+                }
+                if d.contact().iter().any(|ct| {
+                    let (g1, g2) = (ct.geom[0] as usize, ct.geom[1] as usize);
+                    ct.dist <= 0.0 && ((g1 == sg && g2 == lg) || (g1 == lg && g2 == sg))
+                }) {
+                    recontact = true;
+                }
+                if switch_t.is_none()
+                    && dist3(d.site_xpos()[sw_u], d.site_xpos()[sw_l]) - switch_gap0
+                        > l.plunger_travel_m
+                {
+                    switch_t = Some(t);
+                }
+                if springs_free_t.is_none() && next == order.len() && spring_energy(&d) == 0.0 {
+                    springs_free_t = Some(t);
+                }
+                let lin = d.subtree_linvel();
+                let p: Vec<f64> =
+                    (0..3).map(|a| m_stage * lin[sb][a] + m_bus * lin[bb][a]).collect();
+                p_max = p_max.max(p.iter().map(|v| v * v).sum::<f64>().sqrt());
+                if next == order.len() {
+                    d.energy_vel();
+                    let e = d.energy()[1] + spring_energy(&d);
+                    match e_total_after_last {
+                        None => e_total_after_last = Some(e),
+                        Some(e0) => e_drift = e_drift.max((e - e0).abs()),
+                    }
+                }
+                if settings.sample_every > 0 && step % settings.sample_every == 0 {
+                    let zs = quat_z_axis(d.xquat()[sb]);
+                    traj.push(TrajectorySample {
+                        t_s: t,
+                        stage_com_m: d.xipos()[sb],
+                        bus_com_m: d.subtree_com()[bb],
+                        stage_tilt_rad: zs[2].clamp(-1.0, 1.0).acos(),
+                        clearance_m: c,
+                    });
+                }
+            }
+            if step < steps {
+                d.step();
+            }
+        }
+        if !released_any {
+            return Err(MechanismError::Parameter {
+                name: "release_times_s".into(),
+                value: t_first,
+                expected: "at least one release within the simulated span".into(),
+            });
+        }
+        d.forward();
+        d.subtree_vel();
+        d.energy_vel();
+        let vs = d.subtree_linvel()[sb];
+        let vb = d.subtree_linvel()[bb];
+        let rel: Vec<f64> = (0..3).map(|a| vs[a] - vb[a]).collect();
+        let w_s = body_omega(&d, sb);
+        let w_b = body_omega(&d, bb);
+        let p_stage = m_stage * (vs.iter().map(|v| v * v).sum::<f64>()).sqrt();
+        Ok(EjectionResult {
+            timestep_s: dt,
+            release_window_s: [t_first, t_last],
+            stage_delta_v_m_s: [vs[0] - v0_s[0], vs[1] - v0_s[1], vs[2] - v0_s[2]],
+            bus_delta_v_m_s: [vb[0] - v0_b[0], vb[1] - v0_b[1], vb[2] - v0_b[2]],
+            separation_velocity_m_s: rel[2],
+            relative_speed_m_s: rel.iter().map(|v| v * v).sum::<f64>().sqrt(),
+            stage_tip_off_deg_s: w_s.map(f64::to_degrees),
+            bus_tip_off_deg_s: w_b.map(f64::to_degrees),
+            time_to_clear_s: clear_t,
+            min_clearance_m: min_clear,
+            min_clearance_mujoco_m: min_clear_mj,
+            clearance_disagreement_m: disagree,
+            recontact,
+            switch_close_time_s: switch_t,
+            springs_free_time_s: springs_free_t,
+            spring_energy_j: e_spring,
+            kinetic_energy_j: d.energy()[1],
+            energy_error_rel: if e_spring > 0.0 { e_drift / e_spring } else { 0.0 },
+            momentum_error_rel: if p_stage > 0.0 { p_max / p_stage } else { p_max },
+            stage_mass_kg: m_stage,
+            bus_mass_kg: m_bus,
+            trajectory: traj,
+        })
+    }
+}
+
+/// Angular velocity of a free body in its own axes, rad/s (free-joint `qvel[3..6]`).
+fn body_omega(d: &MjData<&MjModel>, body: usize) -> [f64; 3] {
+    let m = d.model();
+    let jnt = m.body_jntadr()[body];
+    if jnt < 0 {
+        return [0.0; 3];
+    }
+    let dof = m.jnt_dofadr()[jnt as usize] as usize;
+    let q = d.qvel();
+    [q[dof + 3], q[dof + 4], q[dof + 5]]
+}
+
+fn dist3(a: [f64; 3], b: [f64; 3]) -> f64 {
+    ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2) + (a[2] - b[2]).powi(2)).sqrt()
+}
+
+/// parry pose of a box geom from its MuJoCo position and its body's quaternion `[w, x, y, z]`.
+fn pose(p: [f64; 3], q: [f64; 4]) -> Pose {
+    Pose::from_parts(
+        Vector::new(p[0], p[1], p[2]),
+        Rotation::from_xyzw(q[1], q[2], q[3], q[0]).normalize(),
+    )
+}
+
+/// Third column of the rotation of quaternion `[w, x, y, z]`: the body z axis in world axes.
+fn quat_z_axis(q: [f64; 4]) -> [f64; 3] {
+    let [w, x, y, z] = q;
+    [2.0 * (x * z + w * y), 2.0 * (y * z - w * x), 1.0 - 2.0 * (x * x + y * y)]
+}

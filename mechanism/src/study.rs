@@ -1,0 +1,208 @@
+//! Monte Carlo separation study: spring stiffness and free-length tolerances, release-time skew and
+//! CG offset sampled, one MuJoCo ejection per run; percentiles (1, 50, 99) of separation velocity,
+//! tip-off rate and minimum clearance, and the re-contact probability.
+//!
+//! Run `i` draws from ChaCha8 stream `i` of the seed, so results are bit-identical for a seed
+//! whatever the number of threads; runs execute in parallel with rayon.
+
+use std::sync::atomic::{AtomicUsize, Ordering};
+
+use rand::SeedableRng;
+use rand_chacha::ChaCha8Rng;
+use rand_distr::{Distribution, StandardNormal};
+use rayon::prelude::*;
+
+use crate::design::StackDesign;
+use crate::eject::{EjectionModel, EjectionSettings};
+use crate::error::{MechanismError, check_positive, check_range};
+use crate::mjcf::EJECTION_TIMESTEP_S;
+
+/// Tolerances (one standard deviation each, normal distributions).
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyTolerances {
+    /// Spring rate, relative (e.g. 0.05 = 5 %), per spring.
+    pub stiffness_rel_sigma: f64,
+    /// Spring free length, m, per spring.
+    pub free_length_sigma_m: f64,
+    /// Wire release time about the nominal, s, per wire.
+    pub release_sigma_s: f64,
+    /// Stage CG offset in x and y, m.
+    pub cg_offset_sigma_m: f64,
+}
+
+/// Study configuration.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyConfig {
+    /// Number of runs.
+    pub runs: usize,
+    /// Seed of the ChaCha8 streams.
+    pub seed: u64,
+    /// Nominal release time of every wire, s (e.g. thermal-fuse's stage release time).
+    pub nominal_release_s: f64,
+    /// Simulated span of each run, s.
+    pub duration_s: f64,
+    /// Stage ejected (1-based).
+    pub stage: usize,
+    /// Tolerances.
+    pub tolerances: StudyTolerances,
+}
+
+/// One run's inputs and outputs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyRun {
+    /// Run index.
+    pub index: usize,
+    /// Release skew (last minus first), s.
+    pub skew_s: f64,
+    /// Sampled CG offset (x, y), m.
+    pub cg_offset_m: [f64; 2],
+    /// Mean sampled spring rate, N/m.
+    pub mean_stiffness_n_per_m: f64,
+    /// Relative separation velocity along the axis, m/s.
+    pub separation_velocity_m_s: f64,
+    /// Magnitude of the stage's angular velocity, deg/s.
+    pub tip_off_deg_s: f64,
+    /// Minimum clearance, m.
+    pub min_clearance_m: f64,
+    /// Whether the stage touched the stack again.
+    pub recontact: bool,
+    /// Routing-switch closing time, s.
+    pub switch_close_time_s: Option<f64>,
+}
+
+/// Percentiles 1, 50, 99 (linear interpolation between order statistics).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Percentiles {
+    /// 1st percentile.
+    pub p01: f64,
+    /// Median.
+    pub p50: f64,
+    /// 99th percentile.
+    pub p99: f64,
+}
+
+/// Study result.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StudyResult {
+    /// Every run, in index order.
+    pub runs: Vec<StudyRun>,
+    /// Separation velocity, m/s.
+    pub separation_velocity_m_s: Percentiles,
+    /// Tip-off rate magnitude, deg/s.
+    pub tip_off_deg_s: Percentiles,
+    /// Minimum clearance, m.
+    pub min_clearance_m: Percentiles,
+    /// Fraction of runs with re-contact.
+    pub recontact_probability: f64,
+    /// Timestep of every run, s.
+    pub timestep_s: f64,
+}
+
+/// Percentiles of `v` (NaN-free).
+pub fn percentiles(v: &[f64]) -> Percentiles {
+    let mut s = v.to_vec();
+    s.sort_by(f64::total_cmp);
+    let q = |p: f64| -> f64 {
+        if s.is_empty() {
+            return f64::NAN;
+        }
+        let x = p * (s.len() - 1) as f64;
+        let i = x.floor() as usize;
+        let j = (i + 1).min(s.len() - 1);
+        s[i] + (s[j] - s[i]) * (x - i as f64)
+    };
+    Percentiles { p01: q(0.01), p50: q(0.5), p99: q(0.99) }
+}
+
+impl StudyConfig {
+    fn validate(&self, design: &StackDesign) -> Result<(), MechanismError> {
+        check_range("runs", self.runs as f64, 1.0, 1e7)?;
+        check_range("stage", self.stage as f64, 1.0, design.stage_count() as f64)?;
+        check_range("nominal_release_s", self.nominal_release_s, 0.0, self.duration_s)?;
+        check_positive("duration_s", self.duration_s)?;
+        let t = &self.tolerances;
+        check_range("tolerances.stiffness_rel_sigma", t.stiffness_rel_sigma, 0.0, 0.3)?;
+        check_range("tolerances.free_length_sigma_m", t.free_length_sigma_m, 0.0, 1e-3)?;
+        check_range("tolerances.release_sigma_s", t.release_sigma_s, 0.0, 1.0)?;
+        check_range("tolerances.cg_offset_sigma_m", t.cg_offset_sigma_m, 0.0, 0.01)?;
+        design.validate()
+    }
+}
+
+fn one_run(
+    design: &StackDesign,
+    cfg: &StudyConfig,
+    index: usize,
+) -> Result<StudyRun, MechanismError> {
+    let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
+    rng.set_stream(index as u64);
+    let mut z = || -> f64 { StandardNormal.sample(&mut rng) };
+    let t = &cfg.tolerances;
+    let mut d = design.clone();
+    for sp in &mut d.interface.springs {
+        // Truncated at 4 sigma so a sample never leaves the validated range.
+        sp.stiffness_n_per_m *= 1.0 + t.stiffness_rel_sigma * z().clamp(-4.0, 4.0);
+        sp.free_length_m += t.free_length_sigma_m * z().clamp(-4.0, 4.0);
+    }
+    let st = &mut d.stages[cfg.stage - 1];
+    st.cg_offset_m[0] += t.cg_offset_sigma_m * z().clamp(-4.0, 4.0);
+    st.cg_offset_m[1] += t.cg_offset_sigma_m * z().clamp(-4.0, 4.0);
+    let cg = [st.cg_offset_m[0], st.cg_offset_m[1]];
+    let release: Vec<f64> = (0..d.interface.wire_positions_m.len())
+        .map(|_| (cfg.nominal_release_s + t.release_sigma_s * z()).clamp(0.0, cfg.duration_s))
+        .collect();
+    let skew = release.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        - release.iter().cloned().fold(f64::INFINITY, f64::min);
+    let model = EjectionModel::from_design(&d, cfg.stage, EJECTION_TIMESTEP_S)?;
+    let r = model.run(&EjectionSettings {
+        release_times_s: release,
+        duration_s: cfg.duration_s,
+        sample_every: 0,
+    })?;
+    let w = r.stage_tip_off_deg_s;
+    Ok(StudyRun {
+        index,
+        skew_s: skew,
+        cg_offset_m: cg,
+        mean_stiffness_n_per_m: d
+            .interface
+            .springs
+            .iter()
+            .map(|s| s.stiffness_n_per_m)
+            .sum::<f64>()
+            / d.interface.springs.len().max(1) as f64,
+        separation_velocity_m_s: r.separation_velocity_m_s,
+        tip_off_deg_s: (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt(),
+        min_clearance_m: r.min_clearance_m,
+        recontact: r.recontact,
+        switch_close_time_s: r.switch_close_time_s,
+    })
+}
+
+/// Run the study; `progress(done)` is called after every finished run (from worker threads).
+pub fn run_study(
+    design: &StackDesign,
+    cfg: &StudyConfig,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<StudyResult, MechanismError> {
+    cfg.validate(design)?;
+    let done = AtomicUsize::new(0);
+    let runs: Vec<StudyRun> = (0..cfg.runs)
+        .into_par_iter()
+        .map(|i| {
+            let r = one_run(design, cfg, i);
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            r
+        })
+        .collect::<Result<_, _>>()?;
+    let col = |f: &dyn Fn(&StudyRun) -> f64| -> Vec<f64> { runs.iter().map(f).collect() };
+    Ok(StudyResult {
+        separation_velocity_m_s: percentiles(&col(&|r| r.separation_velocity_m_s)),
+        tip_off_deg_s: percentiles(&col(&|r| r.tip_off_deg_s)),
+        min_clearance_m: percentiles(&col(&|r| r.min_clearance_m)),
+        recontact_probability: runs.iter().filter(|r| r.recontact).count() as f64
+            / runs.len() as f64,
+        timestep_s: EJECTION_TIMESTEP_S,
+        runs,
+    })
+}
