@@ -38,6 +38,13 @@ pub enum Law {
     Velocity,
 }
 
+/// Closed-loop guidance along the analytical reference.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum Guidance {
+    /// Infinite-horizon LQR with thrust saturation (thesis 4.2.1).
+    Lqr,
+}
+
 /// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -59,6 +66,11 @@ pub struct Args {
     #[arg(long)]
     s_table: bool,
 
+    /// Also fly LQR guidance (thesis 4.2.3-4.2.4): escape along the reduced reference (C from eq
+    /// 4.51, physical mass flow), and the MEO->GEO and LEO->GEO transfers at 10x thrust.
+    #[arg(long, value_enum)]
+    guidance: Option<Guidance>,
+
     /// Integrator tolerance, relative and absolute on the SI state.
     #[arg(long, default_value_t = 1e-10, value_name = "TOL")]
     rtol: f64,
@@ -68,6 +80,9 @@ pub struct Args {
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if args.s_table {
         return s_table(args, ctx);
+    }
+    if args.guidance == Some(Guidance::Lqr) {
+        return guidance(ctx);
     }
     let s = &ctx.scenario;
     let law = match args.law {
@@ -423,5 +438,116 @@ fn write_outputs(
         .line("F_theta", &ft)
         .line("F_r", &fr)
         .save(&dir.join("escape_thrust.png"))?;
+    Ok(())
+}
+
+/// `--guidance lqr`: thesis 4.2.3-4.2.4 closed-loop runs.
+fn guidance(ctx: &Context) -> Result<()> {
+    use staging::trajectory::guidance::lqr::{
+        GuidanceProblem, GuidanceResult, LqrWeights, fly_escape, fly_transfer,
+    };
+    let s = &ctx.scenario;
+    let thrust = s.thrust_n() * s.thruster.throttle * s.thruster.duty_cycle;
+    let base = GuidanceProblem {
+        mu: s.orbit.mu_m3_s2,
+        r0: s.initial_radius_m(),
+        m0: s.spacecraft.initial_mass_kg,
+        f_max: thrust,
+        exhaust_velocity: s.exhaust_velocity_m_s(),
+        weights: LqrWeights::default(),
+        schedule_points: 400,
+    };
+    let c = ReductionProblem {
+        mu: base.mu,
+        r0: base.r0,
+        m0: base.m0,
+        thrust,
+        exhaust_velocity: base.exhaust_velocity,
+        mass_flow: ReductionMassFlow::Magnitude,
+        staging: None,
+    }
+    .solve()?;
+    let escape = fly_escape(&base, c.c).context("LQR escape")?;
+    let ten = GuidanceProblem { f_max: 10.0 * thrust, ..base };
+    let r_geo = dynamics::R_GEO;
+    let meo = fly_transfer(&GuidanceProblem { r0: 20_000e3, ..ten }, r_geo, 0.75, 3.0)?;
+    let leo = fly_transfer(&GuidanceProblem { r0: 7_000e3, ..ten }, r_geo, 0.75, 3.0)?;
+    if let Some(dir) = ctx.out_dir()? {
+        let actual: Vec<(f64, f64)> =
+            escape.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect();
+        let reference = ReferenceTrajectory::new(base.mu, base.r0, c.a_p)?;
+        let refr: Vec<(f64, f64)> = escape
+            .samples
+            .iter()
+            .map(|(t, _, _)| (t / HOUR, reference.state(*t)[0] / 1e3))
+            .collect();
+        Chart::new("LQR escape along the reduced reference", "time (h)", "r (km)")
+            .line("actual", &actual)
+            .dashed("reference A.12", &refr)
+            .save(&dir.join("escape_lqr_radius.png"))?;
+        let thrust_mag: Vec<(f64, f64)> = escape
+            .samples
+            .iter()
+            .map(|(t, _, u)| (t / reference.escape_time(), u[0].hypot(u[1]) / thrust))
+            .collect();
+        Chart::new("LQR control thrust (thesis Fig 4-21)", "t / t_esc", "|F| / F_max")
+            .line("|F| / F_max", &thrust_mag)
+            .save(&dir.join("escape_lqr_thrust.png"))?;
+    }
+    let js = |r: &GuidanceResult| {
+        json!({
+            "end_time_h": r.t_end / HOUR,
+            "final_angle_error_deg": r.angle_error_deg,
+            "final_radius_error_m": r.radius_error,
+            "crashed": r.crashed,
+            "final_state": state_json(&r.final_state),
+            "max_riccati_residual": r.max_riccati_residual,
+        })
+    };
+    if ctx.json {
+        return ctx.print_json(&json!({
+            "assumptions": {
+                "linearisation": "exact Jacobian of thesis eq 4.34 at the reference radius (eq 4.7 as printed is not used)",
+                "gain_schedule_points": base.schedule_points,
+                "weights": "Bryson: 100 km, 1 deg, 10 m/s, 10 m/s; R = I / F_max^2",
+                "saturation": "|F| <= F_max",
+                "transfers": "4 kg, 10x scenario thrust, reference at 75 %, 3 GEO orbits of hold",
+            },
+            "escape_reduced_reference": { "c": c.c, "run": js(&escape) },
+            "meo_to_geo": js(&meo),
+            "leo_to_geo": js(&leo),
+            "thesis": { "meo_to_geo_angle_deg": 1.7, "leo_to_geo": "LQR fails, spacecraft falls inward" },
+        }));
+    }
+    let mut t = Table::new(
+        "LQR guidance (thesis 4.2.3-4.2.4)",
+        &["run", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
+    );
+    let outcome = |r: &GuidanceResult| if r.crashed { "crashed" } else { "followed" };
+    t.row([
+        format!("escape, reduced reference C = {}", sig(c.c, 4)),
+        sig(escape.t_end / HOUR, 5),
+        format!("{:.4}", escape.angle_error_deg),
+        format!("{:.3}", escape.radius_error / 1e3),
+        outcome(&escape).into(),
+        "follows the reference".into(),
+    ])
+    .row([
+        "MEO -> GEO, 10x thrust".into(),
+        sig(meo.t_end / HOUR, 5),
+        format!("{:.4}", meo.angle_error_deg),
+        format!("{:.3}", meo.radius_error / 1e3),
+        outcome(&meo).into(),
+        "1.7 deg".into(),
+    ])
+    .row([
+        "LEO -> GEO, 10x thrust".into(),
+        sig(leo.t_end / HOUR, 5),
+        format!("{:.4}", leo.angle_error_deg),
+        format!("{:.3}", leo.radius_error / 1e3),
+        outcome(&leo).into(),
+        "fails, falls inward".into(),
+    ]);
+    t.print();
     Ok(())
 }
