@@ -2,6 +2,7 @@
 //! properties of the closed form against the exhaustive corner enumeration of the LP.
 
 use proptest::prelude::*;
+use staging::analytic::{self, StageStack};
 use staging::timing::{
     TimingProblem, closed_form_schedule, corner_enumeration_schedule, lambda_n,
     minimum_stages_no_fuel, optimal_schedule, savings, standard_schedule,
@@ -39,6 +40,9 @@ fn thesis_two_km_s_row() {
     let dv = 2000.0;
     let n = minimum_stages_no_fuel(4.0, 0.1, 0.64e-3, 500.0 * HOUR, dv, 50).unwrap();
     assert_eq!(n, 7);
+    let eq_3_36 = analytic::stages_required_no_fuel(&StageStack::baseline(), dv).unwrap();
+    assert!((eq_3_36.raw - 6.47).abs() < 0.005, "eq 3.36 raw {}", eq_3_36.raw);
+    assert_eq!(eq_3_36.rounded as usize, n);
     let p = minimum_performance(n, dv);
 
     let closed = closed_form_schedule(&p).unwrap();
