@@ -16,6 +16,9 @@ pub fn checks(s: &Scenario, sections: &[Section]) -> Vec<Check> {
     if let Some(d) = find("degrade") {
         degrade(d, &mut out);
     }
+    if let Some(m) = find("simulate") {
+        simulate(s, m, &mut out);
+    }
     if let Some(f) = find("fuse") {
         fuse(f, &mut out);
     }
@@ -134,6 +137,37 @@ fn degrade(d: &Section, out: &mut Vec<Check>) {
             out.push(row(NAME, v, format!("{}{what}", sig(p, 4)), ">= 0.99".into(), SRC));
         }
         None => out.push(not_evaluated(NAME, d, SRC)),
+    }
+}
+
+fn simulate(s: &Scenario, m: &Section, out: &mut Vec<Check>) {
+    const SRC: &str =
+        "staging::model (the FMU's model): staging sequence with fuse and charge times";
+    if s.mission.target == crate::scenario::Target::Escape && s.orbit.enabled {
+        const NAME: &str = "Escape reached in the time-domain model with its orbit";
+        match m.get("/escape_time_s") {
+            Some(v) if v.is_f64() => out.push(row(
+                NAME,
+                Verdict::Pass,
+                format!("after {} days", sig(v.as_f64().unwrap_or(f64::NAN) / 86_400.0, 4)),
+                "specific energy reaches 0 before the stack is spent".into(),
+                SRC,
+            )),
+            Some(_) => out.push(row(
+                NAME,
+                Verdict::Fail,
+                "no escape".into(),
+                "specific energy reaches 0 before the stack is spent".into(),
+                SRC,
+            )),
+            None => out.push(not_evaluated(NAME, m, SRC)),
+        }
+    } else {
+        const NAME: &str = "Delta-V delivered by the time-domain model";
+        match (m.num("/final/delta_v_m_s"), m.num("/delta_v_target_m_s")) {
+            (Some(dv), Some(target)) => out.push(at_least(NAME, dv, target, "m/s", SRC)),
+            _ => out.push(not_evaluated(NAME, m, SRC)),
+        }
     }
 }
 

@@ -162,6 +162,13 @@ pub fn plan(quick: bool, seed: u64) -> Vec<Step> {
             &["fuse", "--skew-samples", &n(2_000, 100), "--seed", &seed],
         ),
         step(
+            "simulate",
+            "Time-domain model (the FMU's behaviour)",
+            "staging::model as exported by the FMU: firing, capacitor charging, fusing (thermal-fuse), \
+             release with unburnt fuel, next stage; planar orbit with escape detection (thesis 3.3-3.7)",
+            &["simulate", "--step-h", "6"],
+        ),
+        step(
             "modes",
             "Launch vibration",
             "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD",
