@@ -3,7 +3,8 @@
 //!
 //! Solved by Cholesky reduction `M = L L^T`, `A = L^-1 K L^-T`, a symmetric eigen-decomposition
 //! `A y = w^2 y`, and back-substitution `phi = L^-T y`, so `phi^T M phi = I` and
-//! `phi^T K phi = diag(w^2)`.
+//! `phi^T K phi = diag(w^2)`. For the chain's lumped (diagonal) mass matrix `L = diag(sqrt m)`, so
+//! the reduction is a scaling; [`solve_generalized`] handles a general `M`.
 
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
@@ -50,6 +51,32 @@ pub fn solve_generalized(
     Ok(GeneralizedEigen { eigenvalues, vectors })
 }
 
+/// [`solve_generalized`] for a lumped (diagonal) mass matrix `M = diag(m)`: the Cholesky factor
+/// is `diag(sqrt m)`, so the reduction and back-substitution are row/column scalings.
+fn solve_lumped(k: &DMatrix<f64>, masses_kg: &[f64]) -> GeneralizedEigen {
+    let inv_sqrt: Vec<f64> = masses_kg.iter().map(|m| 1.0 / m.sqrt()).collect();
+    let n = masses_kg.len();
+    let a = DMatrix::from_fn(n, n, |i, j| k[(i, j)] * inv_sqrt[i] * inv_sqrt[j]);
+    let eig = SymmetricEigen::new(a);
+    let mut order: Vec<usize> = (0..n).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[i].total_cmp(&eig.eigenvalues[j]));
+    let mut vectors = DMatrix::zeros(n, n);
+    let mut eigenvalues = Vec::with_capacity(n);
+    for (col, &src) in order.iter().enumerate() {
+        for r in 0..n {
+            vectors[(r, col)] = eig.eigenvectors[(r, src)] * inv_sqrt[r];
+        }
+        eigenvalues.push(eig.eigenvalues[src]);
+    }
+    for mut c in vectors.column_iter_mut() {
+        let imax = c.iamax();
+        if c[imax] < 0.0 {
+            c.neg_mut();
+        }
+    }
+    GeneralizedEigen { eigenvalues, vectors }
+}
+
 /// The modal model of a chain.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Modes {
@@ -75,7 +102,7 @@ impl Modes {
     /// Solve the chain's eigenproblem.
     pub fn of(chain: &Chain) -> Result<Self, VibrationError> {
         let m = chain.mass_matrix();
-        let eig = solve_generalized(&chain.stiffness_matrix(), &m)?;
+        let eig = solve_lumped(&chain.stiffness_matrix(), &chain.dof_masses_kg());
         let rigid = chain.boundary().rigid_body_modes();
         let frequencies_hz = eig
             .eigenvalues

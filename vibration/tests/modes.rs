@@ -132,3 +132,25 @@ proptest! {
         }
     }
 }
+
+#[test]
+fn general_cholesky_solver_agrees_with_the_lumped_path() {
+    let chain = Chain::new(
+        vec![0.2, 0.25, 0.1, 0.3, 0.15],
+        vec![2e6, 1e6, 4e6, 3e6, 1.5e6],
+        Boundary::BusAtEnd { bus_mass_kg: 2.0 },
+    )
+    .unwrap();
+    let modes = chain.modes().unwrap();
+    let general =
+        vibration::modes::solve_generalized(&chain.stiffness_matrix(), &chain.mass_matrix())
+            .unwrap();
+    let lmax = modes.eigenvalues_rad2_per_s2[5];
+    for j in 0..6 {
+        let d = general.eigenvalues[j] - modes.eigenvalues_rad2_per_s2[j];
+        assert!(d.abs() < 1e-10 * lmax, "mode {j}");
+        for r in 0..6 {
+            assert!((general.vectors[(r, j)] - modes.shapes[(r, j)]).abs() < 1e-8, "mode {j}");
+        }
+    }
+}
