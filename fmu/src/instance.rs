@@ -43,9 +43,15 @@ impl State {
     }
 
     fn from_tag(tag: u8) -> Option<State> {
-        [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error]
-            .into_iter()
-            .find(|s| s.tag() == tag)
+        [
+            State::Instantiated,
+            State::InitializationMode,
+            State::StepComplete,
+            State::Terminated,
+            State::Error,
+        ]
+        .into_iter()
+        .find(|s| s.tag() == tag)
     }
 }
 
@@ -229,7 +235,12 @@ impl Instance {
 
     /// Reads `vrs` into `out` (lengths equal, checked by the caller).
     pub fn get(&mut self, ty: ValueType, vrs: &[u32], out: &mut [f64]) -> Op<()> {
-        self.require(&[State::InitializationMode, State::StepComplete, State::Terminated, State::Error])?;
+        self.require(&[
+            State::InitializationMode,
+            State::StepComplete,
+            State::Terminated,
+            State::Error,
+        ])?;
         for (vr, slot) in vrs.iter().zip(out.iter_mut()) {
             let var = lookup(*vr, ty)?;
             *slot = self.sim.get(var)?;
@@ -354,11 +365,7 @@ fn lookup(vr: u32, ty: ValueType) -> Op<&'static vars::Variable> {
         format!("unknown value reference {vr} (see modelDescription.xml for the valid ones)")
     })?;
     if !kind_matches(var, ty.kind()) {
-        return Err(format!(
-            "{} (vr {vr}) is of type {}, not {ty:?}",
-            var.name,
-            var.kind.name()
-        ));
+        return Err(format!("{} (vr {vr}) is of type {}, not {ty:?}", var.name, var.kind.name()));
     }
     Ok(var)
 }

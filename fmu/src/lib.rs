@@ -15,6 +15,7 @@
 //! steps) are present and return fmi2Error with the reason in the log. Every export runs inside
 //! `catch_unwind`, checks its pointers, and returns fmi2Error with a logged message on misuse.
 
+pub mod doc;
 pub mod ffi;
 pub mod instance;
 pub mod log;
@@ -58,7 +59,11 @@ struct Handle {
 ///
 /// # Safety
 /// `c` must be NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
-unsafe fn with(c: fmi2Component, function: &str, f: impl FnOnce(&mut Instance) -> fmi2Status) -> fmi2Status {
+unsafe fn with(
+    c: fmi2Component,
+    function: &str,
+    f: impl FnOnce(&mut Instance) -> fmi2Status,
+) -> fmi2Status {
     if c.is_null() {
         return fmi2Status::fmi2Error;
     }
@@ -72,8 +77,10 @@ unsafe fn with(c: fmi2Component, function: &str, f: impl FnOnce(&mut Instance) -
     inst.trace(function);
     match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
         Ok(status) => status,
-        Err(_) => catch_unwind(AssertUnwindSafe(|| inst.fail(function, "internal error (panic caught)")))
-            .unwrap_or(fmi2Status::fmi2Error),
+        Err(_) => {
+            catch_unwind(AssertUnwindSafe(|| inst.fail(function, "internal error (panic caught)")))
+                .unwrap_or(fmi2Status::fmi2Error)
+        }
     }
 }
 
@@ -152,7 +159,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
         with(c, f, |inst| {
             let r = (|| {
                 let list = slice(categories, n, "categories")?;
-                let names = list.iter().map(|p| text(*p, "category")).collect::<Op<Vec<String>>>()?;
+                let names =
+                    list.iter().map(|p| text(*p, "category")).collect::<Op<Vec<String>>>()?;
                 inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
             })();
             inst.finish(f, r)
@@ -420,7 +428,9 @@ pub unsafe extern "C" fn fmi2GetInteger(
     value: *mut fmi2Integer,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { get_values(c, "fmi2GetInteger", ValueType::Integer, vr, nvr, value, |x| x as fmi2Integer) }
+    unsafe {
+        get_values(c, "fmi2GetInteger", ValueType::Integer, vr, nvr, value, |x| x as fmi2Integer)
+    }
 }
 
 /// `fmi2GetBoolean`.
@@ -525,13 +535,20 @@ pub unsafe extern "C" fn fmi2SetString(
 ///
 /// # Safety
 /// FMI contract on `vr`.
-unsafe fn no_strings(c: fmi2Component, f: &str, vr: *const fmi2ValueReference, nvr: usize) -> fmi2Status {
+unsafe fn no_strings(
+    c: fmi2Component,
+    f: &str,
+    vr: *const fmi2ValueReference,
+    nvr: usize,
+) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = slice(vr, nvr, "vr").and_then(|vrs| match vrs.first() {
                 None => Ok(()),
-                Some(v) => Err(format!("unknown value reference {v}: this FMU has no String variables")),
+                Some(v) => {
+                    Err(format!("unknown value reference {v}: this FMU has no String variables"))
+                }
             });
             i.finish(f, r)
         })
@@ -583,7 +600,10 @@ pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) 
 /// # Safety
 /// FMI contract on every pointer.
 #[unsafe(no_mangle)]
-pub unsafe extern "C" fn fmi2FreeFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
+pub unsafe extern "C" fn fmi2FreeFMUstate(
+    c: fmi2Component,
+    state: *mut fmi2FMUstate,
+) -> fmi2Status {
     let f = "fmi2FreeFMUstate";
     // SAFETY: FMI contract.
     unsafe {
@@ -790,7 +810,11 @@ pub unsafe extern "C" fn fmi2DoStep(
 pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        unsupported(c, "fmi2CancelStep", "canRunAsynchronuously is false: there is no step to cancel")
+        unsupported(
+            c,
+            "fmi2CancelStep",
+            "canRunAsynchronuously is false: there is no step to cancel",
+        )
     }
 }
 
@@ -805,7 +829,9 @@ pub unsafe extern "C" fn fmi2GetStatus(
     _value: *mut fmi2Status,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { unsupported(c, "fmi2GetStatus", "fmi2DoStep is synchronous and never returns fmi2Pending") }
+    unsafe {
+        unsupported(c, "fmi2GetStatus", "fmi2DoStep is synchronous and never returns fmi2Pending")
+    }
 }
 
 /// `fmi2GetRealStatus`: `fmi2LastSuccessfulTime` is the FMU time; other kinds are errors.
@@ -828,7 +854,9 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
                 *value = i.time();
                 Ok(())
             } else {
-                Err(format!("status kind {kind}: only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status"))
+                Err(format!(
+                    "status kind {kind}: only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status"
+                ))
             };
             i.finish(f, r)
         })
@@ -847,7 +875,11 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        unsupported(c, "fmi2GetIntegerStatus", &format!("status kind {kind}: FMI 2.0 defines no Integer status"))
+        unsupported(
+            c,
+            "fmi2GetIntegerStatus",
+            &format!("status kind {kind}: FMI 2.0 defines no Integer status"),
+        )
     }
 }
 
@@ -872,7 +904,9 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 *value = FMI2_FALSE;
                 Ok(())
             } else {
-                Err(format!("status kind {kind}: only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status"))
+                Err(format!(
+                    "status kind {kind}: only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status"
+                ))
             };
             i.finish(f, r)
         })
@@ -894,7 +928,9 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
         unsupported(
             c,
             "fmi2GetStringStatus",
-            &format!("status kind {kind}: fmi2PendingStatus needs asynchronous steps, which this FMU does not do"),
+            &format!(
+                "status kind {kind}: fmi2PendingStatus needs asynchronous steps, which this FMU does not do"
+            ),
         )
     }
 }

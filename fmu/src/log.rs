@@ -39,7 +39,9 @@ impl Category {
     /// What the category holds, for modelDescription.xml.
     pub fn description(self) -> &'static str {
         match self {
-            Category::Error => "Calls that return fmi2Error, with the variable, value and accepted range",
+            Category::Error => {
+                "Calls that return fmi2Error, with the variable, value and accepted range"
+            }
             Category::Warning => "Calls that return fmi2Warning",
             Category::Events => "Staging events and state-machine transitions",
             Category::Calls => "Every FMI function call",
@@ -69,7 +71,11 @@ pub struct Logger {
 impl Logger {
     /// A logger calling `callback` (may be `None`: then nothing is logged). Errors and warnings are
     /// always on; the debug categories start off (`fmi2SetDebugLogging` turns them on).
-    pub fn new(callback: fmi2CallbackLogger, env: fmi2ComponentEnvironment, instance: &str) -> Logger {
+    pub fn new(
+        callback: fmi2CallbackLogger,
+        env: fmi2ComponentEnvironment,
+        instance: &str,
+    ) -> Logger {
         Logger {
             callback,
             env,
@@ -123,7 +129,9 @@ impl Logger {
         // SAFETY: the importer gave us this callback for exactly these arguments; every string is a
         // valid NUL-terminated C string that outlives the call, and the format has no conversion
         // specification left (every `%` is doubled), so no variadic argument is read.
-        unsafe { callback(self.env, self.instance.as_ptr(), status, category.as_ptr(), text.as_ptr()) };
+        unsafe {
+            callback(self.env, self.instance.as_ptr(), status, category.as_ptr(), text.as_ptr())
+        };
     }
 
     /// Logs an error (category `logStatusError`).

@@ -213,7 +213,9 @@ impl Sim {
         }
         let version = r.u32()?;
         if version != FORMAT_VERSION {
-            return Err(bad(&format!("format version {version}, this FMU reads version {FORMAT_VERSION}")));
+            return Err(bad(&format!(
+                "format version {version}, this FMU reads version {FORMAT_VERSION}"
+            )));
         }
         if u64::from_le_bytes(sum.try_into().map_err(|_| bad("checksum"))?) != fnv1a(body) {
             return Err(bad("checksum mismatch: the bytes were altered or truncated"));
@@ -265,7 +267,8 @@ impl Sim {
             return Err(bad("trailing bytes"));
         }
         let got = sim.fingerprint()?;
-        if got.len() != want.len() || got.iter().zip(&want).any(|(a, b)| a.to_bits() != b.to_bits()) {
+        if got.len() != want.len() || got.iter().zip(&want).any(|(a, b)| a.to_bits() != b.to_bits())
+        {
             return Err(bad("replay does not reproduce the stored outputs"));
         }
         Ok((sim, tag))
@@ -306,7 +309,9 @@ fn put_inputs(out: &mut Vec<u8>, inputs: &Inputs) {
 
 /// FNV-1a, 64 bit: a checksum against accidental corruption (not a cryptographic seal).
 fn fnv1a(bytes: &[u8]) -> u64 {
-    bytes.iter().fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
+    bytes
+        .iter()
+        .fold(0xcbf2_9ce4_8422_2325, |h, &b| (h ^ u64::from(b)).wrapping_mul(0x100_0000_01b3))
 }
 
 struct Reader<'a> {

@@ -46,7 +46,8 @@ fn canonical_table() -> String {
             v.max,
             start_value(v),
             match v.kind {
-                Kind::Enumeration(e) => Some((e.name, e.items.iter().map(|i| i.0).collect::<Vec<_>>())),
+                Kind::Enumeration(e) =>
+                    Some((e.name, e.items.iter().map(|i| i.0).collect::<Vec<_>>())),
                 _ => None,
             }
         );

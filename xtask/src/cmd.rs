@@ -44,18 +44,21 @@ pub fn test(root: &Path) -> Result<()> {
         &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"],
         "clippy (warnings are errors)",
     )?;
+    // Packaged before `cargo test`: the fmu crate's import test loads target/fmu/StagedPropulsion.fmu.
+    let fmu = crate::fmu::package(root, &env)?;
     cargo(root, &env, &["test", "--workspace"], "cargo test")?;
-    pytest(root, &env)
+    pytest(root, &env, &fmu)
 }
 
 /// The Python co-simulation tests; "no tests collected" (exit 5) is not a failure while the
 /// folder holds none.
-fn pytest(root: &Path, env: &Provisioned) -> Result<()> {
+fn pytest(root: &Path, env: &Provisioned, fmu: &Path) -> Result<()> {
     eprintln!("xtask: pytest cosim-tests/");
     let status = Command::new(&env.python)
         .current_dir(root)
         .args(["-m", "pytest", "-q", "cosim-tests"])
         .env("STAGESIM_BIN", root.join("target/release/stagesim"))
+        .env("STAGESIM_FMU", fmu)
         .status()
         .context("starting pytest")?;
     match status.code() {

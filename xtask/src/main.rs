@@ -9,6 +9,7 @@
 
 mod bench;
 mod cmd;
+mod fmu;
 mod provision;
 
 use anyhow::{Result, bail};
@@ -22,6 +23,7 @@ tasks:
   test    setup, then rustfmt check, clippy (warnings fail), cargo test and the Python
           co-simulation tests (pytest + fmpy); this is what CI runs
   demo    setup, release build, then the main job on the embedded default scenario; outputs under out/
+  fmu     setup, release build, package target/fmu/StagedPropulsion.fmu (FMI 2.0 Co-Simulation)
   bench   run every benchmark in release mode and print one table (name, median, unit, threads)
 ";
 
@@ -40,6 +42,7 @@ fn run() -> Result<()> {
         Some("test") => cmd::test(&root),
         Some("demo") => cmd::demo(&root),
         Some("bench") => bench::run(&root),
+        Some("fmu") => fmu::package(&root, &provision::setup(&root)?).map(|_| ()),
         Some("-h" | "--help" | "help") | None => {
             print!("{USAGE}");
             Ok(())

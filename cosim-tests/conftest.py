@@ -1,0 +1,33 @@
+"""Shared fixtures of the co-simulation tests: the packaged FMU (`STAGESIM_FMU`, set by
+`cargo xtask test`; otherwise target/fmu/StagedPropulsion.fmu) unpacked once per session."""
+
+import os
+import pathlib
+
+import pytest
+from fmpy import extract, read_model_description
+
+ROOT = pathlib.Path(__file__).resolve().parent.parent
+
+
+@pytest.fixture(scope="session")
+def fmu_path():
+    path = pathlib.Path(os.environ.get("STAGESIM_FMU", ROOT / "target/fmu/StagedPropulsion.fmu"))
+    if not path.is_file():
+        pytest.fail(f"packaged FMU {path} is missing: run `cargo xtask fmu` (or `cargo xtask test`)")
+    return str(path)
+
+
+@pytest.fixture(scope="session")
+def md(fmu_path):
+    return read_model_description(fmu_path)
+
+
+@pytest.fixture(scope="session")
+def unzipdir(fmu_path, tmp_path_factory):
+    return extract(fmu_path, unzipdir=str(tmp_path_factory.mktemp("fmu")))
+
+
+@pytest.fixture(scope="session")
+def vr(md):
+    return {v.name: v.valueReference for v in md.modelVariables}

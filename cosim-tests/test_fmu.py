@@ -1,0 +1,272 @@
+"""Co-simulation tests of the packaged StagedPropulsion FMU with fmpy (issue 8, cosim-tests).
+
+Physics references are derived here from the closed forms: each stage of the baseline carries
+F L / c of fuel, so at full thrust it fires exactly its lifetime L and gives c ln(m_s / (m_s - F L / c))
+(paper eq 4, rocket equation per stage); between stages the dry mass and nothing else leaves.
+"""
+
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.fmi2 import FMU2Slave
+from fmpy.validation import validate_fmu
+
+G0 = 9.80665
+HOUR = 3600.0
+
+
+def capturing_callbacks(messages):
+    """fmi2CallbackFunctions whose logger (behind fmpy's printf proxy) appends
+    (status, category, message) to `messages`."""
+    from ctypes import byref
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                           fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    def logger(env, instance_name, status, category, message):
+        messages.append((status, category.decode(), message.decode()))
+
+    cb = fmi2CallbackFunctions()
+    cb.logger = fmi2CallbackLoggerTYPE(logger)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    return cb
+
+
+def start(md, unzipdir, name="inst", params=None):
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    for (kind, ref, value) in params or []:
+        getattr(s, "set" + kind)([ref], [value])
+    s.exitInitializationMode()
+    return s
+
+
+def reals(s, vr, names):
+    return dict(zip(names, s.getReal([vr[n] for n in names])))
+
+
+def test_validate_fmu_reports_nothing(fmu_path):
+    assert validate_fmu(fmu_path) == []
+
+
+def test_model_description(md):
+    cs = md.coSimulation
+    assert cs.canHandleVariableCommunicationStepSize and cs.canGetAndSetFMUstate
+    assert cs.canSerializeFMUstate and cs.canNotUseMemoryManagementFunctions
+    units = {u.name: u for u in md.unitDefinitions}
+    assert {d.name for d in units["s"].displayUnits} >= {"h"}
+    assert {d.name for d in units["m"].displayUnits} >= {"km"}
+    assert {t.name for t in md.typeDefinitions} >= {"StagingPolicy", "WireMaterial", "Pointing", "StagingState"}
+    names = {v.name for v in md.modelVariables}
+    for n in ["stage.lifetime", "throttle", "thrustFactor", "thrustEnable", "ejectCommand", "deltaV",
+              "orbit.escaped", "staging.fuseTime", "successProbability", "holdTimeRequired"]:
+        assert n in names
+
+
+def baseline_stage_delta_v(md):
+    """Delta-V of each full stage of the baseline (rocket equation per stage, mass drop after)."""
+    start_of = {v.name: float(v.start) for v in md.modelVariables if v.start is not None
+                and v.type == "Real"}
+    m = start_of["spacecraft.initialMass"]
+    dry, fuel = start_of["stage.dryMass"], start_of["stage.fuelMass"]
+    c = start_of["thruster.specificImpulse"] * G0
+    out = []
+    for _ in range(8):
+        out.append(c * math.log(m / (m - fuel)))
+        m -= fuel + dry
+    return out, c, start_of
+
+
+def test_default_experiment_escapes_with_the_closed_form_delta_v(fmu_path, md):
+    res = simulate_fmu(fmu_path, output=["deltaV", "stagesEjected", "orbit.escaped", "orbit.specificEnergy",
+                                         "totalFiringTime", "mass"])
+    esc = np.nonzero(res["orbit.escaped"])[0]
+    assert len(esc) > 0, "the default experiment must end after the GEO escape"
+    i = esc[0]
+    assert res["orbit.specificEnergy"][i] >= 0.0 > res["orbit.specificEnergy"][i - 1]
+    # Delta-V at the output point just after escape = full stages fired + the partial one (eq 4).
+    dv_stages, c, p = baseline_stage_delta_v(md)
+    fired = res["totalFiringTime"][i]
+    lifetime = p["stage.lifetime"]
+    n_full = int(fired // lifetime)
+    ejected = int(res["stagesEjected"][i])
+    assert ejected == n_full
+    m_s = p["spacecraft.initialMass"] - n_full * (p["stage.dryMass"] + p["stage.fuelMass"])
+    flow = p["thruster.thrust"] / c
+    partial = c * math.log(m_s / (m_s - flow * (fired - n_full * lifetime)))
+    assert res["deltaV"][i] == pytest.approx(sum(dv_stages[:n_full]) + partial, rel=1e-9)
+    # VALIDATION.md "GEO escape, baseline": eq 27 gives 2695 m/s and 7.55 stages for constant
+    # acceleration; with the mass falling as fuel burns and stages drop, escape needs slightly less
+    # firing. The escape Delta-V stays within 3 % of eq 27 and needs 8 stages (7 ejected + the 8th).
+    assert res["deltaV"][i] == pytest.approx(2695.0, rel=0.03)
+    assert ejected == 7
+
+
+def run(s, vr, dts, inputs=None):
+    t = 0.0
+    for k, dt in enumerate(dts):
+        if inputs:
+            inputs(s, t, k)
+        s.doStep(currentCommunicationPoint=t, communicationStepSize=float(dt))
+        t += dt
+    return t
+
+
+OUT = ["mass", "deltaV", "fuelMass", "totalFiringTime", "stageFiringTime"]
+
+
+def test_variable_steps_match_fixed_steps(md, unzipdir, vr):
+    rng = np.random.default_rng(7)
+    total = 40 * 24 * HOUR
+    dts = rng.uniform(60.0, 5 * HOUR, 2000)
+    dts = dts[np.cumsum(dts) < total]
+    dts = np.append(dts, total - dts.sum())
+    a = start(md, unzipdir, "a", [("Boolean", vr["orbit.enabled"], False)])
+    b = start(md, unzipdir, "b", [("Boolean", vr["orbit.enabled"], False)])
+    run(a, vr, dts)
+    run(b, vr, [10 * 24 * HOUR] * 4)
+    ra, rb = reals(a, vr, OUT), reals(b, vr, OUT)
+    for n in OUT:
+        assert ra[n] == pytest.approx(rb[n], rel=1e-9, abs=1e-9), n
+    assert a.getInteger([vr["stagesEjected"]]) == b.getInteger([vr["stagesEjected"]])
+    for s in (a, b):
+        s.terminate()
+        s.freeInstance()
+
+
+def test_thrust_factor_drop_holds_for_analytic_hold_time(md, unzipdir, vr):
+    """VALIDATION.md hold-and-eject row: 5 stages, 1250 m/s, stage 1 drops to zeta = 0.75 after
+    100 h: t_n^+ = 342 h (no-fuel mass average, thesis eq 3.66), tolerance 1 h. The stage then
+    fires exactly 100 h + t_n^+ and is released."""
+    s = start(md, unzipdir, "hold", [("Boolean", vr["orbit.enabled"], False),
+                                    ("Integer", vr["stage.count"], 5),
+                                    ("Real", vr["mission.deltaVTarget"], 1250.0),
+                                    ("Integer", vr["staging.policy"], 3)])
+    run(s, vr, [100 * HOUR])
+    s.setReal([vr["thrustFactor"]], [0.75])
+    s.doStep(100 * HOUR, 60.0)
+    hold = s.getReal([vr["holdTimeRequired"]])[0] + 60.0
+    assert abs(hold / HOUR - 342.0) <= 1.0
+    t = 100 * HOUR + 60.0
+    s.doStep(t, hold - 120.0)
+    t += hold - 120.0
+    assert s.getInteger([vr["stagingState"]])[0] == 1  # still firing
+    s.doStep(t, 120.0)
+    t += 120.0
+    assert s.getInteger([vr["stagingState"]])[0] in (2, 3)  # charging or fusing
+    assert s.getReal([vr["totalFiringTime"]])[0] == pytest.approx(100 * HOUR + hold, rel=1e-9)
+    s.doStep(t, 10 * HOUR)
+    assert s.getInteger([vr["stagesEjected"]])[0] == 1
+
+
+def test_missed_thrust_pauses_firing(md, unzipdir, vr):
+    s = start(md, unzipdir, "miss", [("Boolean", vr["orbit.enabled"], False)])
+    run(s, vr, [10 * HOUR])
+    before = reals(s, vr, OUT)
+    s.setBoolean([vr["thrustEnable"]], [False])
+    s.doStep(10 * HOUR, 5 * HOUR)
+    during = reals(s, vr, OUT)
+    assert during == before  # nothing burns, no lifetime consumed
+    s.setBoolean([vr["thrustEnable"]], [True])
+    s.doStep(15 * HOUR, 5 * HOUR)
+    assert reals(s, vr, OUT)["totalFiringTime"] == pytest.approx(15 * HOUR, rel=1e-12)
+
+
+def test_eject_command_releases_stage_with_its_fuel(md, unzipdir, vr):
+    s = start(md, unzipdir, "eject", [("Boolean", vr["orbit.enabled"], False)])
+    run(s, vr, [50 * HOUR])
+    m0 = reals(s, vr, ["mass"])["mass"]
+    fuel_per_stage = s.getReal([vr["stage.fuelMass"]])[0]
+    s.setBoolean([vr["ejectCommand"]], [True])
+    s.doStep(50 * HOUR, 2 * HOUR)
+    assert s.getInteger([vr["stagesEjected"]])[0] == 1
+    r = reals(s, vr, ["mass", "stageFiringTime"])
+    flow = 0.64e-3 / (1000 * G0)
+    fuel_left_stage1 = fuel_per_stage - flow * 50 * HOUR
+    # mass = before - dry - unburnt fuel - what stage 2 burnt since it started
+    burnt2 = flow * r["stageFiringTime"]
+    assert r["mass"] == pytest.approx(m0 - 0.1 - fuel_left_stage1 - burnt2, rel=1e-6)
+
+
+def test_state_save_restore_and_serialize(md, unzipdir, vr):
+    s = start(md, unzipdir, "state")
+    run(s, vr, [24 * HOUR] * 5)
+    st = s.getFMUstate()
+    run_rest = lambda: (s.doStep(5 * 24 * HOUR, 3 * 24 * HOUR), reals(s, vr, OUT + ["orbit.r", "orbit.theta"]))[1]
+    first = run_rest()
+    s.setFMUstate(st)
+    second = run_rest()
+    assert first == second
+    data = s.serializeFMUstate(st)
+    st2 = s.deSerializeFMUstate(data)
+    s.setFMUstate(st2)
+    third = run_rest()
+    assert third == first
+    s.freeFMUstate(st)
+    s.freeFMUstate(st2)
+    from fmpy.fmi1 import FMICallException
+    with pytest.raises(FMICallException):
+        s.deSerializeFMUstate(b"garbage" * 10)
+
+
+def test_reset_and_two_instances(md, unzipdir, vr):
+    a = start(md, unzipdir, "one", [("Boolean", vr["orbit.enabled"], False)])
+    b = start(md, unzipdir, "two", [("Boolean", vr["orbit.enabled"], False),
+                                   ("Real", vr["thruster.thrust"], 1.28e-3)])
+    run(a, vr, [10 * HOUR])
+    run(b, vr, [10 * HOUR])
+    da, db = reals(a, vr, ["deltaV"])["deltaV"], reals(b, vr, ["deltaV"])["deltaV"]
+    assert db > 1.9 * da  # b's thrust is doubled; a is unaffected by b
+    a.reset()
+    a.setupExperiment(startTime=0.0)
+    a.enterInitializationMode()
+    a.setBoolean([vr["orbit.enabled"]], [False])
+    a.exitInitializationMode()
+    run(a, vr, [10 * HOUR])
+    assert reals(a, vr, ["deltaV"])["deltaV"] == da
+
+
+def test_robustness(md, unzipdir, vr):
+    from fmpy.fmi1 import FMICallException
+    messages = []
+    cb = capturing_callbacks(messages)
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="bad")
+    s.instantiate(callbacks=cb)
+    with pytest.raises(FMICallException):
+        s.doStep(0.0, 1.0)  # wrong state
+    assert "fmi2DoStep" in messages[-1][2] and "illegal call in state 'instantiated'" in messages[-1][2]
+    assert messages[-1][1] == "logStatusError"
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.setReal([vr["stage.lifetime"]], [-5.0])  # out of range
+    assert "stage.lifetime = -5 s is out of range" in messages[-1][2]
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.setReal([vr["throttle"]], [float("nan")])
+    assert "throttle = NaN is not finite" in messages[-1][2]
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.setReal([99999], [1.0])  # unknown value reference
+    assert "unknown value reference 99999" in messages[-1][2]
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setInteger([vr["stage.count"]], [40])  # 40 stages outweigh the 4 kg spacecraft
+    with pytest.raises(FMICallException):
+        s.exitInitializationMode()
+    assert "spacecraft.initialMass" in messages[-1][2]
+    # A `%` in a message reaches the printf-style logger intact.
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.setDebugLogging(True, ["100%s"])
+    assert "'100%s'" in messages[-1][2]
+    s.freeInstance()
