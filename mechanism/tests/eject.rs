@@ -37,6 +37,15 @@ fn symmetric_release_matches_energy_closed_form() {
     let rel = (r.separation_velocity_m_s / v - 1.0).abs();
     assert!(rel < 5e-3, "v_rel {} vs sqrt(2E/mu) {} ({rel:e})", r.separation_velocity_m_s, v);
     let v_nom = (2.0 * e_nominal / mu).sqrt();
+    eprintln!(
+        "symmetric: v_rel {} m/s vs {v} ({rel:e}); tip-off {:?}; dp {:e}; KE/E {}; switch {:?} s; free {:?} s",
+        r.separation_velocity_m_s,
+        r.stage_tip_off_deg_s,
+        r.momentum_error_rel,
+        r.kinetic_energy_j / r.spring_energy_j,
+        r.switch_close_time_s,
+        r.springs_free_time_s
+    );
     assert!((r.separation_velocity_m_s / v_nom - 1.0).abs() < 5e-3, "vs nominal {v_nom}");
     for w in r.stage_tip_off_deg_s.iter().chain(&r.bus_tip_off_deg_s) {
         assert!(w.abs() < 1e-6, "tip-off {w} deg/s");
@@ -101,6 +110,7 @@ fn skewed_release_tip_off_matches_first_order_estimate() {
     let i_pivot = st.inertia_kg_m2[1] + st.mass_kg * (half_a * half_a + h * h / 4.0);
     let est = (d.preload_force_n() * half_a * dt / i_pivot).to_degrees();
     let w = r.stage_tip_off_deg_s[1].abs();
+    eprintln!("skewed: tip-off {w} deg/s vs estimate {est} deg/s; dp {:e}", r.momentum_error_rel);
     assert!((w / est - 1.0).abs() < 0.2, "tip-off {w} deg/s vs estimate {est} deg/s");
     assert!(r.stage_tip_off_deg_s[0].abs() < 1e-6 * w && r.stage_tip_off_deg_s[2].abs() < 1e-6 * w);
     assert!(r.momentum_error_rel < 1e-9, "momentum {:e}", r.momentum_error_rel);
