@@ -44,7 +44,7 @@ pub fn test(root: &Path) -> Result<()> {
         &["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"],
         "clippy (warnings are errors)",
     )?;
-    // Packaged before `cargo test`: the fmu crate's import test loads target/fmu/StagedPropulsion.fmu.
+    // The packaged FMU (target/fmu/StagedPropulsion.fmu) is what pytest imports through fmpy.
     let fmu = crate::fmu::package(root, &env)?;
     cargo(root, &env, &["test", "--workspace"], "cargo test")?;
     pytest(root, &env, &fmu)
