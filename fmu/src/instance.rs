@@ -267,6 +267,8 @@ impl Instance {
     }
 
     /// `fmi2GetFMUstate`: a new snapshot, or `existing` (one of ours) overwritten.
+    // The pointer is dereferenced only after `check_snapshot` found it in this instance's list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn get_state(&mut self, existing: *mut Snapshot) -> Op<*mut Snapshot> {
         self.require_state_ops()?;
         let snap = Snapshot { state: self.state, sim: self.sim.clone() };
@@ -284,6 +286,8 @@ impl Instance {
     }
 
     /// `fmi2SetFMUstate`.
+    // The pointer is dereferenced only after `check_snapshot` found it in this instance's list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn set_state(&mut self, snap: *mut Snapshot) -> Op<()> {
         self.require_state_ops()?;
         self.check_snapshot(snap)?;
@@ -295,6 +299,8 @@ impl Instance {
     }
 
     /// `fmi2FreeFMUstate`; a NULL state is a no-op.
+    // The pointer is dereferenced only after `check_snapshot` found it in this instance's list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn free_state(&mut self, snap: *mut Snapshot) -> Op<()> {
         if snap.is_null() {
             return Ok(());
@@ -307,6 +313,8 @@ impl Instance {
     }
 
     /// `fmi2SerializeFMUstate` bytes of a snapshot.
+    // The pointer is dereferenced only after `check_snapshot` found it in this instance's list.
+    #[allow(clippy::not_unsafe_ptr_arg_deref)]
     pub fn serialize(&mut self, snap: *mut Snapshot) -> Op<Vec<u8>> {
         self.require_state_ops()?;
         self.check_snapshot(snap)?;
