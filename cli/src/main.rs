@@ -7,6 +7,7 @@
 mod cmd;
 mod context;
 mod plot;
+mod report;
 mod scenario;
 mod table;
 
@@ -45,6 +46,10 @@ struct Cli {
 enum Command {
     /// Print the default scenario, or check a scenario file.
     Scenario(cmd::scenario::Args),
+    /// Design review: run every analysis, judge it, write DIR/index.html and DIR/report.json.
+    Report(cmd::report::Args),
+    /// Run the time-domain model the FMU exports (staging sequence, orbit) at a communication step.
+    Simulate(cmd::simulate::Args),
     /// Design the stage stack for a Delta-V or escape: stages, mass, volume, time, success, margins.
     Mission(cmd::mission::Args),
     /// Thesis Table 4.2: stages and payload for missions to near-Earth asteroids from GEO.
@@ -57,6 +62,12 @@ enum Command {
     Modes(cmd::modes::Args),
     /// Low-thrust escape spiral, paper Table 2 (--s-table), staging, analytical reference.
     Escape(cmd::escape::Args),
+    /// Write or check the stack's MJCF model (ejection or modal).
+    Mjcf(cmd::mjcf::Args),
+    /// Spring ejection of a stage in MuJoCo: separation velocity, tip-off, clearance, switch.
+    Eject(cmd::eject::Args),
+    /// Monte Carlo separation study: tolerances, release skew, CG offset; percentiles.
+    Study(cmd::study::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -67,12 +78,17 @@ fn main() -> std::process::ExitCode {
             .command
         {
             Command::Scenario(args) => cmd::scenario::run(args, &ctx),
+            Command::Report(args) => cmd::report::run(args, &ctx),
+            Command::Simulate(args) => cmd::simulate::run(args, &ctx),
             Command::Mission(args) => cmd::mission::run(args, &ctx),
             Command::Nea(args) => cmd::nea::run(args, &ctx),
             Command::Fuse(args) => cmd::fuse::run(args, &ctx),
             Command::Degrade(args) => cmd::degrade::run(args, &ctx),
             Command::Modes(args) => cmd::modes::run(args, &ctx),
             Command::Escape(args) => cmd::escape::run(args, &ctx),
+            Command::Mjcf(args) => cmd::mjcf::run(args, &ctx),
+            Command::Eject(args) => cmd::eject::run(args, &ctx),
+            Command::Study(args) => cmd::study::run(args, &ctx),
         });
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -233,8 +233,11 @@ impl Chart {
             .y_label_area_size(80)
             .build_cartesian_2d(x, y)
             .map_err(|e| anyhow!("{e}"))?;
+        let tick = |v: &f64| crate::table::sig(*v, 4);
         chart
             .configure_mesh()
+            .x_label_formatter(&tick)
+            .y_label_formatter(&tick)
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
             .label_style(("sans-serif", 15))

@@ -104,7 +104,7 @@ mod tests {
         assert_eq!(sig(2695.123, 4), "2695");
         assert_eq!(sig(0.0071402, 3), "0.00714");
         assert_eq!(sig(1.5e-7, 2), "1.5e-7");
-        assert_eq!(sig(-3.14159, 3), "-3.14");
+        assert_eq!(sig(-1.23456, 3), "-1.23");
     }
 
     #[test]
@@ -113,7 +113,7 @@ mod tests {
         t.row(["a", "1.5"]).row(["longer", "12.25"]);
         let text = t.render();
         let lines: Vec<&str> = text.lines().collect();
-        assert_eq!(lines[3], "  a           1.5");
-        assert_eq!(lines[4], "  longer    12.25");
+        assert_eq!(lines[3], "  a         1.5");
+        assert_eq!(lines[4], "  longer  12.25");
     }
 }

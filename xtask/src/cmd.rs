@@ -71,23 +71,20 @@ fn pytest(root: &Path, env: &Provisioned, fmu: &Path) -> Result<()> {
     }
 }
 
-/// The main job on the embedded default scenario, with outputs under `out/`.
+/// The main job: the design review of the embedded default scenario, into `out/report/`.
 pub fn demo(root: &Path) -> Result<()> {
     let env = provision::setup(root)?;
     cargo(root, &env, &["build", "--release", "-p", "stagesim"], "release build")?;
     let bin = root.join("target/release/stagesim");
-    let out = root.join("out");
-    std::fs::create_dir_all(&out).with_context(|| format!("creating {}", out.display()))?;
-    let default = out.join("default-scenario.toml");
-    let text = run_output(
-        Command::new(&bin).args(["scenario", "--print-default"]),
-        "stagesim scenario --print-default",
-    )?;
-    std::fs::write(&default, text).with_context(|| format!("writing {}", default.display()))?;
+    let report = root.join("out/report");
+    eprintln!("xtask: stagesim report --out {}", report.display());
     run_checked(
-        Command::new(&bin).arg("scenario").arg("--check").arg(&default),
-        "stagesim scenario --check on the default scenario",
+        Command::new(&bin).arg("--out").arg(&report).arg("report"),
+        "stagesim report on the embedded default scenario",
     )?;
-    println!("\nDefault scenario: {}", default.display());
+    println!("\nReport:  {}", report.join("index.html").display());
+    println!("Numbers: {}", report.join("report.json").display());
+    let fmu = crate::fmu::package(root, &env)?;
+    println!("FMU:     {}", fmu.display());
     Ok(())
 }

@@ -386,7 +386,9 @@ fn write_plots(
     for n in 1..=9 {
         let st = stack.with_stages(n);
         let wet = f64::from(n) * (st.fuel_per_stage + st.stage_dry_mass);
-        staged.push((wet, exact::delta_v(&st, FuelModel::Loaded)?));
+        // Stacks heavier than the spacecraft are not designs; the figure stops there.
+        let Ok(dv) = exact::delta_v(&st, FuelModel::Loaded) else { break };
+        staged.push((wet, dv));
     }
     let single: Vec<(f64, f64)> = (0..=100)
         .map(|k| {
@@ -474,7 +476,7 @@ fn write_plots(
     .x_range(1.0, 2.0)
     .y_range(1.0, 4.0);
     for n in 1..=8u32 {
-        let fl = analytic::stage_impulse_required(stack, dv6, f64::from(n))?;
+        let Ok(fl) = analytic::stage_impulse_required(stack, dv6, f64::from(n)) else { continue };
         let ana: Vec<(f64, f64)> = (0..=40)
             .map(|k| {
                 let x = 1.0 + f64::from(k) / 40.0;
@@ -584,7 +586,7 @@ fn write_plots(
     let mut mass = Vec::new();
     let mut vol = Vec::new();
     for n in 1..=10 {
-        let sz = sizing::size_stack(&stack.with_stages(n), hw, env)?;
+        let Ok(sz) = sizing::size_stack(&stack.with_stages(n), hw, env) else { break };
         mass.push((f64::from(n), sz.system_mass_kg));
         vol.push((f64::from(n), sz.system_volume_u()));
     }

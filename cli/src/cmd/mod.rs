@@ -1,9 +1,14 @@
 //! One module per subcommand: its clap `Args` and its `run`.
 
-pub mod scenario;
-pub mod mission;
-pub mod nea;
-pub mod fuse;
 pub mod degrade;
-pub mod modes;
+pub mod eject;
 pub mod escape;
+pub mod fuse;
+pub mod mission;
+pub mod mjcf;
+pub mod modes;
+pub mod nea;
+pub mod report;
+pub mod scenario;
+pub mod simulate;
+pub mod study;

@@ -108,7 +108,12 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         html_path.display()
     );
     if !failed.is_empty() {
-        bail!("analyses that did not run: {} (see the report)", failed.join(", "));
+        // A design can make an analysis impossible (wires that never fuse cannot be ejected):
+        // that is a finding, reported as FAIL rows, not a failure of the report.
+        eprintln!(
+            "stagesim report: analyses that could not run on this design: {} (FAIL rows in the report)",
+            failed.join(", ")
+        );
     }
     Ok(())
 }

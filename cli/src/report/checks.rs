@@ -22,6 +22,12 @@ pub fn checks(s: &Scenario, sections: &[Section]) -> Vec<Check> {
     if let Some(f) = find("fuse") {
         fuse(f, &mut out);
     }
+    if let Some(e) = find("eject") {
+        eject(s, e, &mut out);
+    }
+    if let Some(st) = find("study") {
+        study(s, st, &mut out);
+    }
     if let Some(v) = find("modes") {
         modes(s, v, &mut out);
     }
@@ -272,5 +278,39 @@ fn modes(s: &Scenario, v: &Section, out: &mut Vec<Check>) {
             ));
         }
         None => out.push(not_evaluated(RV, v, RV_SRC)),
+    }
+}
+
+fn eject(s: &Scenario, e: &Section, out: &mut Vec<Check>) {
+    const NAME: &str = "Separation velocity, nominal release";
+    const SRC: &str = "MuJoCo ejection; limit from the scenario (deployer practice)";
+    match e.num("/ejections/0/result/separation_velocity_m_s") {
+        Some(v) => {
+            out.push(at_least(NAME, v, s.requirements.min_separation_velocity_m_s, "m/s", SRC))
+        }
+        None => out.push(not_evaluated(NAME, e, SRC)),
+    }
+}
+
+fn study(s: &Scenario, st: &Section, out: &mut Vec<Check>) {
+    const SRC: &str = "Monte Carlo separation study (MuJoCo); limit from the scenario";
+    const TIP: &str = "Tip-off rate of the ejected stage, 99th percentile";
+    match st.num("/tip_off_deg_s/p99") {
+        Some(v) => out.push(at_most(TIP, v, s.requirements.tip_off_deg_s, "deg/s", SRC)),
+        None => out.push(not_evaluated(TIP, st, SRC)),
+    }
+    const CLR: &str = "Minimum stage-bus clearance, 1st percentile";
+    match st.num("/min_clearance_m/p01") {
+        Some(v) => out.push(at_least(CLR, v * 1e3, s.requirements.min_clearance_mm, "mm", SRC)),
+        None => out.push(not_evaluated(CLR, st, SRC)),
+    }
+    const RE: &str = "Re-contact probability";
+    match st.num("/recontact_probability") {
+        Some(p) => {
+            let v = if p == 0.0 { Verdict::Pass } else { Verdict::Fail };
+            let runs = st.num("/assumptions/runs").unwrap_or(f64::NAN);
+            out.push(row(RE, v, format!("{} ({runs} runs)", sig(p, 3)), "0".into(), SRC));
+        }
+        None => out.push(not_evaluated(RE, st, SRC)),
     }
 }

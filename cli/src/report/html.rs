@@ -187,7 +187,7 @@ mod tests {
         assert_eq!(
             rows,
             [
-                ("a".into(), "1.500".into()),
+                ("a".into(), "1.5000".into()),
                 ("b.c".into(), "true".into()),
                 ("b.d.e".into(), "x".into())
             ]

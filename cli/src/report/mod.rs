@@ -169,6 +169,20 @@ pub fn plan(quick: bool, seed: u64) -> Vec<Step> {
             &["simulate", "--step-h", "6"],
         ),
         step(
+            "eject",
+            "Stage ejection (nominal release)",
+            "thesis ch. 2 staging mechanism: wires released at their thermal-fuse times, \
+             compression springs; MuJoCo rigid-body model (models/mjcf), parry3d clearance",
+            &["eject"],
+        ),
+        step(
+            "study",
+            "Separation study (Monte Carlo)",
+            "spring rate and free-length tolerances, release-time scatter per wire, CG offset; \
+             MuJoCo ejection per run",
+            &["study", "--runs", &n(1000, 16), "--seed", &seed],
+        ),
+        step(
             "modes",
             "Launch vibration",
             "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD",

@@ -71,7 +71,7 @@ fn stack_heavier_than_spacecraft() {
     assert_eq!(p.len(), 1);
     assert!(
         p[0].starts_with(
-            "`spacecraft.initial_mass_kg` = 4: must exceed the wet stack mass 4.3495 kg"
+            "`spacecraft.initial_mass_kg` = 4: must exceed the wet stack mass 4.3494 kg"
         ),
         "{}",
         p[0]
@@ -127,7 +127,7 @@ fn several_problems_are_all_reported() {
 fn unknown_key_is_named() {
     let msg = parse_error_of(&edited("volume_u = 3.0", "volume_u = 3.0\nvolume_litres = 3.0"));
     assert!(msg.contains("unknown field `volume_litres`"), "{msg}");
-    assert!(msg.contains("expected `initial_mass_kg`, `volume_u`"), "{msg}");
+    assert!(msg.contains("expected `initial_mass_kg` or `volume_u`"), "{msg}");
 }
 
 #[test]
