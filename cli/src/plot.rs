@@ -233,7 +233,7 @@ impl Chart {
             .y_label_area_size(80)
             .build_cartesian_2d(x, y)
             .map_err(|e| anyhow!("{e}"))?;
-        let tick = |v: &f64| crate::table::sig(*v, 4);
+        let tick = |v: &f64| tick_label(*v);
         chart
             .configure_mesh()
             .x_label_formatter(&tick)
@@ -303,6 +303,16 @@ impl Chart {
     }
 }
 
+/// An axis tick: four significant digits without trailing zeros ("2", "0.05", "1.5e-7").
+fn tick_label(v: f64) -> String {
+    let s = crate::table::sig(v, 4);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
 /// Registers the embedded font as plotters' "sans-serif" (once per process).
 fn register_font() {
     static ONCE: Once = Once::new();
@@ -319,6 +329,14 @@ fn register_font() {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn tick_labels_are_short() {
+        assert_eq!(tick_label(2.0), "2");
+        assert_eq!(tick_label(0.05), "0.05");
+        assert_eq!(tick_label(9.99999999e-5), "1.000e-4");
+        assert_eq!(tick_label(1250.0), "1250");
+    }
 
     #[test]
     fn renders_linear_log_and_histogram_pngs() {
