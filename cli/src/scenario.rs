@@ -173,6 +173,24 @@ pub enum WireMaterial {
     Ti64,
 }
 
+impl WireMaterial {
+    /// The thermal-fuse material behind this scenario name.
+    pub fn material(self) -> thermal_fuse::Material {
+        use thermal_fuse::Material as M;
+        match self {
+            Self::Ss304 => M::Ss304,
+            Self::Ss316 => M::Ss316,
+            Self::Nichrome => M::Nichrome8020,
+            Self::Tin => M::PureTin,
+            Self::Becu => M::BeCuC17200,
+            Self::Al6061 => M::Al6061T6,
+            Self::Al7075 => M::Al7075T6,
+            Self::Copper => M::Copper,
+            Self::Ti64 => M::Ti6Al4V,
+        }
+    }
+}
+
 /// Electrical arrangement of one stage's wires.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]

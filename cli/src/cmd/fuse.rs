@@ -85,18 +85,12 @@ pub struct Args {
     contact_sigma_mohm: f64,
 }
 
-fn scenario_material(s: &Scenario) -> Result<Material> {
-    let id = serde_json::to_value(s.staging.wire_material)?;
-    let id = id.as_str().unwrap_or_default().to_string();
-    id.parse::<Material>().with_context(|| format!("scenario staging.wire_material = {id}"))
-}
-
 /// The stage's fusing circuit from the scenario, with the command-line overrides.
 fn design_from(args: &Args, s: &Scenario) -> Result<Design> {
     let st = &s.staging;
     let material = match &args.material {
         Some(m) => m.parse::<Material>().context("--material")?,
-        None => scenario_material(s)?,
+        None => s.staging.wire_material.material(),
     };
     let topology = match &args.topology {
         Some(t) => t.parse::<Topology>().context("--topology")?,

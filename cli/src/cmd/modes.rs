@@ -93,12 +93,6 @@ struct Inputs {
     psd_source: String,
 }
 
-fn scenario_material(s: &Scenario) -> Result<Material> {
-    let id = serde_json::to_value(s.staging.wire_material)?;
-    let id = id.as_str().unwrap_or_default().to_string();
-    id.parse::<Material>().with_context(|| format!("scenario staging.wire_material = {id}"))
-}
-
 /// Reads a two-column PSD table (Hz, g^2/Hz).
 fn read_psd(path: &Path) -> Result<Psd> {
     let text = std::fs::read_to_string(path)
@@ -130,7 +124,7 @@ fn read_psd(path: &Path) -> Result<Psd> {
 }
 
 fn inputs_from(args: &Args, s: &Scenario) -> Result<Inputs> {
-    let material = scenario_material(s)?;
+    let material = s.staging.wire_material.material();
     let props = material.props();
     let st = &s.staging;
     let mut wire = WireSpring {

@@ -152,3 +152,14 @@ fn missing_key_is_named() {
     let msg = parse_error_of(&edited("esr_ohm = 0.2 ", "# esr removed "));
     assert!(msg.contains("missing field `esr_ohm`"), "{msg}");
 }
+
+#[test]
+fn every_wire_material_name_is_the_thermal_fuse_one() {
+    use WireMaterial::*;
+    for m in [Ss304, Ss316, Nichrome, Tin, Becu, Al6061, Al7075, Copper, Ti64] {
+        let name = serde_json::to_value(m).unwrap();
+        let parsed: thermal_fuse::Material =
+            name.as_str().unwrap().parse().expect("thermal-fuse knows the name");
+        assert_eq!(m.material(), parsed, "scenario `{name}`");
+    }
+}
