@@ -21,9 +21,7 @@ pub fn package(root: &Path, env: &Provisioned) -> Result<PathBuf> {
         env.cargo(root).args(["build", "--release", "-p", "fmu"]),
         "release build of the fmu crate failed",
     )?;
-    let release = std::env::var_os("CARGO_TARGET_DIR")
-        .map_or_else(|| root.join("target"), PathBuf::from)
-        .join("release");
+    let release = env.target_dir(root).join("release");
     let lib = release.join("libfmu.so");
     if !lib.is_file() {
         bail!("{} was not built", lib.display());

@@ -6,7 +6,10 @@
 //! installed wheel into `target/mujoco/{lib,include}`, and `target/mujoco/cargo-config.toml` is
 //! written, which `.cargo/config.toml` includes: it sets `MUJOCO_DYNAMIC_LINK_DIR` for the mujoco-rs
 //! build script and an rpath, so plain `cargo build/test/run` and the built binaries need no
-//! environment. Everything is idempotent and quick once done.
+//! environment. The same file points bindgen (run by the `fmi` crate's fmi-sys, which the Rust
+//! FMU import test and benchmark use) at the `libclang` wheel's library and at the C compiler's
+//! builtin headers (`stddef.h`), which that wheel lacks. Everything is idempotent and quick once
+//! done.
 
 use crate::cmd::{run_checked, run_output};
 use anyhow::{Context, Result, bail};
@@ -31,6 +34,11 @@ impl Provisioned {
             .env("LD_LIBRARY_PATH", prepend_path("LD_LIBRARY_PATH", &self.mujoco_lib));
         cmd
     }
+
+    /// Cargo's target folder: `$CARGO_TARGET_DIR` or `<root>/target`.
+    pub fn target_dir(&self, root: &Path) -> PathBuf {
+        std::env::var_os("CARGO_TARGET_DIR").map_or_else(|| root.join("target"), PathBuf::from)
+    }
 }
 
 /// Provisions the venv and the MuJoCo library (idempotent).
@@ -42,7 +50,8 @@ pub fn setup(root: &Path) -> Result<Provisioned> {
 
     let python = ensure_venv(root, &requirements, &req_text)?;
     let mujoco_lib = ensure_mujoco(root, &python, &mujoco_version)?;
-    write_cargo_config(root, &mujoco_lib)?;
+    let bindgen = find_libclang(&python)?;
+    write_cargo_config(root, &mujoco_lib, &bindgen)?;
     Ok(Provisioned { python, mujoco_lib })
 }
 
@@ -181,17 +190,59 @@ fn copy_dir(from: &Path, to: &Path) -> Result<()> {
     Ok(())
 }
 
-/// Writes the cargo config that `.cargo/config.toml` includes once MuJoCo is provisioned.
-fn write_cargo_config(root: &Path, lib_dir: &Path) -> Result<()> {
-    let path = root.join("target/mujoco/cargo-config.toml");
-    let lib = lib_dir.display().to_string();
-    if lib.contains('"') || lib.contains('\\') {
-        bail!("the checkout path {lib} contains a quote or backslash; move it to a plainer path");
+/// Where bindgen finds libclang and the builtin C headers.
+struct Bindgen {
+    /// Folder of the venv's `libclang.so` (the PyPI `libclang` wheel).
+    libclang_dir: PathBuf,
+    /// The C compiler's own include folder (holds `stddef.h`).
+    builtin_include: PathBuf,
+}
+
+/// libclang from the venv's `libclang` wheel, and the builtin headers of the host's C compiler
+/// (`cc -print-file-name=include`; a C compiler is needed anyway for the crates that build C).
+fn find_libclang(python: &Path) -> Result<Bindgen> {
+    let dir = run_output(
+        Command::new(python).args([
+            "-c",
+            "import clang, os; print(os.path.join(os.path.dirname(clang.__file__), 'native'))",
+        ]),
+        "locating libclang in the venv (is libclang pinned in cosim-tests/requirements.txt?)",
+    )?;
+    let libclang_dir = PathBuf::from(dir.trim());
+    if !libclang_dir.join("libclang.so").is_file() {
+        bail!(
+            "the venv's libclang wheel has no {}: delete target/venv and run `cargo xtask setup` again",
+            libclang_dir.join("libclang.so").display()
+        );
     }
+    let include = run_output(
+        Command::new(std::env::var("CC").unwrap_or_else(|_| "cc".into()))
+            .arg("-print-file-name=include"),
+        "asking the C compiler (`cc`, or $CC) for its builtin include folder; install gcc or clang",
+    )?;
+    let builtin_include = PathBuf::from(include.trim());
+    if !builtin_include.join("stddef.h").is_file() {
+        bail!(
+            "the C compiler's include folder {} has no stddef.h; install gcc (or set CC)",
+            builtin_include.display()
+        );
+    }
+    Ok(Bindgen { libclang_dir, builtin_include })
+}
+
+/// Writes the cargo config that `.cargo/config.toml` includes once MuJoCo is provisioned.
+fn write_cargo_config(root: &Path, lib_dir: &Path, bindgen: &Bindgen) -> Result<()> {
+    let path = root.join("target/mujoco/cargo-config.toml");
+    let lib = plain_path(lib_dir)?;
+    let libclang = plain_path(&bindgen.libclang_dir)?;
+    let include = plain_path(&bindgen.builtin_include)?;
     let text = format!(
         "# Written by `cargo xtask setup`; included by .cargo/config.toml. Do not edit.\n\
          [env]\n\
-         MUJOCO_DYNAMIC_LINK_DIR = \"{lib}\"\n\n\
+         MUJOCO_DYNAMIC_LINK_DIR = \"{lib}\"\n\
+         # bindgen (fmi-sys) loads libclang from the venv's wheel; stddef.h from the C compiler.\n\
+         LIBCLANG_PATH = \"{libclang}\"\n\
+         BINDGEN_EXTRA_CLANG_ARGS = \"-I{include}\"\n\n\
          [build]\n\
          # Binaries and tests find libmujoco at run time without LD_LIBRARY_PATH.\n\
          rustflags = [\"-C\", \"link-arg=-Wl,-rpath,{lib}\"]\n"
@@ -200,6 +251,15 @@ fn write_cargo_config(root: &Path, lib_dir: &Path) -> Result<()> {
         return Ok(());
     }
     fs::write(&path, text).with_context(|| format!("writing {}", path.display()))
+}
+
+/// `p` as text fit for a TOML string: no quotes or backslashes.
+fn plain_path(p: &Path) -> Result<String> {
+    let s = p.display().to_string();
+    if s.contains('"') || s.contains('\\') || s.contains(' ') {
+        bail!("the path {s} contains a quote, backslash or space; move the checkout to a plainer path");
+    }
+    Ok(s)
 }
 
 /// `dir` followed by the current value of the path-list variable `var`.
