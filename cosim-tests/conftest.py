@@ -31,3 +31,12 @@ def unzipdir(fmu_path, tmp_path_factory):
 @pytest.fixture(scope="session")
 def vr(md):
     return {v.name: v.valueReference for v in md.modelVariables}
+
+
+@pytest.fixture(scope="session")
+def stagesim_bin():
+    """The `stagesim` binary (`STAGESIM_BIN`, set by `cargo xtask test`; otherwise the debug build)."""
+    path = pathlib.Path(os.environ.get("STAGESIM_BIN", ROOT / "target/debug/stagesim"))
+    if not path.is_file():
+        pytest.fail(f"stagesim binary {path} is missing: run `cargo build -p stagesim` (or `cargo xtask test`)")
+    return str(path)

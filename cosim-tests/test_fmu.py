@@ -5,7 +5,9 @@ F L / c of fuel, so at full thrust it fires exactly its lifetime L and gives c l
 (paper eq 4, rocket equation per stage); between stages the dry mass and nothing else leaves.
 """
 
+import json
 import math
+import subprocess
 
 import numpy as np
 import pytest
@@ -108,6 +110,39 @@ def test_default_experiment_escapes_with_the_closed_form_delta_v(fmu_path, md):
     # firing. The escape Delta-V stays within 3 % of eq 27 and needs 8 stages (7 ejected + the 8th).
     assert res["deltaV"][i] == pytest.approx(2695.0, rel=0.03)
     assert ejected == 7
+
+
+def test_default_experiment_matches_stagesim_escape(fmu_path, stagesim_bin):
+    """The default experiment (orbit on, baseline, angular pointing) against `stagesim escape
+    --staged --json` (staging::trajectory, DOP853 at rtol = atol = 1e-10, the same baseline).
+
+    The FMU coasts while each spent stage is released (capacitor charging and fusing, thrust off);
+    the trajectory model drops stages instantly. So the comparison is on the firing clock: at the
+    first 60 s output point after escape, the FMU's firing time minus the partial step must bracket
+    stagesim's escape firing time, and Delta-V and the stage count must agree. Tolerance: one output
+    interval of firing (60 s in 13.2e6 s) plus the coast-induced trajectory change, measured at
+    ~1e-6 relative; asserted at 1e-5.
+    """
+    ref = json.loads(subprocess.run([stagesim_bin, "escape", "--staged", "--json"], check=True,
+                                    capture_output=True, text=True).stdout)["staged"]
+    assert ref["escaped"]
+    res = simulate_fmu(fmu_path, output_interval=60.0,
+                       output=["orbit.escaped", "totalFiringTime", "deltaV", "stagesEjected"])
+    i = np.nonzero(res["orbit.escaped"])[0][0]
+    fired_before, fired_after = res["totalFiringTime"][i - 1], res["totalFiringTime"][i]
+    assert fired_after - fired_before == pytest.approx(60.0, rel=1e-9), "thrust was on across escape"
+    tol = 1e-5 * ref["firing_time_s"]
+    assert fired_before - tol <= ref["firing_time_s"] <= fired_after + tol
+    assert res["deltaV"][i - 1] - 1e-5 * ref["delta_v_m_s"] <= ref["delta_v_m_s"] \
+        <= res["deltaV"][i] + 1e-5 * ref["delta_v_m_s"]
+    # Stages used: the ones ejected before escape plus the one firing at escape.
+    assert ref["stages"][-1]["reason"] == "Escape"
+    assert int(res["stagesEjected"][i]) + 1 == len(ref["stages"]) == 8
+    # Escape time on the mission clock = firing time + the coasts of 7 releases (each charge plus
+    # fuse time, a few minutes): within one output interval plus 7 coasts of stagesim's.
+    coast = res["time"][i] - fired_after
+    assert 0.0 < coast < 7 * 3600.0
+    assert res["time"][i - 1] - tol <= ref["escape_time_s"] + coast <= res["time"][i] + tol
 
 
 def run(s, vr, dts, inputs=None):

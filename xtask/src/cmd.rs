@@ -57,7 +57,8 @@ fn pytest(root: &Path, env: &Provisioned, fmu: &Path) -> Result<()> {
     let status = Command::new(&env.python)
         .current_dir(root)
         .args(["-m", "pytest", "-q", "cosim-tests"])
-        .env("STAGESIM_BIN", root.join("target/release/stagesim"))
+        // The debug binary, which `cargo test --workspace` has just built (the CLI's tests run it).
+        .env("STAGESIM_BIN", env.target_dir(root).join("debug/stagesim"))
         .env("STAGESIM_FMU", fmu)
         .status()
         .context("starting pytest")?;
