@@ -18,6 +18,16 @@ use crate::mjcf::{EJECTION_TIMESTEP_S, EjectionLayout, ejection_mjcf, read_eject
 /// Clearance distances timed by [`EjectionResult::time_to_clear_s`], m.
 pub const CLEAR_DISTANCES_M: [f64; 2] = [0.1, 1.0];
 
+/// Both clearances are capped here when compared (MuJoCo's `mj_geomDistance` search radius), m.
+pub const MUJOCO_DISTANCE_CAP_M: f64 = 2.0;
+
+/// MuJoCo's geom distance is sampled at every step while the parry3d clearance is below this, m
+/// (the stand-off and any re-contact approach lie inside it), and at every new parry3d minimum.
+pub const MUJOCO_DISTANCE_NEAR_M: f64 = 0.01;
+
+/// Farther apart, MuJoCo's geom distance is sampled every this many steps (and at the last one).
+pub const MUJOCO_DISTANCE_EVERY: usize = 10;
+
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
 pub struct EjectionSettings {
@@ -67,9 +77,12 @@ pub struct EjectionResult {
     pub time_to_clear_s: [Option<f64>; 2],
     /// Minimum parry3d clearance from the first release to the end, m.
     pub min_clearance_m: f64,
-    /// Minimum MuJoCo `mj_geomDistance` clearance over the same samples, m.
+    /// Minimum MuJoCo `mj_geomDistance` clearance over its samples, m: every step while the
+    /// parry3d clearance is below [`MUJOCO_DISTANCE_NEAR_M`] or at a new parry3d minimum, else
+    /// every [`MUJOCO_DISTANCE_EVERY`] steps and the last step.
     pub min_clearance_mujoco_m: f64,
-    /// Largest |parry3d - MuJoCo| distance over the run (both capped at 2 m), m.
+    /// Largest |parry3d - MuJoCo| distance over MuJoCo's samples (both capped at
+    /// [`MUJOCO_DISTANCE_CAP_M`]), m.
     pub clearance_disagreement_m: f64,
     /// Whether stage and lower body touched after the first release.
     pub recontact: bool,
@@ -222,6 +235,8 @@ impl EjectionModel {
                 })
                 .sum()
         };
+        // MuJoCo computes `energy` inside the step when the model enables it; otherwise on demand.
+        let energy_in_step = m.opt().enableflags & MjtEnableBit::mjENBL_ENERGY as i32 != 0;
         let mut next = 0usize;
         let mut released_any = false;
         let mut e_spring = 0.0;
@@ -237,82 +252,115 @@ impl EjectionModel {
         let mut e_total_after_last: Option<f64> = None;
         let mut e_drift: f64 = 0.0;
         let mut p_max: f64 = 0.0;
-        let mut traj = Vec::new();
+        let mut traj = Vec::with_capacity(if settings.sample_every > 0 {
+            steps / settings.sample_every + 1
+        } else {
+            0
+        });
         for step in 0..=steps {
             let t = d.time();
-            // Release every wire whose time has come (before this step's dynamics).
+            let last = step == steps;
+            // Release every wire whose time has come (before this step's dynamics: the equality
+            // rows are built in the position stage).
+            let mut first_release = false;
             while next < order.len() && settings.release_times_s[order[next]] <= t + 0.5 * dt {
-                if !released_any {
-                    d.forward();
-                    d.subtree_vel();
-                    e_spring = spring_energy(&d);
-                    v0_s = d.subtree_linvel()[sb];
-                    v0_b = d.subtree_linvel()[bb];
-                    released_any = true;
-                }
+                first_release |= !released_any;
+                released_any = true;
                 d.eq_active_mut()[eqs[order[next]]] = false;
                 next += 1;
             }
-            if released_any {
+            if !released_any {
+                if !last {
+                    d.step();
+                }
+                continue;
+            }
+            // Position and velocity stages of this step (kinematics, tendons, contacts, energy) at
+            // the state of time t: `mj_step1`, read, then `mj_step2` (dynamics and Euler update) is
+            // the same arithmetic as `mj_step` without a second `mj_forward` for the read-out.
+            if last {
                 d.forward();
-                d.subtree_vel();
-                if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
-                    return Err(MechanismError::Diverged { time_s: t, engine: "MuJoCo" });
-                }
-                let ps = pose(d.geom_xpos()[sg], d.xquat()[sb]);
-                let pl = pose(d.geom_xpos()[lg], d.xquat()[lower_body]);
-                let c = parry3d_f64::query::distance(&ps, &cub_s, &pl, &cub_l)
-                    .map(|r| r.distance)
-                    .unwrap_or(f64::NAN);
-                let c_mj = d.geom_distance(sg, lg, 2.0, None);
-                min_clear = min_clear.min(c);
+            } else {
+                d.step1();
+            }
+            d.subtree_vel();
+            if !energy_in_step {
+                d.energy_vel();
+            }
+            if first_release {
+                // Deactivating an equality changes neither positions nor velocities.
+                e_spring = spring_energy(&d);
+                v0_s = d.subtree_linvel()[sb];
+                v0_b = d.subtree_linvel()[bb];
+            }
+            if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
+                return Err(MechanismError::Diverged { time_s: t, engine: "MuJoCo" });
+            }
+            let ps = pose(d.geom_xpos()[sg], d.xquat()[sb]);
+            let pl = pose(d.geom_xpos()[lg], d.xquat()[lower_body]);
+            let c = parry3d_f64::query::distance(&ps, &cub_s, &pl, &cub_l)
+                .map(|r| r.distance)
+                .unwrap_or(f64::NAN);
+            // MuJoCo's own distance on a subset of the steps (see `MUJOCO_DISTANCE_*`): every step
+            // near contact or at a new parry minimum, otherwise every MUJOCO_DISTANCE_EVERY steps.
+            if c < MUJOCO_DISTANCE_NEAR_M
+                || c <= min_clear
+                || step % MUJOCO_DISTANCE_EVERY == 0
+                || last
+                || c.is_nan()
+            {
+                let c_mj = d.geom_distance(sg, lg, MUJOCO_DISTANCE_CAP_M, None);
                 min_clear_mj = min_clear_mj.min(c_mj);
-                disagree = disagree.max((c.min(2.0) - c_mj.min(2.0)).abs());
-                for (j, dist) in CLEAR_DISTANCES_M.iter().enumerate() {
-                    if clear_t[j].is_none() && c >= *dist {
-                        clear_t[j] = Some(t);
-                    }
-                }
-                if d.contact().iter().any(|ct| {
-                    let (g1, g2) = (ct.geom[0] as usize, ct.geom[1] as usize);
-                    ct.dist <= 0.0 && ((g1 == sg && g2 == lg) || (g1 == lg && g2 == sg))
-                }) {
-                    recontact = true;
-                }
-                if switch_t.is_none()
-                    && dist3(d.site_xpos()[sw_u], d.site_xpos()[sw_l]) - switch_gap0
-                        > l.plunger_travel_m
-                {
-                    switch_t = Some(t);
-                }
-                if springs_free_t.is_none() && next == order.len() && spring_energy(&d) == 0.0 {
-                    springs_free_t = Some(t);
-                }
-                let lin = d.subtree_linvel();
-                let p: Vec<f64> =
-                    (0..3).map(|a| m_stage * lin[sb][a] + m_bus * lin[bb][a]).collect();
-                p_max = p_max.max(p.iter().map(|v| v * v).sum::<f64>().sqrt());
-                if next == order.len() {
-                    d.energy_vel();
-                    let e = d.energy()[1] + spring_energy(&d);
-                    match e_total_after_last {
-                        None => e_total_after_last = Some(e),
-                        Some(e0) => e_drift = e_drift.max((e - e0).abs()),
-                    }
-                }
-                if settings.sample_every > 0 && step % settings.sample_every == 0 {
-                    let zs = quat_z_axis(d.xquat()[sb]);
-                    traj.push(TrajectorySample {
-                        t_s: t,
-                        stage_com_m: d.xipos()[sb],
-                        bus_com_m: d.subtree_com()[bb],
-                        stage_tilt_rad: zs[2].clamp(-1.0, 1.0).acos(),
-                        clearance_m: c,
-                    });
+                disagree = disagree
+                    .max((c.min(MUJOCO_DISTANCE_CAP_M) - c_mj.min(MUJOCO_DISTANCE_CAP_M)).abs());
+            }
+            min_clear = min_clear.min(c);
+            for (j, dist) in CLEAR_DISTANCES_M.iter().enumerate() {
+                if clear_t[j].is_none() && c >= *dist {
+                    clear_t[j] = Some(t);
                 }
             }
-            if step < steps {
-                d.step();
+            if !recontact
+                && d.contact().iter().any(|ct| {
+                    let (g1, g2) = (ct.geom[0] as usize, ct.geom[1] as usize);
+                    ct.dist <= 0.0 && ((g1 == sg && g2 == lg) || (g1 == lg && g2 == sg))
+                })
+            {
+                recontact = true;
+            }
+            if switch_t.is_none()
+                && dist3(d.site_xpos()[sw_u], d.site_xpos()[sw_l]) - switch_gap0
+                    > l.plunger_travel_m
+            {
+                switch_t = Some(t);
+            }
+            let all_released = next == order.len();
+            let e_spring_now = if all_released { spring_energy(&d) } else { f64::NAN };
+            if springs_free_t.is_none() && all_released && e_spring_now == 0.0 {
+                springs_free_t = Some(t);
+            }
+            let lin = d.subtree_linvel();
+            let p = [0, 1, 2].map(|a| m_stage * lin[sb][a] + m_bus * lin[bb][a]);
+            p_max = p_max.max((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt());
+            if all_released {
+                let e = d.energy()[1] + e_spring_now;
+                match e_total_after_last {
+                    None => e_total_after_last = Some(e),
+                    Some(e0) => e_drift = e_drift.max((e - e0).abs()),
+                }
+            }
+            if settings.sample_every > 0 && step % settings.sample_every == 0 {
+                let zs = quat_z_axis(d.xquat()[sb]);
+                traj.push(TrajectorySample {
+                    t_s: t,
+                    stage_com_m: d.xipos()[sb],
+                    bus_com_m: d.subtree_com()[bb],
+                    stage_tilt_rad: zs[2].clamp(-1.0, 1.0).acos(),
+                    clearance_m: c,
+                });
+            }
+            if !last {
+                d.step2();
             }
         }
         if !released_any {
@@ -322,9 +370,7 @@ impl EjectionModel {
                 expected: "at least one release within the simulated span".into(),
             });
         }
-        d.forward();
-        d.subtree_vel();
-        d.energy_vel();
+        // The last loop pass ran `mj_forward` + `mj_subtreeVel` (+ energy) at the final state.
         let vs = d.subtree_linvel()[sb];
         let vb = d.subtree_linvel()[bb];
         let rel: Vec<f64> = (0..3).map(|a| vs[a] - vb[a]).collect();
