@@ -9,6 +9,9 @@
 //! (the reference defines none, and at zero thrust its mode is uncontrollable). Gains are
 //! scheduled along the reference (solved on a time grid, interpolated linearly). The weights are
 //! not given in the thesis; Bryson's rule with the documented [`LqrWeights::default`] is used.
+//!
+//! The thesis-literal design (eq 4.7 as printed, one gain at the initial orbit) is in
+//! [`super::thesis`]; [`fly_transfer_with`] / [`fly_escape_with`] fly either ([`LqrModel`]).
 
 use super::super::dynamics::{
     MASS, MassFlow, PlanarDynamics, PolarState, R, R_EARTH, THETA, ThrustLaw, VR, VTHETA,
@@ -282,12 +285,7 @@ pub struct GuidanceResult {
     pub samples: Vec<(f64, PolarState, [f64; 2])>,
 }
 
-fn fly(
-    p: &GuidanceProblem,
-    reference: GuidedReference,
-    t_end: f64,
-    stop_at_escape: bool,
-) -> Result<GuidanceResult, TrajectoryError> {
+fn check_problem(p: &GuidanceProblem) -> Result<(), TrajectoryError> {
     for (name, v) in [
         ("mu", p.mu),
         ("r0", p.r0),
@@ -299,6 +297,91 @@ fn fly(
             return Err(TrajectoryError::invalid(name, v, "(0, inf)"));
         }
     }
+    Ok(())
+}
+
+/// The reference of a circle-to-circle transfer (thesis 4.2.3) and its planned end time (s).
+pub(super) fn transfer_reference(
+    p: &GuidanceProblem,
+    r_final: f64,
+    reference_fraction: f64,
+    hold_orbits: f64,
+) -> Result<(GuidedReference, f64), TrajectoryError> {
+    check_problem(p)?;
+    if !(reference_fraction > 0.0 && reference_fraction <= 1.0) {
+        return Err(TrajectoryError::invalid("reference_fraction", reference_fraction, "(0, 1]"));
+    }
+    if !(r_final.is_finite() && r_final > p.r0) {
+        return Err(TrajectoryError::invalid("r_final", r_final, "above r0"));
+    }
+    let thrust = reference_fraction * p.f_max;
+    let reference = ReferenceTrajectory::new(p.mu, p.r0, thrust / p.m0)?;
+    let guided = GuidedReference::Transfer { reference, r_final, thrust };
+    let period = std::f64::consts::TAU * (r_final.powi(3) / p.mu).sqrt();
+    let t_end = guided.arrival_time() + hold_orbits.max(0.0) * period;
+    Ok((guided, t_end))
+}
+
+/// The reduced escape reference (thesis 4.2.4) and the reference escape time (s).
+pub(super) fn escape_reference(
+    p: &GuidanceProblem,
+    c_factor: f64,
+) -> Result<(GuidedReference, f64), TrajectoryError> {
+    check_problem(p)?;
+    if !(c_factor > 0.0 && c_factor <= 1.0) {
+        return Err(TrajectoryError::invalid("c_factor", c_factor, "(0, 1]"));
+    }
+    let reference = ReferenceTrajectory::new(p.mu, p.r0, c_factor * p.f_max / p.m0)?;
+    let t_end = reference.escape_time();
+    Ok((GuidedReference::Escape { reference }, t_end))
+}
+
+/// Propagates eq 4.34 (mass flow `|F| / c`) from the circular orbit at `p.r0` under `law` up to
+/// `t_end`, stopping at the Earth's surface.
+pub(super) fn propagate<L: ThrustLaw>(
+    p: &GuidanceProblem,
+    law: L,
+    reference: &GuidedReference,
+    t_end: f64,
+    max_riccati_residual: f64,
+) -> Result<GuidanceResult, TrajectoryError> {
+    let dynamics = PlanarDynamics {
+        mu: p.mu,
+        exhaust_velocity: p.exhaust_velocity,
+        mass_flow: MassFlow::Magnitude,
+        law,
+    };
+    let tol = Tolerances::new(1e-10, 1e-8)?;
+    let mut integ = Dop853::new(&dynamics, 0.0, circular_state(p.mu, p.r0, p.m0), tol)?;
+    let crash = |_t: f64, y: &PolarState| y[R] - R_EARTH;
+    let events = [Event { g: &crash, crossing: Crossing::Falling }];
+    let mut samples = Vec::new();
+    let law = &dynamics.law;
+    let stop = integ.advance_observed(&dynamics, t_end, &events, &mut |t, y| {
+        samples.push((t, *y, law.thrust(t, y)));
+    })?;
+    let y = *integ.y();
+    let t = integ.t();
+    let x_ref = reference.state(t);
+    Ok(GuidanceResult {
+        t_end: t,
+        final_state: y,
+        final_reference: x_ref,
+        angle_error_deg: (y[THETA] - x_ref[1]).to_degrees(),
+        radius_error: y[R] - x_ref[0],
+        crashed: matches!(stop, Stop::Event { index: 0, .. }),
+        escaped: specific_energy(p.mu, &y) >= 0.0,
+        max_riccati_residual,
+        samples,
+    })
+}
+
+fn fly(
+    p: &GuidanceProblem,
+    reference: GuidedReference,
+    t_end: f64,
+) -> Result<GuidanceResult, TrajectoryError> {
+    check_problem(p)?;
     if p.schedule_points < 2 {
         return Err(TrajectoryError::invalid("schedule_points", p.schedule_points as f64, "2.."));
     }
@@ -313,40 +396,7 @@ fn fly(
         schedule.push((t, g));
     }
     let controller = LqrController { reference, schedule, f_max: p.f_max };
-    let dynamics = PlanarDynamics {
-        mu: p.mu,
-        exhaust_velocity: p.exhaust_velocity,
-        mass_flow: MassFlow::Magnitude,
-        law: controller,
-    };
-    let tol = Tolerances::new(1e-10, 1e-8)?;
-    let mut integ = Dop853::new(&dynamics, 0.0, circular_state(p.mu, p.r0, p.m0), tol)?;
-    let crash = |_t: f64, y: &PolarState| y[R] - R_EARTH;
-    let mu = p.mu;
-    let escape = move |_t: f64, y: &PolarState| specific_energy(mu, y);
-    let mut events = vec![Event { g: &crash, crossing: Crossing::Falling }];
-    if stop_at_escape {
-        events.push(Event { g: &escape, crossing: Crossing::Rising });
-    }
-    let mut samples = Vec::new();
-    let law = &dynamics.law;
-    let stop = integ.advance_observed(&dynamics, t_end, &events, &mut |t, y| {
-        samples.push((t, *y, law.command(t, y)));
-    })?;
-    let y = *integ.y();
-    let t = integ.t();
-    let x_ref = reference.state(t);
-    Ok(GuidanceResult {
-        t_end: t,
-        final_state: y,
-        final_reference: x_ref,
-        angle_error_deg: (y[THETA] - x_ref[1]).to_degrees(),
-        radius_error: y[R] - x_ref[0],
-        crashed: matches!(stop, Stop::Event { index: 0, .. }),
-        escaped: matches!(stop, Stop::Event { index: 1, .. }),
-        max_riccati_residual: max_res,
-        samples,
-    })
+    propagate(p, controller, &reference, t_end, max_res)
 }
 
 /// Circle-to-circle transfer from `p.r0` to `r_final` (m) with the reference thrust
@@ -361,18 +411,8 @@ pub fn fly_transfer(
     reference_fraction: f64,
     hold_orbits: f64,
 ) -> Result<GuidanceResult, TrajectoryError> {
-    if !(reference_fraction > 0.0 && reference_fraction <= 1.0) {
-        return Err(TrajectoryError::invalid("reference_fraction", reference_fraction, "(0, 1]"));
-    }
-    if !(r_final.is_finite() && r_final > p.r0) {
-        return Err(TrajectoryError::invalid("r_final", r_final, "above r0"));
-    }
-    let thrust = reference_fraction * p.f_max;
-    let reference = ReferenceTrajectory::new(p.mu, p.r0, thrust / p.m0)?;
-    let guided = GuidedReference::Transfer { reference, r_final, thrust };
-    let period = std::f64::consts::TAU * (r_final.powi(3) / p.mu).sqrt();
-    let t_end = guided.arrival_time() + hold_orbits.max(0.0) * period;
-    fly(p, guided, t_end, false)
+    let (guided, t_end) = transfer_reference(p, r_final, reference_fraction, hold_orbits)?;
+    fly(p, guided, t_end)
 }
 
 /// Escape tracking the reduced reference `a_p = c_factor f_max / m0` (thesis 4.46) with the
@@ -381,10 +421,51 @@ pub fn fly_transfer(
 /// # Errors
 /// Invalid inputs, Riccati or integrator failures.
 pub fn fly_escape(p: &GuidanceProblem, c_factor: f64) -> Result<GuidanceResult, TrajectoryError> {
-    if !(c_factor > 0.0 && c_factor <= 1.0) {
-        return Err(TrajectoryError::invalid("c_factor", c_factor, "(0, 1]"));
+    let (guided, t_end) = escape_reference(p, c_factor)?;
+    fly(p, guided, t_end)
+}
+
+/// Which linear model the LQR gain is designed on.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum LqrModel {
+    /// Exact Jacobian of eq 4.34 at the reference's current radius, gains scheduled along the
+    /// reference ([`fly_transfer`], [`fly_escape`]).
+    ExactJacobian,
+    /// Thesis-literal: eqs 4.7-4.8 as printed at the initial orbit, one fixed gain
+    /// ([`super::thesis`]).
+    Thesis,
+}
+
+/// [`fly_transfer`] with the gain designed on `model`.
+///
+/// # Errors
+/// Invalid inputs, Riccati or integrator failures.
+pub fn fly_transfer_with(
+    model: LqrModel,
+    p: &GuidanceProblem,
+    r_final: f64,
+    reference_fraction: f64,
+    hold_orbits: f64,
+) -> Result<GuidanceResult, TrajectoryError> {
+    match model {
+        LqrModel::ExactJacobian => fly_transfer(p, r_final, reference_fraction, hold_orbits),
+        LqrModel::Thesis => {
+            super::thesis::fly_transfer_thesis(p, r_final, reference_fraction, hold_orbits)
+        }
     }
-    let reference = ReferenceTrajectory::new(p.mu, p.r0, c_factor * p.f_max / p.m0)?;
-    let t_end = reference.escape_time();
-    fly(p, GuidedReference::Escape { reference }, t_end, false)
+}
+
+/// [`fly_escape`] with the gain designed on `model`.
+///
+/// # Errors
+/// Invalid inputs, Riccati or integrator failures.
+pub fn fly_escape_with(
+    model: LqrModel,
+    p: &GuidanceProblem,
+    c_factor: f64,
+) -> Result<GuidanceResult, TrajectoryError> {
+    match model {
+        LqrModel::ExactJacobian => fly_escape(p, c_factor),
+        LqrModel::Thesis => super::thesis::fly_escape_thesis(p, c_factor),
+    }
 }
