@@ -212,7 +212,8 @@ fn meo_final_angle_depends_on_the_unpublished_weights() {
 }
 
 /// Thesis 4.2.4 escape from GEO with the reduced reference (C = 0.4205, minimum thrust): the
-/// thesis' LQR follows the reference. Pinned for both variants.
+/// thesis' LQR follows the reference. Both variants do: at GEO with the minimum thrust the thesis
+/// gain still brakes when ahead, but its loop on the true linearisation is weakly stable.
 #[test]
 fn escape_with_reduced_reference_both_models() {
     let p = GuidanceProblem { r0: R_GEO, f_max: 0.64e-3, ..problem(R_GEO) };
@@ -225,6 +226,8 @@ fn escape_with_reduced_reference_both_models() {
         g.k[1][1],
         s / n
     );
+    // Still brakes when ahead, but the loop on the true linearisation is (weakly) stable here.
+    assert!(g.k[1][1] > 0.0 && s < 0.0);
     for model in [LqrModel::Thesis, LqrModel::ExactJacobian] {
         let res = fly_escape_with(model, &p, 0.4205).unwrap();
         summary(&format!("escape {model:?}"), &res);
