@@ -9,6 +9,7 @@
 //! - [`design`]: the stack as plain SI values ([`StackDesign`]).
 //! - [`mjcf`]: MJCF writing (quick-xml) of the ejection and modal models, reading names back.
 //! - [`eject`]: MuJoCo spring ejection with per-wire release times ([`EjectionModel`]).
+//! - [`rapier`]: the same ejection in rapier3d-f64, compared with MuJoCo ([`rapier::compare`]).
 //! - [`ringdown`]: free vibration of the modal model, first frequency (cross-check of `vibration`).
 //! - [`study`]: seeded parallel Monte Carlo separation study (percentiles, re-contact probability).
 
@@ -16,6 +17,7 @@ pub mod design;
 pub mod eject;
 pub mod error;
 pub mod mjcf;
+pub mod rapier;
 pub mod ringdown;
 pub mod study;
 
