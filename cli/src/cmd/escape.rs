@@ -45,6 +45,18 @@ pub enum Guidance {
     Lqr,
 }
 
+/// Linear model the LQR gain is designed on (`--lqr-model`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum LqrModelArg {
+    /// Exact Jacobian of thesis eq 4.34 at the reference's current radius, gains scheduled
+    /// along the reference.
+    #[default]
+    Exact,
+    /// Thesis-literal: eqs 4.7-4.8 as printed at the initial orbit, one fixed gain (reproduces
+    /// the thesis' LEO->GEO failure).
+    Thesis,
+}
+
 /// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
 #[derive(Debug, clap::Args)]
 pub struct Args {
@@ -71,6 +83,12 @@ pub struct Args {
     #[arg(long, value_enum)]
     guidance: Option<Guidance>,
 
+    /// With `--guidance lqr`: the model whose runs are plotted under `--out` (the table and JSON
+    /// always show both): `exact` (exact Jacobian, scheduled gains) or `thesis` (eqs 4.7-4.8 as
+    /// printed, fixed gain at the initial orbit).
+    #[arg(long, value_enum, default_value_t = LqrModelArg::Exact, value_name = "MODEL")]
+    lqr_model: LqrModelArg,
+
     /// Integrator tolerance, relative and absolute on the SI state.
     #[arg(long, default_value_t = 1e-10, value_name = "TOL")]
     rtol: f64,
@@ -82,7 +100,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         return s_table(args, ctx);
     }
     if args.guidance == Some(Guidance::Lqr) {
-        return guidance(ctx);
+        return guidance(ctx, args.lqr_model);
     }
     let s = &ctx.scenario;
     let law = match args.law {
@@ -441,10 +459,18 @@ fn write_outputs(
     Ok(())
 }
 
-/// `--guidance lqr`: thesis 4.2.3-4.2.4 closed-loop runs.
-fn guidance(ctx: &Context) -> Result<()> {
+/// The three thesis 4.2.3-4.2.4 closed-loop runs of one LQR model.
+struct GuidanceRuns {
+    escape: staging::trajectory::guidance::lqr::GuidanceResult,
+    meo: staging::trajectory::guidance::lqr::GuidanceResult,
+    leo: staging::trajectory::guidance::lqr::GuidanceResult,
+}
+
+/// `--guidance lqr`: thesis 4.2.3-4.2.4 closed-loop runs with both LQR models.
+fn guidance(ctx: &Context, plotted: LqrModelArg) -> Result<()> {
     use staging::trajectory::guidance::lqr::{
-        GuidanceProblem, GuidanceResult, LqrWeights, fly_escape, fly_transfer,
+        GuidanceProblem, GuidanceResult, GuidedReference, LqrModel, LqrWeights, fly_escape_with,
+        fly_transfer_with,
     };
     let s = &ctx.scenario;
     let thrust = s.thrust_n() * s.thruster.throttle * s.thruster.duty_cycle;
@@ -467,12 +493,42 @@ fn guidance(ctx: &Context) -> Result<()> {
         staging: None,
     }
     .solve()?;
-    let escape = fly_escape(&base, c.c).context("LQR escape")?;
     let ten = GuidanceProblem { f_max: 10.0 * thrust, ..base };
     let r_geo = dynamics::R_GEO;
-    let meo = fly_transfer(&GuidanceProblem { r0: 20_000e3, ..ten }, r_geo, 0.75, 3.0)?;
-    let leo = fly_transfer(&GuidanceProblem { r0: 7_000e3, ..ten }, r_geo, 0.75, 3.0)?;
+    let fly = |model: LqrModel| -> Result<GuidanceRuns> {
+        let name = match model {
+            LqrModel::ExactJacobian => "exact-Jacobian",
+            LqrModel::Thesis => "thesis-literal",
+        };
+        Ok(GuidanceRuns {
+            escape: fly_escape_with(model, &base, c.c)
+                .with_context(|| format!("{name} LQR escape"))?,
+            meo: fly_transfer_with(
+                model,
+                &GuidanceProblem { r0: 20_000e3, ..ten },
+                r_geo,
+                0.75,
+                3.0,
+            )
+            .with_context(|| format!("{name} LQR MEO->GEO"))?,
+            leo: fly_transfer_with(
+                model,
+                &GuidanceProblem { r0: 7_000e3, ..ten },
+                r_geo,
+                0.75,
+                3.0,
+            )
+            .with_context(|| format!("{name} LQR LEO->GEO"))?,
+        })
+    };
+    let exact = fly(LqrModel::ExactJacobian)?;
+    let thesis = fly(LqrModel::Thesis)?;
     if let Some(dir) = ctx.out_dir()? {
+        let (runs, label) = match plotted {
+            LqrModelArg::Exact => (&exact, "exact Jacobian, scheduled"),
+            LqrModelArg::Thesis => (&thesis, "thesis eq 4.7, fixed gain"),
+        };
+        let escape = &runs.escape;
         let actual: Vec<(f64, f64)> =
             escape.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect();
         let reference = ReferenceTrajectory::new(base.mu, base.r0, c.a_p)?;
@@ -481,18 +537,48 @@ fn guidance(ctx: &Context) -> Result<()> {
             .iter()
             .map(|(t, _, _)| (t / HOUR, reference.state(*t)[0] / 1e3))
             .collect();
-        Chart::new("LQR escape along the reduced reference", "time (h)", "r (km)")
-            .line("actual", &actual)
-            .dashed("reference A.12", &refr)
-            .save(&dir.join("escape_lqr_radius.png"))?;
+        Chart::new(
+            format!("LQR escape along the reduced reference ({label})"),
+            "time (h)",
+            "r (km)",
+        )
+        .line("actual", &actual)
+        .dashed("reference A.12", &refr)
+        .save(&dir.join("escape_lqr_radius.png"))?;
         let thrust_mag: Vec<(f64, f64)> = escape
             .samples
             .iter()
             .map(|(t, _, u)| (t / reference.escape_time(), u[0].hypot(u[1]) / thrust))
             .collect();
-        Chart::new("LQR control thrust (thesis Fig 4-21)", "t / t_esc", "|F| / F_max")
-            .line("|F| / F_max", &thrust_mag)
-            .save(&dir.join("escape_lqr_thrust.png"))?;
+        Chart::new(
+            format!("LQR control thrust (thesis Fig 4-21; {label})"),
+            "t / t_esc",
+            "|F| / F_max",
+        )
+        .line("|F| / F_max", &thrust_mag)
+        .save(&dir.join("escape_lqr_thrust.png"))?;
+        let radius = |r: &GuidanceResult| -> Vec<(f64, f64)> {
+            r.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect()
+        };
+        // The transfer reference (A.12 at 75 % of the 10x thrust, then the GEO circle).
+        let reference_radius = |r0: f64, r: &GuidanceResult| -> Result<Vec<(f64, f64)>> {
+            let guided = GuidedReference::Transfer {
+                reference: ReferenceTrajectory::new(base.mu, r0, 0.75 * ten.f_max / base.m0)?,
+                r_final: r_geo,
+                thrust: 0.75 * ten.f_max,
+            };
+            Ok(r.samples.iter().map(|(t, _, _)| (t / HOUR, guided.state(*t)[0] / 1e3)).collect())
+        };
+        Chart::new(
+            format!("LQR transfers at 10x thrust (thesis Figs 4-6, 4-12; {label})"),
+            "time (h)",
+            "r (km)",
+        )
+        .line("MEO -> GEO", &radius(&runs.meo))
+        .dashed("MEO reference", &reference_radius(20_000e3, &runs.meo)?)
+        .line("LEO -> GEO", &radius(&runs.leo))
+        .dashed("LEO reference", &reference_radius(7_000e3, &runs.leo)?)
+        .save(&dir.join("escape_lqr_transfers.png"))?;
     }
     let js = |r: &GuidanceResult| {
         json!({
@@ -500,6 +586,7 @@ fn guidance(ctx: &Context) -> Result<()> {
             "final_angle_error_deg": r.angle_error_deg,
             "final_radius_error_m": r.radius_error,
             "crashed": r.crashed,
+            "min_radius_m": r.samples.iter().map(|s| s.1[0]).fold(f64::INFINITY, f64::min),
             "final_state": state_json(&r.final_state),
             "max_riccati_residual": r.max_riccati_residual,
         })
@@ -513,41 +600,57 @@ fn guidance(ctx: &Context) -> Result<()> {
                 "saturation": "|F| <= F_max",
                 "transfers": "4 kg, 10x scenario thrust, reference at 75 %, 3 GEO orbits of hold",
             },
-            "escape_reduced_reference": { "c": c.c, "run": js(&escape) },
-            "meo_to_geo": js(&meo),
-            "leo_to_geo": js(&leo),
+            "escape_reduced_reference": { "c": c.c, "run": js(&exact.escape) },
+            "meo_to_geo": js(&exact.meo),
+            "leo_to_geo": js(&exact.leo),
+            "thesis_model": {
+                "assumptions": {
+                    "linearisation": "thesis eqs 4.7-4.8 as printed (SI), at the initial orbit r0, v0, m0 and the reference thrust F",
+                    "gain": "fixed (one Riccati solve per run)",
+                    "weights": "same Bryson weights on r, theta, v_r, v_theta; zero on the mass; R = I / F_max^2",
+                    "mass_reference": "m0 - F t / c during a transfer, constant after; not fed back for escape",
+                },
+                "escape_reduced_reference": { "c": c.c, "run": js(&thesis.escape) },
+                "meo_to_geo": js(&thesis.meo),
+                "leo_to_geo": js(&thesis.leo),
+            },
+            "plotted_model": match plotted { LqrModelArg::Exact => "exact", LqrModelArg::Thesis => "thesis" },
             "thesis": { "meo_to_geo_angle_deg": 1.7, "leo_to_geo": "LQR fails, spacecraft falls inward" },
         }));
     }
     let mut t = Table::new(
-        "LQR guidance (thesis 4.2.3-4.2.4)",
-        &["run", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
+        "LQR guidance (thesis 4.2.3-4.2.4): exact Jacobian (scheduled) vs thesis eq 4.7 (fixed gain)",
+        &["run", "model", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
     );
-    let outcome = |r: &GuidanceResult| if r.crashed { "crashed" } else { "followed" };
-    t.row([
-        format!("escape, reduced reference C = {}", sig(c.c, 4)),
-        sig(escape.t_end / HOUR, 5),
-        format!("{:.4}", escape.angle_error_deg),
-        format!("{:.3}", escape.radius_error / 1e3),
-        outcome(&escape).into(),
-        "follows the reference".into(),
-    ])
-    .row([
-        "MEO -> GEO, 10x thrust".into(),
-        sig(meo.t_end / HOUR, 5),
-        format!("{:.4}", meo.angle_error_deg),
-        format!("{:.3}", meo.radius_error / 1e3),
-        outcome(&meo).into(),
-        "1.7 deg".into(),
-    ])
-    .row([
-        "LEO -> GEO, 10x thrust".into(),
-        sig(leo.t_end / HOUR, 5),
-        format!("{:.4}", leo.angle_error_deg),
-        format!("{:.3}", leo.radius_error / 1e3),
-        outcome(&leo).into(),
-        "fails, falls inward".into(),
-    ]);
+    let outcome = |r: &GuidanceResult| -> String {
+        if r.crashed {
+            "crashed (fell inward)".into()
+        } else if r.radius_error.abs() > 0.01 * r.final_reference[0] {
+            let way = if r.radius_error < 0.0 { "inward" } else { "outward" };
+            format!("diverged {way} (r off by {} km)", sig(r.radius_error / 1e3, 3))
+        } else {
+            "followed".into()
+        }
+    };
+    let runs = [
+        (format!("escape, reduced reference C = {}", sig(c.c, 4)), "follows the reference"),
+        ("MEO -> GEO, 10x thrust".to_string(), "1.7 deg"),
+        ("LEO -> GEO, 10x thrust".to_string(), "fails, falls inward"),
+    ];
+    for (i, (name, thesis_says)) in runs.iter().enumerate() {
+        for (model, r) in [("exact", &exact), ("thesis", &thesis)] {
+            let run = [&r.escape, &r.meo, &r.leo][i];
+            t.row([
+                name.clone(),
+                model.into(),
+                sig(run.t_end / HOUR, 5),
+                format!("{:.4}", run.angle_error_deg),
+                format!("{:.3}", run.radius_error / 1e3),
+                outcome(run),
+                (*thesis_says).into(),
+            ]);
+        }
+    }
     t.print();
     Ok(())
 }
