@@ -242,3 +242,40 @@ fn escape_with_reduced_reference_both_models() {
         assert!(f_peak <= 0.64e-3 * (1.0 + 1e-12));
     }
 }
+
+/// Weight sweep behind the sensitivity statement (run with `--ignored --nocapture`): Bryson
+/// scales on a log grid, both models, MEO and LEO; prints how many weight sets track MEO, land
+/// within 20 % of the thesis' 1.7 deg, and crash from LEO.
+#[test]
+#[ignore = "sweep, ~1 min; prints counts"]
+fn weight_sweep() {
+    let rs = [1e3, 3e3, 10e3, 30e3, 100e3, 300e3, 1e6, 3e6, 1e7];
+    let ths = [0.1f64, 0.3, 1.0, 3.0, 10.0, 30.0, 57.3];
+    let vs = [1.0, 3.0, 10.0, 30.0, 100.0, 300.0, 1000.0];
+    for model in [LqrModel::Thesis, LqrModel::ExactJacobian] {
+        let (mut n, mut tracks, mut near, mut crash, mut both) = (0, 0, 0, 0, 0);
+        for &r in &rs {
+            for &th in &ths {
+                for &v in &vs {
+                    let w = LqrWeights { r, theta: th.to_radians(), v_r: v, v_theta: v };
+                    let fly = |r0: f64| {
+                        let p = GuidanceProblem { weights: w, schedule_points: 100, ..problem(r0) };
+                        fly_transfer_with(model, &p, R_GEO, 0.75, 3.0)
+                    };
+                    let (Ok(meo), Ok(leo)) = (fly(20_000e3), fly(7000e3)) else { continue };
+                    n += 1;
+                    let t = !meo.crashed && meo.radius_error.abs() < 100e3;
+                    let close = t && (meo.angle_error_deg.abs() / 1.7 - 1.0).abs() < 0.2;
+                    tracks += usize::from(t);
+                    near += usize::from(close);
+                    crash += usize::from(leo.crashed);
+                    both += usize::from(close && leo.crashed);
+                }
+            }
+        }
+        println!(
+            "{model:?}: {n} weight sets solved; MEO tracks {tracks}; MEO within 20 % of 1.7 deg \
+             {near}; LEO crashes {crash}; both {both}"
+        );
+    }
+}
