@@ -1,8 +1,9 @@
 //! `cargo xtask bench`: every benchmark of the project in one table.
 //!
-//! Benchmarks live in `cli/benches/*.rs` (harness = false). Each prints result lines of the form
-//! `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task runs them in release mode
-//! and collects those lines into a table.
+//! Benchmarks live in `cli/benches/*.rs` and `fmu/benches/fmu.rs` (harness = false). Each prints
+//! result lines of the form `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task
+//! packages the FMU (the FMU benchmark imports the packaged archive), runs them in release mode and
+//! collects those lines into a table.
 
 use crate::provision;
 use anyhow::{Context, Result, bail};
@@ -12,10 +13,11 @@ use std::process::Stdio;
 /// Runs all benchmarks and prints the table.
 pub fn run(root: &Path) -> Result<()> {
     let env = provision::setup(root)?;
-    eprintln!("xtask: cargo bench -p stagesim (release)");
+    crate::fmu::package(root, &env)?;
+    eprintln!("xtask: cargo bench -p stagesim -p fmu (release)");
     let out = env
         .cargo(root)
-        .args(["bench", "-p", "stagesim"])
+        .args(["bench", "-p", "stagesim", "-p", "fmu"])
         .stderr(Stdio::inherit())
         .output()
         .context("starting cargo bench")?;
