@@ -9,7 +9,7 @@
 //! and an FNV-1a checksum, so truncated, altered or foreign bytes are rejected.
 
 use crate::vars::{self, Access, Causality, Kind, VARIABLES, Variable};
-use staging::model::{Inputs, Model, Parameters, StepReport};
+use staging::model::{Inputs, Model, Outputs, Parameters, StepReport};
 use thiserror::Error;
 
 /// Why a value could not be read or written, the model could not be built or stepped, or bytes
@@ -45,6 +45,9 @@ pub struct Sim {
     /// FMU time of model time 0 (`fmi2SetupExperiment` startTime), s.
     start_time: f64,
     history: Vec<Segment>,
+    /// The model's outputs at its current time, computed on the first read after a step or a
+    /// write (a master reads several outputs per step; the predictions in them are not free).
+    outputs: Option<Outputs>,
 }
 
 impl Default for Sim {
@@ -67,6 +70,7 @@ impl Sim {
             model: None,
             start_time: 0.0,
             history: Vec::new(),
+            outputs: None,
         }
     }
 
@@ -112,7 +116,12 @@ impl Sim {
             Access::Param { get, .. } => get(&self.params),
             Access::Input { get, .. } => get(&self.inputs),
             Access::FuseTime => self.ensure_model()?.fuse_time(),
-            Access::Output(get) => get(&self.ensure_model()?.outputs()),
+            Access::Output(get) => {
+                if self.outputs.is_none() {
+                    self.outputs = Some(self.ensure_model()?.outputs());
+                }
+                self.outputs.as_ref().map_or(0.0, get)
+            }
         })
     }
 
@@ -120,6 +129,7 @@ impl Sim {
     /// stepped. A parameter change discards the built model.
     pub fn set(&mut self, var: &Variable, value: f64) -> Result<(), SimError> {
         vars::check(var, value).map_err(SimError::Rejected)?;
+        self.outputs = None;
         match var.access {
             Access::Param { set, .. } => {
                 if self.started() {
@@ -152,6 +162,7 @@ impl Sim {
     /// Advances the model by `dt` seconds with the current inputs; every internal event inside the
     /// step is resolved by the model.
     pub fn step(&mut self, dt: f64) -> Result<StepReport, SimError> {
+        self.outputs = None;
         let inputs = self.inputs;
         let model = self.ensure_model()?;
         // Only a change reaches the model: `set_inputs` starts a new closed-form segment, and

@@ -36,6 +36,7 @@ pub use io::{Inputs, Outputs, StagingState, StepReport};
 pub use params::{MAX_STAGES, Parameters, Pointing, Policy, WireMaterial};
 
 use orbit::Orbit;
+use std::cell::Cell;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -97,6 +98,10 @@ pub struct Model {
     /// Orbit state at the model time (read from the dense output after every step).
     orbit_now: [f64; 5],
     escape_reported: bool,
+    /// The unfired stages' prediction, keyed by (mass once the active stage is dropped, as bits;
+    /// number of unfired stages): constant between staging events, so computed once per stage
+    /// rather than at every output read.
+    unfired_prediction: Cell<Option<(u64, u32, predictions::Prediction)>>,
 }
 
 impl Model {
@@ -163,6 +168,7 @@ impl Model {
             orbit_now: [0.0; 5],
             orbit,
             escape_reported: false,
+            unfired_prediction: Cell::new(None),
         };
         m.rebase()?;
         m.decide(false)?;
@@ -305,7 +311,13 @@ impl Model {
         if !firing && self.state != StagingState::Exhausted {
             mass_after -= now.fuel + self.p.stage_dry_mass;
         }
-        let pred = predictions::predict(&self.p, mass_after, active_fuel, life_left, zeta, unfired);
+        let (active_dv, _) =
+            predictions::active_arc(&self.p, mass_after, active_fuel, life_left, zeta);
+        // The mass once the active stage is gone, from the segment start (fixed until the next
+        // event or input change, and a function of the state alone, so a replayed state reads
+        // the same bits).
+        let m_dropped = self.seg.mass - (self.seg.fuel + self.p.stage_dry_mass);
+        let pred = predictions::combine(active_dv, &self.unfired_prediction(m_dropped, unfired));
         let hold = if firing && zeta < 1.0 && zeta > 0.0 {
             if self.p.policy == Policy::HoldAndEject {
                 (self.planned[self.stage as usize] - now.fire).max(0.0)
@@ -359,6 +371,18 @@ impl Model {
     }
 
     /// Caches the orbit state at the model time.
+    /// [`predictions::unfired_stages`] from mass `m` (kg), kept while `m` and `unfired` stay.
+    fn unfired_prediction(&self, m: f64, unfired: u32) -> predictions::Prediction {
+        match self.unfired_prediction.get() {
+            Some((bits, n, pred)) if bits == m.to_bits() && n == unfired => pred,
+            _ => {
+                let pred = predictions::unfired_stages(&self.p, m, unfired);
+                self.unfired_prediction.set(Some((m.to_bits(), unfired, pred)));
+                pred
+            }
+        }
+    }
+
     fn refresh_orbit(&mut self) {
         let t = self.t;
         if let Some(orbit) = self.orbit.as_mut() {

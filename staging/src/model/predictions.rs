@@ -26,17 +26,36 @@ pub fn predict(
     zeta: f64,
     unfired: u32,
 ) -> Prediction {
+    let (active, m_after) = active_arc(p, mass, active_fuel, active_life, zeta);
+    combine(active, &unfired_stages(p, m_after, unfired))
+}
+
+/// Delta-V of the active stage's remaining arc (m/s) and the mass once it is dropped (kg); see
+/// [`predict`]. Without an active stage (`active_fuel` = `None`) the arc is empty.
+pub fn active_arc(
+    p: &Parameters,
+    mass: f64,
+    active_fuel: Option<f64>,
+    active_life: f64,
+    zeta: f64,
+) -> (f64, f64) {
+    let Some(fuel) = active_fuel else {
+        return (0.0, mass);
+    };
+    let c = p.exhaust_velocity();
+    let b = (zeta * p.thrust * active_life.max(0.0) / c).min(fuel);
+    let dv = if b > 0.0 { c * (mass / (mass - b)).ln() } else { 0.0 };
+    (dv, mass - fuel - p.stage_dry_mass)
+}
+
+/// What `unfired` stages give from mass `mass` (kg), each firing its mean life (paper eq 4 per
+/// stage) and contributing its lifetime scatter (paper eq 15). It changes only at staging events,
+/// so the model keeps it between them.
+pub fn unfired_stages(p: &Parameters, mass: f64, unfired: u32) -> Prediction {
     let c = p.exhaust_velocity();
     let mut m = mass;
     let mut dv = 0.0;
     let mut var = 0.0;
-    if let Some(fuel) = active_fuel {
-        let b = (zeta * p.thrust * active_life.max(0.0) / c).min(fuel);
-        if b > 0.0 {
-            dv += c * (m / (m - b)).ln();
-        }
-        m -= fuel + p.stage_dry_mass;
-    }
     let burn = (p.thrust * p.lifetime / c).min(p.stage_fuel_mass);
     for _ in 0..unfired {
         if burn > 0.0 {
@@ -47,6 +66,14 @@ pub fn predict(
         m -= p.stage_fuel_mass + p.stage_dry_mass;
     }
     Prediction { delta_v_capacity: dv, delta_v_sigma: var.sqrt() }
+}
+
+/// The active arc's Delta-V (m/s) added to the unfired stages' prediction.
+pub fn combine(active_delta_v: f64, unfired: &Prediction) -> Prediction {
+    Prediction {
+        delta_v_capacity: active_delta_v + unfired.delta_v_capacity,
+        delta_v_sigma: unfired.delta_v_sigma,
+    }
 }
 
 /// Probability that `achieved + N(capacity, sigma^2) >= target` (paper eq 16's success level).
