@@ -66,7 +66,8 @@ fn ten_x_minimum() -> GuidanceProblem {
 /// of hold; the thesis reports a final angular difference of ~1.7 deg. Our gain-scheduled LQR on
 /// the exact Jacobian (Bryson weights, see `LqrWeights::default`) ends at ~0.02 deg: the thesis
 /// value is not reproduced (its Q, R are unpublished and its printed A matrix is not the
-/// linearisation of its dynamics); the test pins that ours is at least as good.
+/// linearisation of its dynamics); the test pins that ours is at least as good. The thesis-literal
+/// variant (printed eq 4.7, fixed gain) is in `lqr_thesis.rs`.
 #[test]
 fn meo_to_geo_closed_loop() {
     let res = fly_transfer(&ten_x_minimum(), R_GEO, 0.75, 3.0).unwrap();
@@ -85,7 +86,9 @@ fn meo_to_geo_closed_loop() {
 
 /// Thesis 4.2.3 LEO->GEO: the thesis' LQR fails (the spacecraft falls inward). With the exact
 /// Jacobian and gains scheduled along the reference, saturated at the maximum thrust, our LQR does
-/// **not** fail: it reaches GEO. The failure is not reproduced; the test pins our outcome.
+/// **not** fail: it reaches GEO; the test pins our outcome. The thesis' failure is reproduced by
+/// the thesis-literal variant (printed eq 4.7, fixed gain at r0) in `lqr_thesis.rs`, which shows
+/// why: the printed model brakes when the spacecraft is ahead, which lowers the orbit.
 #[test]
 fn leo_to_geo_closed_loop() {
     let p = GuidanceProblem { r0: 7000e3, ..ten_x_minimum() };
