@@ -132,7 +132,12 @@ impl StackDesign {
         let fuel = 0.64e-3 * 500.0 * 3600.0 / (1000.0 * 9.80665);
         let stage_mass = 0.1 + fuel;
         let h = 19.98e-3;
-        let bus_h = 0.3 - n as f64 * h;
+        // The 3 U envelope as the scenario converts it (`volume_u * 0.1` m per U, which rounds to
+        // 0.30000000000000004): the default scenario then yields this design bit for bit, so
+        // `stagesim mjcf --check` on the default scenario matches the golden models
+        // (cli/tests/mjcf.rs).
+        let envelope_m = 3.0 * 0.1;
+        let bus_h = envelope_m - n as f64 * h;
         let bus_mass = 4.0 - n as f64 * stage_mass;
         Self {
             bus: BoxBody::uniform(bus_mass, [0.1, 0.1, bus_h]),

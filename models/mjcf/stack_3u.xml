@@ -33,34 +33,34 @@
     </default>
   </default>
   <worldbody>
-    <!-- bus: 2.260229538119541 kg, 0.1 0.1 0.14015999999999998 m box; stages 2..8 ride on it rigidly (remaining stack 3.782528692264943 kg) -->
-    <!-- bus frame at the remaining stack's centre of mass 0 0 0.057957604297036704 m -->
-    <body name="bus" pos="0 0 0.057957604297036704">
+    <!-- bus: 2.260229538119541 kg, 0.1 0.1 0.14016000000000003 m box; stages 2..8 ride on it rigidly (remaining stack 3.782528692264943 kg) -->
+    <!-- bus frame at the remaining stack's centre of mass 0 0 0.05795760429703671 m -->
+    <body name="bus" pos="0 0 0.05795760429703671">
       <freejoint name="bus_free"/>
-      <inertial pos="0 0 -0.057957604297036704" mass="2.260229538119541" diaginertia="0.005583675872793528 0.005583675872793528 0.003767049230199236"/>
-      <geom name="bus_geom" class="structure" pos="0 0 -0.057957604297036704" size="0.05 0.05 0.07007999999999999"/>
+      <inertial pos="0 0 -0.05795760429703671" mass="2.260229538119541" diaginertia="0.005583675872793532 0.005583675872793532 0.003767049230199236"/>
+      <geom name="bus_geom" class="structure" pos="0 0 -0.05795760429703671" size="0.05 0.05 0.07008000000000002"/>
       <!-- stage_8: 0.21747130773505735 kg, held (no joint) -->
-      <body name="stage_8" pos="0 0 0.023112395702963286">
+      <body name="stage_8" pos="0 0 0.023112395702963306">
         <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
         <geom name="stage_8_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
       </body>
       <!-- stage_7: 0.21747130773505735 kg, held (no joint) -->
-      <body name="stage_7" pos="0 0 0.044092395702963284">
+      <body name="stage_7" pos="0 0 0.044092395702963305">
         <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
         <geom name="stage_7_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
       </body>
       <!-- stage_6: 0.21747130773505735 kg, held (no joint) -->
-      <body name="stage_6" pos="0 0 0.06507239570296328">
+      <body name="stage_6" pos="0 0 0.0650723957029633">
         <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
         <geom name="stage_6_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
       </body>
       <!-- stage_5: 0.21747130773505735 kg, held (no joint) -->
-      <body name="stage_5" pos="0 0 0.0860523957029633">
+      <body name="stage_5" pos="0 0 0.08605239570296332">
         <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
         <geom name="stage_5_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
       </body>
       <!-- stage_4: 0.21747130773505735 kg, held (no joint) -->
-      <body name="stage_4" pos="0 0 0.1070323957029633">
+      <body name="stage_4" pos="0 0 0.10703239570296331">
         <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
         <geom name="stage_4_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
       </body>
@@ -83,7 +83,7 @@
       </body>
     </body>
     <!-- stage_1: 0.21747130773505735 kg, 0.1 0.1 0.01998 m box, held by 2 fuse wires across a 0.001 m stand-off -->
-    <body name="stage_1" pos="0 0 0.22793">
+    <body name="stage_1" pos="0 0 0.22793000000000002">
       <freejoint name="stage_1_free"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_1_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>

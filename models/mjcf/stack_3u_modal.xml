@@ -23,13 +23,13 @@
   <worldbody>
     <!-- bus: fixed base (thesis eq. 2.3 boundary), 2.260229538119541 kg -->
     <body name="bus" pos="0 0 0">
-      <inertial pos="0 0 0" mass="2.260229538119541" diaginertia="0.005583675872793528 0.005583675872793528 0.003767049230199236"/>
-      <geom name="bus_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.07007999999999999"/>
-      <site name="wire_8_a_lower" class="wire" pos="0.04 0 0.07007999999999999"/>
-      <site name="wire_8_b_lower" class="wire" pos="-0.04 0 0.07007999999999999"/>
+      <inertial pos="0 0 0" mass="2.260229538119541" diaginertia="0.005583675872793532 0.005583675872793532 0.003767049230199236"/>
+      <geom name="bus_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.07008000000000002"/>
+      <site name="wire_8_a_lower" class="wire" pos="0.04 0 0.07008000000000002"/>
+      <site name="wire_8_b_lower" class="wire" pos="-0.04 0 0.07008000000000002"/>
     </body>
     <!-- stage_8: 0.21747130773505735 kg -->
-    <body name="stage_8" pos="0 0 0.08106999999999999">
+    <body name="stage_8" pos="0 0 0.08107000000000002">
       <joint name="stage_8_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_8_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -39,7 +39,7 @@
       <site name="wire_7_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_7: 0.21747130773505735 kg -->
-    <body name="stage_7" pos="0 0 0.10204999999999999">
+    <body name="stage_7" pos="0 0 0.10205000000000002">
       <joint name="stage_7_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_7_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -49,7 +49,7 @@
       <site name="wire_6_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_6: 0.21747130773505735 kg -->
-    <body name="stage_6" pos="0 0 0.12302999999999999">
+    <body name="stage_6" pos="0 0 0.12303000000000001">
       <joint name="stage_6_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_6_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -59,7 +59,7 @@
       <site name="wire_5_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_5: 0.21747130773505735 kg -->
-    <body name="stage_5" pos="0 0 0.14401">
+    <body name="stage_5" pos="0 0 0.14401000000000003">
       <joint name="stage_5_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_5_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -69,7 +69,7 @@
       <site name="wire_4_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_4: 0.21747130773505735 kg -->
-    <body name="stage_4" pos="0 0 0.16499">
+    <body name="stage_4" pos="0 0 0.16499000000000003">
       <joint name="stage_4_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_4_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -79,7 +79,7 @@
       <site name="wire_3_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_3: 0.21747130773505735 kg -->
-    <body name="stage_3" pos="0 0 0.18597">
+    <body name="stage_3" pos="0 0 0.18597000000000002">
       <joint name="stage_3_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_3_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -89,7 +89,7 @@
       <site name="wire_2_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_2: 0.21747130773505735 kg -->
-    <body name="stage_2" pos="0 0 0.20695">
+    <body name="stage_2" pos="0 0 0.20695000000000002">
       <joint name="stage_2_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_2_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
@@ -99,7 +99,7 @@
       <site name="wire_1_b_lower" class="wire" pos="-0.04 0 0.00999"/>
     </body>
     <!-- stage_1: 0.21747130773505735 kg -->
-    <body name="stage_1" pos="0 0 0.22793">
+    <body name="stage_1" pos="0 0 0.22793000000000002">
       <joint name="stage_1_axial" class="axial"/>
       <inertial pos="0 0 0" mass="0.21747130773505735" diaginertia="0.00018846064253224434 0.00018846064253224434 0.000362452179558429"/>
       <geom name="stage_1_geom" class="structure" pos="0 0 0" size="0.05 0.05 0.00999"/>
