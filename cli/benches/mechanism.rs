@@ -22,6 +22,20 @@ fn main() {
             m.run(&settings).expect("runs")
         },
     );
+    // The two halves of the figure above, to see where the time goes.
+    common::bench(
+        "mechanism: MJCF generation + MuJoCo compile only",
+        1,
+        "part of the above",
+        || EjectionModel::from_design_default(black_box(&d), 1).expect("model"),
+    );
+    let m = EjectionModel::from_design_default(&d, 1).expect("model");
+    common::bench(
+        "mechanism: MuJoCo ejection run only, 0.5 s simulated",
+        1,
+        "part of the above",
+        || m.run(black_box(&settings)).expect("runs"),
+    );
     let cfg = StudyConfig {
         runs: 1000,
         seed: 1,
@@ -34,6 +48,7 @@ fn main() {
             release_sigma_s: 2e-3,
             cg_offset_sigma_m: 5e-4,
         },
+        fuse: None,
     };
     let t = Instant::now();
     let r = run_study(&d, &cfg, &|_| {}).expect("study");

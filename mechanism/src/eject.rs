@@ -252,11 +252,8 @@ impl EjectionModel {
         let mut e_total_after_last: Option<f64> = None;
         let mut e_drift: f64 = 0.0;
         let mut p_max: f64 = 0.0;
-        let mut traj = Vec::with_capacity(if settings.sample_every > 0 {
-            steps / settings.sample_every + 1
-        } else {
-            0
-        });
+        let mut traj =
+            Vec::with_capacity(steps.checked_div(settings.sample_every).map_or(0, |n| n + 1));
         for step in 0..=steps {
             let t = d.time();
             let last = step == steps;

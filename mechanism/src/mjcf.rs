@@ -25,9 +25,16 @@ use crate::error::{MechanismError, check_positive, check_range};
 /// Upper end of the springs' dead band, m: beyond any separation simulated.
 pub const DEAD_BAND_END_M: f64 = 1000.0;
 
-/// Default ejection timestep, s: 1e-4 s resolves the wire equalities' 5e-4 s time constant with
-/// 5 steps (MuJoCo needs >= 2) and the stiffest spring mode (`sqrt(sum k / mu)` ~ 100 rad/s) with
-/// ~600 steps per period.
+/// Default ejection timestep, s. The stiffest element is the fuse-wire `connect` equality:
+/// `solref` time constant 5e-4 s, critically damped, i.e. `omega = 1 / timeconst` = 2000 rad/s, a
+/// 3.1 ms period = 31 steps (time constant / step = 5; MuJoCo needs >= 2 and would otherwise
+/// soften the wire). The spring mode of the default stack (`sqrt(sum k / mu)` = 98.6 rad/s,
+/// 63.7 ms period) gets 637 steps per period; contacts (default `solref` 0.02 s) 200 steps per
+/// time constant. 2.5e-4 s would still be stable, but wires are released on step boundaries, so
+/// the step is also the resolution of the release skew that drives tip-off (0.1 ms against the
+/// 0.5 ms skew of the tip-off test and the ~1 ms median thermal-fuse skew of the study), and
+/// the push (~16 ms) is resolved with 160 steps: the symmetric-release velocity is within 1e-5 of
+/// `sqrt(2 E / mu)`.
 pub const EJECTION_TIMESTEP_S: f64 = 1e-4;
 
 /// Time constant of the wire `connect` equalities (`solref`), s.

@@ -2,6 +2,13 @@
 //! CG offset sampled, one MuJoCo ejection per run; percentiles (1, 50, 99) of separation velocity,
 //! tip-off rate and minimum clearance, and the re-contact probability.
 //!
+//! Release times per wire come either from a given normal scatter about a nominal time
+//! ([`StudyTolerances::release_sigma_s`]) or, with [`StudyConfig::fuse`], from the thermal-fuse
+//! transient of the stage's fusing circuit ([`thermal_fuse::release`], lumped model by default,
+//! tens of microseconds per run) with every wire's diameter and contact resistance sampled from
+//! [`thermal_fuse::Tolerances`] (the skew then follows from the circuit physics: a thinner wire
+//! heats faster, a higher contact resistance takes current and heat away in a parallel string).
+//!
 //! Run `i` draws from ChaCha8 stream `i` of the seed, so results are bit-identical for a seed
 //! whatever the number of threads; runs execute in parallel with rayon.
 
@@ -12,7 +19,9 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use rayon::prelude::*;
 
-use crate::design::StackDesign;
+use thermal_fuse::{FuseStatus, SolverOptions};
+
+use crate::design::{StackDesign, suffix};
 use crate::eject::{EjectionModel, EjectionSettings};
 use crate::error::{MechanismError, check_positive, check_range};
 use crate::mjcf::EJECTION_TIMESTEP_S;
@@ -24,10 +33,26 @@ pub struct StudyTolerances {
     pub stiffness_rel_sigma: f64,
     /// Spring free length, m, per spring.
     pub free_length_sigma_m: f64,
-    /// Wire release time about the nominal, s, per wire.
+    /// Wire release time about the nominal, s, per wire (unused when [`StudyConfig::fuse`] is
+    /// set: the thermal-fuse transient gives the times).
     pub release_sigma_s: f64,
     /// Stage CG offset in x and y, m.
     pub cg_offset_sigma_m: f64,
+}
+
+/// Release times from the thermal-fuse transient, one transient per run with sampled wires.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FuseRelease {
+    /// The stage's fusing circuit with its nominal wires, one per fuse-wire mechanism in the order
+    /// of the interface's wires (`wire_k_a`, `wire_k_b`, ...). The capacitor is switched onto the
+    /// wires at t = 0 of the ejection run, so a wire's fuse time is its release time.
+    pub circuit: thermal_fuse::Design,
+    /// Solver options of the transient (the lumped default: tens of microseconds per run).
+    pub options: SolverOptions,
+    /// One-sigma tolerances of every wire: diameter (normal, truncated at 4 sigma and at half the
+    /// nominal diameter) and contact resistance (normal about the nominal, truncated at 4 sigma
+    /// and at zero), drawn independently per wire and run.
+    pub tolerances: thermal_fuse::Tolerances,
 }
 
 /// Study configuration.
@@ -45,6 +70,10 @@ pub struct StudyConfig {
     pub stage: usize,
     /// Tolerances.
     pub tolerances: StudyTolerances,
+    /// `Some`: release times from the thermal-fuse transient with sampled wire tolerances
+    /// (`nominal_release_s` and `tolerances.release_sigma_s` are then unused); `None`: the
+    /// nominal time plus the given normal scatter.
+    pub fuse: Option<FuseRelease>,
 }
 
 /// One run's inputs and outputs.
@@ -54,6 +83,12 @@ pub struct StudyRun {
     pub index: usize,
     /// Release skew (last minus first), s.
     pub skew_s: f64,
+    /// Release time of every wire, s (order of the interface's wires).
+    pub release_times_s: Vec<f64>,
+    /// Sampled wire diameters, m (thermal-fuse release only; empty otherwise).
+    pub wire_diameters_m: Vec<f64>,
+    /// Sampled wire contact resistances, Ohm (thermal-fuse release only; empty otherwise).
+    pub contact_resistances_ohm: Vec<f64>,
     /// Sampled CG offset (x, y), m.
     pub cg_offset_m: [f64; 2],
     /// Mean sampled spring rate, N/m.
@@ -94,6 +129,10 @@ pub struct StudyResult {
     pub min_clearance_m: Percentiles,
     /// Fraction of runs with re-contact.
     pub recontact_probability: f64,
+    /// Release skew (last minus first wire), s.
+    pub skew_s: Percentiles,
+    /// Stage release time (last wire), s.
+    pub release_time_s: Percentiles,
     /// Timestep of every run, s.
     pub timestep_s: f64,
 }
@@ -118,8 +157,41 @@ impl StudyConfig {
     fn validate(&self, design: &StackDesign) -> Result<(), MechanismError> {
         check_range("runs", self.runs as f64, 1.0, 1e7)?;
         check_range("stage", self.stage as f64, 1.0, design.stage_count() as f64)?;
-        check_range("nominal_release_s", self.nominal_release_s, 0.0, self.duration_s)?;
         check_positive("duration_s", self.duration_s)?;
+        if let Some(f) = &self.fuse {
+            let wires = design.interface.wire_positions_m.len();
+            if f.circuit.wires.len() != wires {
+                return Err(MechanismError::Parameter {
+                    name: "fuse.circuit.wires (count)".into(),
+                    value: f.circuit.wires.len() as f64,
+                    expected: format!("one per fuse-wire mechanism of the interface: {wires}"),
+                });
+            }
+            let fuse_err = |e: thermal_fuse::FuseError| MechanismError::Parameter {
+                name: "fuse".into(),
+                value: f64::NAN,
+                expected: format!("a valid fusing circuit and solver options ({e})"),
+            };
+            f.circuit.validate().map_err(fuse_err)?;
+            f.options.validate().map_err(fuse_err)?;
+            let tol = &f.tolerances;
+            for (j, w) in f.circuit.wires.iter().enumerate() {
+                check_range(
+                    &format!("fuse.tolerances.diameter_sigma_m (wire_{})", suffix(j)),
+                    tol.diameter_sigma_m,
+                    0.0,
+                    0.25 * w.diameter_m,
+                )?;
+            }
+            check_range(
+                "fuse.tolerances.contact_resistance_sigma_ohm",
+                tol.contact_resistance_sigma_ohm,
+                0.0,
+                10.0,
+            )?;
+        } else {
+            check_range("nominal_release_s", self.nominal_release_s, 0.0, self.duration_s)?;
+        }
         let t = &self.tolerances;
         check_range("tolerances.stiffness_rel_sigma", t.stiffness_rel_sigma, 0.0, 0.3)?;
         check_range("tolerances.free_length_sigma_m", t.free_length_sigma_m, 0.0, 1e-3)?;
@@ -148,11 +220,30 @@ fn one_run(
     st.cg_offset_m[0] += t.cg_offset_sigma_m * z().clamp(-4.0, 4.0);
     st.cg_offset_m[1] += t.cg_offset_sigma_m * z().clamp(-4.0, 4.0);
     let cg = [st.cg_offset_m[0], st.cg_offset_m[1]];
-    let release: Vec<f64> = (0..d.interface.wire_positions_m.len())
-        .map(|_| (cfg.nominal_release_s + t.release_sigma_s * z()).clamp(0.0, cfg.duration_s))
-        .collect();
+    let wires = d.interface.wire_positions_m.len();
+    let (mut diam, mut contact) = (Vec::new(), Vec::new());
+    let release: Vec<f64> = match &cfg.fuse {
+        None => (0..wires)
+            .map(|_| (cfg.nominal_release_s + t.release_sigma_s * z()).clamp(0.0, cfg.duration_s))
+            .collect(),
+        Some(f) => {
+            let mut c = f.circuit.clone();
+            for w in &mut c.wires {
+                let d0 = w.diameter_m;
+                w.diameter_m =
+                    (d0 + f.tolerances.diameter_sigma_m * z().clamp(-4.0, 4.0)).max(0.5 * d0);
+                w.contact_resistance_ohm = (w.contact_resistance_ohm
+                    + f.tolerances.contact_resistance_sigma_ohm * z().clamp(-4.0, 4.0))
+                .max(0.0);
+                diam.push(w.diameter_m);
+                contact.push(w.contact_resistance_ohm);
+            }
+            fuse_release_times(&c, &f.options, index, cfg.duration_s)?
+        }
+    };
     let skew = release.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
         - release.iter().cloned().fold(f64::INFINITY, f64::min);
+    let r_times = release.clone();
     let model = EjectionModel::from_design(&d, cfg.stage, EJECTION_TIMESTEP_S)?;
     let r = model.run(&EjectionSettings {
         release_times_s: release,
@@ -163,6 +254,9 @@ fn one_run(
     Ok(StudyRun {
         index,
         skew_s: skew,
+        release_times_s: r_times,
+        wire_diameters_m: diam,
+        contact_resistances_ohm: contact,
         cg_offset_m: cg,
         mean_stiffness_n_per_m: d
             .interface
@@ -177,6 +271,46 @@ fn one_run(
         recontact: r.recontact,
         switch_close_time_s: r.switch_close_time_s,
     })
+}
+
+/// Per-wire release times of run `index` from the thermal-fuse transient of `circuit`, s; every
+/// wire must fuse within the simulated span.
+fn fuse_release_times(
+    circuit: &thermal_fuse::Design,
+    options: &SolverOptions,
+    index: usize,
+    duration_s: f64,
+) -> Result<Vec<f64>, MechanismError> {
+    let o = thermal_fuse::release(circuit, options).map_err(|e| MechanismError::Parameter {
+        name: format!("run {index}: thermal-fuse transient"),
+        value: f64::NAN,
+        expected: format!("a transient that solves ({e})"),
+    })?;
+    let mut times = Vec::with_capacity(o.wires.len());
+    for (j, w) in o.wires.iter().enumerate() {
+        let name = format!("run {index}: release time of wire_{}", suffix(j));
+        match w.release_time_s {
+            Some(t) if o.status == FuseStatus::AllReleased => {
+                check_range(&name, t, 0.0, duration_s)?;
+                times.push(t);
+            }
+            _ => {
+                return Err(MechanismError::Parameter {
+                    name,
+                    value: w.peak_temperature_k,
+                    expected: format!(
+                        "every wire fuses within {} s (sampled wire: {} m, {} Ohm contact; the \
+                         value is its peak temperature, K; status {:?})",
+                        options.time_limit_s,
+                        circuit.wires[j].diameter_m,
+                        circuit.wires[j].contact_resistance_ohm,
+                        o.status
+                    ),
+                });
+            }
+        }
+    }
+    Ok(times)
 }
 
 /// Run the study; `progress(done)` is called after every finished run (from worker threads).
@@ -202,6 +336,10 @@ pub fn run_study(
         min_clearance_m: percentiles(&col(&|r| r.min_clearance_m)),
         recontact_probability: runs.iter().filter(|r| r.recontact).count() as f64
             / runs.len() as f64,
+        skew_s: percentiles(&col(&|r| r.skew_s)),
+        release_time_s: percentiles(&col(&|r| {
+            r.release_times_s.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+        })),
         timestep_s: EJECTION_TIMESTEP_S,
         runs,
     })

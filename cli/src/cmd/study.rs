@@ -1,20 +1,41 @@
 //! `stagesim study`: Monte Carlo separation study (mechanism crate): spring stiffness and
-//! free-length tolerances, release-time skew, CG offset; percentiles (1, 50, 99) of separation
+//! free-length tolerances, release-time skew (a given scatter, or `--release fuse`: the scenario's
+//! thermal-fuse circuit per run with sampled wire diameter and contact resistance), CG offset; percentiles (1, 50, 99) of separation
 //! velocity, tip-off rate and minimum clearance, re-contact probability. Seeded and parallel;
 //! progress bar. `--out DIR` writes `study_runs.csv`, `study_summary.json`, and the PNGs
 //! `study_separation_hist.png`, `study_tip_off_hist.png`, `study_tip_off_vs_skew.png`,
 //! `study_side_view.png` (one run).
 
 use crate::Context;
-use crate::cmd::eject::{release_times, stack_design};
+use crate::cmd::eject::{fuse_design, release_times, stack_design};
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result};
+use anyhow::{Context as _, Result, bail};
 use indicatif::{ProgressBar, ProgressStyle};
-use mechanism::study::{Percentiles, StudyConfig, StudyTolerances, run_study};
+use mechanism::study::{FuseRelease, Percentiles, StudyConfig, StudyTolerances, run_study};
 use mechanism::{EjectionModel, EjectionSettings};
 use serde_json::{Value, json};
 use std::fmt::Write as _;
+
+/// Where each run's per-wire release times come from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ReleaseArg {
+    /// The scenario circuit's thermal-fuse release time plus a normal scatter per wire
+    /// (--release-sigma-ms).
+    Sigma,
+    /// A thermal-fuse transient of the scenario's circuit per run (lumped model), every wire's
+    /// diameter and contact resistance sampled (--wire-diameter-sigma-um, --contact-sigma-mohm).
+    Fuse,
+}
+
+impl ReleaseArg {
+    fn id(self) -> &'static str {
+        match self {
+            ReleaseArg::Sigma => "sigma",
+            ReleaseArg::Fuse => "fuse",
+        }
+    }
+}
 
 /// Monte Carlo separation study.
 #[derive(Debug, clap::Args)]
@@ -34,9 +55,21 @@ pub struct Args {
     /// Free-length tolerance, mm (1 sigma).
     #[arg(long, default_value_t = 0.1, value_name = "MM")]
     free_length_sigma_mm: f64,
-    /// Release-time scatter per wire, ms (1 sigma; thermal-fuse skew studies give this).
+    /// Source of the per-wire release times.
+    #[arg(long, value_enum, default_value_t = ReleaseArg::Sigma)]
+    release: ReleaseArg,
+    /// With --release sigma: release-time scatter per wire about the scenario circuit's fuse
+    /// time, ms (1 sigma).
     #[arg(long, default_value_t = 2.0, value_name = "MS")]
     release_sigma_ms: f64,
+    /// With --release fuse: wire diameter tolerance, um (1 sigma, per wire; the default is the
+    /// `stagesim fuse` skew Monte Carlo's, an assumption, not from the sources).
+    #[arg(long, default_value_t = 2.5, value_name = "UM")]
+    wire_diameter_sigma_um: f64,
+    /// With --release fuse: contact resistance tolerance, mOhm (1 sigma, per wire, about the
+    /// nominal zero, truncated at zero; the `stagesim fuse` default, an assumption).
+    #[arg(long, default_value_t = 5.0, value_name = "MOHM")]
+    contact_sigma_mohm: f64,
     /// CG offset in x and y, mm (1 sigma).
     #[arg(long, default_value_t = 0.5, value_name = "MM")]
     cg_sigma_mm: f64,
@@ -52,10 +85,51 @@ fn pj(p: &Percentiles) -> Value {
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let s = &ctx.scenario;
+    for (flag, v) in [
+        ("--release-sigma-ms", args.release_sigma_ms),
+        ("--wire-diameter-sigma-um", args.wire_diameter_sigma_um),
+        ("--contact-sigma-mohm", args.contact_sigma_mohm),
+        ("--stiffness-sigma-pct", args.stiffness_sigma_pct),
+        ("--free-length-sigma-mm", args.free_length_sigma_mm),
+        ("--cg-sigma-mm", args.cg_sigma_mm),
+    ] {
+        if !(v.is_finite() && v >= 0.0) {
+            bail!("{flag} = {v}: must be a finite standard deviation >= 0");
+        }
+    }
+    if !(args.duration_s.is_finite() && args.duration_s > 0.0) {
+        bail!("--duration-s = {}: must be finite and > 0", args.duration_s);
+    }
+    if args.runs == 0 {
+        bail!("--runs must be >= 1");
+    }
     let design = stack_design(s)?;
     let wires = design.interface.wire_positions_m.len();
     let (times, source) = release_times(s, None, wires)?;
     let nominal = times.iter().cloned().fold(0.0, f64::max);
+    let fuse = match args.release {
+        ReleaseArg::Sigma => None,
+        ReleaseArg::Fuse => {
+            let circuit = fuse_design(s)?;
+            let d_nom = circuit.wires.first().map_or(f64::NAN, |w| w.diameter_m);
+            if args.wire_diameter_sigma_um * 1e-6 > 0.25 * d_nom {
+                bail!(
+                    "--wire-diameter-sigma-um = {}: must be at most 25 % of the scenario's wire \
+                     diameter ({} um)",
+                    args.wire_diameter_sigma_um,
+                    0.25 * d_nom * 1e6
+                );
+            }
+            Some(FuseRelease {
+                circuit,
+                options: thermal_fuse::SolverOptions::default(),
+                tolerances: thermal_fuse::Tolerances {
+                    diameter_sigma_m: args.wire_diameter_sigma_um * 1e-6,
+                    contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
+                },
+            })
+        }
+    };
     let cfg = StudyConfig {
         runs: args.runs,
         seed: args.seed,
@@ -68,6 +142,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             release_sigma_s: args.release_sigma_ms * 1e-3,
             cg_offset_sigma_m: args.cg_sigma_mm * 1e-3,
         },
+        fuse: fuse.clone(),
     };
     let bar = ProgressBar::new(args.runs as u64);
     bar.set_style(
@@ -85,7 +160,14 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             "nominal_release_s": nominal, "nominal_release_source": source,
             "stiffness_sigma_rel": cfg.tolerances.stiffness_rel_sigma,
             "free_length_sigma_m": cfg.tolerances.free_length_sigma_m,
-            "release_sigma_s": cfg.tolerances.release_sigma_s,
+            "release_sigma_s": if fuse.is_none() { json!(cfg.tolerances.release_sigma_s) } else { Value::Null },
+            "release_model": args.release.id(),
+            "release_model_note": match args.release {
+                ReleaseArg::Sigma => "nominal release time of the scenario circuit plus a normal scatter per wire",
+                ReleaseArg::Fuse => "thermal-fuse transient (lumped) of the scenario circuit per run, wire diameter and contact resistance sampled per wire (normal, truncated at 4 sigma, at half the diameter and at zero resistance)",
+            },
+            "wire_diameter_sigma_m": fuse.as_ref().map(|f| f.tolerances.diameter_sigma_m),
+            "contact_resistance_sigma_ohm": fuse.as_ref().map(|f| f.tolerances.contact_resistance_sigma_ohm),
             "cg_offset_sigma_m": cfg.tolerances.cg_offset_sigma_m,
             "duration_s": cfg.duration_s, "timestep_s": r.timestep_s,
             "distributions": "normal, truncated at 4 sigma (release times at 0 and the span)",
@@ -94,6 +176,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         "tip_off_deg_s": pj(&r.tip_off_deg_s),
         "min_clearance_m": pj(&r.min_clearance_m),
         "recontact_probability": r.recontact_probability,
+        "release_skew_s": pj(&r.skew_s),
+        "release_time_s": pj(&r.release_time_s),
     });
     if ctx.json {
         ctx.print_json(&summary)?;
@@ -108,6 +192,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         row(&mut t, "separation velocity (m/s)", &r.separation_velocity_m_s, 1.0);
         row(&mut t, "tip-off rate (deg/s)", &r.tip_off_deg_s, 1.0);
         row(&mut t, "min clearance (mm)", &r.min_clearance_m, 1e3);
+        row(&mut t, "release skew (ms)", &r.skew_s, 1e3);
+        row(&mut t, "stage release time (ms)", &r.release_time_s, 1e3);
         t.print();
         println!(
             "re-contact probability: {} ({} of {})",
@@ -118,12 +204,13 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     }
     if let Some(dir) = ctx.out_dir()? {
         let mut csv = String::from(
-            "run,skew_s,cg_x_m,cg_y_m,mean_stiffness_n_per_m,separation_velocity_m_s,tip_off_deg_s,min_clearance_m,recontact,switch_close_time_s\n",
+            "run,skew_s,cg_x_m,cg_y_m,mean_stiffness_n_per_m,separation_velocity_m_s,tip_off_deg_s,min_clearance_m,recontact,switch_close_time_s,release_times_s,wire_diameters_m,contact_resistances_ohm\n",
         );
+        let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(";");
         for x in &r.runs {
             let _ = writeln!(
                 csv,
-                "{},{},{},{},{},{},{},{},{},{}",
+                "{},{},{},{},{},{},{},{},{},{},{},{},{}",
                 x.index,
                 x.skew_s,
                 x.cg_offset_m[0],
@@ -133,7 +220,10 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
                 x.tip_off_deg_s,
                 x.min_clearance_m,
                 x.recontact,
-                x.switch_close_time_s.map_or(String::new(), |v| v.to_string())
+                x.switch_close_time_s.map_or(String::new(), |v| v.to_string()),
+                list(&x.release_times_s),
+                list(&x.wire_diameters_m),
+                list(&x.contact_resistances_ohm)
             );
         }
         std::fs::write(dir.join("study_runs.csv"), csv).context("writing study_runs.csv")?;
@@ -152,11 +242,18 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         Chart::new("Tip-off vs release skew", "skew (ms)", "tip-off rate (deg/s)")
             .points("runs", &sc)
             .save(&dir.join("study_tip_off_vs_skew.png"))?;
-        // Side view of the nominal run with a 1-sigma skew of wire b.
-        let mut t1 = times.clone();
-        if t1.len() > 1 {
-            t1[1] += cfg.tolerances.release_sigma_s;
-        }
+        // Side view of the nominal design with a 1-sigma skew of wire b (given scatter), or with
+        // the thermal-fuse release times of study run 0.
+        let (t1, what) = match (&fuse, r.runs.first()) {
+            (Some(_), Some(r0)) => (r0.release_times_s.clone(), "release times of study run 0"),
+            _ => {
+                let mut t1 = times.clone();
+                if t1.len() > 1 {
+                    t1[1] = (t1[1] + cfg.tolerances.release_sigma_s).min(cfg.duration_s);
+                }
+                (t1, "1-sigma skew")
+            }
+        };
         let m = EjectionModel::from_design(&design, args.stage, r.timestep_s)?;
         let one = m.run(&EjectionSettings {
             release_times_s: t1,
@@ -168,7 +265,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             .iter()
             .map(|p| (p.stage_com_m[0] * 1e3, p.stage_com_m[2] * 1e3))
             .collect();
-        Chart::new("Side view, one run (1-sigma skew)", "x (mm)", "z (mm)")
+        Chart::new(format!("Side view, one run ({what})"), "x (mm)", "z (mm)")
             .line("stage CoM", &side)
             .save(&dir.join("study_side_view.png"))?;
     }
