@@ -238,7 +238,7 @@ fn one_run(
                 diam.push(w.diameter_m);
                 contact.push(w.contact_resistance_ohm);
             }
-            fuse_release_times(&c, &f.options, index, cfg.duration_s)?
+            fuse_release_times(&c, &f.options, index, cfg.stage, cfg.duration_s)?
         }
     };
     let skew = release.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
@@ -279,6 +279,7 @@ fn fuse_release_times(
     circuit: &thermal_fuse::Design,
     options: &SolverOptions,
     index: usize,
+    stage: usize,
     duration_s: f64,
 ) -> Result<Vec<f64>, MechanismError> {
     let o = thermal_fuse::release(circuit, options).map_err(|e| MechanismError::Parameter {
@@ -288,10 +289,18 @@ fn fuse_release_times(
     })?;
     let mut times = Vec::with_capacity(o.wires.len());
     for (j, w) in o.wires.iter().enumerate() {
-        let name = format!("run {index}: release time of wire_{}", suffix(j));
+        let name = format!("run {index}: release time of wire_{stage}_{}", suffix(j));
         match w.release_time_s {
             Some(t) if o.status == FuseStatus::AllReleased => {
-                check_range(&name, t, 0.0, duration_s)?;
+                if !(0.0..=duration_s).contains(&t) {
+                    return Err(MechanismError::Parameter {
+                        name,
+                        value: t,
+                        expected: format!(
+                            "within the simulated span [0, {duration_s}] s (lengthen the span)"
+                        ),
+                    });
+                }
                 times.push(t);
             }
             _ => {
