@@ -448,6 +448,16 @@ impl RapierEjection {
 /// Tip-off rates below this are "zero" for the relative comparison, deg/s.
 pub const TIP_OFF_FLOOR_DEG_S: f64 = 1e-6;
 
+/// Agreement required of the separation velocity, relative (issue 7: 1 %).
+pub const SEPARATION_TOLERANCE_REL: f64 = 0.01;
+
+/// Agreement required of the tip-off rate, relative (issue 7: 5 %).
+pub const TIP_OFF_TOLERANCE_REL: f64 = 0.05;
+
+/// Absolute tip-off agreement that also counts, deg/s: a symmetric release has zero tip-off in
+/// MuJoCo and ~1e-6 deg/s in rapier (Gauss-Seidel joint order), where 5 % of zero means nothing.
+pub const TIP_OFF_TOLERANCE_ABS_DEG_S: f64 = 1e-5;
+
 /// MuJoCo and rapier side by side, with relative differences (rapier / MuJoCo - 1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CrossCheck {
@@ -480,6 +490,20 @@ pub struct CrossCheck {
     pub energy_error_rel: [f64; 2],
     /// Re-contact: `[MuJoCo, rapier]`.
     pub recontact: [bool; 2],
+}
+
+impl CrossCheck {
+    /// Separation velocities within [`SEPARATION_TOLERANCE_REL`].
+    pub fn separation_agrees(&self) -> bool {
+        self.separation_velocity_rel_diff.abs() <= SEPARATION_TOLERANCE_REL
+    }
+
+    /// Tip-off rates within [`TIP_OFF_TOLERANCE_REL`] (magnitude), or every axis within
+    /// [`TIP_OFF_TOLERANCE_ABS_DEG_S`].
+    pub fn tip_off_agrees(&self) -> bool {
+        self.tip_off_rel_diff.is_some_and(|r| r.abs() <= TIP_OFF_TOLERANCE_REL)
+            || self.tip_off_abs_diff_deg_s <= TIP_OFF_TOLERANCE_ABS_DEG_S
+    }
 }
 
 fn norm3(v: [f64; 3]) -> f64 {

@@ -2,6 +2,11 @@
 //! times from the scenario's fusing circuit (thermal-fuse) or given, separation velocity, tip-off,
 //! clearance (parry3d and MuJoCo), re-contact, routing-switch closing time, energy and momentum
 //! books. `--out DIR` writes `eject_side_view.png` and `eject_clearance.png`.
+//!
+//! Every ejection of a scenario-generated model is also run in rapier3d-f64
+//! (`mechanism::rapier`, same design, timestep and release times) and reported beside MuJoCo's:
+//! a second table and a `cross_check` object per ejection in the JSON (`--no-cross-check` skips
+//! it; an `--mjcf` file is MuJoCo only, the rapier model is built from the scenario).
 
 use crate::Context;
 use crate::plot::Chart;
@@ -9,6 +14,7 @@ use crate::scenario::Scenario;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use mechanism::mjcf::EJECTION_TIMESTEP_S;
+use mechanism::rapier::{self as rapier, CrossCheck, RapierEjection, RapierResult, RapierSolver};
 use mechanism::{
     BoxBody, EjectionModel, EjectionResult, EjectionSettings, InterfaceSpec, StackDesign,
 };
@@ -40,9 +46,13 @@ pub struct Args {
     /// Stage CG offset along x, mm (CG study).
     #[arg(long, default_value_t = 0.0, value_name = "MM")]
     pub cg_offset_x_mm: f64,
-    /// Simulate this (edited) MJCF instead of generating one from the scenario.
+    /// Simulate this (edited) MJCF instead of generating one from the scenario (no rapier
+    /// cross-check: that model is built from the scenario).
     #[arg(long, value_name = "FILE")]
     pub mjcf: Option<std::path::PathBuf>,
+    /// Skip the rapier3d-f64 cross-check of the MuJoCo ejection.
+    #[arg(long)]
+    pub no_cross_check: bool,
 }
 
 /// The stack of the scenario in SI units: stages as boxes of base_side x height with the wet mass,
@@ -131,6 +141,47 @@ pub fn release_times(
     Ok((t, "thermal-fuse transient of the scenario circuit"))
 }
 
+/// One ejection: stage, MuJoCo result, rapier result and comparison (when cross-checked).
+type Ejection = (usize, EjectionResult, Option<(RapierResult, CrossCheck)>);
+
+/// The MuJoCo-rapier table: both values and `rapier / MuJoCo - 1`.
+fn cross_check_table(results: &[Ejection]) -> Table {
+    let mut t = Table::new(
+        "Cross-check: MuJoCo vs rapier3d-f64 (same design, timestep, release times)".to_string(),
+        &[
+            "stage",
+            "v_sep MuJoCo m/s",
+            "v_sep rapier m/s",
+            "diff",
+            "|tip-off| MuJoCo deg/s",
+            "|tip-off| rapier deg/s",
+            "diff",
+            "KE/E rapier",
+            "dp rel rapier",
+            "agree",
+        ],
+    );
+    for (k, _, cross) in results {
+        let Some((ra, c)) = cross else { continue };
+        t.row([
+            format!("stage_{k}"),
+            sig(c.separation_velocity_m_s[0], 6),
+            sig(c.separation_velocity_m_s[1], 6),
+            format!("{:+.2e}", c.separation_velocity_rel_diff),
+            sig(c.tip_off_deg_s[0], 4),
+            sig(c.tip_off_deg_s[1], 4),
+            match c.tip_off_rel_diff {
+                Some(d) => format!("{d:+.2e}"),
+                None => format!("{:.1e} deg/s", c.tip_off_abs_diff_deg_s),
+            },
+            sig(ra.kinetic_energy_j / ra.spring_energy_j, 5),
+            format!("{:.1e}", ra.momentum_error_rel),
+            if c.separation_agrees() && c.tip_off_agrees() { "yes".into() } else { "NO".into() },
+        ]);
+    }
+    t
+}
+
 fn opt(v: Option<f64>) -> String {
     v.map_or("-".into(), |x| sig(x, 4))
 }
@@ -152,6 +203,49 @@ pub fn result_json(r: &EjectionResult) -> Value {
     })
 }
 
+/// JSON of one MuJoCo-rapier cross-check: the rapier figures, both values side by side with
+/// `rapier / MuJoCo - 1`, and whether they agree within the issue's tolerances.
+pub fn cross_check_json(ra: &RapierResult, c: &CrossCheck) -> Value {
+    json!({
+        "engine": "rapier3d-f64 0.36",
+        "timestep_s": ra.timestep_s, "substeps": ra.solver.substeps,
+        "pgs_iterations": ra.solver.pgs_iterations,
+        "rapier": {
+            "separation_velocity_m_s": ra.separation_velocity_m_s,
+            "relative_speed_m_s": ra.relative_speed_m_s,
+            "stage_delta_v_m_s": ra.stage_delta_v_m_s, "bus_delta_v_m_s": ra.bus_delta_v_m_s,
+            "stage_tip_off_deg_s": ra.stage_tip_off_deg_s, "bus_tip_off_deg_s": ra.bus_tip_off_deg_s,
+            "time_to_clear_0_1_m_s": ra.time_to_clear_s[0], "time_to_clear_1_m_s": ra.time_to_clear_s[1],
+            "min_clearance_m": ra.min_clearance_m, "recontact": ra.recontact,
+            "switch_close_time_s": ra.switch_close_time_s, "springs_free_time_s": ra.springs_free_time_s,
+            "wire_drift_m": ra.wire_drift_m,
+            "spring_energy_j": ra.spring_energy_j, "kinetic_energy_j": ra.kinetic_energy_j,
+            "energy_error_rel": ra.energy_error_rel, "momentum_error_rel": ra.momentum_error_rel,
+            "stage_mass_kg": ra.stage_mass_kg, "bus_mass_kg": ra.bus_mass_kg,
+        },
+        "separation_velocity_m_s": {
+            "mujoco": c.separation_velocity_m_s[0], "rapier": c.separation_velocity_m_s[1],
+            "rel_diff": c.separation_velocity_rel_diff,
+            "tolerance_rel": rapier::SEPARATION_TOLERANCE_REL, "agrees": c.separation_agrees(),
+        },
+        "relative_speed_m_s": { "mujoco": c.relative_speed_m_s[0], "rapier": c.relative_speed_m_s[1] },
+        "tip_off_deg_s": {
+            "mujoco": c.tip_off_deg_s[0], "rapier": c.tip_off_deg_s[1],
+            "mujoco_axes": c.stage_tip_off_axes_deg_s[0], "rapier_axes": c.stage_tip_off_axes_deg_s[1],
+            "rel_diff": c.tip_off_rel_diff, "abs_diff": c.tip_off_abs_diff_deg_s,
+            "tolerance_rel": rapier::TIP_OFF_TOLERANCE_REL,
+            "tolerance_abs_deg_s": rapier::TIP_OFF_TOLERANCE_ABS_DEG_S, "agrees": c.tip_off_agrees(),
+        },
+        "stage_delta_v_z_m_s": { "mujoco": c.stage_delta_v_z_m_s[0], "rapier": c.stage_delta_v_z_m_s[1] },
+        "bus_delta_v_z_m_s": { "mujoco": c.bus_delta_v_z_m_s[0], "rapier": c.bus_delta_v_z_m_s[1] },
+        "spring_energy_j": { "mujoco": c.spring_energy_j[0], "rapier": c.spring_energy_j[1] },
+        "kinetic_energy_j": { "mujoco": c.kinetic_energy_j[0], "rapier": c.kinetic_energy_j[1] },
+        "momentum_error_rel": { "mujoco": c.momentum_error_rel[0], "rapier": c.momentum_error_rel[1] },
+        "energy_error_rel": { "mujoco": c.energy_error_rel[0], "rapier": c.energy_error_rel[1] },
+        "recontact": { "mujoco": c.recontact[0], "rapier": c.recontact[1] },
+    })
+}
+
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let s = &ctx.scenario;
@@ -163,7 +257,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if wires > 1 {
         times[1] += args.skew_ms * 1e-3;
     }
-    let mut results = Vec::new();
+    let cross_check = !args.no_cross_check && args.mjcf.is_none();
+    let mut results: Vec<Ejection> = Vec::new();
     for &k in &stages {
         if k == 0 || k > design.stage_count() {
             bail!("--stage = {k} is outside 1..={}", design.stage_count());
@@ -183,11 +278,28 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             sample_every: 20,
         };
         let r = model.run(&settings).with_context(|| format!("ejection of stage_{k}"))?;
-        results.push((k, r));
+        let cross = if cross_check {
+            let ra = RapierEjection::new(&design, k, args.timestep_s, RapierSolver::default())?
+                .run(&settings)
+                .with_context(|| format!("rapier cross-check of the ejection of stage_{k}"))?;
+            let c = rapier::compare(&r, &ra);
+            Some((ra, c))
+        } else {
+            None
+        };
+        results.push((k, r, cross));
     }
     if ctx.json {
-        let list: Vec<Value> =
-            results.iter().map(|(k, r)| json!({"stage": k, "result": result_json(r)})).collect();
+        let list: Vec<Value> = results
+            .iter()
+            .map(|(k, r, cross)| {
+                let mut v = json!({"stage": k, "result": result_json(r)});
+                if let Some((ra, c)) = cross {
+                    v["cross_check"] = cross_check_json(ra, c);
+                }
+                v
+            })
+            .collect();
         ctx.print_json(&json!({
             "assumptions": {
                 "release_times_s": times, "release_source": source,
@@ -195,6 +307,15 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
                 "solver": "MuJoCo Euler, Newton solver, tolerance 1e-12, zero gravity",
                 "wire_equality_time_constant_s": mechanism::mjcf::WIRE_SOLREF_TIMECONST_S,
                 "duration_s": args.duration_s,
+                "cross_check": if cross_check {
+                    "rapier3d-f64, same design, timestep and release times: symplectic Euler, 1 substep, \
+                     8 Gauss-Seidel joint iterations, wires as spherical joints removed at release, \
+                     springs as compression-only point forces"
+                } else if args.mjcf.is_some() {
+                    "not run: --mjcf model (rapier builds from the scenario)"
+                } else {
+                    "not run: --no-cross-check"
+                },
             },
             "ejections": list,
         }))?;
@@ -217,7 +338,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
                 "dp rel",
             ],
         );
-        for (k, r) in &results {
+        for (k, r, _) in &results {
             let w = r.stage_tip_off_deg_s;
             t.row([
                 format!("stage_{k}"),
@@ -233,6 +354,19 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             ]);
         }
         t.print();
+        if cross_check {
+            cross_check_table(&results).print();
+            for (k, _, cross) in &results {
+                if let Some((_, c)) = cross
+                    && !(c.separation_agrees() && c.tip_off_agrees())
+                {
+                    println!(
+                        "stage_{k}: MuJoCo and rapier DISAGREE beyond 1 % (separation velocity) or \
+                         5 % (tip-off): see the table above"
+                    );
+                }
+            }
+        }
         let r = &results[0].1;
         println!(
             "stage_{}: Delta-v stage {} m/s, bus {} m/s (z); spring energy {} J -> kinetic {} J; parry3d vs MuJoCo clearance differ by <= {} m",
@@ -245,7 +379,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         );
     }
     if let Some(dir) = ctx.out_dir()? {
-        let (k, r) = &results[0];
+        let (k, r, _) = &results[0];
         let side: Vec<(f64, f64)> =
             r.trajectory.iter().map(|p| (p.stage_com_m[0] * 1e3, p.stage_com_m[2] * 1e3)).collect();
         let bus: Vec<(f64, f64)> =
