@@ -5,6 +5,13 @@
 //! [`crate::mjcf::EJECTION_TIMESTEP_S`]), Newton constraint solver, tolerance 1e-12; zero gravity.
 //! Internal forces only, so the total linear momentum stays at its initial zero; the spring energy
 //! released becomes kinetic energy (the books are reported).
+//!
+//! Each step after the first release is `mj_step1` (position and velocity stages: kinematics,
+//! tendon lengths, contacts, energy) at time t, the read-out of that state (parry3d clearance,
+//! contacts, switch gap, momentum, energy), then `mj_step2` (forces, constraints, Euler update):
+//! the same arithmetic as `mj_step`, with no second `mj_forward` for the read-out. MuJoCo's own
+//! geom distance is evaluated on the samples described at
+//! [`EjectionResult::min_clearance_mujoco_m`].
 
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::MjtObjBase;
