@@ -167,3 +167,26 @@ fn rapier_rejects_bad_input() {
     assert!(bad(vec![0.01, 0.01], 0.0), "zero span");
     assert!(bad(vec![0.01, f64::NAN], 0.1), "NaN release");
 }
+
+/// Why the rapier model runs one substep: with `n` substeps rapier re-applies the spring force
+/// (held over the step) in each substep, `x' = x + h v + h^2 a (n + 1) / (2 n)`, a map of
+/// determinant `1 + h^2 w^2 (n - 1) / (2 n)` for a spring: energy is gained at every step of the
+/// push. With 4 substeps the kinetic energy ends ~0.6 % above the spring energy (separation
+/// velocity +0.3 %, beyond the 0.5 % closed-form budget in energy); with 1 it is symplectic Euler,
+/// as MuJoCo's, and the books close to 1e-4.
+#[test]
+fn substeps_add_energy_one_substep_does_not() {
+    use mechanism::rapier::{RAPIER_TIMESTEP_S, RapierSolver};
+    let d = StackDesign::default_3u();
+    let s =
+        EjectionSettings { release_times_s: vec![0.01, 0.01], duration_s: 0.1, sample_every: 0 };
+    let run = |substeps| {
+        let solver = RapierSolver { substeps, ..RapierSolver::default() };
+        let r = RapierEjection::new(&d, 1, RAPIER_TIMESTEP_S, solver).unwrap().run(&s).unwrap();
+        r.kinetic_energy_j / r.spring_energy_j - 1.0
+    };
+    let (one, four) = (run(1), run(4));
+    eprintln!("KE/E - 1: 1 substep {one:e}, 4 substeps {four:e}");
+    assert!(one.abs() < 1e-4, "1 substep: {one:e}");
+    assert!(four > 3e-3 && four < 1e-2, "4 substeps: {four:e}");
+}
