@@ -35,7 +35,7 @@
 //! with `n = 1` the two engines agree to 1e-5. The joints' accuracy comes from the Gauss-Seidel
 //! iterations instead: with 1 the wire anchors drift 2e-7 m while held and a symmetric release
 //! tips the stage at 0.015 deg/s (Gauss-Seidel solves wire a before wire b); with 8 the drift is
-//! < 1e-10 m and the tip-off ~1e-6 deg/s.
+//! 2e-12 m (6.5e-10 m for the wire still holding during a 2 ms skew) and the tip-off 1e-6 deg/s.
 
 use parry3d_f64::shape::Cuboid;
 use rapier3d_f64::prelude::*;
