@@ -132,18 +132,23 @@ fn mission(s: &Scenario, m: &Section, out: &mut Vec<Check>) {
 fn degrade(d: &Section, out: &mut Vec<Check>) {
     const NAME: &str = "Degraded stage 1 (75 % thrust after 100 h): hold-and-eject success";
     const SRC: &str = "paper eqs 17-22, Monte Carlo of paper Fig 9";
-    let p = d
-        .num("/monte_carlo/hold_and_eject/success_probability")
-        .or_else(|| d.num("/monte_carlo/hold_eject/success_probability"));
-    let regime = d.get("/decision/regime").and_then(|v| v.as_str()).map(str::to_string);
-    match p {
-        Some(p) => {
-            let v = if p >= 0.99 { Verdict::Pass } else { Verdict::Warn };
-            let what = regime.map(|r| format!(" (decision: {r})")).unwrap_or_default();
-            out.push(row(NAME, v, format!("{}{what}", sig(p, 4)), ">= 0.99".into(), SRC));
-        }
-        None => out.push(not_evaluated(NAME, d, SRC)),
-    }
+    let Some(p) = d.num("/monte_carlo/hold_and_eject/success_probability") else {
+        out.push(not_evaluated(NAME, d, SRC));
+        return;
+    };
+    // Eq 22's hold guarantees the 3-sigma margin only if the stage can fire that long; past its
+    // remaining life the Monte Carlo holds to end of life, and the probability is what is left.
+    let hold = match (d.num("/decision/hold_time_s"), d.num("/max_hold_time_s")) {
+        (Some(need), Some(max)) if need > max => format!(
+            " (eq 22 asks a {} h hold, the stage has {} h left: held to end of life)",
+            sig(need / 3600.0, 4),
+            sig(max / 3600.0, 4)
+        ),
+        (Some(need), Some(_)) => format!(" (hold {} h, eq 22)", sig(need / 3600.0, 4)),
+        _ => String::new(),
+    };
+    let v = if p >= 0.99 { Verdict::Pass } else { Verdict::Warn };
+    out.push(row(NAME, v, format!("{}{hold}", sig(p, 4)), ">= 0.99".into(), SRC));
 }
 
 fn simulate(s: &Scenario, m: &Section, out: &mut Vec<Check>) {
@@ -289,6 +294,29 @@ fn eject(s: &Scenario, e: &Section, out: &mut Vec<Check>) {
             out.push(at_least(NAME, v, s.requirements.min_separation_velocity_m_s, "m/s", SRC))
         }
         None => out.push(not_evaluated(NAME, e, SRC)),
+    }
+    const XC: &str = "MuJoCo-rapier cross-check of the nominal ejection";
+    const XC_SRC: &str =
+        "rapier3d-f64 on the same design; tolerances 1 % (velocity), 5 % (tip-off)";
+    let c = "/ejections/0/cross_check";
+    match (
+        e.num(&format!("{c}/separation_velocity_m_s/rel_diff")),
+        e.get(&format!("{c}/separation_velocity_m_s/agrees")).and_then(|v| v.as_bool()),
+        e.get(&format!("{c}/tip_off_deg_s/agrees")).and_then(|v| v.as_bool()),
+    ) {
+        (Some(dv), Some(v_ok), Some(tip_ok)) => {
+            let tip = match e.num(&format!("{c}/tip_off_deg_s/rel_diff")) {
+                Some(r) => format!("tip-off {} %", sig(r * 100.0, 2)),
+                None => format!(
+                    "tip-off {} deg/s apart (near zero)",
+                    sig(e.num(&format!("{c}/tip_off_deg_s/abs_diff")).unwrap_or(f64::NAN), 2)
+                ),
+            };
+            let v = if v_ok && tip_ok { Verdict::Pass } else { Verdict::Warn };
+            let value = format!("velocity {} %, {tip}", sig(dv * 100.0, 2));
+            out.push(row(XC, v, value, "engines agree within tolerance".into(), XC_SRC));
+        }
+        _ => out.push(not_evaluated(XC, e, XC_SRC)),
     }
 }
 
