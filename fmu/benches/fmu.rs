@@ -20,20 +20,25 @@ fn main() {
     let fmu = import();
     let escaped = support::var(&fmu, "orbit.escaped").0;
     let mut steps = 0usize;
-    common::bench("fmu: GEO escape, orbit on, 60 s steps (whole run)", 1, "target <= 0.15 s", || {
-        let mut inst = start(&fmu, "escape", &[]);
-        let mut t = 0.0;
-        let mut done = [0];
-        steps = 0;
-        while done[0] == 0 {
-            inst.do_step(t, STEP_S, true).expect("fmi2DoStep");
-            t += STEP_S;
-            steps += 1;
-            inst.get_boolean(&[escaped], &mut done).expect("fmi2GetBoolean");
-            assert!(steps < 1_000_000, "no escape within 1e6 steps");
-        }
-        t
-    });
+    common::bench(
+        "fmu: GEO escape, orbit on, 60 s steps (whole run)",
+        1,
+        "target <= 0.15 s",
+        || {
+            let mut inst = start(&fmu, "escape", &[]);
+            let mut t = 0.0;
+            let mut done = [0];
+            steps = 0;
+            while done[0] == 0 {
+                inst.do_step(t, STEP_S, true).expect("fmi2DoStep");
+                t += STEP_S;
+                steps += 1;
+                inst.get_boolean(&[escaped], &mut done).expect("fmi2GetBoolean");
+                assert!(steps < 1_000_000, "no escape within 1e6 steps");
+            }
+            t
+        },
+    );
     common::report("fmu: GEO escape, communication steps", steps as f64, "steps", 1, "60 s each");
 
     // Orbit off: one instance steps through the mission (8 stages x 500 h of firing plus the
@@ -41,14 +46,19 @@ fn main() {
     // does real work (firing, charging or fusing).
     let mut inst = start(&fmu, "steps", &[("orbit.enabled", 0.0)]);
     let mut t = 0.0;
-    common::bench("fmu: one fmi2DoStep, orbit off, 60 s step", 1, "propulsion and staging only", || {
-        inst.do_step(t, STEP_S, true).expect("fmi2DoStep");
-        t += STEP_S;
-        if t > 3990.0 * 3600.0 {
-            inst = start(&fmu, "steps", &[("orbit.enabled", 0.0)]);
-            t = 0.0;
-        }
-    });
+    common::bench(
+        "fmu: one fmi2DoStep, orbit off, 60 s step",
+        1,
+        "propulsion and staging only",
+        || {
+            inst.do_step(t, STEP_S, true).expect("fmi2DoStep");
+            t += STEP_S;
+            if t > 3990.0 * 3600.0 {
+                inst = start(&fmu, "steps", &[("orbit.enabled", 0.0)]);
+                t = 0.0;
+            }
+        },
+    );
 
     // Instantiate/free: warm up (allocator pools, the dlopen'ed library), then 1 000 cycles.
     let cycle = || {

@@ -76,7 +76,15 @@ fn serialized_state_resumes_bit_for_bit_in_another_instance() {
     let fmu = import();
     let out = vrs(
         &fmu,
-        &["deltaV", "mass", "orbit.r", "orbit.theta", "orbit.vr", "orbit.vtheta", "capacitorVoltage"],
+        &[
+            "deltaV",
+            "mass",
+            "orbit.r",
+            "orbit.theta",
+            "orbit.vr",
+            "orbit.vtheta",
+            "capacitorVoltage",
+        ],
     );
     let mut a = start(&fmu, "original", &[]);
     let hour = 3600.0;

@@ -257,7 +257,9 @@ fn write_cargo_config(root: &Path, lib_dir: &Path, bindgen: &Bindgen) -> Result<
 fn plain_path(p: &Path) -> Result<String> {
     let s = p.display().to_string();
     if s.contains('"') || s.contains('\\') || s.contains(' ') {
-        bail!("the path {s} contains a quote, backslash or space; move the checkout to a plainer path");
+        bail!(
+            "the path {s} contains a quote, backslash or space; move the checkout to a plainer path"
+        );
     }
     Ok(s)
 }

@@ -36,10 +36,10 @@ pub use io::{Inputs, Outputs, StagingState, StepReport};
 pub use params::{MAX_STAGES, Parameters, Pointing, Policy, WireMaterial};
 
 use orbit::Orbit;
-use std::cell::Cell;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
+use std::cell::Cell;
 
 /// Most internal events one `step` may resolve (each stage gives at most four).
 const MAX_EVENTS_PER_STEP: u32 = 8 * MAX_STAGES + 16;
