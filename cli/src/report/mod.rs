@@ -178,9 +178,10 @@ pub fn plan(quick: bool, seed: u64) -> Vec<Step> {
         step(
             "study",
             "Separation study (Monte Carlo)",
-            "spring rate and free-length tolerances, release-time scatter per wire, CG offset; \
+            "spring rate and free-length tolerances, each wire's release time from the \
+             thermal-fuse transient of its sampled diameter and contact resistance, CG offset; \
              MuJoCo ejection per run",
-            &["study", "--runs", &n(1000, 16), "--seed", &seed],
+            &["study", "--runs", &n(1000, 16), "--seed", &seed, "--release", "fuse"],
         ),
         step(
             "modes",
