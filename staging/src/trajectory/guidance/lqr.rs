@@ -223,17 +223,28 @@ impl LqrController {
             [y[R] - x_ref[0], y[THETA] - x_ref[1], y[VR] - x_ref[2], y[VTHETA] - x_ref[3], 0.0];
         let k = self.gain_at(t);
         let u0 = self.reference.feedforward(t, y[MASS]);
-        let mut u = [0.0; 2];
-        for i in 0..2 {
-            u[i] = u0[i] - (0..5).map(|j| k[i][j] * err[j]).sum::<f64>();
-        }
-        let mag = u[0].hypot(u[1]);
-        if mag > self.f_max {
-            let s = self.f_max / mag;
-            [u[0] * s, u[1] * s]
-        } else {
-            u
-        }
+        saturated_feedback(u0, &k, &err, self.f_max)
+    }
+}
+
+/// Thesis eqs 4.9-4.10: `u = u0 - K x_err` (N, polar components), its magnitude saturated at
+/// `f_max` (N) with the direction kept.
+pub(super) fn saturated_feedback(
+    u0: [f64; 2],
+    k: &[[f64; 5]; 2],
+    err: &[f64; 5],
+    f_max: f64,
+) -> [f64; 2] {
+    let mut u = [0.0; 2];
+    for i in 0..2 {
+        u[i] = u0[i] - (0..5).map(|j| k[i][j] * err[j]).sum::<f64>();
+    }
+    let mag = u[0].hypot(u[1]);
+    if mag > f_max {
+        let s = f_max / mag;
+        [u[0] * s, u[1] * s]
+    } else {
+        u
     }
 }
 

@@ -38,7 +38,7 @@ use super::super::error::TrajectoryError;
 use super::care::solve_care;
 use super::lqr::{
     GuidanceProblem, GuidanceResult, GuidedReference, LqrWeights, escape_reference, linearise,
-    propagate, transfer_reference,
+    propagate, saturated_feedback, transfer_reference,
 };
 use nalgebra::{DMatrix, DVector};
 
@@ -178,18 +178,7 @@ impl ThesisController {
             y[MASS] - self.mass_reference(t, y[MASS]),
         ];
         let u0 = self.reference.feedforward(t, y[MASS]);
-        let k = &self.gain.k;
-        let mut u = [0.0; 2];
-        for i in 0..2 {
-            u[i] = u0[i] - (0..5).map(|j| k[i][j] * err[j]).sum::<f64>();
-        }
-        let mag = u[0].hypot(u[1]);
-        if mag > self.f_max {
-            let s = self.f_max / mag;
-            [u[0] * s, u[1] * s]
-        } else {
-            u
-        }
+        saturated_feedback(u0, &self.gain.k, &err, self.f_max)
     }
 }
 
