@@ -59,51 +59,23 @@ impl Orbit {
     /// discontinuity, s; may be infinite). Locates escape in every step.
     pub fn cover(&mut self, t: f64, limit: f64) -> Result<(), TrajectoryError> {
         while self.integ.t() < t {
-            let t0 = self.integ.t();
             let g0 = specific_energy(self.system.mu, self.integ.y());
             let lim = if limit.is_finite() { limit } else { f64::MAX };
             self.integ.step(&self.system, lim)?;
             let g1 = specific_energy(self.system.mu, self.integ.y());
             if self.escape_time.is_none() && g0 < 0.0 && g1 >= 0.0 {
-                self.escape_time = Some(self.locate_escape(t0, g0, g1));
+                self.escape_time = Some(self.locate_escape(g0, g1));
             }
         }
         Ok(())
     }
 
-    /// Regula falsi (Illinois) on the dense output of the last step for `energy = 0`.
-    fn locate_escape(&mut self, a0: f64, g_start: f64, g_end: f64) -> f64 {
+    /// Escape time inside the last step, s: where the specific energy reaches zero on the dense
+    /// output (the integrator's regula falsi, to [`ESCAPE_TIME_TOL`]).
+    fn locate_escape(&mut self, g_start: f64, g_end: f64) -> f64 {
         let mu = self.system.mu;
-        let b0 = self.integ.t();
-        let (mut a, mut b, mut fa, mut fb) = (a0, b0, g_start, g_end);
-        let mut side = 0i8;
-        for _ in 0..200 {
-            if b - a <= ESCAPE_TIME_TOL || fb == 0.0 {
-                break;
-            }
-            let mut t = (a * fb - b * fa) / (fb - fa);
-            if !(t > a && t < b) {
-                t = 0.5 * (a + b);
-            }
-            let y = self.state_at(t);
-            let ft = specific_energy(mu, &y);
-            if ft >= 0.0 {
-                b = t;
-                fb = ft;
-                if side == 1 {
-                    fa *= 0.5;
-                }
-                side = 1;
-            } else {
-                a = t;
-                fa = ft;
-                if side == -1 {
-                    fb *= 0.5;
-                }
-                side = -1;
-            }
-        }
-        b
+        let energy = move |_: f64, y: &PolarState| specific_energy(mu, y);
+        self.integ.locate_zero(&self.system, &energy, g_start, g_end, ESCAPE_TIME_TOL)
     }
 
     /// Restarts at time `t` (s, inside the last step) with mass `mass` (kg) and thrust `thrust`

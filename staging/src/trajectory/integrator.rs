@@ -537,14 +537,29 @@ impl<const N: usize> Dop853<N> {
         ga: f64,
         gb: f64,
     ) -> f64 {
+        let tol = self.tol.event_time_tol;
+        self.locate_zero(system, event.g, ga, gb, tol)
+    }
+
+    /// Time (s) of the zero of `g(t, y)` inside the last accepted step, where `g` is `ga` at its
+    /// start and `gb` (of the other sign, or zero) at its end: the Illinois variant of regula
+    /// falsi on the 7th-order dense output, to a bracket of `tol` seconds. Returns the upper end of
+    /// the final bracket, where the sign change has happened.
+    pub fn locate_zero<S: OdeSystem<N>>(
+        &mut self,
+        system: &S,
+        g: &dyn Fn(f64, &[f64; N]) -> f64,
+        ga: f64,
+        gb: f64,
+        tol: f64,
+    ) -> f64 {
         let Some((t0, _)) = self.last.as_ref().map(|l| (l.t0, l.h)) else { return self.t };
         let (mut a, mut b) = (t0, self.t);
         let (mut fa, mut fb) = (ga, gb);
         if fb == 0.0 {
-            // Search still for an earlier exact zero is unnecessary: the bracket end is the event.
+            // The bracket end is the zero.
             return b;
         }
-        let tol = self.tol.event_time_tol;
         let mut side = 0i8;
         for _ in 0..200 {
             if (b - a).abs() <= tol {
@@ -555,7 +570,7 @@ impl<const N: usize> Dop853<N> {
                 t = 0.5 * (a + b);
             }
             let y = self.dense(system, t).unwrap_or(self.y);
-            let ft = (event.g)(t, &y);
+            let ft = g(t, &y);
             if ft == 0.0 {
                 return t;
             }
@@ -575,7 +590,6 @@ impl<const N: usize> Dop853<N> {
                 side = -1;
             }
         }
-        // The upper end of the bracket: the event has happened there.
         b
     }
 }
