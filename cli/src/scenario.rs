@@ -201,6 +201,16 @@ pub enum Topology {
     Series,
 }
 
+impl Topology {
+    /// The thermal-fuse topology behind this scenario name.
+    pub fn topology(self) -> thermal_fuse::Topology {
+        match self {
+            Self::Parallel => thermal_fuse::Topology::Parallel,
+            Self::Series => thermal_fuse::Topology::Series,
+        }
+    }
+}
+
 /// Ejection springs between adjacent stages.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]

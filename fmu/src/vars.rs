@@ -3,7 +3,7 @@
 //! writes it. The C functions and modelDescription.xml both come from [`VARIABLES`], so the
 //! interface the importer reads is the interface the code implements.
 
-use staging::model::{Inputs, Outputs, Parameters, Pointing, Policy, StagingState, WireMaterial};
+use staging::model::{Inputs, Material, Outputs, Parameters, Pointing, Policy, StagingState};
 
 /// FMI type of a variable; enumerations name their [`EnumType`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -267,6 +267,29 @@ macro_rules! real_param {
     };
 }
 
+/// An enumeration parameter: values 1..=N index `$all` (the enumeration's items in order).
+macro_rules! enum_param {
+    ($name:literal, $vr:literal, $ty:expr, $all:expr, $field:ident, $desc:literal) => {
+        Variable {
+            name: $name,
+            vr: $vr,
+            kind: Kind::Enumeration($ty),
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            unit: None,
+            display_unit: None,
+            min: Some(1.0),
+            max: Some($all.len() as f64),
+            nominal: None,
+            description: $desc,
+            access: Access::Param {
+                get: |p| index_of(&$all, p.$field),
+                set: |p, v| p.$field = item(&$all, v),
+            },
+        }
+    };
+}
+
 macro_rules! output {
     ($name:literal, $vr:literal, $kind:expr, $var:expr, $unit:expr, $disp:expr, $min:expr, $max:expr, $nom:expr, $get:expr, $desc:literal) => {
         Variable {
@@ -437,23 +460,14 @@ pub static VARIABLES: [Variable; 51] = [
         success_sigmas,
         "k of the k-sigma worst case (paper eqs 16, 19)"
     ),
-    Variable {
-        name: "staging.policy",
-        vr: 13,
-        kind: Kind::Enumeration(&POLICY),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: Some(Policy::ALL.len() as f64),
-        nominal: None,
-        description: "When the active stage is ejected",
-        access: Access::Param {
-            get: |p| index_of(&Policy::ALL, p.policy),
-            set: |p, v| p.policy = item(&Policy::ALL, v),
-        },
-    },
+    enum_param!(
+        "staging.policy",
+        13,
+        &POLICY,
+        Policy::ALL,
+        policy,
+        "When the active stage is ejected"
+    ),
     real_param!(
         "staging.capacitance",
         14,
@@ -498,23 +512,14 @@ pub static VARIABLES: [Variable; 51] = [
         charge_power,
         "Bus power drawn while charging"
     ),
-    Variable {
-        name: "staging.wireMaterial",
-        vr: 18,
-        kind: Kind::Enumeration(&WIRE_MATERIAL),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: Some(WireMaterial::ALL.len() as f64),
-        nominal: None,
-        description: "Fuse-wire material",
-        access: Access::Param {
-            get: |p| index_of(&WireMaterial::ALL, p.wire_material),
-            set: |p, v| p.wire_material = item(&WireMaterial::ALL, v),
-        },
-    },
+    enum_param!(
+        "staging.wireMaterial",
+        18,
+        &WIRE_MATERIAL,
+        Material::ALL,
+        wire_material,
+        "Fuse-wire material"
+    ),
     real_param!(
         "staging.wireDiameter",
         19,
@@ -593,23 +598,14 @@ pub static VARIABLES: [Variable; 51] = [
         orbit_initial_radius,
         "Radius of the initial circular orbit"
     ),
-    Variable {
-        name: "orbit.pointing",
-        vr: 25,
-        kind: Kind::Enumeration(&POINTING),
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: Some(Pointing::ALL.len() as f64),
-        nominal: None,
-        description: "Thrust direction of the embedded orbit",
-        access: Access::Param {
-            get: |p| index_of(&Pointing::ALL, p.orbit_pointing),
-            set: |p, v| p.orbit_pointing = item(&Pointing::ALL, v),
-        },
-    },
+    enum_param!(
+        "orbit.pointing",
+        25,
+        &POINTING,
+        Pointing::ALL,
+        orbit_pointing,
+        "Thrust direction of the embedded orbit"
+    ),
     // --- calculated parameter -------------------------------------------------------------------
     Variable {
         name: "staging.fuseTime",

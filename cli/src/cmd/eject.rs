@@ -19,7 +19,7 @@ use mechanism::{
     BoxBody, EjectionModel, EjectionResult, EjectionSettings, InterfaceSpec, StackDesign,
 };
 use serde_json::{Value, json};
-use thermal_fuse::{Capacitor, Design, Environment, Material, SolverOptions, Topology, Wire};
+use thermal_fuse::{Capacitor, Design, Environment, SolverOptions, Wire};
 
 /// Spring ejection of one stage (or every stage in turn) in MuJoCo.
 #[derive(Debug, clap::Args)]
@@ -92,14 +92,8 @@ pub fn stack_design(s: &Scenario) -> Result<StackDesign> {
 /// The scenario's fusing circuit (one stage's wires on the capacitor).
 pub fn fuse_design(s: &Scenario) -> Result<Design> {
     let st = &s.staging;
-    let id = serde_json::to_value(st.wire_material)?;
-    let id = id.as_str().unwrap_or_default().to_string();
-    let material =
-        id.parse::<Material>().with_context(|| format!("scenario staging.wire_material = {id}"))?;
-    let topology = match serde_json::to_value(st.wire_topology)?.as_str() {
-        Some("series") => Topology::Series,
-        _ => Topology::Parallel,
-    };
+    let material = st.wire_material.material();
+    let topology = st.wire_topology.topology();
     let capacitor = Capacitor {
         capacitance_f: st.capacitance_f,
         esr_ohm: st.esr_ohm,

@@ -8,7 +8,7 @@
 
 use crate::Context;
 use crate::plot::{Chart, Kind};
-use crate::scenario::{Scenario, Topology as ScenarioTopology};
+use crate::scenario::Scenario;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use serde_json::{Value, json};
@@ -94,10 +94,7 @@ fn design_from(args: &Args, s: &Scenario) -> Result<Design> {
     };
     let topology = match &args.topology {
         Some(t) => t.parse::<Topology>().context("--topology")?,
-        None => match st.wire_topology {
-            ScenarioTopology::Parallel => Topology::Parallel,
-            ScenarioTopology::Series => Topology::Series,
-        },
+        None => st.wire_topology.topology(),
     };
     let environment = args.environment.parse::<Environment>().context("--environment")?;
     let wires = args.wires.unwrap_or(st.mechanisms_per_stage as usize);

@@ -9,7 +9,7 @@ use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use serde_json::json;
 use staging::analytic;
-use staging::model::{Model, Parameters, Pointing, Policy, WireMaterial};
+use staging::model::{Model, Parameters, Pointing, Policy};
 use std::fmt::Write as _;
 
 /// Run the time-domain model (the FMU's behaviour) on the scenario.
@@ -71,17 +71,7 @@ pub fn model_parameters(s: &Scenario) -> Result<Parameters> {
         esr: s.staging.esr_ohm,
         charge_voltage: s.staging.charge_voltage_v,
         charge_power: s.staging.charge_power_w,
-        wire_material: match s.staging.wire_material {
-            sc::WireMaterial::Ss304 => WireMaterial::Ss304,
-            sc::WireMaterial::Ss316 => WireMaterial::Ss316,
-            sc::WireMaterial::Nichrome => WireMaterial::Nichrome8020,
-            sc::WireMaterial::Tin => WireMaterial::PureTin,
-            sc::WireMaterial::Becu => WireMaterial::BeCuC17200,
-            sc::WireMaterial::Al6061 => WireMaterial::Al6061T6,
-            sc::WireMaterial::Al7075 => WireMaterial::Al7075T6,
-            sc::WireMaterial::Copper => WireMaterial::Copper,
-            sc::WireMaterial::Ti64 => WireMaterial::Ti6Al4V,
-        },
+        wire_material: s.staging.wire_material.material(),
         wire_diameter: s.staging.wire_diameter_mm * 1e-3,
         wire_length: s.staging.wire_length_mm * 1e-3,
         wires_per_stage: s.staging.mechanisms_per_stage,

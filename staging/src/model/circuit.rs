@@ -38,7 +38,7 @@ impl Circuit {
             leakage_resistance_ohm: None,
         };
         let wire = Wire {
-            material: p.wire_material.material(),
+            material: p.wire_material,
             diameter_m: p.wire_diameter,
             length_m: p.wire_length,
             contact_resistance_ohm: 0.0,

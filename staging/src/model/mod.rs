@@ -33,7 +33,10 @@ pub mod predictions;
 pub use circuit::Circuit;
 pub use error::ModelError;
 pub use io::{Inputs, Outputs, StagingState, StepReport};
-pub use params::{MAX_STAGES, Parameters, Pointing, Policy, WireMaterial};
+pub use params::{MAX_STAGES, Parameters, Pointing, Policy};
+/// The fuse-wire material (`staging.wireMaterial`): thermal-fuse's materials table, whose
+/// [`Material::ALL`] order is the FMU enumeration's.
+pub use thermal_fuse::Material;
 
 use orbit::Orbit;
 use rand::SeedableRng;

@@ -75,64 +75,6 @@ impl Pointing {
     }
 }
 
-/// Fuse-wire material (thermal-fuse's materials table).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum WireMaterial {
-    /// AISI 304 stainless steel (the thesis's wire).
-    Ss304,
-    /// AISI 316 stainless steel.
-    Ss316,
-    /// Nichrome 80/20.
-    Nichrome8020,
-    /// Pure tin.
-    PureTin,
-    /// Beryllium copper C17200.
-    BeCuC17200,
-    /// Aluminium 6061-T6.
-    Al6061T6,
-    /// Aluminium 7075-T6.
-    Al7075T6,
-    /// Copper C11000.
-    Copper,
-    /// Ti-6Al-4V.
-    Ti6Al4V,
-}
-
-impl WireMaterial {
-    /// All materials, in FMU enumeration order.
-    pub const ALL: [WireMaterial; 9] = [
-        WireMaterial::Ss304,
-        WireMaterial::Ss316,
-        WireMaterial::Nichrome8020,
-        WireMaterial::PureTin,
-        WireMaterial::BeCuC17200,
-        WireMaterial::Al6061T6,
-        WireMaterial::Al7075T6,
-        WireMaterial::Copper,
-        WireMaterial::Ti6Al4V,
-    ];
-
-    /// The thermal-fuse material.
-    pub fn material(self) -> Material {
-        match self {
-            WireMaterial::Ss304 => Material::Ss304,
-            WireMaterial::Ss316 => Material::Ss316,
-            WireMaterial::Nichrome8020 => Material::Nichrome8020,
-            WireMaterial::PureTin => Material::PureTin,
-            WireMaterial::BeCuC17200 => Material::BeCuC17200,
-            WireMaterial::Al6061T6 => Material::Al6061T6,
-            WireMaterial::Al7075T6 => Material::Al7075T6,
-            WireMaterial::Copper => Material::Copper,
-            WireMaterial::Ti6Al4V => Material::Ti6Al4V,
-        }
-    }
-
-    /// Identifier, thermal-fuse's material id.
-    pub fn id(self) -> &'static str {
-        self.material().id()
-    }
-}
-
 /// Every parameter of DESIGN.md's FMU table except the calculated `staging.fuseTime` (which
 /// [`crate::model::Model::new`] computes with thermal-fuse and reports as
 /// [`crate::model::Model::fuse_time`]). SI units.
@@ -175,7 +117,7 @@ pub struct Parameters {
     /// `staging.chargePower`: bus power drawn while charging, W.
     pub charge_power: f64,
     /// `staging.wireMaterial`.
-    pub wire_material: WireMaterial,
+    pub wire_material: Material,
     /// `staging.wireDiameter`: m.
     pub wire_diameter: f64,
     /// `staging.wireLength`: free length between the terminals, m.
@@ -229,7 +171,7 @@ impl Parameters {
             esr: 0.2,
             charge_voltage: 4.4,
             charge_power: 0.05,
-            wire_material: WireMaterial::Ss304,
+            wire_material: Material::Ss304,
             wire_diameter: 0.203e-3,
             wire_length: 6.35e-3,
             wires_per_stage: 2,
