@@ -314,8 +314,8 @@ impl Model {
         if !firing && self.state != StagingState::Exhausted {
             mass_after -= now.fuel + self.p.stage_dry_mass;
         }
-        let (active_dv, _) =
-            predictions::active_arc(&self.p, mass_after, active_fuel, life_left, zeta);
+        let active_dv =
+            predictions::active_delta_v(&self.p, mass_after, active_fuel, life_left, zeta);
         // The mass once the active stage is gone, from the segment start (fixed until the next
         // event or input change, and a function of the state alone, so a replayed state reads
         // the same bits).

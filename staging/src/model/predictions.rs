@@ -14,38 +14,24 @@ pub struct Prediction {
     pub delta_v_sigma: f64,
 }
 
-/// Capacity from mass `mass` (kg): the active stage (if `active_fuel` is `Some`) fires its
-/// remaining mean life `active_life` (s) at `zeta F` or until its fuel is gone, then each of
-/// `unfired` stages fires its mean life at `F` or until its fuel is gone; each drops its dry mass
-/// and unburnt fuel (rocket equation per arc).
-pub fn predict(
+/// Further Delta-V of the active stage (m/s) from mass `mass` (kg): it fires its remaining mean
+/// life `active_life` (s) at `zeta F` or until its fuel `active_fuel` (kg) is gone (rocket
+/// equation, paper eq 4). Zero without an active stage (`None`: charging, fusing, exhausted).
+/// The capacity of the remaining stages is this plus [`unfired_stages`] from the mass once the
+/// active stage (dry mass and unburnt fuel) is dropped ([`combine`]).
+pub fn active_delta_v(
     p: &Parameters,
     mass: f64,
     active_fuel: Option<f64>,
     active_life: f64,
     zeta: f64,
-    unfired: u32,
-) -> Prediction {
-    let (active, m_after) = active_arc(p, mass, active_fuel, active_life, zeta);
-    combine(active, &unfired_stages(p, m_after, unfired))
-}
-
-/// Delta-V of the active stage's remaining arc (m/s) and the mass once it is dropped (kg); see
-/// [`predict`]. Without an active stage (`active_fuel` = `None`) the arc is empty.
-pub fn active_arc(
-    p: &Parameters,
-    mass: f64,
-    active_fuel: Option<f64>,
-    active_life: f64,
-    zeta: f64,
-) -> (f64, f64) {
+) -> f64 {
     let Some(fuel) = active_fuel else {
-        return (0.0, mass);
+        return 0.0;
     };
     let c = p.exhaust_velocity();
     let b = (zeta * p.thrust * active_life.max(0.0) / c).min(fuel);
-    let dv = if b > 0.0 { c * (mass / (mass - b)).ln() } else { 0.0 };
-    (dv, mass - fuel - p.stage_dry_mass)
+    if b > 0.0 { c * (mass / (mass - b)).ln() } else { 0.0 }
 }
 
 /// What `unfired` stages give from mass `mass` (kg), each firing its mean life (paper eq 4 per
