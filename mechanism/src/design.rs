@@ -10,6 +10,7 @@ use crate::error::{MechanismError, check_positive, check_range};
 
 /// A rigid box: the bus or one stage.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct BoxBody {
     /// Mass, kg.
     pub mass_kg: f64,
@@ -62,6 +63,7 @@ impl BoxBody {
 
 /// One compression spring of an interface: pushes only while shorter than its free length.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SpringSpec {
     /// Position (x, y) on the interface plane, m.
     pub position_m: [f64; 2],
@@ -87,6 +89,7 @@ impl SpringSpec {
 
 /// The hardware of one stage-to-stage interface (all interfaces are alike).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct InterfaceSpec {
     /// Compression springs.
     pub springs: Vec<SpringSpec>,
@@ -102,6 +105,7 @@ pub struct InterfaceSpec {
 
 /// The whole stack.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StackDesign {
     /// The spacecraft bus (everything that is not a stage).
     pub bus: BoxBody,

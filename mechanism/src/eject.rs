@@ -37,6 +37,7 @@ pub const MUJOCO_DISTANCE_EVERY: usize = 10;
 
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EjectionSettings {
     /// Release time of each wire, s, in the order of [`EjectionLayout::wires`] (`wire_k_a`, ...).
     pub release_times_s: Vec<f64>,
@@ -48,6 +49,7 @@ pub struct EjectionSettings {
 
 /// One sample of the trajectory (bus frame at t = 0; z is the stack axis).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TrajectorySample {
     /// Time, s.
     pub t_s: f64,
@@ -63,6 +65,7 @@ pub struct TrajectorySample {
 
 /// Result of one ejection.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EjectionResult {
     /// Timestep used, s.
     pub timestep_s: f64,

@@ -49,6 +49,7 @@ pub const RAPIER_TIMESTEP_S: f64 = 1e-4;
 
 /// rapier solver settings (see the module documentation for the choice).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RapierSolver {
     /// Substeps per step (rapier's `num_solver_iterations`); 1 keeps the step symplectic.
     pub substeps: usize,
@@ -64,6 +65,7 @@ impl Default for RapierSolver {
 
 /// Result of one rapier ejection (the MuJoCo result's fields that both engines can produce).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RapierResult {
     /// Timestep used, s.
     pub timestep_s: f64,
@@ -111,6 +113,7 @@ pub struct RapierResult {
 
 /// The rapier ejection model of one interface.
 #[derive(Debug, Clone)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RapierEjection {
     design: StackDesign,
     stage: usize,
@@ -460,6 +463,7 @@ pub const TIP_OFF_TOLERANCE_ABS_DEG_S: f64 = 1e-5;
 
 /// MuJoCo and rapier side by side, with relative differences (rapier / MuJoCo - 1).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct CrossCheck {
     /// Separation velocity, m/s: `[MuJoCo, rapier]`.
     pub separation_velocity_m_s: [f64; 2],

@@ -9,6 +9,7 @@ use crate::error::{MechanismError, check_positive};
 
 /// Result of a ring-down.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RingDown {
     /// Measured first frequency, Hz (mean period between upward zero crossings).
     pub first_frequency_hz: f64,

@@ -28,6 +28,7 @@ use crate::mjcf::EJECTION_TIMESTEP_S;
 
 /// Tolerances (one standard deviation each, normal distributions).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyTolerances {
     /// Spring rate, relative (e.g. 0.05 = 5 %), per spring.
     pub stiffness_rel_sigma: f64,
@@ -42,6 +43,7 @@ pub struct StudyTolerances {
 
 /// Release times from the thermal-fuse transient, one transient per run with sampled wires.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FuseRelease {
     /// The stage's fusing circuit with its nominal wires, one per fuse-wire mechanism in the order
     /// of the interface's wires (`wire_k_a`, `wire_k_b`, ...). The capacitor is switched onto the
@@ -57,6 +59,7 @@ pub struct FuseRelease {
 
 /// Study configuration.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyConfig {
     /// Number of runs.
     pub runs: usize,
@@ -78,6 +81,7 @@ pub struct StudyConfig {
 
 /// One run's inputs and outputs.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyRun {
     /// Run index.
     pub index: usize,
@@ -107,6 +111,7 @@ pub struct StudyRun {
 
 /// Percentiles 1, 50, 99 (linear interpolation between order statistics).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Percentiles {
     /// 1st percentile.
     pub p01: f64,
@@ -118,6 +123,7 @@ pub struct Percentiles {
 
 /// Study result.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StudyResult {
     /// Every run, in index order.
     pub runs: Vec<StudyRun>,

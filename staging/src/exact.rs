@@ -9,6 +9,8 @@ use crate::analytic::{AnalyticError, StageStack};
 
 /// How fuel depletion is modelled in the exact references and the Monte Carlo.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum FuelModel {
     /// No fuel depletion: the mass drops only by `m_s` at each ejection, `dV_i = F t_i / m_i`
     /// (paper eq 1, eq 12 and the hold-and-eject Monte Carlo of paper Fig 9).
@@ -148,6 +150,7 @@ pub fn stages_required(
 
 /// Result of propagating the staged system in time until it reaches a target Delta-V.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StagedFiring {
     /// Total firing time, s (paper eq 10 approximates it).
     pub total_time: f64,

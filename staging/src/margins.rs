@@ -58,6 +58,8 @@ fn fraction(name: &'static str, value: f64, upper_inclusive: bool) -> Result<f64
 
 /// Length of the thrust outage the trajectory must survive (margins table 5 columns).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Outage {
     /// 7 days.
     Days7,
@@ -80,6 +82,8 @@ impl Outage {
 
 /// Share of the mission timeline over which an outage must be survivable (margins table 5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Coverage {
     /// 85 % of the timeline (the remaining 15 % is a "critical event" for operations).
     Partial85,
@@ -89,6 +93,8 @@ pub enum Coverage {
 
 /// A tabulated margin that may be open-ended (margins table 5 prints "> 50 %").
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum MarginValue {
     /// The margin, as a fraction.
     Exactly(f64),
@@ -107,6 +113,7 @@ impl MarginValue {
 
 /// Margins that compensate a missed-thrust period (one column of margins table 5), fractions.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MissedThrustMargins {
     /// Power or duty-cycle margin (interchangeable, margins section III.B.1).
     pub power_or_duty_cycle: MarginValue,
@@ -168,6 +175,7 @@ pub fn missed_thrust_margins_for(
 
 /// A closed range of fractions `low..=high`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FractionRange {
     /// Low end, fraction.
     pub low: f64,
@@ -177,6 +185,7 @@ pub struct FractionRange {
 
 /// Margins table 11: recommended system margins for deep-space SEP missions (fractions).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RecommendedMargins {
     /// EP power margin (includes missed thrust, thrust performance and harness losses).
     pub ep_power: f64,
@@ -203,6 +212,7 @@ pub const RECOMMENDED_MARGINS: RecommendedMargins = RecommendedMargins {
 
 /// One line of a margin sub-budget, fractions.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct BudgetItem {
     /// What the item is for.
     pub name: &'static str,
@@ -288,6 +298,8 @@ pub fn residual_fraction(
 
 /// How budget items are combined (margins table 11, note 2).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Combination {
     /// Items directly summed (the table 11 values).
     DirectSum,
@@ -297,6 +309,7 @@ pub enum Combination {
 
 /// Propellant margin items for one stage; fractions are of the stage's nominal burn `F L / c`.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PropellantBudget {
     /// Missed-thrust propellant margin (margins table 5).
     pub missed_thrust: f64,
@@ -385,6 +398,8 @@ impl PropellantBudget {
 
 /// What a stage's lifetime counts (an assumption: the sources give the lifetime, not its basis).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum LifetimeBasis {
     /// Firing hours (emitter wear accrues only while firing; the default): a duty cycle only
     /// stretches each stage's elapsed time to `L / d`; its impulse `F L` is unchanged.
@@ -444,6 +459,7 @@ fn delta_v_after_firing(stack: &StageStack, on_time_s: f64) -> f64 {
 
 /// Reduced-continuous-thrust model against the on/off schedule it stands for.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DutyCycleComparison {
     /// Delta-V of the whole stack, on/off schedule, m/s.
     pub delta_v_on_off_m_s: f64,
@@ -532,6 +548,7 @@ pub fn compare_duty_cycle_models(
 
 /// The margins a stack is designed with.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MarginPolicy {
     /// Planned duty cycle `d` (1 minus the duty-cycle margin).
     pub duty_cycle: f64,
@@ -585,6 +602,7 @@ impl MarginPolicy {
 
 /// What the margins cost one mission.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MarginImpact {
     /// Mission Delta-V, m/s.
     pub delta_v_m_s: f64,

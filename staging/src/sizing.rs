@@ -35,6 +35,7 @@ pub enum SizingError {
 
 /// Component heights and constants of an iEPS-type stage (thesis section 3.2.4, Fig. 3-15).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StageHardware {
     /// Stage circuit board height, m (thesis: a typical PCB, 1.6 mm).
     pub stage_board_height_m: f64,
@@ -107,6 +108,7 @@ impl StageHardware {
 
 /// The host spacecraft: the mass the stack is part of, its base area and volume.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Envelope {
     /// Base area of the propulsion stack `A_system`, m^2 (3U: one 10 cm x 10 cm face).
     pub base_area_m2: f64,
@@ -123,6 +125,7 @@ impl Envelope {
 
 /// Mass and volume of a stack and the payload left (thesis eqs 3.39-3.47).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StackSizing {
     /// Number of stages sized.
     pub stages: u32,
@@ -171,15 +174,26 @@ pub fn size_stack(
     hardware: &StageHardware,
     envelope: &Envelope,
 ) -> Result<StackSizing, SizingError> {
+    size_stack_with_height(stack, hardware, envelope, hardware.stage_height_m(stack.fuel_per_stage))
+}
+
+/// [`size_stack`] with a stage height the design fixes (a built stage, or a scenario's given
+/// height) instead of thesis eq 3.41's: the mass is the same, the volume follows the given height.
+pub fn size_stack_with_height(
+    stack: &StageStack,
+    hardware: &StageHardware,
+    envelope: &Envelope,
+    stage_height_m: f64,
+) -> Result<StackSizing, SizingError> {
     stack.validate()?;
     hardware.validate()?;
     positive("base_area (m^2)", envelope.base_area_m2)?;
     positive("spacecraft volume (m^3)", envelope.volume_m3)?;
+    positive("stage_height (m)", stage_height_m)?;
     let n = f64::from(stack.stages);
     let fuel = stack.fuel_per_stage;
     let stage_wet_mass_kg = fuel + stack.stage_dry_mass;
     let system_mass_kg = n * stage_wet_mass_kg + hardware.ppu_mass_kg;
-    let stage_height_m = hardware.stage_height_m(fuel);
     let system_height_m = n * stage_height_m + hardware.ppu_height_m;
     let system_volume_m3 = system_height_m * envelope.base_area_m2;
     Ok(StackSizing {
@@ -199,6 +213,7 @@ pub fn size_stack(
 /// A stack design for one mission Delta-V: analytic and exact stage counts and the sizing of the
 /// rounded-up analytic count.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MissionDesign {
     /// Mission Delta-V, m/s.
     pub delta_v_m_s: f64,
@@ -243,6 +258,7 @@ pub fn escape_design(
 /// One row of thesis Table 4.2 as published: the Delta-V column is the input, the rest is what
 /// the thesis printed (kept to compare against, never used to compute).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct NeaTarget {
     /// Asteroid designation.
     pub name: &'static str,
@@ -301,6 +317,7 @@ pub const NEA_TARGETS: [NeaTarget; 12] = [
 
 /// One computed row of thesis Table 4.2.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct NeaRow {
     /// The published row (name, Delta-V input, published values).
     pub target: NeaTarget,

@@ -63,6 +63,7 @@ pub enum TimingError {
 
 /// The stage-timing linear program (thesis eqs 3.77-3.79), SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TimingProblem {
     /// Initial spacecraft wet mass `m_0`, kg.
     pub initial_mass_kg: f64,
@@ -80,6 +81,7 @@ pub struct TimingProblem {
 
 /// A firing-time schedule with its totals.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Schedule {
     /// Firing time of each stage, s (index 0 = stage 1).
     pub firing_times_s: Vec<f64>,
@@ -324,6 +326,7 @@ pub fn lambda_n(problem: &TimingProblem) -> Result<f64, TimingError> {
 
 /// Savings of the optimal over the conventional schedule (thesis eq. 3.89, Fig. 3-23).
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct TimingSavings {
     /// Conventional schedule (each stage to end of life).
     pub standard: Schedule,

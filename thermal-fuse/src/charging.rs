@@ -16,6 +16,7 @@ use crate::error::{FuseError, non_negative, positive};
 
 /// The bus-side charger.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChargeSource {
     /// Power drawn from the bus while charging, W.
     pub bus_power_w: f64,
@@ -27,6 +28,7 @@ pub struct ChargeSource {
 
 /// Result of [`charge`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ChargeResult {
     /// Time to charge, s.
     pub time_s: f64,

@@ -8,6 +8,7 @@ use crate::transient::{FuseOutcome, SolverOptions, release};
 
 /// What the stage asks of its wires.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Requirements {
     /// Load on the stage that all wires together must hold (preload plus launch load), N; the
     /// wires share it equally (they are mechanically in parallel whatever the electrical
@@ -19,6 +20,7 @@ pub struct Requirements {
 
 /// Result of [`check`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DesignCheck {
     /// Load on each wire, N.
     pub load_per_wire_n: f64,

@@ -10,6 +10,7 @@ use crate::materials::Material;
 /// Ultracapacitor: ideal capacitance behind its equivalent series resistance, with optional
 /// self-discharge (a leakage resistance across the ideal capacitance).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Capacitor {
     /// Capacitance, F (thesis: Tecate PBL-4.0/5.4, 4 F).
     pub capacitance_f: f64,
@@ -51,6 +52,7 @@ impl Capacitor {
 
 /// One fuse wire, held between two screw terminals.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Wire {
     /// Wire material.
     pub material: Material,
@@ -127,6 +129,14 @@ impl fmt::Display for Topology {
     }
 }
 
+#[cfg(feature = "serde")]
+impl serde::Serialize for Topology {
+    /// By its [`Topology::id`].
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.id())
+    }
+}
+
 impl FromStr for Topology {
     type Err = FuseError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
@@ -167,6 +177,14 @@ impl fmt::Display for Environment {
     }
 }
 
+#[cfg(feature = "serde")]
+impl serde::Serialize for Environment {
+    /// By its [`Environment::id`].
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.id())
+    }
+}
+
 impl FromStr for Environment {
     type Err = FuseError;
     fn from_str(s: &str) -> Result<Self, Self::Err> {
@@ -185,6 +203,7 @@ impl FromStr for Environment {
 /// A complete fusing circuit: capacitor, common harness resistance, the wires and how they are
 /// connected, and the thermal surroundings.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Design {
     /// The ultracapacitor.
     pub capacitor: Capacitor,

@@ -58,6 +58,7 @@ pub enum Material {
 
 /// Properties of one material. SI units; tables are against temperature in K.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MaterialProps {
     /// Display name, e.g. `SS304`.
     pub name: &'static str,
@@ -151,6 +152,14 @@ impl Material {
 impl fmt::Display for Material {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         f.write_str(self.id())
+    }
+}
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Material {
+    /// By its [`Material::id`], the name scenario files and the command line use.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.id())
     }
 }
 

@@ -15,6 +15,7 @@ use crate::transient::{FuseStatus, SolverOptions, release};
 
 /// One-sigma tolerances applied independently to every wire of the nominal design.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tolerances {
     /// Standard deviation of the wire diameter, m (normal, truncated at 50 % of nominal).
     pub diameter_sigma_m: f64,
@@ -25,6 +26,7 @@ pub struct Tolerances {
 
 /// One Monte Carlo sample.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SkewSample {
     /// Stage release time (last wire), s, if every wire released.
     pub release_time_s: Option<f64>,
@@ -34,6 +36,7 @@ pub struct SkewSample {
 
 /// Percentiles of a sampled quantity (nearest-rank).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Percentiles {
     /// Mean.
     pub mean: f64,
@@ -49,6 +52,7 @@ pub struct Percentiles {
 
 /// Result of [`skew_monte_carlo`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SkewStudy {
     /// Seed of the random streams.
     pub seed: u64,

@@ -86,6 +86,7 @@ pub fn available_wire_energy(
 
 /// One material of the survey (a point of thesis Figs 2-3 and 2-4).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SurveyRow {
     /// The material.
     pub material: Material,
@@ -109,6 +110,7 @@ pub struct SurveyRow {
 
 /// Inputs of the material survey; [`SurveyInputs::thesis`] gives thesis Fig 2-4's.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SurveyInputs {
     /// Load the wire (all mechanisms together) must hold, N.
     pub load_n: f64,

@@ -6,6 +6,7 @@
 /// Between points the value is interpolated linearly; outside the table it is held at the
 /// nearest end value (no extrapolation, so a table never yields a negative property).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Table {
     /// `(temperature K, value)` pairs, strictly increasing in temperature, at least one pair.
     pub points: &'static [(f64, f64)],

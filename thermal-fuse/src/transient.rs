@@ -21,6 +21,8 @@ use crate::materials::MaterialProps;
 
 /// How each wire is resolved thermally.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum ThermalModel {
     /// One node per wire at uniform temperature, losing heat from its surface only (no
     /// conduction to the terminals: valid while the diffusion length `sqrt(alpha t)` is short
@@ -37,6 +39,7 @@ pub enum ThermalModel {
 
 /// Numerical and modelling options of [`release`].
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SolverOptions {
     /// Thermal model of the wires.
     pub model: ThermalModel,
@@ -100,6 +103,8 @@ impl SolverOptions {
 
 /// Overall result of a fusing attempt.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum FuseStatus {
     /// Every wire melted through: the stage is free.
     AllReleased,
@@ -111,6 +116,7 @@ pub enum FuseStatus {
 
 /// What happened to one wire.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct WireOutcome {
     /// Time at which a cross-section became fully molten, s; `None` if it did not.
     pub release_time_s: Option<f64>,
@@ -129,6 +135,7 @@ pub struct WireOutcome {
 /// `drawn = esr + harness + contact + leakage + wire_joule` and
 /// `wire_joule = wire_stored + radiated + convected + terminals`.
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EnergySplit {
     /// Energy drawn from the ideal capacitance, `C (V0^2 - Vf^2) / 2`.
     pub drawn_j: f64,
@@ -168,6 +175,7 @@ impl EnergySplit {
 
 /// Time histories of the transient, one entry per step (plus the final state).
 #[derive(Debug, Clone, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Traces {
     /// Time, s.
     pub time_s: Vec<f64>,
@@ -185,6 +193,7 @@ pub struct Traces {
 
 /// Result of [`release`].
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FuseOutcome {
     /// Overall status.
     pub status: FuseStatus,

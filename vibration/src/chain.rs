@@ -12,6 +12,8 @@ use crate::interface::{Interface, StiffnessBound, positive};
 
 /// How the stack is held.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Boundary {
     /// Stack on a rigid spacecraft: interface 0 is grounded (the thesis' worst case, where the
     /// wires absorb the whole launch load). Degrees of freedom: the stages.
@@ -48,6 +50,7 @@ impl Boundary {
 
 /// One active spring of the chain.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Spring {
     /// Stage index of the interface (the stage on its outer side).
     pub stage: usize,
@@ -61,6 +64,7 @@ pub struct Spring {
 
 /// A validated spring-mass chain.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Chain {
     stage_masses_kg: Vec<f64>,
     interface_stiffness_n_per_m: Vec<f64>,

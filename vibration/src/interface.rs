@@ -8,6 +8,7 @@ use crate::error::VibrationError;
 
 /// One fuse wire: a straight round wire clamped between two screw terminals.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct WireSpring {
     /// Young's modulus of the wire material, Pa (SS304: 193 GPa).
     pub youngs_modulus_pa: f64,
@@ -46,6 +47,8 @@ impl WireSpring {
 /// (thesis section 2.1.2). A linear modal model cannot represent that, so both linear bounds are
 /// offered: wires only (the thesis' model, lower bound) and wires plus casing (upper bound).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum StiffnessBound {
     /// Wires only, in tension and compression alike (thesis eq 2.3): the lower bound.
     TensionOnly,
@@ -65,6 +68,7 @@ impl StiffnessBound {
 
 /// The joint between one stage and whatever is below it: `mechanisms` fuse wires in parallel.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Interface {
     /// The fuse wire used in every mechanism.
     pub wire: WireSpring,

@@ -16,6 +16,7 @@ use crate::response::{BaseExcitation, RmsResponse};
 
 /// Settings of the check.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RandomSettings {
     /// Modal quality factor `Q = 1/(2 zeta)` (default 10).
     pub quality_factor: f64,
@@ -34,6 +35,7 @@ impl Default for RandomSettings {
 
 /// Loads and margin of one interface (interface i holds stage i and everything outboard of it).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct InterfaceMargin {
     /// Stage on the outer side of the interface (0 = on the bus).
     pub stage: usize,
@@ -61,6 +63,7 @@ pub struct InterfaceMargin {
 
 /// Result of the random-vibration check.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RandomCheck {
     /// The settings used.
     pub settings: RandomSettings,

@@ -98,6 +98,27 @@ pub struct Modes {
     pub rigid_body_modes: usize,
 }
 
+#[cfg(feature = "serde")]
+impl serde::Serialize for Modes {
+    /// Every field, the mode shapes as one list per mode (mass-normalised, kg^-1/2), and the
+    /// sum of the effective mass fractions.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct as _;
+        let mut m = s.serialize_struct("Modes", 9)?;
+        m.serialize_field("boundary", &self.boundary)?;
+        m.serialize_field("rigid_body_modes", &self.rigid_body_modes)?;
+        m.serialize_field("frequencies_hz", &self.frequencies_hz)?;
+        m.serialize_field("eigenvalues_rad2_per_s2", &self.eigenvalues_rad2_per_s2)?;
+        m.serialize_field("effective_mass_kg", &self.effective_mass_kg)?;
+        m.serialize_field("effective_mass_fraction", &self.effective_mass_fraction)?;
+        m.serialize_field("effective_mass_fraction_sum", &self.effective_mass_fraction_sum())?;
+        m.serialize_field("participation_kg_sqrt", &self.participation_kg_sqrt)?;
+        let shapes: Vec<Vec<f64>> = (0..self.len()).map(|j| self.shape(j)).collect();
+        m.serialize_field("mode_shapes_kg_minus_half", &shapes)?;
+        m.end()
+    }
+}
+
 impl Modes {
     /// Solve the chain's eigenproblem.
     pub fn of(chain: &Chain) -> Result<Self, VibrationError> {

@@ -13,6 +13,7 @@ pub const STANDARD_GRAVITY: f64 = 9.80665;
 /// An acceleration spectral density defined on `[first breakpoint, last breakpoint]` and zero
 /// outside.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Psd {
     frequencies_hz: Vec<f64>,
     values_g2_per_hz: Vec<f64>,

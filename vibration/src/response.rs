@@ -23,6 +23,7 @@ use crate::psd::{Psd, STANDARD_GRAVITY};
 /// Transfer functions of a fixed-base chain from base acceleration to stage accelerations and
 /// interface forces.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct BaseExcitation {
     omega: Vec<f64>,
     damping_ratio: f64,
@@ -34,6 +35,7 @@ pub struct BaseExcitation {
 
 /// RMS responses to a PSD.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct RmsResponse {
     /// Input RMS over the integration band, g (the PSD's Grms).
     pub input_grms: f64,

@@ -11,6 +11,7 @@ use crate::interface::{Interface, StiffnessBound, WireSpring, positive};
 
 /// What to sweep.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SweepConfig {
     /// Mass of every stage, kg (wet at launch, or dry).
     pub stage_mass_kg: f64,
@@ -30,6 +31,8 @@ pub struct SweepConfig {
 
 /// Outcome of the first-mode check of one case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Verdict {
     /// First elastic mode at or above the requirement.
     Pass,
@@ -66,6 +69,7 @@ impl Verdict {
 
 /// One point of the sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SweepCase {
     /// Number of stages.
     pub stages: usize,
@@ -86,6 +90,7 @@ pub struct SweepCase {
 
 /// Summary of one curve (mechanism count x boundary condition) of the sweep.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct SweepSeries {
     /// Mechanisms per stage.
     pub mechanisms: u32,
@@ -103,6 +108,7 @@ pub struct SweepSeries {
 
 /// The full sweep.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Sweep {
     /// Required first mode, Hz.
     pub requirement_hz: f64,

@@ -7,6 +7,7 @@ use super::stack::{MassAverage, StageStack};
 
 /// A normal distribution of Delta-V, m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct DeltaVDistribution {
     /// Mean, m/s (paper eq 14).
     pub mean: f64,

@@ -13,6 +13,8 @@ pub const GEO_RADIUS: f64 = 42_164e3;
 
 /// Thrust pointing law during the escape spiral (paper section VI).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Pointing {
     /// Thrust along the velocity component perpendicular to the radius.
     Angular,

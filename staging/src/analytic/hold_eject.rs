@@ -6,6 +6,7 @@ use super::stack::{MassAverage, StageStack};
 
 /// A stage whose thrust dropped from `F` to `zeta F` partway through its firing.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Degradation {
     /// The degraded stage `n`, 1-based (1 = the first stage fired).
     pub stage: u32,
@@ -19,6 +20,8 @@ pub struct Degradation {
 
 /// The autonomous decision of paper section V.A.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum HoldRegime {
     /// `t_n^+ <= 0`: the remaining stages already cover the target; eject now.
     EjectNow,
@@ -31,6 +34,7 @@ pub enum HoldRegime {
 
 /// The hold-and-eject terms of paper eqs 17-22, SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct HoldDecision {
     /// Delta-V of stages `1..n-1`, m/s (paper eq 17).
     pub delta_v_previous: f64,

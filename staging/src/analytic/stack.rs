@@ -17,6 +17,7 @@ pub const HOUR: f64 = 3600.0;
 /// `fuel_per_stage` is what each stage's tanks hold; the paper sizes it as `F L / c` (paper eq 4
 /// divided by N), which is what [`StageStack::baseline`] uses.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StageStack {
     /// Initial spacecraft wet mass `m0`, kg.
     pub initial_mass: f64,
@@ -136,6 +137,8 @@ impl StageStack {
 /// The sources differ for the hold-and-eject mass average over the remaining stages: paper eq 20
 /// includes the fuel term, thesis eq 3.66 leaves it out (thesis eq 3.67 has it). Both are offered.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum MassAverage {
     /// Dry-mass drop only: paper eq 2, thesis eqs 3.25, 3.57, 3.66.
     NoFuel,

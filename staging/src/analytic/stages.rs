@@ -7,6 +7,7 @@ use super::stack::{MassAverage, StageStack};
 /// Stages needed for a Delta-V: the raw, non-integer count of the closed form and the count to
 /// build (rounded up; paper section III: the fraction is the last stage's used share of its life).
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StagesRequired {
     /// Raw value of the closed form (may be fractional).
     pub raw: f64,

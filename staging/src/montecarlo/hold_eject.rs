@@ -9,6 +9,7 @@ use crate::exact::FuelModel;
 
 /// Delta-V distributions of both choices for the same degradation.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct HoldComparison {
     /// Extra firing of the degraded stage in the hold choice, s.
     pub hold_time: f64,

@@ -27,6 +27,7 @@ pub type Progress<'a> = &'a (dyn Fn(u64) + Sync);
 
 /// Monte Carlo settings.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MonteCarloConfig {
     /// Number of samples (>= 1).
     pub samples: u64,
@@ -73,6 +74,7 @@ impl MonteCarloConfig {
 
 /// Outcome of one Monte Carlo run.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct MonteCarloResult {
     /// Summary statistics of the Delta-V samples.
     pub summary: Summary,

@@ -3,6 +3,7 @@
 
 /// Summary statistics of a Monte Carlo sample of Delta-V, m/s.
 #[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Summary {
     /// Number of samples.
     pub samples: u64,
@@ -25,6 +26,7 @@ impl Summary {
 
 /// Histogram over `[lower, upper)` with equal bins; samples outside are counted apart.
 #[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Histogram {
     /// Lower edge of the first bin, m/s.
     pub lower: f64,

@@ -60,6 +60,8 @@ pub trait ThrustLaw {
 
 /// How the mass changes with thrust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum MassFlow {
     /// `m' = -sqrt(F_r^2 + F_theta^2) / c`, the physical magnitude (thesis eq 4.34).
     Magnitude,
@@ -72,6 +74,7 @@ pub enum MassFlow {
 
 /// Planar two-body dynamics with a thrust program.
 #[derive(Clone, Debug)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PlanarDynamics<L> {
     /// Gravitational parameter (m^3/s^2).
     pub mu: f64,

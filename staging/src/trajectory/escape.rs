@@ -15,6 +15,8 @@ use super::pointing::{PointedThrust, PointingLaw};
 
 /// How thrust and mass interact.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum PropulsionModel {
     /// Constant propulsive acceleration `F / m0`, no mass change (the model behind paper Table 2).
     ConstantAcceleration,
@@ -24,6 +26,7 @@ pub enum PropulsionModel {
 
 /// A stack of identical stages fired one after another.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Staging {
     /// Number of stages.
     pub stages: u32,
@@ -37,6 +40,7 @@ pub struct Staging {
 
 /// An escape problem: start on a circular orbit, thrust until escape.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EscapeProblem {
     /// Gravitational parameter (m^3/s^2).
     pub mu: f64,
@@ -146,6 +150,8 @@ impl EscapeProblem {
 
 /// Why a stage stopped firing.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum StageEnd {
     /// It reached its lifetime and was dropped.
     Lifetime,
@@ -159,6 +165,7 @@ pub enum StageEnd {
 
 /// One stage's firing.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StageRecord {
     /// Stage number, 1-based.
     pub index: u32,
@@ -176,6 +183,7 @@ pub struct StageRecord {
 
 /// Outcome of an escape propagation.
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct EscapeResult {
     /// Whether specific energy reached zero.
     pub escaped: bool,

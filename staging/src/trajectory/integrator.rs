@@ -23,6 +23,7 @@ pub trait OdeSystem<const N: usize> {
 
 /// Step-size control settings.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Tolerances {
     /// Relative tolerance on every component.
     pub rtol: f64,
@@ -84,6 +85,7 @@ impl Tolerances {
 
 /// Work counters of an integrator.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Stats {
     /// Right-hand-side evaluations, including dense output, event restarts and the initial step
     /// estimate.
@@ -96,6 +98,8 @@ pub struct Stats {
 
 /// Which sign change of an event function counts.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Crossing {
     /// From negative to non-negative.
     Rising,
@@ -115,6 +119,8 @@ pub struct Event<'a, const N: usize> {
 
 /// Why [`Dop853::advance`] returned.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum Stop {
     /// The requested end time was reached exactly.
     EndTime,

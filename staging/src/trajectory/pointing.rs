@@ -5,6 +5,8 @@ use super::dynamics::{PolarState, ThrustLaw, VR, VTHETA};
 
 /// Direction of the thrust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum PointingLaw {
     /// Along theta-hat, perpendicular to the position vector (thesis eq 3.6).
     Angular,
@@ -35,6 +37,7 @@ impl PointingLaw {
 
 /// Constant-magnitude thrust `throttle * thrust` (N) along a pointing law.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct PointedThrust {
     /// Full thrust (N).
     pub thrust: f64,

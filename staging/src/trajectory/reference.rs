@@ -15,6 +15,7 @@ use super::pointing::{PointedThrust, PointingLaw};
 
 /// The analytical spiral of thesis appendix A.1 for propulsive acceleration `a_p`.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ReferenceTrajectory {
     /// Gravitational parameter (m^3/s^2).
     pub mu: f64,
@@ -171,6 +172,8 @@ pub fn compare_with_propagation(
 
 /// Mass-flow reading of thesis eq 4.48 (see [`MassFlow`]).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
 pub enum ReductionMassFlow {
     /// `m' = -|F| / c` (physical; default).
     Magnitude,
@@ -181,6 +184,7 @@ pub enum ReductionMassFlow {
 /// Staging during the reduced reference: stages fuel-limited to `F L / c` each (at reduced thrust a
 /// stage fires longer than its nominal lifetime), each dropping its dry mass when empty.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ReductionStaging {
     /// Number of stages.
     pub stages: u32,
@@ -192,6 +196,7 @@ pub struct ReductionStaging {
 
 /// Result of the thrust reduction factor search.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ThrustReduction {
     /// Largest `C` with `|F_f| <= F` (thesis eq 4.51).
     pub c: f64,
@@ -211,6 +216,7 @@ pub struct ThrustReduction {
 
 /// Inputs of the thrust reduction factor (thesis eqs 4.46-4.51).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct ReductionProblem {
     /// Gravitational parameter (m^3/s^2).
     pub mu: f64,
@@ -346,6 +352,7 @@ impl ReductionProblem {
 /// Feed-forward thrust law `F = m a_ff(t)` of thesis eqs 4.43-4.44 along a reference (for
 /// open-loop checks and as the `u0` of guidance).
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FeedForward {
     /// The reference followed.
     pub reference: ReferenceTrajectory,
