@@ -1,14 +1,15 @@
 //! `stagesim`: one command line over the stagesim crates.
 //!
-//! Every subcommand reads the same TOML scenario (`--scenario FILE`, default: the embedded 3U
-//! CubeSat / minimum-performance iEPS baseline of paper Table 1), prints a readable table, gives
-//! every number as JSON with `--json`, and writes PNG plots under `--out DIR`.
+//! Every subcommand resolves the same TOML scenario (`--scenario FILE`, default: the embedded 3U
+//! CubeSat / minimum-performance iEPS baseline of paper Table 1, `--set section.key=value`
+//! overrides) once into one design (`review::Design`), prints a readable table, gives every number
+//! as JSON with `--json`, and writes PNG plots under `--out DIR`.
 
 mod cmd;
 mod context;
 mod plot;
+mod progress;
 mod report;
-mod scenario;
 mod table;
 
 use clap::{Parser, Subcommand};
@@ -29,6 +30,11 @@ struct Cli {
     /// `stagesim scenario --print-default`.
     #[arg(long, global = true, value_name = "FILE")]
     scenario: Option<PathBuf>,
+
+    /// Override one scenario key, e.g. `--set thruster.throttle=0.5` or
+    /// `--set stages.count=auto` (repeatable; applied after the file, checked like it).
+    #[arg(long = "set", global = true, value_name = "SECTION.KEY=VALUE")]
+    set: Vec<review::Override>,
 
     /// Print machine-readable JSON instead of tables.
     #[arg(long, global = true)]
@@ -73,10 +79,8 @@ enum Command {
 fn main() -> std::process::ExitCode {
     restore_default_sigpipe();
     let cli = Cli::parse();
-    let result =
-        Context::new(cli.scenario.as_deref(), cli.json, cli.out.clone()).and_then(|ctx| match &cli
-            .command
-        {
+    let result = Context::new(cli.scenario.as_deref(), &cli.set, cli.json, cli.out.clone())
+        .and_then(|ctx| match &cli.command {
             Command::Scenario(args) => cmd::scenario::run(args, &ctx),
             Command::Report(args) => cmd::report::run(args, &ctx),
             Command::Simulate(args) => cmd::simulate::run(args, &ctx),

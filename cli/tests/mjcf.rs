@@ -1,6 +1,6 @@
 //! `stagesim mjcf --check` on the default scenario: the checked-in models/mjcf files are the
 //! generator's output for the default scenario (embedded and from scenarios/3u-minimum.toml), byte
-//! for byte, and an edited copy is reported as differing while it still loads.
+//! for byte, and an edited copy is reported as differing (non-zero exit) while it still loads.
 
 use serde_json::Value;
 use std::path::{Path, PathBuf};
@@ -11,6 +11,13 @@ fn repo() -> PathBuf {
 }
 
 fn check(scenario: Option<&Path>, file: &Path, extra: &[&str]) -> Value {
+    let (ok, j) = check_status(scenario, file, extra);
+    assert!(ok, "stagesim mjcf --check failed: {j}");
+    j
+}
+
+/// Runs `mjcf --check`: whether it exited 0, and its JSON.
+fn check_status(scenario: Option<&Path>, file: &Path, extra: &[&str]) -> (bool, Value) {
     let mut cmd = Command::new(env!("CARGO_BIN_EXE_stagesim"));
     if let Some(s) = scenario {
         cmd.arg("--scenario").arg(s);
@@ -21,13 +28,10 @@ fn check(scenario: Option<&Path>, file: &Path, extra: &[&str]) -> Value {
         .args(extra)
         .output()
         .expect("stagesim runs");
-    assert!(
-        out.status.success(),
-        "stagesim mjcf --check failed: {}\n{}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("--json prints JSON")
+    let j = serde_json::from_slice(&out.stdout).unwrap_or_else(|e| {
+        panic!("--json prints JSON ({e}); stderr: {}", String::from_utf8_lossy(&out.stderr))
+    });
+    (out.status.success(), j)
 }
 
 #[test]
@@ -53,8 +57,10 @@ fn an_edited_model_is_reported_as_differing() {
     let path =
         std::env::temp_dir().join(format!("stagesim-mjcf-edited-{}.xml", std::process::id()));
     std::fs::write(&path, edited).unwrap();
-    let j = check(None, &path, &[]);
+    let (ok, j) = check_status(None, &path, &[]);
     let _ = std::fs::remove_file(&path);
+    // A differing file is a failed check: non-zero exit, the JSON still says what was found.
+    assert!(!ok, "mjcf --check must exit non-zero when the file differs");
     assert_eq!(j["identical_to_generator"], false, "{j}");
     assert_eq!(j["model"]["loaded"], true, "{j}");
 }

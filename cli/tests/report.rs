@@ -27,27 +27,27 @@ fn report(scenario: Option<&Path>, name: &str) -> (Value, PathBuf) {
     (json, dir)
 }
 
-fn verdict_of<'a>(json: &'a Value, name_starts: &str) -> Vec<&'a str> {
-    json["checks"]
+fn verdict_of<'a>(json: &'a Value, id: &str) -> Vec<&'a str> {
+    json["review"]["checks"]
         .as_array()
         .unwrap()
         .iter()
-        .filter(|c| c["name"].as_str().unwrap().starts_with(name_starts))
+        .filter(|c| c["id"].as_str().unwrap() == id)
         .map(|c| c["verdict"].as_str().unwrap())
         .collect()
 }
 
 fn assert_complete(json: &Value, dir: &Path) {
-    let checks = json["checks"].as_array().expect("checks");
+    let checks = json["review"]["checks"].as_array().expect("checks");
     assert!(checks.len() >= 10, "only {} checks", checks.len());
     for c in checks {
         let v = c["verdict"].as_str().unwrap();
-        assert!(["PASS", "WARN", "FAIL"].contains(&v), "verdict {v}");
+        assert!(["PASS", "WARN", "FAIL", "N/A"].contains(&v), "verdict {v}");
         assert!(
-            !c["value"].as_str().unwrap().starts_with("not evaluated"),
+            !c["value_text"].as_str().unwrap().starts_with("not evaluated"),
             "check {} was not evaluated: {}",
             c["name"],
-            c["value"]
+            c["value_text"]
         );
         assert!(!c["source"].as_str().unwrap().is_empty(), "check {} names no source", c["name"]);
     }
@@ -78,13 +78,13 @@ fn default_scenario_review() {
     let (json, dir) = report(None, "default");
     assert_complete(&json, &dir);
     // Paper Table 1 baseline: 8 stages reach GEO escape (paper section VI, eq 27: 7.55 stages).
-    assert_eq!(verdict_of(&json, "Delta-V capability"), ["PASS"]);
+    assert_eq!(verdict_of(&json, "delta-v-capability"), ["PASS"]);
     // thesis Table 3.2: the 8-stage stack is 1.9U of a 3U spacecraft.
-    assert_eq!(verdict_of(&json, "Stack volume"), ["PASS"]);
+    assert_eq!(verdict_of(&json, "stack-volume"), ["PASS"]);
     // The vacuum-test capacitor fuses SS304 wires (thesis 2.4.1).
-    assert_eq!(verdict_of(&json, "Capacitor fuses"), ["PASS"]);
+    assert_eq!(verdict_of(&json, "release"), ["PASS"]);
     // VALIDATION.md: wet stages on a fixed base with 2 mechanisms fall below 100 Hz from 8 stages.
-    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["FAIL"]);
+    assert_eq!(verdict_of(&json, "first-mode-fixed"), ["FAIL"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -93,9 +93,9 @@ fn target_scenario_review() {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../scenarios/3u-target.toml");
     let (json, dir) = report(Some(&path), "target");
     assert_complete(&json, &dir);
-    assert_eq!(verdict_of(&json, "Delta-V capability"), ["PASS"]);
+    assert_eq!(verdict_of(&json, "delta-v-capability"), ["PASS"]);
     // Two stages are a short, stiff stack.
-    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["PASS"]);
+    assert_eq!(verdict_of(&json, "first-mode-fixed"), ["PASS"]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -109,9 +109,9 @@ fn bad_design_fails_where_it_should() {
     std::fs::write(&path, text).unwrap();
     let (json, dir) = report(Some(&path), "bad");
     // VALIDATION.md: a 2 Ohm ESR does not fuse the wires.
-    assert_eq!(verdict_of(&json, "Capacitor fuses"), ["FAIL"]);
+    assert_eq!(verdict_of(&json, "release"), ["FAIL"]);
     // 12 wet stages on 2 mechanisms, fixed base: well below 100 Hz.
-    assert_eq!(verdict_of(&json, "First natural frequency, fixed"), ["FAIL"]);
+    assert_eq!(verdict_of(&json, "first-mode-fixed"), ["FAIL"]);
     std::fs::remove_dir_all(&dir).unwrap();
     std::fs::remove_file(&path).unwrap();
 }

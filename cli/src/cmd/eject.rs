@@ -10,16 +10,13 @@
 
 use crate::Context;
 use crate::plot::Chart;
-use crate::scenario::Scenario;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
+use anyhow::{Context as _, Result};
 use mechanism::mjcf::EJECTION_TIMESTEP_S;
-use mechanism::rapier::{self as rapier, CrossCheck, RapierEjection, RapierResult, RapierSolver};
-use mechanism::{
-    BoxBody, EjectionModel, EjectionResult, EjectionSettings, InterfaceSpec, StackDesign,
-};
-use serde_json::{Value, json};
-use thermal_fuse::{Capacitor, Design, Environment, SolverOptions, Wire};
+use mechanism::rapier::{CrossCheck, RapierResult};
+use mechanism::{EjectionModel, EjectionResult, EjectionSettings};
+use review::Design;
+use review::analysis::eject::{self, Eject, EjectOptions};
 
 /// Spring ejection of one stage (or every stage in turn) in MuJoCo.
 #[derive(Debug, clap::Args)]
@@ -55,91 +52,18 @@ pub struct Args {
     pub no_cross_check: bool,
 }
 
-/// The stack of the scenario in SI units: stages as boxes of base_side x height with the wet mass,
-/// the bus the rest of the spacecraft mass filling the remaining `volume_u` x 100 mm of height,
-/// the scenario's springs (documented defaults, not from the sources), wires and switch.
-pub fn stack_design(s: &Scenario) -> Result<StackDesign> {
-    let n = s.stages.count as usize;
-    let side = s.stages.base_side_mm * 1e-3;
-    let h = s.stages.height_mm * 1e-3;
-    let m_stage = s.stages.dry_mass_kg + s.fuel_mass_kg();
-    let bus_h = s.spacecraft.volume_u * 0.1 - n as f64 * h;
-    if bus_h <= 0.0 {
-        bail!(
-            "the {n} stages of {} mm fill the {} U envelope: no room left for the bus",
-            s.stages.height_mm,
-            s.spacecraft.volume_u
-        );
-    }
-    let bus_mass = s.spacecraft.initial_mass_kg - s.stack_mass_kg();
-    let sp = &s.springs;
-    let d = StackDesign {
-        bus: BoxBody::uniform(bus_mass, [side, side, bus_h]),
-        stages: vec![BoxBody::uniform(m_stage, [side, side, h]); n],
-        interface: InterfaceSpec::default_with(
-            s.staging.mechanisms_per_stage as usize,
-            sp.per_interface as usize,
-            sp.stiffness_n_per_m,
-            sp.free_length_mm * 1e-3,
-            sp.preload_compression_mm * 1e-3,
-            s.routing_switch.plunger_travel_mm * 1e-3,
-        ),
-    };
-    d.validate().context("stack design from the scenario")?;
-    Ok(d)
-}
+/// One ejection as the tables read it: stage, MuJoCo result, rapier result and comparison.
+type Row<'a> = (usize, &'a EjectionResult, Option<(&'a RapierResult, &'a CrossCheck)>);
 
-/// The scenario's fusing circuit (one stage's wires on the capacitor).
-pub fn fuse_design(s: &Scenario) -> Result<Design> {
-    let st = &s.staging;
-    let material = st.wire_material.material();
-    let topology = st.wire_topology.topology();
-    let capacitor = Capacitor {
-        capacitance_f: st.capacitance_f,
-        esr_ohm: st.esr_ohm,
-        initial_voltage_v: st.charge_voltage_v,
-        leakage_resistance_ohm: None,
-    };
-    let wire = Wire {
-        material,
-        diameter_m: st.wire_diameter_mm * 1e-3,
-        length_m: st.wire_length_mm * 1e-3,
-        contact_resistance_ohm: 0.0,
-    };
-    let wires = st.mechanisms_per_stage as usize;
-    let env: Environment = "vacuum".parse().context("environment")?;
-    Ok(Design::uniform(capacitor, st.harness_resistance_ohm, wire, wires, topology, env))
+fn rows(e: &Eject) -> Vec<Row<'_>> {
+    e.ejections
+        .iter()
+        .map(|j| (j.stage, &j.result, j.cross_check.as_ref().map(|c| (&c.rapier, &c.comparison))))
+        .collect()
 }
-
-/// Per-wire release times, s: given, or from the thermal-fuse transient.
-pub fn release_times(
-    s: &Scenario,
-    given_ms: Option<&[f64]>,
-    wires: usize,
-) -> Result<(Vec<f64>, &'static str)> {
-    if let Some(ms) = given_ms {
-        if ms.len() != wires {
-            bail!("--release-ms has {} values; the interface has {wires} wires", ms.len());
-        }
-        return Ok((ms.iter().map(|t| t * 1e-3).collect(), "given"));
-    }
-    let out = thermal_fuse::release(&fuse_design(s)?, &SolverOptions::default())
-        .context("fuse transient")?;
-    let t: Vec<f64> = out.wires.iter().filter_map(|w| w.release_time_s).collect();
-    if t.len() != wires {
-        bail!(
-            "the scenario's fusing circuit does not release all {wires} wires (status {:?})",
-            out.status
-        );
-    }
-    Ok((t, "thermal-fuse transient of the scenario circuit"))
-}
-
-/// One ejection: stage, MuJoCo result, rapier result and comparison (when cross-checked).
-type Ejection = (usize, EjectionResult, Option<(RapierResult, CrossCheck)>);
 
 /// The MuJoCo-rapier table: both values and `rapier / MuJoCo - 1`.
-fn cross_check_table(results: &[Ejection]) -> Table {
+fn cross_check_table(results: &[Row<'_>]) -> Table {
     let mut t = Table::new(
         "Cross-check: MuJoCo vs rapier3d-f64 (same design, timestep, release times)".to_string(),
         &[
@@ -180,140 +104,67 @@ fn opt(v: Option<f64>) -> String {
     v.map_or("-".into(), |x| sig(x, 4))
 }
 
-/// JSON of one result.
-pub fn result_json(r: &EjectionResult) -> Value {
-    json!({
-        "timestep_s": r.timestep_s, "release_window_s": r.release_window_s,
-        "stage_delta_v_m_s": r.stage_delta_v_m_s, "bus_delta_v_m_s": r.bus_delta_v_m_s,
-        "separation_velocity_m_s": r.separation_velocity_m_s, "relative_speed_m_s": r.relative_speed_m_s,
-        "stage_tip_off_deg_s": r.stage_tip_off_deg_s, "bus_tip_off_deg_s": r.bus_tip_off_deg_s,
-        "time_to_clear_0_1_m_s": r.time_to_clear_s[0], "time_to_clear_1_m_s": r.time_to_clear_s[1],
-        "min_clearance_m": r.min_clearance_m, "min_clearance_mujoco_m": r.min_clearance_mujoco_m,
-        "clearance_disagreement_m": r.clearance_disagreement_m, "recontact": r.recontact,
-        "switch_close_time_s": r.switch_close_time_s, "springs_free_time_s": r.springs_free_time_s,
-        "spring_energy_j": r.spring_energy_j, "kinetic_energy_j": r.kinetic_energy_j,
-        "energy_error_rel": r.energy_error_rel, "momentum_error_rel": r.momentum_error_rel,
-        "stage_mass_kg": r.stage_mass_kg, "bus_mass_kg": r.bus_mass_kg,
-    })
-}
-
-/// JSON of one MuJoCo-rapier cross-check: the rapier figures, both values side by side with
-/// `rapier / MuJoCo - 1`, and whether they agree within the issue's tolerances.
-pub fn cross_check_json(ra: &RapierResult, c: &CrossCheck) -> Value {
-    json!({
-        "engine": "rapier3d-f64 0.36",
-        "timestep_s": ra.timestep_s, "substeps": ra.solver.substeps,
-        "pgs_iterations": ra.solver.pgs_iterations,
-        "rapier": {
-            "separation_velocity_m_s": ra.separation_velocity_m_s,
-            "relative_speed_m_s": ra.relative_speed_m_s,
-            "stage_delta_v_m_s": ra.stage_delta_v_m_s, "bus_delta_v_m_s": ra.bus_delta_v_m_s,
-            "stage_tip_off_deg_s": ra.stage_tip_off_deg_s, "bus_tip_off_deg_s": ra.bus_tip_off_deg_s,
-            "time_to_clear_0_1_m_s": ra.time_to_clear_s[0], "time_to_clear_1_m_s": ra.time_to_clear_s[1],
-            "min_clearance_m": ra.min_clearance_m, "recontact": ra.recontact,
-            "switch_close_time_s": ra.switch_close_time_s, "springs_free_time_s": ra.springs_free_time_s,
-            "wire_drift_m": ra.wire_drift_m,
-            "spring_energy_j": ra.spring_energy_j, "kinetic_energy_j": ra.kinetic_energy_j,
-            "energy_error_rel": ra.energy_error_rel, "momentum_error_rel": ra.momentum_error_rel,
-            "stage_mass_kg": ra.stage_mass_kg, "bus_mass_kg": ra.bus_mass_kg,
-        },
-        "separation_velocity_m_s": {
-            "mujoco": c.separation_velocity_m_s[0], "rapier": c.separation_velocity_m_s[1],
-            "rel_diff": c.separation_velocity_rel_diff,
-            "tolerance_rel": rapier::SEPARATION_TOLERANCE_REL, "agrees": c.separation_agrees(),
-        },
-        "relative_speed_m_s": { "mujoco": c.relative_speed_m_s[0], "rapier": c.relative_speed_m_s[1] },
-        "tip_off_deg_s": {
-            "mujoco": c.tip_off_deg_s[0], "rapier": c.tip_off_deg_s[1],
-            "mujoco_axes": c.stage_tip_off_axes_deg_s[0], "rapier_axes": c.stage_tip_off_axes_deg_s[1],
-            "rel_diff": c.tip_off_rel_diff, "abs_diff": c.tip_off_abs_diff_deg_s,
-            "tolerance_rel": rapier::TIP_OFF_TOLERANCE_REL,
-            "tolerance_abs_deg_s": rapier::TIP_OFF_TOLERANCE_ABS_DEG_S, "agrees": c.tip_off_agrees(),
-        },
-        "stage_delta_v_z_m_s": { "mujoco": c.stage_delta_v_z_m_s[0], "rapier": c.stage_delta_v_z_m_s[1] },
-        "bus_delta_v_z_m_s": { "mujoco": c.bus_delta_v_z_m_s[0], "rapier": c.bus_delta_v_z_m_s[1] },
-        "spring_energy_j": { "mujoco": c.spring_energy_j[0], "rapier": c.spring_energy_j[1] },
-        "kinetic_energy_j": { "mujoco": c.kinetic_energy_j[0], "rapier": c.kinetic_energy_j[1] },
-        "momentum_error_rel": { "mujoco": c.momentum_error_rel[0], "rapier": c.momentum_error_rel[1] },
-        "energy_error_rel": { "mujoco": c.energy_error_rel[0], "rapier": c.energy_error_rel[1] },
-        "recontact": { "mujoco": c.recontact[0], "rapier": c.recontact[1] },
-    })
-}
-
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let s = &ctx.scenario;
-    let mut design = stack_design(s)?;
+    let d = ctx.design()?;
     let stages: Vec<usize> =
-        if args.all_stages { (1..=design.stage_count()).collect() } else { vec![args.stage] };
-    let wires = design.interface.wire_positions_m.len();
-    let (mut times, source) = release_times(s, args.release_ms.as_deref(), wires)?;
-    if wires > 1 {
-        times[1] += args.skew_ms * 1e-3;
-    }
-    let cross_check = !args.no_cross_check && args.mjcf.is_none();
-    let mut results: Vec<Ejection> = Vec::new();
-    for &k in &stages {
-        if k == 0 || k > design.stage_count() {
-            bail!("--stage = {k} is outside 1..={}", design.stage_count());
-        }
-        design.stages[k - 1].cg_offset_m[0] = args.cg_offset_x_mm * 1e-3;
-        let model = match &args.mjcf {
-            Some(p) => {
-                let xml = std::fs::read_to_string(p)
-                    .with_context(|| format!("reading {}", p.display()))?;
-                EjectionModel::from_mjcf(&xml, &p.display().to_string())?
-            }
-            None => EjectionModel::from_design(&design, k, args.timestep_s)?,
-        };
-        let settings = EjectionSettings {
-            release_times_s: times.clone(),
-            duration_s: args.duration_s,
-            sample_every: 20,
-        };
-        let r = model.run(&settings).with_context(|| format!("ejection of stage_{k}"))?;
-        let cross = if cross_check {
-            let ra = RapierEjection::new(&design, k, args.timestep_s, RapierSolver::default())?
-                .run(&settings)
-                .with_context(|| format!("rapier cross-check of the ejection of stage_{k}"))?;
-            let c = rapier::compare(&r, &ra);
-            Some((ra, c))
-        } else {
-            None
-        };
-        results.push((k, r, cross));
-    }
+        if args.all_stages { (1..=d.stack.count as usize).collect() } else { vec![args.stage] };
+    let o = EjectOptions {
+        stages,
+        release_times_s: args.release_ms.as_ref().map(|ms| ms.iter().map(|t| t * 1e-3).collect()),
+        skew_s: args.skew_ms * 1e-3,
+        duration_s: args.duration_s,
+        timestep_s: args.timestep_s,
+        cg_offset_x_m: args.cg_offset_x_mm * 1e-3,
+        cross_check: !args.no_cross_check && args.mjcf.is_none(),
+    };
+    let e = match &args.mjcf {
+        None => eject::eject(d, &o).context("ejection analysis")?,
+        Some(path) => eject_file(d, &o, path)?,
+    };
     if ctx.json {
-        let list: Vec<Value> = results
-            .iter()
-            .map(|(k, r, cross)| {
-                let mut v = json!({"stage": k, "result": result_json(r)});
-                if let Some((ra, c)) = cross {
-                    v["cross_check"] = cross_check_json(ra, c);
-                }
-                v
-            })
-            .collect();
-        ctx.print_json(&json!({
-            "assumptions": {
-                "release_times_s": times, "release_source": source,
-                "springs": "scenario [springs]: documented defaults, not from the sources",
-                "solver": "MuJoCo Euler, Newton solver, tolerance 1e-12, zero gravity",
-                "wire_equality_time_constant_s": mechanism::mjcf::WIRE_SOLREF_TIMECONST_S,
-                "duration_s": args.duration_s,
-                "cross_check": if cross_check {
-                    "rapier3d-f64, same design, timestep and release times: symplectic Euler, 1 substep, \
-                     8 Gauss-Seidel joint iterations, wires as spherical joints removed at release, \
-                     springs as compression-only point forces"
-                } else if args.mjcf.is_some() {
-                    "not run: --mjcf model (rapier builds from the scenario)"
-                } else {
-                    "not run: --no-cross-check"
-                },
-            },
-            "ejections": list,
-        }))?;
+        ctx.print_json(&e)?;
     } else {
+        print_tables(&e, args.mjcf.is_some());
+    }
+    if let Some(dir) = ctx.out_dir()? {
+        write_plots(dir, &e)?;
+    }
+    Ok(())
+}
+
+/// An edited MJCF file ejected in MuJoCo (no rapier: that model is built from the design).
+fn eject_file(d: &Design, o: &EjectOptions, path: &std::path::Path) -> Result<Eject> {
+    let xml =
+        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
+    let model = EjectionModel::from_mjcf(&xml, &path.display().to_string())?;
+    let mut release = match &o.release_times_s {
+        Some(t) => eject::ReleaseTimes { times_s: t.clone(), source: "given" },
+        None => eject::release_times(d)?,
+    };
+    if release.times_s.len() > 1 {
+        release.times_s[1] += o.skew_s;
+    }
+    let settings = EjectionSettings {
+        release_times_s: release.times_s.clone(),
+        duration_s: o.duration_s,
+        sample_every: 20,
+    };
+    let result = model.run(&settings).with_context(|| format!("ejection of {}", path.display()))?;
+    Ok(Eject {
+        options: o.clone(),
+        release,
+        ejections: vec![eject::Ejection { stage: o.stages[0], result, cross_check: None }],
+        assumptions: "the MJCF file as given (MuJoCo only)",
+    })
+}
+
+/// The readable rendering of an [`Eject`] analysis.
+pub fn print_tables(e: &Eject, from_file: bool) {
+    let results = rows(e);
+    let source = e.release.source;
+    let cross_check = e.options.cross_check && !from_file;
+    {
         let mut t = Table::new(
             format!(
                 "Spring ejection in MuJoCo (timestep {} s; release: {source})",
@@ -372,7 +223,12 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             sig(r.clearance_disagreement_m, 2)
         );
     }
-    if let Some(dir) = ctx.out_dir()? {
+}
+
+/// `eject_side_view.png` and `eject_clearance.png` of the first ejection.
+pub fn write_plots(dir: &std::path::Path, e: &Eject) -> Result<()> {
+    let results = rows(e);
+    {
         let (k, r, _) = &results[0];
         let side: Vec<(f64, f64)> =
             r.trajectory.iter().map(|p| (p.stage_com_m[0] * 1e3, p.stage_com_m[2] * 1e3)).collect();

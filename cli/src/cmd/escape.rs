@@ -5,23 +5,15 @@
 
 use crate::Context;
 use crate::plot::Chart;
-use crate::scenario::Pointing;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
+use review::analysis::escape::{self, Escape, EscapeOptions, Spiral};
 use serde_json::{Value, json};
-use staging::analytic::escape::{
-    Pointing as AnalyticPointing, escape_delta_v, escape_firing_time_ratio, escape_time,
-};
-use staging::analytic::stack::StageStack;
 use staging::trajectory::dynamics::{MOON_ORBIT_RADIUS, PolarState, THETA, VR, VTHETA};
 use staging::trajectory::escape::{
-    EscapeProblem, EscapeResult, PropulsionModel, Staging, propagate_escape,
-    propagate_escape_observed,
+    EscapeProblem, EscapeResult, Staging, propagate_escape_observed,
 };
-use staging::trajectory::integrator::Tolerances;
-use staging::trajectory::reference::{
-    ReductionMassFlow, ReductionProblem, ReductionStaging, ReferenceTrajectory,
-};
+use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
 use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
 use staging::trajectory::{PointingLaw, dynamics};
 use std::fmt::Write as _;
@@ -102,177 +94,66 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if args.guidance == Some(Guidance::Lqr) {
         return guidance(ctx, args.lqr_model);
     }
-    let s = &ctx.scenario;
-    let law = match args.law {
-        Some(Law::Angular) => PointingLaw::Angular,
-        Some(Law::Velocity) => PointingLaw::Velocity,
-        None => match s.orbit.pointing {
-            Pointing::Angular => PointingLaw::Angular,
-            Pointing::Velocity => PointingLaw::Velocity,
-        },
-    };
-    // Duty cycle and throttle act as a reduced continuous thrust (margins paper, section 3).
-    let thrust = s.thrust_n() * s.thruster.throttle * s.thruster.duty_cycle;
-    let tolerances = Tolerances::new(args.rtol, args.rtol).context("--rtol")?;
-    let problem = EscapeProblem {
-        mu: s.orbit.mu_m3_s2,
-        r0: s.initial_radius_m(),
-        m0: s.spacecraft.initial_mass_kg,
-        thrust,
-        exhaust_velocity: s.exhaust_velocity_m_s(),
-        pointing: law,
-        model: if args.constant_acceleration {
-            PropulsionModel::ConstantAcceleration
-        } else {
-            PropulsionModel::MassLoss
-        },
-        staging: None,
-        tolerances,
-        max_time: 30.0 * 365.25 * 86_400.0,
-    };
-    let staging = Staging {
-        stages: s.stages.count,
-        dry_mass: s.stages.dry_mass_kg,
-        fuel_mass: s.fuel_mass_kg(),
-        lifetime: s.lifetime_s(),
-    };
-    let unstaged = propagate_escape(&problem).context("unstaged escape propagation")?;
-    let staged = if args.staged {
-        let p = EscapeProblem { staging: Some(staging), ..problem };
-        Some(propagate_escape(&p).context("staged escape propagation")?)
-    } else {
-        None
-    };
-
-    // Closed forms: paper eqs 25-26 with the converged S of the law, eq 29 for the stack.
-    let a_p = problem.initial_acceleration();
-    let s_paper = match law {
-        PointingLaw::Angular => AnalyticPointing::Angular,
-        PointingLaw::Velocity => AnalyticPointing::Velocity,
-    }
-    .scale_factor();
-    let t_eq25 = escape_time(problem.mu, problem.r0, a_p, s_paper).ok();
-    let dv_eq26 = escape_delta_v(problem.mu, problem.r0, a_p, s_paper).ok();
-    let stack = StageStack {
-        initial_mass: problem.m0,
-        stages: staging.stages,
-        stage_dry_mass: staging.dry_mass,
-        fuel_per_stage: staging.fuel_mass,
-        thrust,
-        specific_impulse: s.thruster.specific_impulse_s,
-        lifetime: staging.lifetime,
-        lifetime_sigma: s.lifetime_sigma_s(),
-    };
-    let tau_eq29 = escape_firing_time_ratio(&stack, problem.mu, problem.r0, s_paper).ok();
-    let tau_num = staged.as_ref().map(|st| st.firing_time / unstaged.firing_time);
-
-    // Analytical reference (thesis A.12-A.15) and its thrust reduction factor (4.46-4.51).
-    let reference = ReferenceTrajectory::new(problem.mu, problem.r0, a_p)?;
-    let reduction = |flow, staged: bool| {
-        ReductionProblem {
-            mu: problem.mu,
-            r0: problem.r0,
-            m0: problem.m0,
-            thrust,
-            exhaust_velocity: problem.exhaust_velocity,
-            mass_flow: flow,
-            staging: staged.then_some(ReductionStaging {
-                stages: staging.stages,
-                dry_mass: staging.dry_mass,
-                fuel_mass: staging.fuel_mass,
-            }),
-        }
-        .solve()
-    };
-    let c_phys = reduction(ReductionMassFlow::Magnitude, false).ok();
-    let c_printed = reduction(ReductionMassFlow::PrintedSum, false).ok();
-    let c_staged = reduction(ReductionMassFlow::Magnitude, true).ok();
-
-    if let Some(dir) = ctx.out_dir()? {
-        write_outputs(dir, &problem, staged.as_ref().map(|_| staging), &reference)?;
-    }
-
-    let run_json = |r: &EscapeResult| {
-        json!({
-            "escaped": r.escaped,
-            "escape_time_s": r.time,
-            "escape_time_h": r.time / HOUR,
-            "firing_time_s": r.firing_time,
-            "final_mass_kg": r.final_mass,
-            "delta_v_m_s": r.delta_v,
-            "revolutions": r.revolutions,
-            "final_state": state_json(&r.final_state),
-            "stages": r.stages.iter().map(|s| json!({
-                "index": s.index, "start_s": s.start, "end_s": s.end,
-                "mass_at_end_kg": s.mass_at_end, "unburnt_fuel_kg": s.unburnt_fuel,
-                "reason": format!("{:?}", s.reason),
-            })).collect::<Vec<_>>(),
-            "rhs_evaluations": r.stats.rhs_evaluations,
-            "accepted_steps": r.stats.accepted_steps,
-            "rejected_steps": r.stats.rejected_steps,
-        })
-    };
-    let red_json = |r: &Option<staging::trajectory::reference::ThrustReduction>| match r {
-        None => Value::Null,
-        Some(r) => json!({
-            "c": r.c, "a_p_m_s2": r.a_p, "escape_time_s": r.escape_time,
-            "escape_time_h": r.escape_time / HOUR, "final_mass_kg": r.final_mass,
-            "final_thrust_n": r.final_thrust, "stages_dropped": r.stages_dropped,
-            "last_stage_fuel_shortfall_kg": r.fuel_shortfall,
+    let d = ctx.design()?;
+    let o = EscapeOptions {
+        law: args.law.map(|l| match l {
+            Law::Angular => PointingLaw::Angular,
+            Law::Velocity => PointingLaw::Velocity,
         }),
+        constant_acceleration: args.constant_acceleration,
+        staged: args.staged,
+        rtol: args.rtol,
     };
-    if ctx.json {
-        return ctx.print_json(&json!({
-            "assumptions": {
-                "pointing": law.name(),
-                "model": if args.constant_acceleration { "constant acceleration F/m0, no mass loss" } else { "constant thrust, mass flow F/c" },
-                "thrust_n": thrust,
-                "thrust_note": "scenario thrust x throttle x duty cycle (duty cycle as reduced continuous thrust)",
-                "mu_m3_s2": problem.mu,
-                "r0_m": problem.r0,
-                "m0_kg": problem.m0,
-                "exhaust_velocity_m_s": problem.exhaust_velocity,
-                "rtol": args.rtol,
-                "atol_si": args.rtol,
-                "escape": "specific energy >= 0, located by the integrator's event search",
-                "staging": "stage fires for its lifetime, dry mass and unburnt fuel dropped instantly",
-                "s_paper": s_paper,
-            },
-            "gamma": problem.gamma(),
-            "eq25_escape_time_s": t_eq25,
-            "eq26_delta_v_m_s": dv_eq26,
-            "eq29_firing_time_ratio": tau_eq29,
-            "unstaged": run_json(&unstaged),
-            "staged": staged.as_ref().map(run_json),
-            "firing_time_ratio_propagated": tau_num,
-            "reference": {
-                "escape_time_c1_s": reference.escape_time(),
-                "thrust_reduction_physical": red_json(&c_phys),
-                "thrust_reduction_printed_eq_4_48": red_json(&c_printed),
-                "thrust_reduction_staged_physical": red_json(&c_staged),
-            },
-        }));
+    let e = escape::escape(d, &o).context("escape analysis")?;
+    if let Some(dir) = ctx.out_dir()? {
+        write_design_outputs(dir, d, &o)?;
     }
+    if ctx.json {
+        return ctx.print_json(&e);
+    }
+    print_tables(&e, d);
+    if let Some(dir) = &ctx.out {
+        println!("plots and trajectory.csv written to {}", dir.display());
+    }
+    Ok(())
+}
 
+/// The readable rendering of an [`Escape`] analysis.
+pub fn print_tables(e: &Escape, d: &review::Design) {
+    let unstaged = &e.unstaged.run;
+    let staged = e.staged.as_ref().map(|s| &s.run);
+    let (t_eq25, dv_eq26, tau_eq29, tau_num) = (
+        e.eq25_escape_time_s,
+        e.eq26_delta_v_m_s,
+        e.eq29_firing_time_ratio,
+        e.firing_time_ratio_propagated,
+    );
+    let r0 = d.orbit.initial_radius_m;
     let title = format!(
         "Escape from r0 = {} km, {} pointing, {}",
-        sig(problem.r0 / 1e3, 6),
-        law.name(),
-        if args.constant_acceleration {
+        sig(r0 / 1e3, 6),
+        e.law.name(),
+        if e.options.constant_acceleration {
             "constant acceleration"
         } else {
             "constant thrust with mass loss"
         }
     );
     let mut t = Table::new(title, &["quantity", "unstaged", "staged", "closed form", "unit"]);
-    let st = |f: &dyn Fn(&EscapeResult) -> String| staged.as_ref().map(f).unwrap_or_default();
+    let st = |f: &dyn Fn(&EscapeResult) -> String| staged.map(f).unwrap_or_default();
     let opt = |v: Option<f64>, d: usize| v.map(|v| sig(v, d)).unwrap_or_else(|| "-".into());
-    t.row(["gamma (a_p / g at r0)", &sig(problem.gamma(), 4), "", "", ""])
+    let esc_time = |sp: &Spiral| {
+        sp.escape_time_s.map_or_else(
+            || format!("no escape (stopped at {})", sig(sp.run.time / HOUR, 5)),
+            |t| sig(t / HOUR, 5),
+        )
+    };
+    t.row(["gamma (a_p / g at r0)", &sig(e.gamma, 4), "", "", ""])
         .row(["escaped", &unstaged.escaped.to_string(), &st(&|r| r.escaped.to_string()), "", ""])
         .row([
             "escape time",
-            &sig(unstaged.time / HOUR, 5),
-            &st(&|r| sig(r.time / HOUR, 5)),
+            &esc_time(&e.unstaged),
+            &e.staged.as_ref().map(esc_time).unwrap_or_default(),
             &format!("{} (eq 25)", opt(t_eq25.map(|t| t / HOUR), 5)),
             "h",
         ])
@@ -312,11 +193,12 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         "Analytical reference (thesis A.12-A.15) with feed-forward thrust (4.43-4.44)",
         &["quantity", "value", "unit"],
     );
-    r.row(["reference escape time, C = 1 (eq 4.47)", &sig(reference.escape_time() / HOUR, 5), "h"]);
+    let rf = &e.reference;
+    r.row(["reference escape time, C = 1 (eq 4.47)", &sig(rf.escape_time_c1_s / HOUR, 5), "h"]);
     for (name, c) in [
-        ("C unstaged, physical mass flow |F|/c", &c_phys),
-        ("C unstaged, eq 4.48 as printed (F_r+F_theta)/c", &c_printed),
-        ("C staged (fuel-limited stages), physical", &c_staged),
+        ("C unstaged, physical mass flow |F|/c", &rf.thrust_reduction_physical),
+        ("C unstaged, eq 4.48 as printed (F_r+F_theta)/c", &rf.thrust_reduction_printed_eq_4_48),
+        ("C staged (fuel-limited stages), physical", &rf.thrust_reduction_staged_physical),
     ] {
         if let Some(c) = c {
             r.row([name, &sig(c.c, 4), ""]);
@@ -324,10 +206,6 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         }
     }
     r.print();
-    if let Some(dir) = &ctx.out {
-        println!("plots and trajectory.csv written to {}", dir.display());
-    }
-    Ok(())
 }
 
 fn state_json(y: &PolarState) -> Value {
@@ -378,6 +256,14 @@ fn s_table(args: &Args, ctx: &Context) -> Result<()> {
     }
     t.print();
     Ok(())
+}
+
+/// [`write_outputs`] for the design's escape problem with `o`.
+pub fn write_design_outputs(dir: &Path, d: &review::Design, o: &EscapeOptions) -> Result<()> {
+    let problem = escape::problem(d, o)?;
+    let reference =
+        ReferenceTrajectory::new(problem.mu, problem.r0, problem.initial_acceleration())?;
+    write_outputs(dir, &problem, o.staged.then(|| escape::staging(d)), &reference)
 }
 
 /// Trajectory CSV and PNG plots for `--out`: spiral with the Moon's orbit (thesis Fig 3-2), r(t)
@@ -472,14 +358,14 @@ fn guidance(ctx: &Context, plotted: LqrModelArg) -> Result<()> {
         GuidanceProblem, GuidanceResult, GuidedReference, LqrModel, LqrWeights, fly_escape_with,
         fly_transfer_with,
     };
-    let s = &ctx.scenario;
-    let thrust = s.thrust_n() * s.thruster.throttle * s.thruster.duty_cycle;
+    let d = ctx.design()?;
+    let thrust = d.propulsion.average_thrust_n;
     let base = GuidanceProblem {
-        mu: s.orbit.mu_m3_s2,
-        r0: s.initial_radius_m(),
-        m0: s.spacecraft.initial_mass_kg,
+        mu: d.orbit.mu_m3_s2,
+        r0: d.orbit.initial_radius_m,
+        m0: d.spacecraft.initial_mass_kg,
         f_max: thrust,
-        exhaust_velocity: s.exhaust_velocity_m_s(),
+        exhaust_velocity: d.propulsion.exhaust_velocity_m_s,
         weights: LqrWeights::default(),
         schedule_points: 400,
     };

@@ -8,14 +8,15 @@
 
 use crate::Context;
 use crate::plot::{Chart, Kind};
-use crate::scenario::Scenario;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
-use serde_json::{Value, json};
+use review::Design as ReviewDesign;
+use review::analysis::fuse::{self, Fuse, FuseOptions, SkewOptions};
+use serde_json::json;
 use thermal_fuse::survey::{self, SurveyInputs};
 use thermal_fuse::{
-    Capacitor, ChargeSource, Design, DesignCheck, Environment, FuseOutcome, FuseStatus, Material,
-    Requirements, SolverOptions, ThermalModel, Tolerances, Topology, Wire,
+    Capacitor, Design, Environment, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel,
+    Tolerances, Topology, Wire,
 };
 
 /// Fuse-wire release: when do the wires of one stage melt, and with what margins?
@@ -86,18 +87,18 @@ pub struct Args {
 }
 
 /// The stage's fusing circuit from the scenario, with the command-line overrides.
-fn design_from(args: &Args, s: &Scenario) -> Result<Design> {
-    let st = &s.staging;
+fn design_from(args: &Args, d: &ReviewDesign) -> Result<Design> {
+    let st = &d.release;
     let material = match &args.material {
         Some(m) => m.parse::<Material>().context("--material")?,
-        None => s.staging.wire_material.material(),
+        None => st.wire_material,
     };
     let topology = match &args.topology {
         Some(t) => t.parse::<Topology>().context("--topology")?,
-        None => st.wire_topology.topology(),
+        None => st.wire_topology,
     };
     let environment = args.environment.parse::<Environment>().context("--environment")?;
-    let wires = args.wires.unwrap_or(st.mechanisms_per_stage as usize);
+    let wires = args.wires.unwrap_or(st.wires_per_stage as usize);
     if wires == 0 || wires > 64 {
         bail!("--wires = {wires} is outside the accepted range 1..=64");
     }
@@ -109,8 +110,8 @@ fn design_from(args: &Args, s: &Scenario) -> Result<Design> {
     };
     let wire = Wire {
         material,
-        diameter_m: args.diameter_mm.unwrap_or(st.wire_diameter_mm) * 1e-3,
-        length_m: args.length_mm.unwrap_or(st.wire_length_mm) * 1e-3,
+        diameter_m: args.diameter_mm.map_or(st.wire_diameter_m, |mm| mm * 1e-3),
+        length_m: args.length_mm.map_or(st.wire_length_m, |mm| mm * 1e-3),
         contact_resistance_ohm: 0.0,
     };
     let harness = args.harness_mohm.map_or(st.harness_resistance_ohm, |m| m * 1e-3);
@@ -149,139 +150,42 @@ fn model_text(m: ThermalModel) -> String {
     }
 }
 
-fn outcome_json(o: &FuseOutcome) -> Value {
-    let e = &o.energy;
-    json!({
-        "status": format!("{:?}", o.status),
-        "stage_release_time_s": o.stage_release_time_s(),
-        "release_skew_s": o.release_skew_s(),
-        "end_time_s": o.end_time_s,
-        "final_capacitor_voltage_v": o.final_capacitor_voltage_v,
-        "peak_current_a": o.peak_current_a,
-        "min_terminal_voltage_v": o.min_terminal_voltage_v,
-        "peak_temperature_k": o.peak_temperature_k(),
-        "steps": o.steps,
-        "wires": o.wires.iter().map(|w| json!({
-            "release_time_s": w.release_time_s,
-            "melt_position_m": w.melt_position_m,
-            "peak_temperature_k": w.peak_temperature_k,
-            "joule_heat_j": w.joule_heat_j,
-            "profile_x_m_t_k": w.profile,
-        })).collect::<Vec<_>>(),
-        "energy_j": {
-            "drawn": e.drawn_j, "esr": e.esr_j, "harness": e.harness_j, "contact": e.contact_j,
-            "leakage": e.leakage_j, "wire_joule": e.wire_joule_j, "wire_stored": e.wire_stored_j,
-            "radiated": e.radiated_j, "convected": e.convected_j, "terminals": e.terminals_j,
-            "circuit_residual": e.circuit_residual_j(), "wire_residual": e.wire_residual_j(),
-        },
-        "traces": o.traces.as_ref().map(|t| json!({
-            "time_s": t.time_s,
-            "capacitor_voltage_v": t.capacitor_voltage_v,
-            "terminal_voltage_v": t.terminal_voltage_v,
-            "current_a": t.current_a,
-            "wire_current_a": t.wire_current_a,
-            "wire_peak_temperature_k": t.wire_peak_temperature_k,
-        })),
-    })
-}
-
-fn check_json(c: &DesignCheck) -> Value {
-    json!({
-        "load_per_wire_n": c.load_per_wire_n,
-        "weakest_wire_holding_n": c.weakest_wire_holding_n,
-        "load_margin": c.load_margin,
-        "holds": c.holds,
-        "required_energy_j": c.required_energy_j,
-        "available_energy_j": c.available_energy_j,
-        "energy_margin": c.energy_margin,
-        "fuses": c.fuses,
-        "release_time_s": c.release_time_s,
-        "release_skew_s": c.release_skew_s,
-        "remaining_energy_j": c.remaining_energy_j,
-    })
-}
-
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if args.survey {
         return run_survey(ctx);
     }
-    let design = design_from(args, &ctx.scenario)?;
-    let mut options = options_from(args)?;
-    options.record_traces = true;
-    let req = Requirements {
-        stage_load_n: args.load_per_wire_n * design.wires.len() as f64,
-        load_safety_factor: args.safety_factor,
+    let d = ctx.design()?;
+    let opts = FuseOptions {
+        circuit: Some(design_from(args, d)?),
+        solver: SolverOptions { record_traces: true, ..options_from(args)? },
+        load_per_wire_n: args.load_per_wire_n,
+        safety_factor: args.safety_factor,
+        skew: (args.skew_samples > 0).then_some(SkewOptions {
+            samples: args.skew_samples,
+            seed: args.seed,
+            tolerances: Tolerances {
+                diameter_sigma_m: args.diameter_sigma_um * 1e-6,
+                contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
+            },
+        }),
     };
-    let c = thermal_fuse::check(&design, &req, &options).context("fuse transient")?;
-    let o = &c.outcome;
-    let st = &ctx.scenario.staging;
-    let charge = thermal_fuse::charge(
-        &design.capacitor,
-        &ChargeSource { bus_power_w: st.charge_power_w, current_limit_a: None, efficiency: 1.0 },
-        0.0,
-        design.capacitor.initial_voltage_v,
-    )
-    .context("charge time")?;
-    let skew = if args.skew_samples > 0 {
-        let tol = Tolerances {
-            diameter_sigma_m: args.diameter_sigma_um * 1e-6,
-            contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
-        };
-        let opt = SolverOptions { record_traces: false, ..options };
-        Some(
-            thermal_fuse::skew_monte_carlo(&design, &tol, args.skew_samples, args.seed, &opt)
-                .context("skew Monte Carlo")?,
-        )
-    } else {
-        None
-    };
-    let w0 = design.wires[0];
-    let assumptions = [
-        "circuit: ideal capacitance + ESR + harness + wires (series string or parallel branches); a melted wire opens its branch".to_string(),
-        format!("thermal model: {}; enthalpy method with latent heat, temperature-dependent resistivity and specific heat (materials table with sources)", model_text(options.model)),
-        format!("environment: {} (radiation with the material's emissivity{}); terminals and surroundings at {:.2} K", design.environment, if design.environment == Environment::Air { ", natural convection Churchill-Chu" } else { "" }, design.ambient_temperature_k),
-        "release: a cross-section fully molten (latent heat absorbed)".to_string(),
-        "charge time: constant bus power, 100 % charger efficiency, from 0 V (the thesis's 19 min at 0.05 W imply ~68 % end-to-end)".to_string(),
-        "design check: wires share the stage load equally; available energy = full discharge through the room-temperature divider".to_string(),
-    ];
-
+    let f = fuse::fuse(d, &opts).context("fuse analysis")?;
     if let Some(dir) = ctx.out_dir()? {
-        write_plots(dir, &design, &options, o)?;
+        write_plots(dir, &f.circuit, &f.options.solver, &f.check.outcome)?;
     }
-
     if ctx.json {
-        return ctx.print_json(&json!({
-            "inputs": {
-                "material": w0.material.id(), "diameter_m": w0.diameter_m, "length_m": w0.length_m,
-                "wires": design.wires.len(), "topology": design.topology.id(),
-                "environment": design.environment.id(),
-                "capacitance_f": design.capacitor.capacitance_f, "esr_ohm": design.capacitor.esr_ohm,
-                "initial_voltage_v": design.capacitor.initial_voltage_v,
-                "harness_resistance_ohm": design.harness_resistance_ohm,
-                "ambient_temperature_k": design.ambient_temperature_k,
-                "model": model_text(options.model), "time_limit_s": options.time_limit_s,
-                "load_per_wire_n": args.load_per_wire_n, "safety_factor": args.safety_factor,
-                "charge_power_w": st.charge_power_w,
-            },
-            "outcome": outcome_json(o),
-            "check": check_json(&c),
-            "charge": {
-                "time_s": charge.time_s, "bus_energy_j": charge.bus_energy_j,
-                "stored_energy_j": charge.stored_energy_j, "esr_loss_j": charge.esr_loss_j,
-                "average_bus_power_w": charge.average_bus_power_w,
-            },
-            "skew_monte_carlo": skew.as_ref().map(|s| json!({
-                "seed": s.seed, "samples": s.samples.len(), "fused_fraction": s.fused_fraction,
-                "diameter_sigma_m": args.diameter_sigma_um * 1e-6,
-                "contact_resistance_sigma_ohm": args.contact_sigma_mohm * 1e-3,
-                "release_time_s": s.release_time_s.map(|p| json!({"mean": p.mean, "p50": p.p50, "p95": p.p95, "p99": p.p99, "max": p.max})),
-                "skew_s": s.skew_s.map(|p| json!({"mean": p.mean, "p50": p.p50, "p95": p.p95, "p99": p.p99, "max": p.max})),
-            })),
-            "assumptions": assumptions,
-        }));
+        return ctx.print_json(&f);
     }
+    print_tables(&f, d.release.charge_power_w);
+    Ok(())
+}
 
+/// The readable rendering of a [`Fuse`] analysis.
+pub fn print_tables(f: &Fuse, charge_power_w: f64) {
+    let (design, c, o, charge, skew) = (&f.circuit, &f.check, &f.check.outcome, &f.charge, &f.skew);
+    let options = &f.options.solver;
+    let w0 = design.wires[0];
     let mut t = Table::new(
         format!(
             "fuse release: {} x {} {} mm x {} mm ({}), {} F / {} mOhm at {} V, harness {} mOhm, {}, {}",
@@ -333,7 +237,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         format!(
             "{} vs {} x {}",
             sig(c.weakest_wire_holding_n, 4),
-            args.safety_factor,
+            f.options.safety_factor,
             sig(c.load_per_wire_n, 4)
         ),
         format!(
@@ -348,29 +252,35 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         format!("x {}", sig(c.energy_margin, 3)),
     ]);
     t.row([
-        "fuses".to_string(),
-        ms(c.release_time_s) + " ms",
-        if c.fuses { "yes".to_string() } else { "NO".to_string() },
+        "releases the stage (every wire melts)".to_string(),
+        ms(f.release.release_time_s) + " ms",
+        if f.release.releases { "yes".to_string() } else { "NO".to_string() },
     ]);
     t.row(["energy left in capacitor J".to_string(), sig(c.remaining_energy_j, 4), String::new()]);
     t.row([
         format!(
             "charge 0 -> {} V at {} W",
             sig(design.capacitor.initial_voltage_v, 3),
-            st.charge_power_w
+            charge_power_w
         ),
         format!("{} min", sig(charge.time_s / 60.0, 3)),
         "ideal charger".to_string(),
     ]);
     t.print();
-    if let Some(s) = &skew {
+    if let Some(why) = &f.release.why_not {
+        println!("the stage is not released: {why}");
+    }
+    if let Some(s) = skew {
         let mut t = Table::new(
             format!(
                 "release skew Monte Carlo: {} samples, seed {}, sigma d {} um, sigma R_c {} mOhm; fused {:.1} %",
                 s.samples.len(),
                 s.seed,
-                args.diameter_sigma_um,
-                args.contact_sigma_mohm,
+                sig(f.options.skew.map_or(0.0, |k| k.tolerances.diameter_sigma_m * 1e6), 3),
+                sig(
+                    f.options.skew.map_or(0.0, |k| k.tolerances.contact_resistance_sigma_ohm * 1e3),
+                    3
+                ),
                 s.fused_fraction * 100.0
             ),
             &["ms", "mean", "p50", "p95", "p99", "max"],
@@ -389,7 +299,6 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         }
         t.print();
     }
-    Ok(())
 }
 
 fn run_survey(ctx: &Context) -> Result<()> {
@@ -470,7 +379,7 @@ fn run_survey(ctx: &Context) -> Result<()> {
     Ok(())
 }
 
-fn write_plots(
+pub fn write_plots(
     dir: &std::path::Path,
     design: &Design,
     options: &SolverOptions,

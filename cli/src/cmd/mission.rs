@@ -8,28 +8,30 @@
 
 use crate::Context;
 use crate::plot::{Chart, Kind};
-use crate::scenario::{Pointing as ScenarioPointing, Scenario, Target};
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
-use serde_json::json;
-use staging::analytic::{self, AnalyticError, MassAverage, Pointing, StageStack};
+use anyhow::{Context as _, Result};
+use review::Design;
+use review::analysis::mission::{self, Mission};
+use review::scenario::Target;
+use staging::analytic::{self, MassAverage, StageStack};
 use staging::exact::{self, FuelModel};
-use staging::margins::{self, Coverage, MarginPolicy, Outage};
-use staging::sizing::{self, Envelope, StageHardware};
+use staging::sizing::{self, StageHardware};
 use staging::timing::{self, TimingProblem};
 use std::path::Path;
 
 const HOUR: f64 = 3600.0;
 const DAY: f64 = 24.0 * HOUR;
 
-/// Design the stage stack for a mission Delta-V (or escape from the scenario's orbit).
+/// What the scenario's stack delivers against the mission target, and what the target needs.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Mission Delta-V, m/s (overrides the scenario's mission target).
+    /// Judge against this mission Delta-V, m/s, instead of the scenario's target (the same as
+    /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
     #[arg(long, value_name = "M/S", conflicts_with = "escape")]
     delta_v: Option<f64>,
 
-    /// Escape from the scenario's initial circular orbit (paper eq 26 with the pointing law's S).
+    /// Judge against escape from the scenario's initial circular orbit (paper eq 26 with the
+    /// pointing law's S; the same as `--set mission.target=escape`).
     #[arg(long)]
     escape: bool,
 
@@ -42,258 +44,128 @@ pub struct Args {
     seed: u64,
 }
 
-/// The scenario's stack as the `staging` crate sees it (SI units). Thrust includes the throttle.
-pub fn stack_from_scenario(s: &Scenario) -> StageStack {
-    StageStack {
-        initial_mass: s.spacecraft.initial_mass_kg,
-        stages: s.stages.count,
-        stage_dry_mass: s.stages.dry_mass_kg,
-        fuel_per_stage: s.fuel_mass_kg(),
-        thrust: s.thrust_n() * s.thruster.throttle,
-        specific_impulse: s.thruster.specific_impulse_s,
-        lifetime: s.lifetime_s(),
-        lifetime_sigma: s.lifetime_sigma_s(),
+/// The design under review, with `--delta-v`/`--escape` applied as scenario overrides.
+fn design_for(args: &Args, ctx: &Context) -> Result<Design> {
+    if args.delta_v.is_none() && !args.escape {
+        return Ok(ctx.design()?.clone());
     }
-}
-
-/// The scenario's envelope: square stage footprint, CubeSat volume.
-pub fn envelope_from_scenario(s: &Scenario) -> Envelope {
-    let side = s.stages.base_side_mm * 1e-3;
-    Envelope {
-        base_area_m2: side * side,
-        volume_m3: s.spacecraft.volume_u * sizing::CUBESAT_UNIT_M3,
+    let mut s = ctx.scenario.clone();
+    if let Some(dv) = args.delta_v {
+        s.mission.target = Target::DeltaV;
+        s.mission.delta_v_m_s = dv;
+    } else {
+        s.mission.target = Target::Escape;
     }
-}
-
-fn pointing(s: &Scenario) -> Pointing {
-    match s.orbit.pointing {
-        ScenarioPointing::Angular => Pointing::Angular,
-        ScenarioPointing::Velocity => Pointing::Velocity,
+    if let Some(p) = s.problems().first() {
+        anyhow::bail!("{}", p.to_string().replace("`mission.delta_v_m_s`", "--delta-v"));
     }
-}
-
-/// Turns "unreachable" into a message that says what the most stages could give.
-fn reachability(stack: &StageStack, delta_v: f64) -> Result<u32> {
-    if !(delta_v.is_finite() && delta_v > 0.0) {
-        bail!("--delta-v = {delta_v} m/s is outside the accepted range: a finite value > 0");
-    }
-    match exact::stages_required(stack, delta_v, FuelModel::Burned) {
-        Ok(n) => Ok(n),
-        Err(AnalyticError::Unreachable { max_m_s, stages, .. }) => bail!(
-            "target Delta-V {delta_v:.1} m/s is impossible for this stage design: even the most \
-             stages that fit on the {m0} kg spacecraft ({stages}) give only {max_m_s:.1} m/s \
-             (exact rocket equation); raise thrust x lifetime or lower the target",
-            m0 = stack.initial_mass
-        ),
-        Err(e) => Err(e).context("stage design"),
-    }
+    Design::resolve(&s).with_context(|| ctx.scenario_name())
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let s = &ctx.scenario;
-    let stack = stack_from_scenario(s);
-    stack.validate().context("scenario stage design")?;
-    if stack.thrust <= 0.0 {
-        bail!(
-            "thruster thrust x throttle = {} N: a stack with zero thrust gives no Delta-V",
-            stack.thrust
-        );
-    }
-    let hw = StageHardware::ieps();
-    let env = envelope_from_scenario(s);
-    let mu = s.orbit.mu_m3_s2;
-    let r0 = s.initial_radius_m();
-    let point = pointing(s);
-
-    let escape = args.escape || (args.delta_v.is_none() && s.mission.target == Target::Escape);
-    let (delta_v, target_text) = if escape {
-        let dv = analytic::stack_escape_delta_v(&stack, mu, r0, point.scale_factor())
-            .context("escape Delta-V (paper eq 26)")?;
-        (
-            dv,
-            format!(
-                "escape from r0 = {} km ({:?} pointing, S = {})",
-                r0 / 1e3,
-                point,
-                point.scale_factor()
-            ),
-        )
-    } else {
-        let dv = args.delta_v.unwrap_or(s.mission.delta_v_m_s);
-        (dv, format!("Delta-V {dv} m/s"))
-    };
-
-    let n_exact = reachability(&stack, delta_v)?;
-    let n_fuel = analytic::stages_required_with_fuel(&stack, delta_v)?;
-    let n_nofuel = analytic::stages_required_no_fuel(&stack, delta_v)?;
-    let n_exact_nofuel = exact::stages_required(&stack, delta_v, FuelModel::Neglected).ok();
-    let n = n_fuel.rounded;
-    let design = stack.with_stages(n);
-    let cap_eq6 = analytic::delta_v_with_fuel(&design)?;
-    let cap_exact = exact::delta_v(&design, FuelModel::Loaded)?;
-    let cap_scenario = exact::delta_v(&stack, FuelModel::Loaded)?;
-    let sizing = sizing::size_stack(&design, &hw, &env)?;
-    if !sizing.fits() {
-        eprintln!(
-            "stagesim: warning: {n} stages do not fit: payload mass {:.3} kg, payload volume {:.3} U",
-            sizing.payload_mass_kg,
-            sizing.payload_volume_u()
-        );
-    }
-    let t_staged_eq10 = analytic::staged_time_with_fuel(&stack, delta_v)?;
-    let t_unstaged = analytic::unstaged_time_with_fuel(&stack, delta_v)?;
-    let tau_eq11 = analytic::firing_time_ratio_with_fuel(&stack, delta_v)?;
-    let firing = exact::firing_time_to_delta_v(&stack, delta_v, FuelModel::Burned)?;
-    let tau_exact = firing.total_time / t_unstaged;
-    let dist = analytic::delta_v_distribution(&design, MassAverage::WithFuel)?;
-    let p_success = analytic::success_probability(&design, MassAverage::WithFuel, delta_v)?;
-    let sigmas = s.mission.success_sigmas;
-    let cutoff = analytic::cutoff_delta_v(&design, MassAverage::WithFuel, sigmas)?;
-    let p_sigmas = analytic::normal_cdf(sigmas);
-
-    // Backloaded stage timing (no fuel, thesis 3.77-3.89) on the smallest feasible stack.
-    let n_timing = n_exact_nofuel.unwrap_or(n).max(1);
-    let tp = TimingProblem {
-        initial_mass_kg: stack.initial_mass,
-        stage_dry_mass_kg: stack.stage_dry_mass,
-        thrust_n: stack.thrust,
-        lifetime_s: stack.lifetime,
-        stages: n_timing as usize,
-        delta_v_m_s: delta_v,
-    };
-    let timing_savings = timing::savings(&tp).ok();
-
-    // Margins (table 11 at its low end, table 5 for the 14 d / 85 % case).
-    let policy = MarginPolicy::recommended();
-    let impact = margins::margin_impact(&stack, &policy, &hw, &env, delta_v).ok();
-    let mt = margins::missed_thrust_margins(Outage::Days14, Coverage::Partial85);
-
-    let assumptions = [
-        "stages: paper eq 7 (fuel accounted) rounded up; exact count = rocket equation per stage, each stage burning F L / c, dry mass dropped",
-        "Delta-V capability: eq 6 and the exact rocket equation with each stage's loaded fuel",
-        "sizing: thesis eqs 3.39-3.47 with the published iEPS heights (board 1.6 mm, caps 2 x 2.5 mm, head 2.5 mm, 8 tanks x 9 cm^2, 1.5 g/cc, PPU 160 g / 3 cm); stage footprint from the scenario",
-        "escape Delta-V: paper eq 26 with the stack's initial acceleration F / m0 and the pointing law's converged S (paper Table 2)",
-        "firing time: staged N_raw L (eq 10), un-staged eq 9, time-propagated staged (exact, burned fuel)",
-        "success probability: normal Delta-V of eqs 14-15 with the eq 5 mass average over the designed stack",
-        "stage timing: fuel neglected (thesis eq 3.78), smallest feasible no-fuel stack",
-        "margins: table 11 low end: duty cycle 90 % (lifetime counts firing hours, so it stretches time only), EP power 10 % held as thrust margin, propellant 9.5 % (4 % missed thrust, 4 % Isp, 1.5 % residuals) carried and dropped unburnt",
-        "thrust = scenario thrust x throttle",
-    ];
-
+    let d = design_for(args, ctx)?;
+    let m = mission::mission(&d).context("mission analysis")?;
+    let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
-        write_plots(dir, &stack, &hw, &env, mu, r0, point, delta_v, args)?;
+        notes = write_plots(dir, &d, args.mc_samples, args.seed)?;
     }
-
     if ctx.json {
-        return ctx.print_json(&json!({
-            "target": target_text,
-            "delta_v_m_s": delta_v,
-            "stages": {
-                "eq7_raw": n_fuel.raw, "eq7_rounded": n_fuel.rounded,
-                "thesis_eq3_36_no_fuel_raw": n_nofuel.raw, "thesis_eq3_36_no_fuel_rounded": n_nofuel.rounded,
-                "exact_burned_fuel": n_exact, "exact_no_fuel": n_exact_nofuel,
-                "scenario_count": stack.stages,
-            },
-            "delta_v_capability_m_s": {
-                "eq6_design": cap_eq6, "exact_design": cap_exact, "exact_scenario_count": cap_scenario,
-            },
-            "sizing": {
-                "stages": sizing.stages,
-                "fuel_per_stage_kg": sizing.fuel_per_stage_kg,
-                "stage_wet_mass_kg": sizing.stage_wet_mass_kg,
-                "system_mass_kg": sizing.system_mass_kg,
-                "stage_height_m": sizing.stage_height_m,
-                "system_height_m": sizing.system_height_m,
-                "system_volume_m3": sizing.system_volume_m3,
-                "system_volume_u": sizing.system_volume_u(),
-                "payload_mass_kg": sizing.payload_mass_kg,
-                "payload_volume_m3": sizing.payload_volume_m3,
-                "payload_volume_u": sizing.payload_volume_u(),
-                "fits": sizing.fits(),
-            },
-            "firing_time_s": {
-                "staged_eq10": t_staged_eq10, "staged_exact": firing.total_time,
-                "unstaged_eq9": t_unstaged, "tau_eq11": tau_eq11, "tau_exact": tau_exact,
-                "stage_times_exact": firing.stage_times,
-            },
-            "success": {
-                "lifetime_sigma_s": stack.lifetime_sigma,
-                "delta_v_mean_m_s": dist.mean, "delta_v_std_m_s": dist.std_dev,
-                "probability": p_success,
-                "sigmas": sigmas, "cutoff_delta_v_m_s": cutoff, "cutoff_probability": p_sigmas,
-            },
-            "stage_timing": timing_savings.as_ref().map(|t| json!({
-                "stages": n_timing,
-                "lambda_n": t.lambda_n,
-                "standard_total_s": t.standard.total_s,
-                "optimal_total_s": t.optimal.total_s,
-                "optimal_firing_times_s": t.optimal.firing_times_s,
-                "max_saving_s": t.max_saving_s,
-                "available_saving_s": t.available_saving_s,
-            })),
-            "margins": impact.as_ref().map(|i| json!({
-                "policy": {
-                    "duty_cycle": policy.duty_cycle, "power_margin": policy.power_margin,
-                    "lifetime_basis": format!("{:?}", policy.lifetime_basis),
-                    "propellant_reserve_fraction": policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
-                },
-                "missed_thrust_14d_85pct": {
-                    "power_or_duty": mt.power_or_duty_cycle.value(), "propellant": mt.propellant, "flight_time": mt.flight_time,
-                },
-                "stages_nominal_raw": i.stages_nominal.raw, "stages_nominal": i.stages_nominal.rounded,
-                "stages_with_margins_raw": i.stages_with_margins.raw, "stages_with_margins": i.stages_with_margins.rounded,
-                "extra_stages": i.extra_stages,
-                "exact_stages": [i.stages_exact.0, i.stages_exact.1],
-                "delta_v_capability_nominal_count_m_s": [i.delta_v_capability_m_s.0, i.delta_v_capability_m_s.1],
-                "fuel_per_stage_kg": [i.fuel_per_stage_kg.0, i.fuel_per_stage_kg.1],
-                "payload_mass_kg": [i.payload_mass_kg.0, i.payload_mass_kg.1],
-                "payload_volume_m3": [i.payload_volume_m3.0, i.payload_volume_m3.1],
-                "elapsed_time_s": [i.elapsed_time_s.0, i.elapsed_time_s.1],
-            })),
-            "assumptions": assumptions,
-        }));
+        return ctx.print_json(&serde_json::json!({ "mission": m, "figures_skipped": notes }));
     }
+    print_tables(&d, &m);
+    for n in &notes {
+        eprintln!("stagesim: note: {n}");
+    }
+    Ok(())
+}
 
-    let mut t =
-        Table::new(format!("stagesim mission: {target_text}"), &["quantity", "value", "unit"]);
-    t.row(["mission Delta-V", &sig(delta_v, 5), "m/s"])
-        .row(["stages, paper eq 7 raw", &sig(n_fuel.raw, 4), ""])
-        .row(["stages, eq 7 rounded up", &n_fuel.rounded.to_string(), ""])
-        .row(["stages, exact (numerical)", &n_exact.to_string(), ""])
-        .row(["stages, thesis eq 3.36 (no fuel) raw", &sig(n_nofuel.raw, 4), ""])
-        .row(["Delta-V capability, eq 6", &sig(cap_eq6, 5), "m/s"])
-        .row(["Delta-V capability, exact", &sig(cap_exact, 5), "m/s"])
+/// The readable rendering of [`Mission`].
+pub fn print_tables(d: &Design, m: &Mission) {
+    let a = &m.achieves;
+    let target = match d.mission.target {
+        Target::Escape => format!("escape ({})", d.mission.delta_v_rule.text()),
+        Target::DeltaV => "Delta-V given in the scenario".to_string(),
+    };
+    let needs_exact = m.needs.stages_exact.map_or("unreachable".to_string(), |n| n.to_string());
+    let mut t = Table::new(
+        format!(
+            "stagesim mission: the design has {} stages, the target needs {} (exact) / {} (paper eq 7)",
+            a.stages, needs_exact, m.needs.stages_eq7
+        ),
+        &["quantity", "value", "unit"],
+    );
+    t.row(["mission Delta-V", &sig(m.delta_v_target_m_s, 5), "m/s"])
+        .row(["  from", &target, ""])
+        .row(["average thrust F x throttle x duty", &sig(m.average_thrust_n * 1e3, 4), "mN"])
         .row([
-            format!("Delta-V exact, scenario's {} stages", stack.stages),
-            sig(cap_scenario, 5),
+            format!("Delta-V capability of the {} stages, exact", a.stages),
+            sig(a.delta_v_capability_m_s, 5),
             "m/s".into(),
         ])
-        .row(["fuel per stage", &sig(sizing.fuel_per_stage_kg, 4), "kg"])
-        .row(["stage height (thesis eq 3.41)", &sig(sizing.stage_height_m * 1e3, 4), "mm"])
-        .row(["stack mass (thesis eq 3.40)", &sig(sizing.system_mass_kg, 4), "kg"])
-        .row(["stack volume (thesis eq 3.47)", &sig(sizing.system_volume_u(), 4), "U"])
-        .row(["payload mass left", &sig(sizing.payload_mass_kg, 4), "kg"])
-        .row(["payload volume left", &sig(sizing.payload_volume_u(), 4), "U"])
-        .row(["firing time staged, N_raw L (eq 10)", &sig(t_staged_eq10 / DAY, 4), "days"])
-        .row(["firing time staged, time-propagated", &sig(firing.total_time / DAY, 4), "days"])
-        .row(["firing time un-staged (eq 9)", &sig(t_unstaged / DAY, 4), "days"])
+        .row(["Delta-V capability, paper eq 6", &sig(a.delta_v_capability_eq6_m_s, 5), "m/s"])
+        .row(["reaches the target", if a.reaches_target { "yes" } else { "NO" }, ""])
+        .row(["stages needed, exact (numerical)", &needs_exact, ""])
         .row([
-            "ratio tau, eq 11 / exact",
-            &format!("{} / {}", sig(tau_eq11, 4), sig(tau_exact, 4)),
+            "stages needed, paper eq 7 raw / rounded up",
+            &format!("{} / {}", sig(m.needs.stages_eq7_raw, 4), m.needs.stages_eq7),
             "",
         ])
         .row([
-            format!("success probability, sigma_L = {} h", sig(stack.lifetime_sigma / HOUR, 3)),
-            sig(100.0 * p_success, 5),
+            "stages needed, thesis eq 3.36 (no fuel) raw",
+            &sig(m.needs.stages_no_fuel_eq3_36_raw, 4),
+            "",
+        ])
+        .row(["fuel per stage", &sig(m.sizing.fuel_per_stage_kg, 4), "kg"])
+        .row([
+            format!("stage height ({})", d.stack.height_rule.text()),
+            sig(m.sizing.stage_height_m * 1e3, 4),
+            "mm".into(),
+        ])
+        .row(["stack mass (thesis eq 3.40)", &sig(m.sizing.system_mass_kg, 4), "kg"])
+        .row(["stack volume (thesis eq 3.47)", &sig(m.sizing.system_volume_u, 4), "U"])
+        .row(["payload mass left", &sig(m.sizing.payload_mass_kg, 4), "kg"])
+        .row(["payload volume left", &sig(m.sizing.payload_volume_u, 4), "U"])
+        .row([
+            "firing time staged, N_raw L (eq 10)",
+            &sig(m.firing_time.staged_eq10_s / DAY, 4),
+            "days",
+        ])
+        .row([
+            "firing time staged, exact rocket equation per stage",
+            &m.firing_time.staged_exact_s.map_or("unreachable".into(), |t| sig(t / DAY, 4)),
+            "days",
+        ])
+        .row(["firing time un-staged (eq 9)", &sig(m.firing_time.unstaged_eq9_s / DAY, 4), "days"])
+        .row([
+            "ratio tau, eq 11 / exact",
+            &format!(
+                "{} / {}",
+                sig(m.firing_time.tau_eq11, 4),
+                m.firing_time.tau_exact.map_or("-".into(), |t| sig(t, 4))
+            ),
+            "",
+        ])
+        .row([
+            format!("success probability, sigma_L = {} h", sig(d.stack.lifetime_sigma_s / HOUR, 3)),
+            sig(100.0 * m.success.probability, 5),
             "%".into(),
         ])
         .row([
-            format!("cutoff Delta-V at {sigmas} sigma ({} %)", sig(100.0 * p_sigmas, 4)),
-            sig(cutoff, 5),
+            "  paper eqs 14-16 (eq 5 mass average)",
+            &sig(100.0 * m.success.eq16_probability, 5),
+            "%",
+        ])
+        .row([
+            format!(
+                "Delta-V reached at {} sigma ({} %)",
+                m.success.sigmas,
+                sig(100.0 * m.success.cutoff_probability, 4)
+            ),
+            sig(m.success.cutoff_delta_v_m_s, 5),
             "m/s".into(),
         ]);
-    if let Some(ts) = &timing_savings {
+    if let Some(ts) = &m.stage_timing {
         t.row(["backloaded timing: lambda_N (thesis eq 3.87)", &sig(ts.lambda_n, 4), ""]).row([
             "backloaded timing: saving available / max",
             &format!(
@@ -306,80 +178,64 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     }
     t.print();
 
-    if let Some(i) = &impact {
-        let mut m = Table::new(
+    if let Some(i) = &m.margins {
+        let mut t = Table::new(
             "margins (margins table 11 low end; table 5: 14 d outage, 85 % coverage)",
             &["quantity", "nominal", "with margins", "unit"],
         );
-        m.row([
-            "stages, eq 7 raw",
-            &sig(i.stages_nominal.raw, 4),
-            &sig(i.stages_with_margins.raw, 4),
-            "",
-        ])
-        .row([
-            "stages to build",
-            &i.stages_nominal.rounded.to_string(),
-            &i.stages_with_margins.rounded.to_string(),
-            "",
-        ])
-        .row([
-            format!("Delta-V of {} stages, exact", i.stages_nominal.rounded),
-            sig(i.delta_v_capability_m_s.0, 5),
-            sig(i.delta_v_capability_m_s.1, 5),
-            "m/s".into(),
-        ])
-        .row([
-            "fuel per stage",
-            &sig(i.fuel_per_stage_kg.0, 4),
-            &sig(i.fuel_per_stage_kg.1, 4),
-            "kg",
-        ])
-        .row([
-            "payload mass left",
-            &sig(i.payload_mass_kg.0, 4),
-            &sig(i.payload_mass_kg.1, 4),
-            "kg",
-        ])
-        .row([
-            "payload volume left",
-            &sig(i.payload_volume_m3.0 * 1e3, 4),
-            &sig(i.payload_volume_m3.1 * 1e3, 4),
-            "U",
-        ])
-        .row([
-            "elapsed firing time",
-            &sig(i.elapsed_time_s.0 / DAY, 4),
-            &sig(i.elapsed_time_s.1 / DAY, 4),
-            "days",
-        ]);
-        m.print();
+        t.row(["stages, eq 7 raw", &sig(i.stages_raw[0], 4), &sig(i.stages_raw[1], 4), ""])
+            .row(["stages to build", &i.stages[0].to_string(), &i.stages[1].to_string(), ""])
+            .row([
+                format!("Delta-V of {} stages, exact", i.stages[0]),
+                sig(i.delta_v_capability_m_s[0], 5),
+                sig(i.delta_v_capability_m_s[1], 5),
+                "m/s".into(),
+            ])
+            .row([
+                "fuel per stage",
+                &sig(i.fuel_per_stage_kg[0], 4),
+                &sig(i.fuel_per_stage_kg[1], 4),
+                "kg",
+            ])
+            .row([
+                "payload mass left",
+                &sig(i.payload_mass_kg[0], 4),
+                &sig(i.payload_mass_kg[1], 4),
+                "kg",
+            ])
+            .row([
+                "payload volume left",
+                &sig(i.payload_volume_u[0], 4),
+                &sig(i.payload_volume_u[1], 4),
+                "U",
+            ])
+            .row([
+                "elapsed firing time",
+                &sig(i.elapsed_time_s[0] / DAY, 4),
+                &sig(i.elapsed_time_s[1] / DAY, 4),
+                "days",
+            ]);
+        t.print();
         println!(
             "margins cost {} extra stage(s); table 5 (14 d, 85 %): power/duty {} %, propellant {} %, flight time {} %",
             i.extra_stages,
-            sig(100.0 * mt.power_or_duty_cycle.value(), 2),
-            sig(100.0 * mt.propellant, 2),
-            sig(100.0 * mt.flight_time, 2)
+            sig(100.0 * i.missed_thrust_power_or_duty, 2),
+            sig(100.0 * i.missed_thrust_propellant, 2),
+            sig(100.0 * i.missed_thrust_flight_time, 2)
         );
     } else {
         println!("margins: the margined stack cannot reach the target Delta-V");
     }
-    Ok(())
 }
 
 /// Paper Figs 3-8 and 10, thesis Figs 3-16, 3-22 and 3-23 as PNG files.
 #[allow(clippy::too_many_arguments)]
-fn write_plots(
-    dir: &Path,
-    stack: &StageStack,
-    hw: &StageHardware,
-    env: &Envelope,
-    mu: f64,
-    r0: f64,
-    point: Pointing,
-    delta_v: f64,
-    args: &Args,
-) -> Result<()> {
+pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result<Vec<String>> {
+    let stack = &d.stage_stack();
+    let hw = &StageHardware::ieps();
+    let env = &d.envelope();
+    let delta_v = d.mission.delta_v_target_m_s;
+    let mut notes = Vec::new();
     // Paper Fig 3: Delta-V vs wet mass, 1..9 stages, and a single stage of unlimited life.
     let c = stack.exhaust_velocity();
     let mut staged = Vec::new();
@@ -523,59 +379,30 @@ fn write_plots(
     .dashed("numerical (time-propagated)", &num7)
     .save(&dir.join("paper_fig7_firing_time_ratio.png"))?;
 
-    // Paper Fig 8: Delta-V density of 5 stages, eqs 14-15 vs Monte Carlo (burned fuel).
-    let five = stack.with_stages(5);
-    let d = analytic::delta_v_distribution(&five, MassAverage::WithFuel)?;
-    let cfg = staging::montecarlo::MonteCarloConfig::new(args.mc_samples, args.seed);
-    let mc =
-        staging::montecarlo::delta_v_distribution(&five, FuelModel::Burned, d.mean, &cfg, None)?;
-    let w = mc.histogram.bin_width();
-    let bars: Vec<(f64, f64)> = mc
-        .histogram
-        .density()
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| (mc.histogram.lower + i as f64 * w, p))
-        .collect();
-    let (lo, hi) = (d.mean - 5.0 * d.std_dev, d.mean + 5.0 * d.std_dev);
-    let pdf: Vec<(f64, f64)> = (0..=200)
-        .map(|k| {
-            let x = lo + (hi - lo) * f64::from(k) / 200.0;
-            let z = (x - d.mean) / d.std_dev;
-            (x, (-0.5 * z * z).exp() / (d.std_dev * (2.0 * std::f64::consts::PI).sqrt()))
-        })
-        .collect();
-    Chart::new(
-        format!(
-            "Paper Fig 8: Delta-V density, 5 stages, sigma_L {} h",
-            sig(stack.lifetime_sigma / HOUR, 3)
-        ),
-        "Delta-V (m/s)",
-        "probability density (1/(m/s))",
-    )
-    .series(
-        format!("Monte Carlo, {} samples, seed {}", args.mc_samples, args.seed),
-        &bars,
-        Kind::Bars,
-    )
-    .line("analytic (eqs 14-15)", &pdf)
-    .save(&dir.join("paper_fig8_delta_v_density.png"))?;
+    // Paper Fig 8: Delta-V density of 5 stages, eqs 14-15 vs Monte Carlo (burned fuel). The
+    // paper's case: skipped with a note when 5 such stages do not fit on this spacecraft.
+    match fig8(dir, stack, mc_samples, seed) {
+        Ok(()) => {}
+        Err(e) => notes.push(format!("paper Fig 8 (5 stages of this design) skipped: {e:#}")),
+    }
 
-    // Paper Fig 10: probability of escape vs lifetime sigma for the escape stack.
-    let esc = analytic::stack_escape_delta_v(stack, mu, r0, point.scale_factor())?;
-    let n_esc = analytic::stages_required_with_fuel(stack, esc)?.rounded;
+    // Paper Fig 10: probability of success vs lifetime sigma for the design's stack.
     let p10: Vec<(f64, f64)> = (0..=40)
         .filter_map(|k| {
             let sigma_h = 2.5 * f64::from(k);
-            let mut st = stack.with_stages(n_esc);
-            st.lifetime_sigma = sigma_h * HOUR;
-            analytic::success_probability(&st, MassAverage::WithFuel, esc)
+            let mut st = *stack;
+            st.lifetime_sigma = sigma_h * HOUR / d.propulsion.duty_cycle;
+            analytic::success_probability(&st, MassAverage::WithFuel, delta_v)
                 .ok()
                 .map(|p| (sigma_h, 100.0 * p))
         })
         .collect();
     Chart::new(
-        format!("Paper Fig 10: probability of escape, {n_esc} stages, {} m/s", sig(esc, 4)),
+        format!(
+            "Paper Fig 10: probability of success, {} stages, {} m/s",
+            stack.stages,
+            sig(delta_v, 4)
+        ),
         "stage lifetime standard deviation (h)",
         "probability of success (%)",
     )
@@ -585,17 +412,28 @@ fn write_plots(
     // Thesis Fig 3-16: stack mass and volume vs stages.
     let mut mass = Vec::new();
     let mut vol = Vec::new();
-    for n in 1..=10 {
-        let Ok(sz) = sizing::size_stack(&stack.with_stages(n), hw, env) else { break };
+    for n in 1..=stack.stages.max(10) {
+        let Ok(sz) =
+            sizing::size_stack_with_height(&stack.with_stages(n), hw, env, d.stack.stage_height_m)
+        else {
+            break;
+        };
         mass.push((f64::from(n), sz.system_mass_kg));
         vol.push((f64::from(n), sz.system_volume_u()));
     }
-    Chart::new("Thesis Fig 3-16: stack mass and volume (3U)", "stages N", "mass (kg) / volume (U)")
-        .line("propulsion mass (kg)", &mass)
-        .line("propulsion volume (U)", &vol)
-        .hline(stack.initial_mass, "spacecraft mass (kg)")
-        .hline(env.volume_m3 / sizing::CUBESAT_UNIT_M3, "spacecraft volume (U)")
-        .save(&dir.join("thesis_fig3_16_mass_volume.png"))?;
+    Chart::new(
+        format!(
+            "Thesis Fig 3-16: stack mass and volume ({} U spacecraft)",
+            sig(d.spacecraft.volume_u, 3)
+        ),
+        "stages N",
+        "mass (kg) / volume (U)",
+    )
+    .line("propulsion mass (kg)", &mass)
+    .line("propulsion volume (U)", &vol)
+    .hline(stack.initial_mass, "spacecraft mass (kg)")
+    .hline(env.volume_m3 / sizing::CUBESAT_UNIT_M3, "spacecraft volume (U)")
+    .save(&dir.join("thesis_fig3_16_mass_volume.png"))?;
 
     // Thesis Figs 3-22 and 3-23: optimal firing-time distribution at 2 km/s and savings vs Delta-V.
     let timing_at = |dv: f64| -> Option<timing::TimingSavings> {
@@ -650,6 +488,44 @@ fn write_plots(
     )
     .line("standard minus optimal (N from thesis eq 3.36)", &sav)
     .save(&dir.join("thesis_fig3_23_timing_savings.png"))?;
+    Ok(notes)
+}
+
+/// Paper Fig 8 on five stages of this design.
+fn fig8(dir: &Path, stack: &StageStack, mc_samples: u64, seed: u64) -> Result<()> {
+    let five = stack.with_stages(5);
+    let d = analytic::delta_v_distribution(&five, MassAverage::WithFuel)?;
+    let cfg = staging::montecarlo::MonteCarloConfig::new(mc_samples, seed);
+    let mc =
+        staging::montecarlo::delta_v_distribution(&five, FuelModel::Burned, d.mean, &cfg, None)?;
+    let w = mc.histogram.bin_width();
+    let bars: Vec<(f64, f64)> = mc
+        .histogram
+        .density()
+        .iter()
+        .enumerate()
+        .map(|(i, &p)| (mc.histogram.lower + i as f64 * w, p))
+        .collect();
+    let (lo, hi) = (d.mean - 5.0 * d.std_dev, d.mean + 5.0 * d.std_dev);
+    let pdf: Vec<(f64, f64)> = (0..=200)
+        .map(|k| {
+            let x = lo + (hi - lo) * f64::from(k) / 200.0;
+            let z = (x - d.mean) / d.std_dev;
+            (x, (-0.5 * z * z).exp() / (d.std_dev * (2.0 * std::f64::consts::PI).sqrt()))
+        })
+        .collect();
+    Chart::new(
+        format!(
+            "Paper Fig 8: Delta-V density, 5 stages, sigma_L {} h",
+            sig(stack.lifetime_sigma / HOUR, 3)
+        ),
+        "Delta-V (m/s)",
+        "probability density (1/(m/s))",
+    )
+    .series(format!("Monte Carlo, {mc_samples} samples, seed {seed}"), &bars, Kind::Bars)
+    .line("analytic (eqs 14-15)", &pdf)
+    .save(&dir.join("paper_fig8_delta_v_density.png"))?;
+
     Ok(())
 }
 

@@ -2,7 +2,6 @@
 //! model), or check a file against the generator and load it in MuJoCo.
 
 use crate::Context;
-use crate::cmd::eject::stack_design;
 use anyhow::{Context as _, Result, bail};
 use mechanism::mjcf::{
     DEFAULT_WIRE_STIFFNESS_N_PER_M, EJECTION_TIMESTEP_S, MODAL_TIMESTEP_S, ejection_mjcf,
@@ -35,7 +34,7 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let d = stack_design(&ctx.scenario)?;
+    let d = ctx.design()?.stack_design()?;
     let xml = if args.modal {
         modal_mjcf(&d, args.wire_stiffness_n_per_m, MODAL_TIMESTEP_S)?
     } else {
@@ -69,6 +68,13 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
                 }
             );
             println!("elements: {found}");
+        }
+        if !identical {
+            bail!(
+                "{name} differs from the model the generator writes for {} (write it anew with \
+                 `stagesim mjcf --write {name}`)",
+                ctx.scenario_name()
+            );
         }
         return Ok(());
     }

@@ -11,17 +11,13 @@
 
 use crate::Context;
 use crate::plot::Chart;
-use crate::scenario::Scenario;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
-use serde_json::{Value, json};
+use review::analysis::modes::{self, BoundaryChoice, ModesAnalysis, ModesInputs, ModesOptions};
 use std::path::Path;
-use thermal_fuse::Material;
-use vibration::margin::{RandomCheck, RandomSettings, random_vibration_check};
-use vibration::sweep::{Sweep, SweepConfig, first_mode_sweep};
-use vibration::{
-    BaseExcitation, Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring,
-};
+use vibration::margin::RandomCheck;
+use vibration::sweep::Sweep;
+use vibration::{BaseExcitation, Boundary, Chain, Modes, Psd, StiffnessBound};
 
 /// Boundary condition of the detailed mode table.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -77,22 +73,6 @@ pub struct Args {
     factor_of_safety: f64,
 }
 
-/// Everything the analysis takes from the scenario and the flags, in SI units.
-struct Inputs {
-    material: Material,
-    wire: WireSpring,
-    interface: Interface,
-    stages: usize,
-    stage_mass_kg: f64,
-    wet_stage_mass_kg: f64,
-    bus_mass_kg: f64,
-    boundary: Boundary,
-    requirement_hz: f64,
-    settings: RandomSettings,
-    psd: Psd,
-    psd_source: String,
-}
-
 /// Reads a two-column PSD table (Hz, g^2/Hz).
 fn read_psd(path: &Path) -> Result<Psd> {
     let text = std::fs::read_to_string(path)
@@ -123,75 +103,6 @@ fn read_psd(path: &Path) -> Result<Psd> {
     Psd::new(&points).with_context(|| format!("PSD file {}", path.display()))
 }
 
-fn inputs_from(args: &Args, s: &Scenario) -> Result<Inputs> {
-    let material = s.staging.wire_material.material();
-    let props = material.props();
-    let st = &s.staging;
-    let mut wire = WireSpring {
-        youngs_modulus_pa: props.youngs_modulus_pa,
-        diameter_m: st.wire_diameter_mm * 1e-3,
-        length_m: st.wire_length_mm * 1e-3,
-        holding_strength_n: 0.0,
-    };
-    wire.holding_strength_n = props.uts_pa * wire.area_m2();
-    let sp = &s.springs;
-    let preload_n =
-        f64::from(sp.per_interface) * sp.stiffness_n_per_m * sp.preload_compression_mm * 1e-3;
-    let interface = Interface {
-        wire,
-        mechanisms: args.mechanisms.unwrap_or(st.mechanisms_per_stage),
-        casing_stiffness_per_mechanism_n_per_m: args.casing_stiffness_n_per_m,
-        preload_n,
-    };
-    interface.validate().context("stage interface")?;
-    let stages = args.stages.unwrap_or(s.stages.count as usize);
-    let wet = s.stages.dry_mass_kg + s.fuel_mass_kg();
-    let stage_mass_kg = if args.dry { s.stages.dry_mass_kg } else { wet };
-    let bus_mass_kg = match args.bus_mass_kg {
-        Some(m) => m,
-        None => s.spacecraft.initial_mass_kg - s.stack_mass_kg(),
-    };
-    if !(bus_mass_kg.is_finite() && bus_mass_kg > 0.0) {
-        bail!(
-            "bus mass = {bus_mass_kg} kg (spacecraft initial mass - wet stack) must be > 0: \
-             give --bus-mass-kg"
-        );
-    }
-    let boundary = match args.boundary {
-        BoundaryArg::Fixed => Boundary::FixedBase,
-        BoundaryArg::Free => Boundary::FreeFree,
-        BoundaryArg::Bus => Boundary::BusAtEnd { bus_mass_kg },
-    };
-    let settings = RandomSettings {
-        quality_factor: args.q.unwrap_or(s.requirements.q_factor),
-        sigma_multiple: args.sigma,
-        factor_of_safety: args.factor_of_safety,
-    };
-    let (psd, psd_source) = match &args.psd {
-        Some(p) => (read_psd(p)?, p.display().to_string()),
-        None => (Psd::gevs_qualification(), "GEVS qualification (default)".to_string()),
-    };
-    Ok(Inputs {
-        material,
-        wire,
-        interface,
-        stages,
-        stage_mass_kg,
-        wet_stage_mass_kg: wet,
-        bus_mass_kg,
-        boundary,
-        requirement_hz: args.requirement_hz.unwrap_or(s.requirements.first_mode_hz),
-        settings,
-        psd,
-        psd_source,
-    })
-}
-
-/// The three boundary conditions, in report order.
-fn boundaries(bus_mass_kg: f64) -> [Boundary; 3] {
-    [Boundary::FixedBase, Boundary::FreeFree, Boundary::BusAtEnd { bus_mass_kg }]
-}
-
 fn opt_hz(f: Option<f64>) -> String {
     f.map_or("-".to_string(), |f| sig(f, 4))
 }
@@ -206,83 +117,36 @@ fn boundary_text(b: Boundary) -> &'static str {
 
 /// Runs `stagesim modes`.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let inp = inputs_from(args, &ctx.scenario)?;
-    let chain = Chain::with_interface(
-        vec![inp.stage_mass_kg; inp.stages],
-        &inp.interface,
-        StiffnessBound::TensionOnly,
-        inp.boundary,
-    )
-    .context("stack model")?;
-    let modes = chain.modes().context("eigen-solve")?;
-    let casing_modes = match inp.interface.casing_stiffness_per_mechanism_n_per_m {
-        Some(_) => Some(
-            Chain::with_interface(
-                vec![inp.stage_mass_kg; inp.stages],
-                &inp.interface,
-                StiffnessBound::WithCasing,
-                inp.boundary,
-            )?
-            .modes()?,
-        ),
+    let psd = match &args.psd {
+        Some(p) => Some((read_psd(p)?, p.display().to_string())),
         None => None,
     };
-    // First-mode check at the chosen stage count, every boundary condition.
-    let mut checks = Vec::new();
-    for b in boundaries(inp.bus_mass_kg) {
-        let first = |bound| -> Result<Option<f64>> {
-            Ok(Chain::with_interface(
-                vec![inp.stage_mass_kg; inp.stages],
-                &inp.interface,
-                bound,
-                b,
-            )?
-            .modes()?
-            .first_elastic_hz())
-        };
-        let lo = first(StiffnessBound::TensionOnly)?;
-        let hi = match inp.interface.casing_stiffness_per_mechanism_n_per_m {
-            Some(_) => first(StiffnessBound::WithCasing)?,
-            None => None,
-        };
-        checks.push((b, lo, hi));
-    }
-    let sweep = first_mode_sweep(&SweepConfig {
-        stage_mass_kg: inp.stage_mass_kg,
-        wire: inp.wire,
-        casing_stiffness_per_mechanism_n_per_m: inp
-            .interface
-            .casing_stiffness_per_mechanism_n_per_m,
-        bus_mass_kg: inp.bus_mass_kg,
-        max_stages: args.sweep_max,
-        mechanisms: vec![2, 4],
-        requirement_hz: inp.requirement_hz,
-    })
-    .context("Fig 2-5 sweep")?;
-    let random = random_vibration_check(
-        &vec![inp.stage_mass_kg; inp.stages],
-        &inp.interface,
-        &inp.psd,
-        inp.settings,
-    )
-    .context("random-vibration check")?;
-
+    let o = ModesOptions {
+        mechanisms: args.mechanisms,
+        stages: args.stages,
+        boundary: match args.boundary {
+            BoundaryArg::Fixed => BoundaryChoice::Fixed,
+            BoundaryArg::Free => BoundaryChoice::Free,
+            BoundaryArg::Bus => BoundaryChoice::Bus,
+        },
+        dry: args.dry,
+        bus_mass_kg: args.bus_mass_kg,
+        sweep_max: args.sweep_max,
+        casing_stiffness_n_per_m: args.casing_stiffness_n_per_m,
+        requirement_hz: args.requirement_hz,
+        q: args.q,
+        psd,
+        sigma: args.sigma,
+        factor_of_safety: args.factor_of_safety,
+    };
+    let m = modes::modes(ctx.design()?, &o).context("modes analysis")?;
     if let Some(dir) = ctx.out_dir()? {
-        plot_sweep(&sweep, inp.requirement_hz, &dir.join("modes_fig_2_5.png"))?;
-        plot_shapes(&chain, &modes, &dir.join("modes_shapes.png"))?;
-        plot_psd_response(&inp, &random, &dir.join("modes_psd_response.png"))?;
+        write_plots(dir, &m)?;
     }
     if ctx.json {
-        return ctx.print_json(&to_json(
-            &inp,
-            &modes,
-            casing_modes.as_ref(),
-            &checks,
-            &sweep,
-            &random,
-        ));
+        return ctx.print_json(&m);
     }
-    print_tables(&inp, &modes, casing_modes.as_ref(), &checks, &sweep, &random);
+    print_analysis(&m);
     if let Some(dir) = &ctx.out {
         println!(
             "plots: {}/modes_fig_2_5.png, modes_shapes.png, modes_psd_response.png",
@@ -292,8 +156,33 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     Ok(())
 }
 
+/// The PNG figures of a modes analysis.
+pub fn write_plots(dir: &Path, m: &ModesAnalysis) -> Result<()> {
+    plot_sweep(&m.fig_2_5_sweep, m.inputs.requirement_hz, &dir.join("modes_fig_2_5.png"))?;
+    plot_shapes(&m.chain, &m.modes, &dir.join("modes_shapes.png"))?;
+    plot_psd_response(&m.inputs, &m.random_vibration, &dir.join("modes_psd_response.png"))?;
+    Ok(())
+}
+
+/// The readable rendering of a modes analysis.
+pub fn print_analysis(m: &ModesAnalysis) {
+    let checks: Vec<(Boundary, Option<f64>, Option<f64>)> = m
+        .first_mode_check
+        .iter()
+        .map(|c| (c.boundary, c.first_mode_hz, c.first_mode_with_casing_hz))
+        .collect();
+    print_tables(
+        &m.inputs,
+        &m.modes,
+        m.modes_with_casing.as_ref(),
+        &checks,
+        &m.fig_2_5_sweep,
+        &m.random_vibration,
+    );
+}
+
 fn print_tables(
-    inp: &Inputs,
+    inp: &ModesInputs,
     modes: &Modes,
     casing: Option<&Modes>,
     checks: &[(Boundary, Option<f64>, Option<f64>)],
@@ -501,111 +390,6 @@ fn print_tables(
     }
 }
 
-fn modes_json(m: &Modes) -> Value {
-    json!({
-        "boundary": m.boundary.label(),
-        "rigid_body_modes": m.rigid_body_modes,
-        "frequencies_hz": m.frequencies_hz,
-        "eigenvalues_rad2_per_s2": m.eigenvalues_rad2_per_s2,
-        "effective_mass_kg": m.effective_mass_kg,
-        "effective_mass_fraction": m.effective_mass_fraction,
-        "effective_mass_fraction_sum": m.effective_mass_fraction_sum(),
-        "participation_kg_sqrt": m.participation_kg_sqrt,
-        "mode_shapes_kg_minus_half": (0..m.len()).map(|j| m.shape(j)).collect::<Vec<_>>(),
-    })
-}
-
-fn to_json(
-    inp: &Inputs,
-    modes: &Modes,
-    casing: Option<&Modes>,
-    checks: &[(Boundary, Option<f64>, Option<f64>)],
-    sweep: &Sweep,
-    random: &RandomCheck,
-) -> Value {
-    json!({
-        "assumptions": {
-            "model": "lumped spring-mass chain, one mass per stage, interface k = N A E / L (thesis eq 2.3); wires carry tension and compression (tension-only bound); casing in parallel = upper bound",
-            "material": inp.material.props().name,
-            "youngs_modulus_pa": inp.wire.youngs_modulus_pa,
-            "wire_diameter_m": inp.wire.diameter_m,
-            "wire_length_m": inp.wire.length_m,
-            "wire_area_m2": inp.wire.area_m2(),
-            "wire_stiffness_n_per_m": inp.wire.stiffness_n_per_m(),
-            "wire_holding_strength_n": inp.wire.holding_strength_n,
-            "mechanisms_per_stage": inp.interface.mechanisms,
-            "interface_stiffness_n_per_m": inp.interface.tension_stiffness_n_per_m(),
-            "casing_stiffness_per_mechanism_n_per_m": inp.interface.casing_stiffness_per_mechanism_n_per_m,
-            "stage_mass_kg": inp.stage_mass_kg,
-            "stage_mass_basis": if inp.stage_mass_kg < inp.wet_stage_mass_kg { "dry" } else { "wet" },
-            "stages": inp.stages,
-            "bus_mass_kg": inp.bus_mass_kg,
-            "preload_per_interface_n": inp.interface.preload_n,
-            "requirement_hz": inp.requirement_hz,
-            "psd": inp.psd_source,
-            "psd_points_hz_g2_per_hz": inp.psd.points(),
-            "quality_factor": random.settings.quality_factor,
-            "sigma_multiple": random.settings.sigma_multiple,
-            "factor_of_safety": random.settings.factor_of_safety,
-            "random_vibration_boundary": "fixed",
-        },
-        "modes": modes_json(modes),
-        "modes_with_casing": casing.map(modes_json),
-        "first_mode_check": checks.iter().map(|&(b, lo, hi)| json!({
-            "boundary": b.label(),
-            "first_mode_hz": lo,
-            "verdict": vibration::Verdict::judge(lo, inp.requirement_hz).label(),
-            "first_mode_with_casing_hz": hi,
-            "verdict_with_casing": hi.map(|h| vibration::Verdict::judge(Some(h), inp.requirement_hz).label()),
-        })).collect::<Vec<_>>(),
-        "fig_2_5_sweep": {
-            "requirement_hz": sweep.requirement_hz,
-            "cases": sweep.cases.iter().map(|c| json!({
-                "stages": c.stages,
-                "mechanisms": c.mechanisms,
-                "boundary": c.boundary.label(),
-                "first_mode_hz": c.first_mode_hz,
-                "first_mode_with_casing_hz": c.first_mode_with_casing_hz,
-                "verdict": c.verdict.label(),
-                "verdict_with_casing": c.verdict_with_casing.map(|v| v.label()),
-            })).collect::<Vec<_>>(),
-            "series": sweep.series().iter().map(|s| json!({
-                "mechanisms": s.mechanisms,
-                "boundary": s.boundary.label(),
-                "min_first_mode_hz": s.min_first_mode_hz,
-                "stages_at_min": s.stages_at_min,
-                "first_failing_stages": s.first_failing_stages,
-                "all_pass": s.all_pass,
-            })).collect::<Vec<_>>(),
-        },
-        "random_vibration": {
-            "input_grms": random.input_grms,
-            "frequencies_hz": random.frequencies_hz,
-            "first_mode_hz": random.first_mode_hz,
-            "psd_at_first_mode_g2_per_hz": random.psd_at_first_mode_g2_per_hz,
-            "miles_grms": random.miles_grms,
-            "miles_peak_g": random.miles_peak_g,
-            "stage_acceleration_grms_all_modes": random.modal.stage_acceleration_grms,
-            "interface_force_rms_n_all_modes": random.modal.interface_force_rms_n,
-            "interfaces": random.interfaces.iter().map(|m| json!({
-                "interface": m.stage + 1,
-                "supported_mass_kg": m.supported_mass_kg,
-                "miles_load_n": m.miles_load_n,
-                "modal_load_n": m.modal_load_n,
-                "preload_n": m.preload_n,
-                "peak_tension_n": m.peak_tension_n,
-                "peak_tension_per_wire_n": m.peak_tension_per_wire_n,
-                "holding_strength_n": m.holding_strength_n,
-                "margin_of_safety_miles": m.margin_of_safety_miles,
-                "margin_of_safety_modal": m.margin_of_safety_modal,
-                "margin_of_safety": m.margin_of_safety,
-            })).collect::<Vec<_>>(),
-            "min_margin_of_safety": random.min_margin_of_safety,
-            "governing_interface": random.governing_stage + 1,
-        },
-    })
-}
-
 fn plot_sweep(sweep: &Sweep, requirement_hz: f64, path: &Path) -> Result<()> {
     let mut chart = Chart::new(
         "First mode vs number of stages (thesis Fig 2-5)",
@@ -662,7 +446,7 @@ fn plot_shapes(chain: &Chain, modes: &Modes, path: &Path) -> Result<()> {
     chart.save(path)
 }
 
-fn plot_psd_response(inp: &Inputs, random: &RandomCheck, path: &Path) -> Result<()> {
+fn plot_psd_response(inp: &ModesInputs, random: &RandomCheck, path: &Path) -> Result<()> {
     let chain = Chain::with_interface(
         vec![inp.stage_mass_kg; inp.stages],
         &inp.interface,

@@ -2,7 +2,6 @@
 //! its Delta-V column for the minimum and target iEPS performance.
 
 use crate::Context;
-use crate::cmd::mission::envelope_from_scenario;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use serde_json::json;
@@ -29,7 +28,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         st.stage_dry_mass = args.dry_mass_kg;
     }
     let hw = StageHardware::ieps();
-    let env = envelope_from_scenario(s);
+    let env = ctx.design()?.envelope();
     let rows = sizing::nea_table(&minimum, &target, &hw, &env).context("thesis Table 4.2")?;
 
     if ctx.json {

@@ -1,29 +1,180 @@
 //! `stagesim report`: one design review of a staged-propulsion stack.
 //!
-//! Runs every analysis of stagesim on the scenario — each as this same binary's own subcommand
-//! with `--json --out`, so the report shows exactly what a user gets from `stagesim mission`,
-//! `stagesim fuse`, … — then judges the numbers against the scenario's requirements and writes a
-//! self-contained `DIR/index.html` (figures as PNG files beside it) and `DIR/report.json`.
+//! Runs every analysis in-process on the one resolved design (`review::report`), judges the typed
+//! results (`review::checks`), draws each section's figures with the same plot functions the
+//! subcommands use, and writes a self-contained `DIR/index.html` (figures as PNG files beside it),
+//! `DIR/report.json` (every typed result and check) and `DIR/scenario.toml` (the scenario as
+//! reviewed, overrides applied). The report owns the sub-folders it writes: they are cleared
+//! first, so a page never shows an earlier design's figures.
 
 use crate::Context;
-use crate::report::{self, Section, Verdict};
-use crate::scenario::DEFAULT_TOML;
+use crate::cmd;
+use crate::report::{self, figures_in};
 use anyhow::{Context as _, Result, bail};
+use review::checks::Verdict;
+use review::report::{Observer, Outcome, Plan, Review, ReviewOptions, SECTIONS};
 use serde_json::{Value, json};
-use std::path::Path;
-use std::process::{Command, Stdio};
+use std::path::{Path, PathBuf};
 use std::time::Instant;
+
+/// Which verdicts make `stagesim report` exit non-zero (for CI gates).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum FailOn {
+    /// Any FAIL.
+    Fail,
+    /// Any FAIL or WARN.
+    Warn,
+}
 
 /// Run every analysis and write an HTML + JSON design review.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Small Monte Carlo sizes (for tests and quick looks); the verdicts use the same checks.
+    /// Small Monte Carlo sizes (for tests and quick looks); the page and every statistical row
+    /// say so, and a check the small sample cannot resolve is WARN "not resolved".
     #[arg(long)]
     quick: bool,
 
     /// Seed of every Monte Carlo in the report (stored in report.json).
     #[arg(long, default_value_t = 1)]
     seed: u64,
+
+    /// Exit with status 1 after writing the report when a check is FAIL (`fail`) or FAIL or
+    /// WARN (`warn`); without it the exit status only reflects whether the report was written.
+    #[arg(long, value_enum, value_name = "VERDICT")]
+    fail_on: Option<FailOn>,
+}
+
+/// One section of the page, as rendered.
+#[derive(Debug)]
+pub struct Section {
+    /// Section key: the sub-folder of the figures and the key in report.json.
+    pub key: &'static str,
+    /// Section title.
+    pub title: &'static str,
+    /// The equations and papers it rests on.
+    pub sources: &'static str,
+    /// The command line that reproduces it.
+    pub command: String,
+    /// Wall time, s.
+    pub seconds: f64,
+    /// Its typed result as JSON, or why it did not run.
+    pub result: Result<Value, String>,
+    /// PNG files it wrote, relative to the report folder.
+    pub figures: Vec<PathBuf>,
+}
+
+/// Progress on standard error.
+struct Progress {
+    seconds: std::sync::Mutex<Vec<f64>>,
+}
+
+impl Observer for Progress {
+    fn start(&self, i: usize, key: &str) {
+        eprintln!("stagesim report [{}/{}] {key} …", i + 1, SECTIONS.len());
+    }
+    fn done(&self, i: usize, key: &str, seconds: f64, error: Option<&str>) {
+        if let Ok(mut s) = self.seconds.lock() {
+            s.push(seconds);
+        }
+        match error {
+            None => eprintln!(
+                "stagesim report [{}/{}] {key} done in {seconds:.1} s",
+                i + 1,
+                SECTIONS.len()
+            ),
+            Some(e) => {
+                eprintln!("stagesim report [{}/{}] {key} could not run: {e}", i + 1, SECTIONS.len())
+            }
+        }
+    }
+}
+
+/// The reproduce line of each section.
+fn commands(ctx: &Context, o: &ReviewOptions) -> [String; 8] {
+    let s = format!("stagesim{}", ctx.scenario_args());
+    let seed = o.seed;
+    [
+        format!("{s} mission"),
+        format!("{s} escape --staged"),
+        format!(
+            "{s} degrade --stage 1 --after-h 100 --thrust-factor 0.75 --samples {} --seed {seed}",
+            o.degrade_samples()
+        ),
+        format!("{s} fuse --skew-samples {} --seed {seed}", o.skew_samples()),
+        format!("{s} simulate --step-h 6"),
+        format!("{s} eject"),
+        format!("{s} study --runs {} --seed {seed} --release fuse", o.study_runs()),
+        format!("{s} modes"),
+    ]
+}
+
+/// Removes what an earlier report wrote into `dir` (its sub-folders and files), nothing else.
+fn clear_owned(dir: &Path) -> Result<()> {
+    for (key, _, _) in SECTIONS {
+        let sub = dir.join(key);
+        if sub.is_dir() {
+            std::fs::remove_dir_all(&sub).with_context(|| format!("clearing {}", sub.display()))?;
+        }
+    }
+    for f in ["index.html", "report.json", "scenario.toml"] {
+        let p = dir.join(f);
+        if p.is_file() {
+            std::fs::remove_file(&p).with_context(|| format!("removing {}", p.display()))?;
+        }
+    }
+    Ok(())
+}
+
+/// Draws each section's figures into its sub-folder; a figure that cannot be drawn is a note.
+fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
+    let d = &r.design;
+    let s = &r.sections;
+    let mut notes = Vec::new();
+    let mut draw = |key: &str, f: &dyn Fn(&Path) -> Result<Vec<String>>| {
+        let sub = dir.join(key);
+        let res = std::fs::create_dir_all(&sub)
+            .with_context(|| format!("creating {}", sub.display()))
+            .and_then(|()| f(&sub));
+        match res {
+            Ok(n) => notes.extend(n),
+            Err(e) => notes.push(format!("{key}: figures not drawn: {e:#}")),
+        }
+    };
+    if s.mission.ok().is_some() {
+        draw("mission", &|p| cmd::mission::write_plots(p, d, 200_000, r.options.seed));
+    }
+    if s.escape.ok().is_some() {
+        draw("escape", &|p| cmd::escape::write_design_outputs(p, d, &plan.escape).map(|()| vec![]));
+    }
+    if let Some(x) = s.degrade.ok() {
+        draw("degrade", &|p| cmd::degrade::write_plot(p, x).map(|()| vec![]));
+    }
+    if let Some(x) = s.fuse.ok() {
+        draw("fuse", &|p| {
+            cmd::fuse::write_plots(p, &x.circuit, &x.options.solver, &x.check.outcome)
+                .map(|()| vec![])
+        });
+    }
+    if let Some(x) = s.simulate.ok() {
+        draw("simulate", &|p| cmd::simulate::write_outputs(p, x).map(|()| vec![]));
+    }
+    if let Some(x) = s.eject.ok() {
+        draw("eject", &|p| cmd::eject::write_plots(p, x).map(|()| vec![]));
+    }
+    if let Some(x) = s.study.ok() {
+        draw("study", &|p| cmd::study::write_outputs(p, d, x).map(|()| vec![]));
+    }
+    if let Some(x) = s.modes.ok() {
+        draw("modes", &|p| cmd::modes::write_plots(p, x).map(|()| vec![]));
+    }
+    notes
+}
+
+fn to_value<T: serde::Serialize>(o: &Outcome<T>) -> Result<Value, String> {
+    match o {
+        Outcome::Ran(v) => serde_json::to_value(v).map_err(|e| e.to_string()),
+        Outcome::Failed { error } => Err(error.clone()),
+    }
 }
 
 /// Runs the subcommand.
@@ -31,82 +182,88 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let Some(dir) = ctx.out_dir()? else {
         bail!("`stagesim report` needs --out DIR, the folder the report is written to");
     };
+    let d = ctx.design()?;
+    clear_owned(dir)?;
     let started = Instant::now();
-    let scenario_text = match &ctx.scenario_path {
-        Some(p) => {
-            std::fs::read_to_string(p).with_context(|| format!("reading {}", p.display()))?
-        }
-        None => DEFAULT_TOML.to_string(),
-    };
+    let options = ReviewOptions { quick: args.quick, seed: args.seed };
+    let progress = Progress { seconds: std::sync::Mutex::new(Vec::new()) };
+    let review = review::report::review(d, &options, &progress);
+    let plan = Plan::new(&options);
+    let notes = figures(dir, &review, &plan);
+    for n in &notes {
+        eprintln!("stagesim report: note: {n}");
+    }
+    let scenario_text = ctx.scenario.to_toml();
     let scenario_file = dir.join("scenario.toml");
     std::fs::write(&scenario_file, &scenario_text)
         .with_context(|| format!("writing {}", scenario_file.display()))?;
 
-    let plan = report::plan(args.quick, args.seed);
-    let exe = std::env::current_exe().context("finding the stagesim executable")?;
-    let mut sections = Vec::new();
-    for (i, step) in plan.iter().enumerate() {
-        eprintln!("stagesim report [{}/{}] {} …", i + 1, plan.len(), step.title);
-        let t0 = Instant::now();
-        let outcome = run_analysis(&exe, &scenario_file, dir, step.key, &step.args);
-        let seconds = t0.elapsed().as_secs_f64();
-        match &outcome {
-            Ok(_) => eprintln!(
-                "stagesim report [{}/{}] {} done in {seconds:.1} s",
-                i + 1,
-                plan.len(),
-                step.title
-            ),
-            Err(e) => {
-                eprintln!("stagesim report [{}/{}] {} FAILED: {e:#}", i + 1, plan.len(), step.title)
-            }
-        }
-        sections.push(Section {
-            key: step.key,
-            title: step.title,
-            sources: step.sources,
-            command: format!("stagesim {}", step.args.join(" ")),
-            seconds,
-            result: outcome.map_err(|e| format!("{e:#}")),
-            figures: report::figures_in(&dir.join(step.key)),
-        });
-    }
-
-    let checks = report::checks(&ctx.scenario, &sections);
+    let seconds = progress.seconds.lock().map(|s| s.clone()).unwrap_or_default();
+    let cmds = commands(ctx, &options);
+    let s = &review.sections;
+    let results = [
+        to_value(&s.mission),
+        to_value(&s.escape),
+        to_value(&s.degrade),
+        to_value(&s.fuse),
+        to_value(&s.simulate),
+        to_value(&s.eject),
+        to_value(&s.study),
+        to_value(&s.modes),
+    ];
+    let sections: Vec<Section> = SECTIONS
+        .iter()
+        .zip(results)
+        .enumerate()
+        .map(|(i, ((key, title, sources), result))| Section {
+            key,
+            title,
+            sources,
+            command: cmds[i].clone(),
+            seconds: seconds.get(i).copied().unwrap_or(f64::NAN),
+            result,
+            figures: figures_in(&dir.join(key)),
+        })
+        .collect();
     let runtime = started.elapsed().as_secs_f64();
     let doc = json!({
         "stagesim_version": env!("CARGO_PKG_VERSION"),
         "scenario_file": ctx.scenario_path.as_ref().map(|p| p.display().to_string()),
+        "overrides": ctx.overrides.iter().map(ToString::to_string).collect::<Vec<_>>(),
         "scenario": ctx.scenario,
-        "seed": args.seed,
-        "quick": args.quick,
         "runtime_s": runtime,
-        "checks": checks,
-        "sections": sections.iter().map(|s| (s.key.to_string(), s.to_json())).collect::<serde_json::Map<_, _>>(),
+        "figure_notes": notes,
+        "sections": sections.iter().map(|s| (s.key.to_string(), json!({
+            "title": s.title, "sources": s.sources, "command": s.command, "seconds": s.seconds,
+            "figures": s.figures, "error": s.result.as_ref().err(),
+        }))).collect::<serde_json::Map<_, _>>(),
+        "review": review,
     });
     let json_path = dir.join("report.json");
     std::fs::write(&json_path, serde_json::to_string_pretty(&doc)?)
         .with_context(|| format!("writing {}", json_path.display()))?;
     let html_path = dir.join("index.html");
-    let html = report::html(&ctx.scenario, &scenario_text, &sections, &checks, args.seed, runtime);
+    let html = report::html(&review, &scenario_text, &sections, runtime);
     std::fs::write(&html_path, html).with_context(|| format!("writing {}", html_path.display()))?;
 
+    let checks = &review.checks;
     if ctx.json {
         ctx.print_json(
             &json!({ "checks": checks, "index_html": html_path, "report_json": json_path }),
         )?;
     } else {
-        report::summary_table(&checks).print();
+        report::summary_table(checks).print();
     }
-    let failed: Vec<&str> =
-        sections.iter().filter(|s| s.result.is_err()).map(|s| s.title).collect();
+    let count = |v: Verdict| checks.iter().filter(|c| c.verdict == v).count();
+    let (fails, warns) = (count(Verdict::Fail), count(Verdict::Warn));
     eprintln!(
-        "stagesim report: {} checks ({} FAIL, {} WARN) in {runtime:.1} s; report written to {}",
+        "stagesim report: {} checks ({fails} FAIL, {warns} WARN){} in {runtime:.1} s; report written to {}",
         checks.len(),
-        checks.iter().filter(|c| c.verdict == Verdict::Fail).count(),
-        checks.iter().filter(|c| c.verdict == Verdict::Warn).count(),
+        if args.quick { ", quick run" } else { "" },
         html_path.display()
     );
+    let failed: Vec<&str> =
+        sections.iter().filter(|s| s.result.is_err()).map(|s| s.title).collect();
     if !failed.is_empty() {
         // A design can make an analysis impossible (wires that never fuse cannot be ejected):
         // that is a finding, reported as FAIL rows, not a failure of the report.
@@ -115,32 +272,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             failed.join(", ")
         );
     }
-    Ok(())
-}
-
-/// Runs `stagesim --scenario FILE --json --out DIR/key <args>` and parses its JSON.
-fn run_analysis(
-    exe: &Path,
-    scenario: &Path,
-    dir: &Path,
-    key: &str,
-    args: &[String],
-) -> Result<Value> {
-    let out = dir.join(key);
-    let child = Command::new(exe)
-        .arg("--scenario")
-        .arg(scenario)
-        .arg("--json")
-        .arg("--out")
-        .arg(&out)
-        .args(args)
-        .stdin(Stdio::null())
-        .stderr(Stdio::inherit())
-        .output()
-        .with_context(|| format!("starting {}", exe.display()))?;
-    if !child.status.success() {
-        bail!("`stagesim {}` exited with {}", args.join(" "), child.status);
+    match args.fail_on {
+        Some(FailOn::Fail) if fails > 0 => bail!("{fails} check(s) FAIL (--fail-on fail)"),
+        Some(FailOn::Warn) if fails + warns > 0 => {
+            bail!("{fails} check(s) FAIL and {warns} WARN (--fail-on warn)")
+        }
+        _ => Ok(()),
     }
-    serde_json::from_slice(&child.stdout)
-        .with_context(|| format!("reading the JSON of `stagesim {}`", args.join(" ")))
 }

@@ -2,19 +2,21 @@
 
 use crate::Context;
 use crate::context::load_scenario;
-use crate::scenario::DEFAULT_TOML;
 use crate::table::{Table, sig};
-use anyhow::{Result, bail};
+use anyhow::{Context as _, Result, bail};
+use review::Design;
+use review::scenario::DEFAULT_TOML;
 use std::path::PathBuf;
 
-/// Print the default scenario, or check a scenario file.
+/// Print the default scenario, or check a scenario file and show the design it resolves to.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Print the embedded default scenario (commented TOML with units) to standard output.
     #[arg(long, conflicts_with = "check")]
     print_default: bool,
 
-    /// Check a scenario file: report every problem with its key, value and accepted range.
+    /// Check a scenario file (with any `--set` overrides): report every problem with its key,
+    /// value and accepted range, or show the resolved design (what each "auto" became).
     #[arg(long, value_name = "FILE")]
     check: Option<PathBuf>,
 }
@@ -30,28 +32,43 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             "nothing to do: give --print-default or --check FILE (see `stagesim scenario --help`)"
         );
     };
-    let s = load_scenario(path)?;
+    let s = load_scenario(Some(path), &ctx.overrides)?;
+    let d = Design::resolve(&s).with_context(|| format!("scenario file {}", path.display()))?;
     if ctx.json {
         return ctx.print_json(&serde_json::json!({
             "file": path,
             "valid": true,
             "scenario": s,
-            "derived_si": {
-                "fuel_mass_per_stage_kg": s.fuel_mass_kg(),
-                "stack_wet_mass_kg": s.stack_mass_kg(),
-                "exhaust_velocity_m_s": s.exhaust_velocity_m_s(),
-                "thrust_n": s.thrust_n(),
-                "lifetime_s": s.lifetime_s(),
-            },
+            "design": d,
         }));
     }
-    let mut t =
-        Table::new(format!("{}: valid scenario", path.display()), &["quantity", "value", "unit"]);
-    t.row(["stages", &s.stages.count.to_string(), ""])
-        .row(["fuel per stage (F L / c unless given)", &sig(s.fuel_mass_kg(), 4), "kg"])
-        .row(["wet stack mass", &sig(s.stack_mass_kg(), 4), "kg"])
-        .row(["spacecraft initial mass", &sig(s.spacecraft.initial_mass_kg, 4), "kg"])
-        .row(["exhaust velocity", &sig(s.exhaust_velocity_m_s(), 5), "m/s"]);
+    let mut t = Table::new(
+        format!("{}: valid scenario, resolved design", path.display()),
+        &["quantity", "value", "unit", "rule"],
+    );
+    t.row(["stages", &d.stack.count.to_string(), "", d.stack.count_rule.text()])
+        .row(["fuel per stage", &sig(d.stack.fuel_mass_kg, 4), "kg", d.stack.fuel_rule.text()])
+        .row([
+            "stage height",
+            &sig(d.stack.stage_height_m * 1e3, 4),
+            "mm",
+            d.stack.height_rule.text(),
+        ])
+        .row(["wet stack mass", &sig(d.stack.wet_mass_kg, 4), "kg", ""])
+        .row(["spacecraft initial mass", &sig(d.spacecraft.initial_mass_kg, 4), "kg", ""])
+        .row([
+            "average thrust F x throttle x duty",
+            &sig(d.propulsion.average_thrust_n * 1e3, 4),
+            "mN",
+            "",
+        ])
+        .row(["exhaust velocity", &sig(d.propulsion.exhaust_velocity_m_s, 5), "m/s", ""])
+        .row([
+            "mission Delta-V",
+            &sig(d.mission.delta_v_target_m_s, 5),
+            "m/s",
+            d.mission.delta_v_rule.text(),
+        ]);
     t.print();
     Ok(())
 }

@@ -1,9 +1,11 @@
 //! The report page: one self-contained HTML file (no scripts, no network), figures as PNG files
 //! beside it.
 
-use super::{Check, Section, Verdict};
-use crate::scenario::Scenario;
+use crate::cmd::report::Section;
 use crate::table::sig;
+use review::checks::Verdict;
+use review::report::Review;
+use review::scenario::Target;
 use serde_json::Value;
 use std::fmt::Write as _;
 
@@ -11,14 +13,10 @@ use std::fmt::Write as _;
 const MAX_NUMBERS: usize = 40;
 
 /// Renders the whole page.
-pub fn html(
-    scenario: &Scenario,
-    scenario_text: &str,
-    sections: &[Section],
-    checks: &[Check],
-    seed: u64,
-    runtime_s: f64,
-) -> String {
+pub fn html(review: &Review, scenario_text: &str, sections: &[Section], runtime_s: f64) -> String {
+    let d = &review.design;
+    let checks = &review.checks;
+    let seed = review.options.seed;
     let mut h = String::new();
     let fails = checks.iter().filter(|c| c.verdict == Verdict::Fail).count();
     let warns = checks.iter().filter(|c| c.verdict == Verdict::Warn).count();
@@ -27,21 +25,29 @@ pub fn html(
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
          <title>stagesim design review</title><style>{CSS}</style></head><body>\n\
          <h1>stagesim design review</h1>\n<p class=\"lead\">{} stages of {} mN / {} s / {} h \
-         thrusters on a {} kg spacecraft; mission: {}. <b>{} checks: {} FAIL, {} WARN.</b></p>\n",
-        scenario.stages.count,
-        sig(scenario.thruster.thrust_mn, 3),
-        sig(scenario.thruster.specific_impulse_s, 4),
-        sig(scenario.stages.lifetime_h, 4),
-        sig(scenario.spacecraft.initial_mass_kg, 3),
-        match scenario.mission.target {
-            crate::scenario::Target::Escape =>
-                format!("escape from r0 = {} km", sig(scenario.orbit.initial_radius_km, 6)),
-            crate::scenario::Target::DeltaV =>
-                format!("Delta-V {} m/s", sig(scenario.mission.delta_v_m_s, 5)),
+         thrusters on a {} kg spacecraft; mission: {}. <b>{} checks: {} FAIL, {} WARN.</b>{}</p>\n",
+        d.stack.count,
+        sig(d.propulsion.full_thrust_n * 1e3, 3),
+        sig(d.propulsion.specific_impulse_s, 4),
+        sig(d.stack.lifetime_s / 3600.0, 4),
+        sig(d.spacecraft.initial_mass_kg, 3),
+        match d.mission.target {
+            Target::Escape => format!(
+                "escape from r0 = {} km ({} m/s)",
+                sig(d.orbit.initial_radius_m / 1e3, 6),
+                sig(d.mission.delta_v_target_m_s, 5)
+            ),
+            Target::DeltaV => format!("Delta-V {} m/s", sig(d.mission.delta_v_target_m_s, 5)),
         },
         checks.len(),
         fails,
-        warns
+        warns,
+        if review.options.quick {
+            " <span class=\"warn\">Quick run: small Monte Carlo sizes; statistical checks say \
+             whether their sample resolves the limit.</span>"
+        } else {
+            ""
+        }
     );
 
     h.push_str("<h2 id=\"checks\">Design checks</h2>\n<table class=\"checks\"><tr><th>verdict</th>\
@@ -51,10 +57,15 @@ pub fn html(
             h,
             "<tr><td class=\"{cls}\">{v}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
             esc(&c.name),
-            esc(&c.value),
-            esc(&c.limit),
-            esc(&c.source),
-            cls = c.verdict.text().to_lowercase(),
+            esc(&c.value_text),
+            esc(&c.limit_text),
+            esc(c.source),
+            cls = match c.verdict {
+                Verdict::Pass => "pass",
+                Verdict::Warn => "warn",
+                Verdict::Fail => "fail",
+                Verdict::NotApplicable => "na",
+            },
             v = c.verdict.text()
         );
     }
@@ -75,10 +86,11 @@ pub fn html(
         "<h2 id=\"scenario\">Scenario and reproduction</h2>\n<p>stagesim {} · seed {seed} · \
          run time {:.1} s · every number of this page and more is in <a href=\"report.json\">\
          report.json</a>; the scenario below is saved as <a href=\"scenario.toml\">scenario.toml</a>. \
-         Reproduce with <code>stagesim --scenario scenario.toml report --seed {seed} --out DIR</code>.\
+         Reproduce with <code>stagesim --scenario scenario.toml report --seed {seed}{} --out DIR</code>.\
          </p>\n<pre>{}</pre>\n</body></html>\n",
         env!("CARGO_PKG_VERSION"),
         runtime_s,
+        if review.options.quick { " --quick" } else { "" },
         esc(scenario_text)
     );
     h
@@ -165,7 +177,7 @@ const CSS: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;
 h1{margin-bottom:.2em}h2{border-bottom:1px solid #ccc;margin-top:2em}.lead{font-size:1.1em}\
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ddd;padding:3px 8px;text-align:left;vertical-align:top}\
 th{background:#f3f3f3}.pass{background:#d9f2d9;font-weight:bold}.warn{background:#fff2c2;font-weight:bold}\
-.fail{background:#f8d0d0;font-weight:bold}.src,.cmd{color:#555}.nums td:first-child{font-family:monospace}\
+.fail{background:#f8d0d0;font-weight:bold}.na{background:#eee;font-weight:bold}.src,.cmd{color:#555}.nums td:first-child{font-family:monospace}\
 .figs{display:flex;flex-wrap:wrap;gap:10px}figure{margin:0;width:520px}figure img{width:100%;border:1px solid #ddd}\
 figcaption{font-size:.8em;color:#666}pre{background:#f7f7f7;padding:1em;overflow:auto;font-size:.85em}\
 nav{margin:1em 0;line-height:1.8}code{background:#f3f3f3;padding:0 3px}";

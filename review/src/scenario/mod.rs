@@ -1,20 +1,28 @@
 //! The TOML scenario: one staged-propulsion design, in the units an engineer writes down.
 //!
-//! Keys carry their unit (`lifetime_h`, `thrust_mn`); the accessor methods return SI values, which is
-//! all the library crates ever see. Parsing rejects unknown keys and wrong types (serde's
-//! `deny_unknown_fields`); [`Scenario::validate`] then checks physical sense and names the key, the
-//! value and the accepted range for every problem found. The embedded default is
-//! `scenarios/3u-minimum.toml` (paper Table 1 baseline, DESIGN.md), shipped as text so that
-//! `stagesim scenario --print-default` prints it with its comments.
+//! Keys carry their unit (`lifetime_h`, `thrust_mn`); [`crate::design::Design::resolve`] turns a
+//! scenario into SI values once, and that resolved design is all the analyses ever see.
+//!
+//! A scenario file may give only what differs from the embedded default
+//! ([`DEFAULT_TOML`], `scenarios/3u-minimum.toml`: paper Table 1 baseline): its tables are laid
+//! over the default's key by key ([`overlay`]). Unknown keys are errors, with a hint when the key
+//! looks like a known one in another unit (`thrust_n` -> `thrust_mn`, mN); `--set section.key=value`
+//! overrides ([`Override`]) go through the same checks. Parsing rejects wrong types (serde);
+//! [`Scenario::problems`] then checks physical sense and names the key, the value and the accepted
+//! range of every problem found, all in one run.
+
+mod keys;
+mod sized;
+
+pub use keys::{Override, overlay};
+pub use sized::OrAuto;
 
 use serde::{Deserialize, Serialize};
+use serde_with::{As, DisplayFromStr};
 use std::fmt;
 
-/// Standard gravity used to turn specific impulse into exhaust velocity, m/s^2.
-pub const G0: f64 = 9.80665;
-
-/// The default scenario's commented TOML text.
-pub const DEFAULT_TOML: &str = include_str!("../../scenarios/3u-minimum.toml");
+/// The default scenario's commented TOML text (paper Table 1 baseline on a 3U CubeSat).
+pub const DEFAULT_TOML: &str = include_str!("../../../scenarios/3u-minimum.toml");
 
 /// A complete scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -54,8 +62,9 @@ pub struct Spacecraft {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Stages {
-    /// Number of stages.
-    pub count: u32,
+    /// Number of stages, or `"auto"`: the fewest whose exact Delta-V reaches the mission target
+    /// (rocket equation per stage, [`staging::exact::stages_required`]).
+    pub count: OrAuto<u32>,
     /// Dry mass of one stage, kg.
     pub dry_mass_kg: f64,
     /// Propellant of one stage, kg; `None` means F L / c (one lifetime's worth).
@@ -67,8 +76,9 @@ pub struct Stages {
     pub lifetime_sigma_h: f64,
     /// Side of the square stage footprint, mm.
     pub base_side_mm: f64,
-    /// Height of one stage, mm.
-    pub height_mm: f64,
+    /// Height of one stage, mm, or `"auto"`: thesis eq 3.41 from the iEPS component heights and
+    /// the stage's fuel.
+    pub height_mm: OrAuto<f64>,
 }
 
 /// The thrusters of the active stage.
@@ -123,16 +133,18 @@ pub struct Staging {
     pub charge_power_w: f64,
     /// Lead and contact resistance in series with the wires, Ohm.
     pub harness_resistance_ohm: f64,
-    /// Fuse-wire material.
-    pub wire_material: WireMaterial,
+    /// Fuse-wire material, by its thermal-fuse name (`ss304`, `nichrome`, ...).
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub wire_material: thermal_fuse::Material,
     /// Wire diameter, mm.
     pub wire_diameter_mm: f64,
     /// Free wire length between the terminals, mm.
     pub wire_length_mm: f64,
     /// Fuse-wire mechanisms per stage interface.
     pub mechanisms_per_stage: u32,
-    /// How one stage's wires are connected to the capacitor.
-    pub wire_topology: Topology,
+    /// How one stage's wires are connected to the capacitor (`parallel`, `series`).
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub wire_topology: thermal_fuse::Topology,
 }
 
 /// Staging policy (DESIGN.md, `staging::model`).
@@ -147,68 +159,6 @@ pub enum Policy {
     HoldAndEject,
     /// Optimal stage firing times, first stage shortened (thesis 3.77-3.89).
     BackloadedOptimum,
-}
-
-/// Fuse-wire materials known to the thermal-fuse crate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum WireMaterial {
-    /// Stainless steel 304 (the thesis' choice).
-    Ss304,
-    /// Stainless steel 316.
-    Ss316,
-    /// Nichrome 80/20.
-    Nichrome,
-    /// Pure tin.
-    Tin,
-    /// Beryllium copper C17200.
-    Becu,
-    /// Aluminium 6061-T6.
-    Al6061,
-    /// Aluminium 7075-T6.
-    Al7075,
-    /// Copper.
-    Copper,
-    /// Titanium Ti-6Al-4V.
-    Ti64,
-}
-
-impl WireMaterial {
-    /// The thermal-fuse material behind this scenario name.
-    pub fn material(self) -> thermal_fuse::Material {
-        use thermal_fuse::Material as M;
-        match self {
-            Self::Ss304 => M::Ss304,
-            Self::Ss316 => M::Ss316,
-            Self::Nichrome => M::Nichrome8020,
-            Self::Tin => M::PureTin,
-            Self::Becu => M::BeCuC17200,
-            Self::Al6061 => M::Al6061T6,
-            Self::Al7075 => M::Al7075T6,
-            Self::Copper => M::Copper,
-            Self::Ti64 => M::Ti6Al4V,
-        }
-    }
-}
-
-/// Electrical arrangement of one stage's wires.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Topology {
-    /// All wires across the capacitor side by side.
-    Parallel,
-    /// All wires in one loop.
-    Series,
-}
-
-impl Topology {
-    /// The thermal-fuse topology behind this scenario name.
-    pub fn topology(self) -> thermal_fuse::Topology {
-        match self {
-            Self::Parallel => thermal_fuse::Topology::Parallel,
-            Self::Series => thermal_fuse::Topology::Series,
-        }
-    }
 }
 
 /// Ejection springs between adjacent stages.
@@ -321,55 +271,38 @@ impl std::error::Error for ScenarioError {}
 impl Scenario {
     /// The embedded default scenario (paper Table 1 baseline).
     pub fn default_scenario() -> Self {
-        Self::from_toml(DEFAULT_TOML).expect("the embedded default scenario is valid (tested)")
+        Self::parse(DEFAULT_TOML, &[]).expect("the embedded default scenario is valid (tested)")
     }
 
-    /// Parses and validates a scenario.
+    /// Parses and validates a scenario text laid over the embedded default (a file may give only
+    /// what differs from it).
     pub fn from_toml(text: &str) -> Result<Self, ScenarioError> {
-        let scenario: Scenario =
+        Self::parse(text, &[])
+    }
+
+    /// Parses `text` (partial: laid over the default), applies the `overrides` in order, and
+    /// validates. Every unknown key and every out-of-range value is reported in one error.
+    pub fn parse(text: &str, overrides: &[Override]) -> Result<Self, ScenarioError> {
+        let mut user: toml::Table =
             toml::from_str(text).map_err(|e| ScenarioError::Parse(e.to_string()))?;
+        for o in overrides {
+            o.apply(&mut user);
+        }
+        let merged = overlay(user)?;
+        let scenario =
+            Scenario::deserialize(merged).map_err(|e| ScenarioError::Parse(e.to_string()))?;
         let problems = scenario.problems();
         if problems.is_empty() { Ok(scenario) } else { Err(ScenarioError::Invalid(problems)) }
     }
 
-    /// Exhaust velocity c = Isp g0, m/s.
-    pub fn exhaust_velocity_m_s(&self) -> f64 {
-        self.thruster.specific_impulse_s * G0
+    /// The scenario as TOML text (every key, no comments): what a report stores beside itself.
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).unwrap_or_else(|e| format!("# not representable as TOML: {e}\n"))
     }
 
-    /// Thrust at full throttle, N.
-    pub fn thrust_n(&self) -> f64 {
-        self.thruster.thrust_mn * 1e-3
-    }
-
-    /// Mean stage lifetime, s.
-    pub fn lifetime_s(&self) -> f64 {
-        self.stages.lifetime_h * 3600.0
-    }
-
-    /// Lifetime standard deviation, s.
-    pub fn lifetime_sigma_s(&self) -> f64 {
-        self.stages.lifetime_sigma_h * 3600.0
-    }
-
-    /// Propellant per stage, kg: as given, or F L / c (paper section II).
-    pub fn fuel_mass_kg(&self) -> f64 {
-        self.stages
-            .fuel_mass_kg
-            .unwrap_or_else(|| self.thrust_n() * self.lifetime_s() / self.exhaust_velocity_m_s())
-    }
-
-    /// Wet mass of the whole stack, kg.
-    pub fn stack_mass_kg(&self) -> f64 {
-        f64::from(self.stages.count) * (self.stages.dry_mass_kg + self.fuel_mass_kg())
-    }
-
-    /// Initial orbit radius, m.
-    pub fn initial_radius_m(&self) -> f64 {
-        self.orbit.initial_radius_km * 1e3
-    }
-
-    /// Every physical-sense problem, each naming key, value and accepted range.
+    /// Every problem of a single field, each naming key, value and accepted range. Problems that
+    /// need several fields together (the stack must fit the spacecraft) belong to the resolution,
+    /// [`crate::design::Design::resolve`].
     pub fn problems(&self) -> Vec<Problem> {
         let mut p = Checks::default();
         let sc = &self.spacecraft;
@@ -377,7 +310,9 @@ impl Scenario {
         p.positive("spacecraft.volume_u", sc.volume_u, "U");
 
         let st = &self.stages;
-        p.int_range("stages.count", st.count, 1, 100);
+        if let OrAuto::Value(n) = st.count {
+            p.int_range("stages.count", n, 1, MAX_STAGES);
+        }
         p.positive("stages.dry_mass_kg", st.dry_mass_kg, "kg");
         if let Some(fuel) = st.fuel_mass_kg {
             p.non_negative("stages.fuel_mass_kg", fuel, "kg");
@@ -385,13 +320,15 @@ impl Scenario {
         p.positive("stages.lifetime_h", st.lifetime_h, "h");
         p.non_negative("stages.lifetime_sigma_h", st.lifetime_sigma_h, "h");
         p.positive("stages.base_side_mm", st.base_side_mm, "mm");
-        p.positive("stages.height_mm", st.height_mm, "mm");
+        if let OrAuto::Value(h) = st.height_mm {
+            p.positive("stages.height_mm", h, "mm");
+        }
 
         let th = &self.thruster;
         p.positive("thruster.thrust_mn", th.thrust_mn, "mN");
         p.positive("thruster.specific_impulse_s", th.specific_impulse_s, "s");
         p.fraction("thruster.duty_cycle", th.duty_cycle, false);
-        p.fraction("thruster.throttle", th.throttle, true);
+        p.fraction("thruster.throttle", th.throttle, false);
 
         let mi = &self.mission;
         if mi.target == Target::DeltaV {
@@ -440,34 +377,24 @@ impl Scenario {
         );
         p.non_negative("requirements.min_clearance_mm", rq.min_clearance_mm, "mm");
         p.fraction("requirements.success_probability", rq.success_probability, false);
-
-        // Cross-field sense: the stack must fit in the spacecraft it is part of.
-        let stack = self.stack_mass_kg();
-        if p.list.is_empty() && stack >= sc.initial_mass_kg {
-            p.push(
-                "spacecraft.initial_mass_kg",
-                sc.initial_mass_kg,
-                format!(
-                    "must exceed the wet stack mass {stack:.4} kg ({} stages x ({} kg dry + {:.4} kg \
-                     fuel)); lower stages.count or the stage mass",
-                    st.count,
-                    st.dry_mass_kg,
-                    self.fuel_mass_kg()
-                ),
-            );
-        }
         p.list
     }
 }
 
+/// Most stages a scenario may ask for (the time-domain model accepts more; the review's
+/// per-stage analyses are sized for stacks a CubeSat can carry).
+pub const MAX_STAGES: u32 = 100;
+
 /// Accumulates problems; every check states the accepted range in words.
 #[derive(Default)]
-struct Checks {
-    list: Vec<Problem>,
+pub(crate) struct Checks {
+    /// The problems found so far.
+    pub(crate) list: Vec<Problem>,
 }
 
 impl Checks {
-    fn push(&mut self, key: &str, value: impl fmt::Display, accepted: String) {
+    /// Records one problem.
+    pub(crate) fn push(&mut self, key: &str, value: impl fmt::Display, accepted: String) {
         self.list.push(Problem { key: key.into(), value: value.to_string(), accepted });
     }
 

@@ -1,0 +1,179 @@
+//! A stage lost thrust: eject it now or hold it for `t_n^+` (paper section V.A, eqs 17-22,
+//! thesis eqs 3.63-3.69), with a Monte Carlo of both choices (paper Fig 9). The hold the Monte
+//! Carlo flies is the one the policy can deliver: eq 22's `t_n^+`, cut to the stage's remaining
+//! life and the longest hold allowed, never negative. Times are on the mission clock, as in
+//! [`Design::stage_stack`] (with a duty cycle d < 1 a stage lives L / d).
+
+use crate::design::Design;
+use crate::error::DesignError;
+use serde::Serialize;
+use staging::analytic::{self, Degradation, HoldDecision, MassAverage, StageStack};
+use staging::exact::FuelModel;
+use staging::montecarlo::{self, HoldComparison, MonteCarloConfig, Progress};
+
+/// The degradation and how to judge it.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct DegradeOptions {
+    /// The degraded stage, 1-based.
+    pub stage: u32,
+    /// Operating time at nominal thrust before the drop, `t_n^-`, s.
+    pub time_before_drop_s: f64,
+    /// Thrust after the drop as a fraction of nominal, `zeta`.
+    pub thrust_factor: f64,
+    /// Firing times of the stages before, s (`None`: each its mean lifetime).
+    pub previous_firing_times_s: Option<Vec<f64>>,
+    /// Longest hold allowed, s (`None`: the stage's remaining mean life).
+    pub max_hold_s: Option<f64>,
+    /// Mass average of the remaining stages in eq 19.
+    pub mass_average: MassAverage,
+    /// Fuel model of the Monte Carlo.
+    pub fuel_model: FuelModel,
+    /// Monte Carlo samples per choice, seed, bins.
+    pub monte_carlo: MonteCarloConfig,
+}
+
+impl DegradeOptions {
+    /// The paper's Fig 9 case on stage 1: 75 % thrust after 100 h, thesis eq 3.66's mass average
+    /// (reproduces the published 342 h), no fuel depletion in the Monte Carlo.
+    pub fn paper_fig9(samples: u64, seed: u64) -> Self {
+        Self {
+            stage: 1,
+            time_before_drop_s: 100.0 * 3600.0,
+            thrust_factor: 0.75,
+            previous_firing_times_s: None,
+            max_hold_s: None,
+            mass_average: MassAverage::NoFuel,
+            fuel_model: FuelModel::Neglected,
+            monte_carlo: MonteCarloConfig { samples, seed, bins: 200, range: None },
+        }
+    }
+}
+
+/// The decision and its Monte Carlo check.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Degrade {
+    /// The options.
+    pub options: DegradeOptions,
+    /// The stack judged (the design's, on the mission clock).
+    pub stack: StageStack,
+    /// The degradation as the closed forms take it.
+    pub degradation: Degradation,
+    /// Mission Delta-V, m/s.
+    pub delta_v_target_m_s: f64,
+    /// Sigmas covered (the design's `success_sigmas`).
+    pub sigmas: f64,
+    /// `Phi(sigmas)`.
+    pub success_level: f64,
+    /// Longest hold the stage can fly: min(max hold, remaining mean life), s.
+    pub max_hold_s: f64,
+    /// Paper eqs 17-22.
+    pub decision: HoldDecision,
+    /// The hold the policy delivers and the Monte Carlo flies, s.
+    pub hold_flown_s: f64,
+    /// Whether eq 22's hold had to be cut to `max_hold_s`.
+    pub hold_limited: bool,
+    /// Probability that the stage lasts the hold it is asked to fly, `P(L >= t_n^- + hold)`
+    /// (thesis 3.2.6), with the normal lifetime model.
+    pub probability_stage_lasts_hold: f64,
+    /// Monte Carlo of both choices (common random numbers).
+    pub monte_carlo: HoldComparison,
+}
+
+/// Runs the decision and its Monte Carlo.
+///
+/// # Errors
+/// [`DesignError::Option`] for a stage outside the stack, a drop after the stage's mean life,
+/// a thrust factor outside (0, 1] or a wrong count of previous firing times.
+pub fn degrade(
+    d: &Design,
+    o: &DegradeOptions,
+    progress: Option<Progress<'_>>,
+) -> Result<Degrade, DesignError> {
+    let stack = d.stage_stack();
+    let bad = |name, value: String, accepted: String| DesignError::Option { name, value, accepted };
+    if o.stage == 0 || o.stage > stack.stages {
+        return Err(bad("degraded stage", o.stage.to_string(), format!("1..={}", stack.stages)));
+    }
+    if o.stage == stack.stages {
+        return Err(bad(
+            "degraded stage",
+            o.stage.to_string(),
+            format!(
+                "a stage before the last ({}): with no stage after it there is nothing to decide \
+                 (paper eq 19 needs the remaining stages)",
+                stack.stages
+            ),
+        ));
+    }
+    let before = o.time_before_drop_s;
+    if !(before.is_finite() && before >= 0.0 && before < stack.lifetime) {
+        return Err(bad(
+            "time before the drop (h)",
+            format!("{}", o.time_before_drop_s / 3600.0),
+            format!("from 0 to below the stage's mean lifetime {} h", stack.lifetime / 3600.0),
+        ));
+    }
+    if !(o.thrust_factor.is_finite() && o.thrust_factor > 0.0 && o.thrust_factor <= 1.0) {
+        return Err(bad("thrust factor", o.thrust_factor.to_string(), "0 < zeta <= 1".into()));
+    }
+    let previous = match &o.previous_firing_times_s {
+        None => vec![stack.lifetime; (o.stage - 1) as usize],
+        Some(p) if p.len() == (o.stage - 1) as usize => p.clone(),
+        Some(p) => {
+            return Err(bad(
+                "previous firing times",
+                format!("{} values", p.len()),
+                format!("one per stage before stage {} ({})", o.stage, o.stage - 1),
+            ));
+        }
+    };
+    let degradation = Degradation {
+        stage: o.stage,
+        previous_firing_times: previous,
+        time_before_drop: before,
+        thrust_factor: o.thrust_factor,
+    };
+    let sigmas = d.mission.success_sigmas;
+    let remaining = stack.lifetime - before;
+    let max_hold = match o.max_hold_s {
+        Some(h) if !(h.is_finite() && h >= 0.0) => {
+            return Err(bad("longest hold (h)", (h / 3600.0).to_string(), ">= 0".into()));
+        }
+        Some(h) => h.min(remaining),
+        None => remaining,
+    };
+    let target = d.mission.delta_v_target_m_s;
+    let decision =
+        analytic::hold_and_eject(&stack, &degradation, target, sigmas, max_hold, o.mass_average)?;
+    let hold = decision.hold_time.clamp(0.0, max_hold);
+    let monte_carlo = montecarlo::hold_and_eject_comparison(
+        &stack,
+        &degradation,
+        hold,
+        o.fuel_model,
+        target,
+        &o.monte_carlo,
+        progress,
+    )?;
+    let z = if stack.lifetime_sigma > 0.0 {
+        (before + hold - stack.lifetime) / stack.lifetime_sigma
+    } else if before + hold <= stack.lifetime {
+        f64::NEG_INFINITY
+    } else {
+        f64::INFINITY
+    };
+    Ok(Degrade {
+        options: o.clone(),
+        stack,
+        degradation,
+        delta_v_target_m_s: target,
+        sigmas,
+        success_level: analytic::normal_cdf(sigmas),
+        max_hold_s: max_hold,
+        hold_limited: decision.hold_time > max_hold,
+        hold_flown_s: hold,
+        probability_stage_lasts_hold: 1.0 - analytic::normal_cdf(z),
+        decision,
+        monte_carlo,
+    })
+}

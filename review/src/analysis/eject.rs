@@ -1,0 +1,187 @@
+//! Spring ejection of a stage (thesis ch. 2 staging mechanism) in MuJoCo, each wire released at
+//! its own time, cross-checked by rapier3d-f64 on the same design: separation velocity, tip-off,
+//! clearance (parry3d and MuJoCo), re-contact, routing-switch closing, energy and momentum books.
+//! The release times come from the thermal-fuse transient of the design's release circuit (the
+//! same circuit as `fuse` and the FMU's `staging.fuseTime`) unless given.
+
+use crate::design::Design;
+use crate::error::DesignError;
+use mechanism::mjcf::EJECTION_TIMESTEP_S;
+use mechanism::rapier::{self, CrossCheck, RapierEjection, RapierResult, RapierSolver};
+use mechanism::{EjectionModel, EjectionResult, EjectionSettings};
+use serde::Serialize;
+use thermal_fuse::{FuseStatus, SolverOptions, Topology};
+
+/// Where the wires' release times come from.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReleaseTimes {
+    /// Release time of each wire, s (`wire_k_a`, `wire_k_b`, ...).
+    pub times_s: Vec<f64>,
+    /// `given` or the thermal-fuse transient.
+    pub source: &'static str,
+}
+
+/// Each wire's release time from the design's release circuit.
+///
+/// # Errors
+/// [`DesignError::Invalid`] (`staging.wire_topology` or the circuit) when not every wire of the
+/// stage releases: a stage that is not released cannot be ejected.
+pub fn release_times(d: &Design) -> Result<ReleaseTimes, DesignError> {
+    let circuit = d.fuse_design();
+    let wires = circuit.wires.len();
+    if circuit.topology == Topology::Series && wires > 1 {
+        return Err(DesignError::Invalid(vec![crate::scenario::Problem {
+            key: "staging.wire_topology".into(),
+            value: "\"series\"".into(),
+            accepted: format!(
+                "\"parallel\" for {wires} wires: in series the first wire to melt opens the \
+                 circuit and the others never melt, so the stage is never released"
+            ),
+        }]));
+    }
+    let out = thermal_fuse::release(&circuit, &SolverOptions::default())?;
+    let t: Vec<f64> = out.wires.iter().filter_map(|w| w.release_time_s).collect();
+    if out.status != FuseStatus::AllReleased || t.len() != wires {
+        return Err(DesignError::Invalid(vec![crate::scenario::Problem {
+            key: "staging".into(),
+            value: format!("{} of {wires} wires melt", t.len()),
+            accepted: format!(
+                "every wire must melt within the fuse time limit to release the stage (peak \
+                 temperature {:.0} K); a larger capacitor, a lower ESR or a thinner wire",
+                out.peak_temperature_k()
+            ),
+        }]));
+    }
+    Ok(ReleaseTimes {
+        times_s: t,
+        source: "thermal-fuse transient of the design's release circuit",
+    })
+}
+
+/// What to eject and how.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EjectOptions {
+    /// Stages to eject, 1 = outermost (each from the stack that remains).
+    pub stages: Vec<usize>,
+    /// Release time of each wire, s (`None`: from the fuse transient).
+    pub release_times_s: Option<Vec<f64>>,
+    /// Extra delay of wire b, s (a skewed release).
+    pub skew_s: f64,
+    /// Simulated span, s.
+    pub duration_s: f64,
+    /// Timestep, s.
+    pub timestep_s: f64,
+    /// Stage CG offset along x, m.
+    pub cg_offset_x_m: f64,
+    /// Run the rapier3d cross-check.
+    pub cross_check: bool,
+}
+
+impl Default for EjectOptions {
+    fn default() -> Self {
+        Self {
+            stages: vec![1],
+            release_times_s: None,
+            skew_s: 0.0,
+            duration_s: 4.0,
+            timestep_s: EJECTION_TIMESTEP_S,
+            cg_offset_x_m: 0.0,
+            cross_check: true,
+        }
+    }
+}
+
+/// The MuJoCo-rapier comparison of one ejection.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Crossed {
+    /// The rapier run.
+    pub rapier: RapierResult,
+    /// Both side by side (`[MuJoCo, rapier]`) with relative differences.
+    pub comparison: CrossCheck,
+    /// Separation velocities agree within [`rapier::SEPARATION_TOLERANCE_REL`].
+    pub separation_agrees: bool,
+    /// Tip-off rates agree within [`rapier::TIP_OFF_TOLERANCE_REL`] (or the absolute floor).
+    pub tip_off_agrees: bool,
+}
+
+/// One ejection.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Ejection {
+    /// The stage ejected.
+    pub stage: usize,
+    /// The MuJoCo run.
+    pub result: EjectionResult,
+    /// The rapier cross-check, if run.
+    pub cross_check: Option<Crossed>,
+}
+
+/// The ejection analysis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Eject {
+    /// The options.
+    pub options: EjectOptions,
+    /// The wires' release times used (skew applied).
+    pub release: ReleaseTimes,
+    /// Every ejection, in order.
+    pub ejections: Vec<Ejection>,
+    /// The assumptions behind the numbers.
+    pub assumptions: &'static str,
+}
+
+const ASSUMPTIONS: &str = "stages and bus as rigid boxes (wet stage mass, bus = the rest); wires as welds released at their times; compression-only springs (scenario [springs]: documented defaults, not from the sources); no gravity; MuJoCo timestep as given, rapier 1 substep, 8 PGS iterations";
+
+/// Runs the ejection analysis.
+///
+/// # Errors
+/// When the stack does not fit its envelope, a stage number is out of range, the circuit does
+/// not release the stage, or MuJoCo/rapier reject the model.
+pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
+    let mut design = d.stack_design()?;
+    let wires = design.interface.wire_positions_m.len();
+    let mut release = match &o.release_times_s {
+        Some(t) if t.len() == wires => ReleaseTimes { times_s: t.clone(), source: "given" },
+        Some(t) => {
+            return Err(DesignError::Option {
+                name: "release times",
+                value: format!("{} values", t.len()),
+                accepted: format!("one per wire of the interface ({wires})"),
+            });
+        }
+        None => release_times(d)?,
+    };
+    if wires > 1 {
+        release.times_s[1] += o.skew_s;
+    }
+    let mut ejections = Vec::new();
+    for &k in &o.stages {
+        if k == 0 || k > design.stage_count() {
+            return Err(DesignError::Option {
+                name: "stage",
+                value: k.to_string(),
+                accepted: format!("1..={}", design.stage_count()),
+            });
+        }
+        design.stages[k - 1].cg_offset_m[0] = o.cg_offset_x_m;
+        let settings = EjectionSettings {
+            release_times_s: release.times_s.clone(),
+            duration_s: o.duration_s,
+            sample_every: 20,
+        };
+        let result = EjectionModel::from_design(&design, k, o.timestep_s)?.run(&settings)?;
+        let cross_check = if o.cross_check {
+            let ra = RapierEjection::new(&design, k, o.timestep_s, RapierSolver::default())?
+                .run(&settings)?;
+            let c = rapier::compare(&result, &ra);
+            Some(Crossed {
+                separation_agrees: c.separation_agrees(),
+                tip_off_agrees: c.tip_off_agrees(),
+                rapier: ra,
+                comparison: c,
+            })
+        } else {
+            None
+        };
+        ejections.push(Ejection { stage: k, result, cross_check });
+    }
+    Ok(Eject { options: o.clone(), release, ejections, assumptions: ASSUMPTIONS })
+}

@@ -1,0 +1,195 @@
+//! The low-thrust escape spiral from the design's circular orbit (thesis section 3.1, paper
+//! section VI), unstaged and with the design's stack, against the closed forms of paper eqs
+//! 25-29; the analytical reference and its thrust reduction factor C (thesis A.12-A.15,
+//! 4.46-4.51). Thrust is the design's average thrust, a stage lives `L / d` (one thrust rule).
+
+use crate::design::Design;
+use crate::error::DesignError;
+use serde::Serialize;
+use staging::analytic::escape::{escape_delta_v, escape_firing_time_ratio, escape_time};
+use staging::trajectory::PointingLaw;
+use staging::trajectory::escape::{
+    EscapeProblem, EscapeResult, PropulsionModel, Staging, propagate_escape,
+};
+use staging::trajectory::integrator::Tolerances;
+use staging::trajectory::reference::{
+    ReductionMassFlow, ReductionProblem, ReductionStaging, ReferenceTrajectory, ThrustReduction,
+};
+
+/// Longest escape the propagation tries, s (30 years): a bounded run.
+pub const MAX_ESCAPE_TIME_S: f64 = 30.0 * 365.25 * 86_400.0;
+
+/// How to fly.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EscapeOptions {
+    /// Pointing law (`None`: the design's).
+    pub law: Option<PointingLaw>,
+    /// Constant propulsive acceleration `F / m0` without mass loss (paper Table 2's model).
+    pub constant_acceleration: bool,
+    /// Also fly the design's stack, stage by stage.
+    pub staged: bool,
+    /// Integrator tolerance, relative and absolute on the SI state.
+    pub rtol: f64,
+}
+
+impl Default for EscapeOptions {
+    fn default() -> Self {
+        Self { law: None, constant_acceleration: false, staged: true, rtol: 1e-10 }
+    }
+}
+
+/// One propagated spiral.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spiral {
+    /// Whether specific energy reached zero before the stack (or the time limit) ran out.
+    pub escaped: bool,
+    /// Escape time, s: only when it escaped.
+    pub escape_time_s: Option<f64>,
+    /// The propagation as it ended (at escape, or where it stopped).
+    pub run: EscapeResult,
+}
+
+impl Spiral {
+    fn of(run: EscapeResult) -> Self {
+        Spiral { escaped: run.escaped, escape_time_s: run.escaped.then_some(run.time), run }
+    }
+}
+
+/// Reference escape times from the analytical reference (thesis eq 4.47).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Reference {
+    /// Escape time of the reference at C = 1, s.
+    pub escape_time_c1_s: f64,
+    /// C for the unstaged spacecraft, physical mass flow `|F| / c`.
+    pub thrust_reduction_physical: Option<ThrustReduction>,
+    /// C for the unstaged spacecraft, eq 4.48 as printed, `(F_r + F_theta) / c`.
+    pub thrust_reduction_printed_eq_4_48: Option<ThrustReduction>,
+    /// C for the design's fuel-limited stages, physical mass flow.
+    pub thrust_reduction_staged_physical: Option<ThrustReduction>,
+}
+
+/// The escape analysis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Escape {
+    /// The options it ran with.
+    pub options: EscapeOptions,
+    /// The pointing law flown.
+    pub law: PointingLaw,
+    /// Average thrust flown, N.
+    pub thrust_n: f64,
+    /// `gamma = a_p / g(r0)` (paper eq 23).
+    pub gamma: f64,
+    /// Paper eq 25 escape time with the law's converged S, s.
+    pub eq25_escape_time_s: Option<f64>,
+    /// Paper eq 26 escape Delta-V, m/s.
+    pub eq26_delta_v_m_s: Option<f64>,
+    /// Paper eq 29 firing-time ratio staged / unstaged.
+    pub eq29_firing_time_ratio: Option<f64>,
+    /// One tank of unlimited life.
+    pub unstaged: Spiral,
+    /// The design's stack (with `staged`).
+    pub staged: Option<Spiral>,
+    /// Propagated firing-time ratio staged / unstaged (both escaped).
+    pub firing_time_ratio_propagated: Option<f64>,
+    /// The analytical reference.
+    pub reference: Reference,
+}
+
+/// The escape problem of the design with `o` (shared by the analysis and the plots).
+pub fn problem(d: &Design, o: &EscapeOptions) -> Result<EscapeProblem, DesignError> {
+    let stack = d.stage_stack();
+    Ok(EscapeProblem {
+        mu: d.orbit.mu_m3_s2,
+        r0: d.orbit.initial_radius_m,
+        m0: d.spacecraft.initial_mass_kg,
+        thrust: stack.thrust,
+        exhaust_velocity: d.propulsion.exhaust_velocity_m_s,
+        pointing: o.law.unwrap_or_else(|| d.pointing_law()),
+        model: if o.constant_acceleration {
+            PropulsionModel::ConstantAcceleration
+        } else {
+            PropulsionModel::MassLoss
+        },
+        staging: None,
+        tolerances: Tolerances::new(o.rtol, o.rtol)?,
+        max_time: MAX_ESCAPE_TIME_S,
+    })
+}
+
+/// The design's stack as the trajectory module stages it.
+pub fn staging(d: &Design) -> Staging {
+    let s = d.stage_stack();
+    Staging {
+        stages: s.stages,
+        dry_mass: s.stage_dry_mass,
+        fuel_mass: s.fuel_per_stage,
+        lifetime: s.lifetime,
+    }
+}
+
+/// Runs the escape analysis.
+///
+/// # Errors
+/// When the propagation or a closed form rejects the design or the tolerance.
+pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
+    let problem = problem(d, o)?;
+    let staging = staging(d);
+    let unstaged = propagate_escape(&problem)?;
+    let staged = if o.staged {
+        Some(propagate_escape(&EscapeProblem { staging: Some(staging), ..problem })?)
+    } else {
+        None
+    };
+    let a_p = problem.initial_acceleration();
+    let s = match problem.pointing {
+        PointingLaw::Angular => staging::analytic::Pointing::Angular,
+        PointingLaw::Velocity => staging::analytic::Pointing::Velocity,
+    }
+    .scale_factor();
+    let reference = ReferenceTrajectory::new(problem.mu, problem.r0, a_p)?;
+    let reduction = |flow, staged: bool| {
+        ReductionProblem {
+            mu: problem.mu,
+            r0: problem.r0,
+            m0: problem.m0,
+            thrust: problem.thrust,
+            exhaust_velocity: problem.exhaust_velocity,
+            mass_flow: flow,
+            staging: staged.then_some(ReductionStaging {
+                stages: staging.stages,
+                dry_mass: staging.dry_mass,
+                fuel_mass: staging.fuel_mass,
+            }),
+        }
+        .solve()
+        .ok()
+    };
+    let ratio = match &staged {
+        Some(st) if st.escaped && unstaged.escaped => Some(st.firing_time / unstaged.firing_time),
+        _ => None,
+    };
+    Ok(Escape {
+        options: *o,
+        law: problem.pointing,
+        thrust_n: problem.thrust,
+        gamma: problem.gamma(),
+        eq25_escape_time_s: escape_time(problem.mu, problem.r0, a_p, s).ok(),
+        eq26_delta_v_m_s: escape_delta_v(problem.mu, problem.r0, a_p, s).ok(),
+        eq29_firing_time_ratio: escape_firing_time_ratio(
+            &d.stage_stack(),
+            problem.mu,
+            problem.r0,
+            s,
+        )
+        .ok(),
+        unstaged: Spiral::of(unstaged),
+        staged: staged.map(Spiral::of),
+        firing_time_ratio_propagated: ratio,
+        reference: Reference {
+            escape_time_c1_s: reference.escape_time(),
+            thrust_reduction_physical: reduction(ReductionMassFlow::Magnitude, false),
+            thrust_reduction_printed_eq_4_48: reduction(ReductionMassFlow::PrintedSum, false),
+            thrust_reduction_staged_physical: reduction(ReductionMassFlow::Magnitude, true),
+        },
+    })
+}

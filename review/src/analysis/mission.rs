@@ -1,0 +1,296 @@
+//! Mission analysis of the design's own stack: what the scenario's stages deliver against the
+//! mission target, and beside it what the target needs (paper eqs 6-11, 14-16; thesis eqs
+//! 3.36, 3.39-3.47, 3.77-3.89; margins tables 5 and 11).
+
+use super::success::{self, Success};
+use crate::design::{Design, Rule};
+use crate::error::DesignError;
+use serde::Serialize;
+use staging::analytic::{self, MassAverage};
+use staging::exact::{self, FuelModel};
+use staging::margins::{self, Coverage, MarginPolicy, Outage};
+use staging::sizing::{self, StageHardware};
+use staging::timing::{self, TimingProblem};
+
+/// What the scenario's stack achieves.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Achieves {
+    /// Stages in the design.
+    pub stages: u32,
+    /// Exact Delta-V of the stack, each stage burning its loaded fuel to end of life or empty
+    /// tank (rocket equation per stage), m/s.
+    pub delta_v_capability_m_s: f64,
+    /// The same from paper eq 6 (fuel accounted), m/s.
+    pub delta_v_capability_eq6_m_s: f64,
+    /// Whether the exact capability reaches the mission Delta-V.
+    pub reaches_target: bool,
+    /// Firing time of all stages on the mission clock, `N L / d`, s.
+    pub firing_time_all_stages_s: f64,
+}
+
+/// What the mission target needs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Needs {
+    /// Paper eq 7 (fuel accounted), raw.
+    pub stages_eq7_raw: f64,
+    /// Paper eq 7 rounded up: the paper's design rule.
+    pub stages_eq7: u32,
+    /// Numerical count, exact rocket equation with the loaded fuel; `None` when unreachable.
+    pub stages_exact: Option<u32>,
+    /// Thesis eq 3.36 (fuel neglected), raw.
+    pub stages_no_fuel_eq3_36_raw: f64,
+    /// Thesis eq 3.36 rounded up.
+    pub stages_no_fuel_eq3_36: u32,
+}
+
+/// Mass and volume of the design's stack (thesis eqs 3.39-3.47) with its resolved stage height.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Sizing {
+    /// Stages sized (the design's).
+    pub stages: u32,
+    /// Fuel per stage, kg.
+    pub fuel_per_stage_kg: f64,
+    /// Wet mass of one stage, kg.
+    pub stage_wet_mass_kg: f64,
+    /// Stage height, m (the design's: given or thesis eq 3.41).
+    pub stage_height_m: f64,
+    /// Propulsion system mass `N m_wet + m_PPU`, kg (thesis eq 3.40).
+    pub system_mass_kg: f64,
+    /// Propulsion system height `N h_S + h_PPU`, m (thesis eq 3.46).
+    pub system_height_m: f64,
+    /// Propulsion system volume, m^3 (thesis eq 3.47).
+    pub system_volume_m3: f64,
+    /// Propulsion system volume, U.
+    pub system_volume_u: f64,
+    /// Spacecraft mass left for the payload, kg (negative: does not fit).
+    pub payload_mass_kg: f64,
+    /// Spacecraft volume left for the payload, U (negative: does not fit).
+    pub payload_volume_u: f64,
+    /// Whether payload mass and volume are both non-negative.
+    pub fits: bool,
+}
+
+/// Firing time to the mission Delta-V.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FiringTime {
+    /// Staged, `N_raw L` (paper eq 10), s.
+    pub staged_eq10_s: f64,
+    /// Staged, exact: stages fired in turn (rocket equation per stage, burned fuel) until the
+    /// target is reached, s; `None` when the design cannot reach it.
+    pub staged_exact_s: Option<f64>,
+    /// Firing time of each stage in that sequence, s.
+    pub stage_times_exact_s: Vec<f64>,
+    /// Un-staged, one tank of unlimited life (paper eq 9), s.
+    pub unstaged_eq9_s: f64,
+    /// Ratio staged / un-staged, paper eq 11.
+    pub tau_eq11: f64,
+    /// Ratio staged / un-staged, exact.
+    pub tau_exact: Option<f64>,
+}
+
+/// The backloaded stage-timing optimum (thesis 3.77-3.89, fuel neglected).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StageTiming {
+    /// Stages of the smallest feasible no-fuel stack.
+    pub stages: u32,
+    /// `lambda_N` (thesis eq 3.87).
+    pub lambda_n: f64,
+    /// Every stage to end of life, s.
+    pub standard_total_s: f64,
+    /// Optimal (backloaded), s.
+    pub optimal_total_s: f64,
+    /// Optimal firing time of each stage, s.
+    pub optimal_firing_times_s: Vec<f64>,
+    /// Upper bound of the saving `lambda_N L`, s.
+    pub max_saving_s: f64,
+    /// Saving available at this Delta-V, s.
+    pub available_saving_s: f64,
+}
+
+/// What the recommended margins cost (margins table 11 low end; table 5, 14 d outage, 85 %).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Margins {
+    /// Duty-cycle margin of table 11.
+    pub duty_cycle: f64,
+    /// EP power margin of table 11, held as thrust margin.
+    pub power_margin: f64,
+    /// Propellant reserve as a fraction of the fuel.
+    pub propellant_reserve_fraction: f64,
+    /// Table 5 (14 d, 85 %): power or duty-cycle margin.
+    pub missed_thrust_power_or_duty: f64,
+    /// Table 5: propellant margin.
+    pub missed_thrust_propellant: f64,
+    /// Table 5: flight-time margin.
+    pub missed_thrust_flight_time: f64,
+    /// Paper eq 7 raw without / with margins.
+    pub stages_raw: [f64; 2],
+    /// Stages to build without / with margins.
+    pub stages: [u32; 2],
+    /// Extra stages the margins cost.
+    pub extra_stages: i64,
+    /// Exact Delta-V of the nominal count without / with margins, m/s.
+    pub delta_v_capability_m_s: [f64; 2],
+    /// Fuel per stage without / with margins, kg.
+    pub fuel_per_stage_kg: [f64; 2],
+    /// Payload mass left without / with margins, kg.
+    pub payload_mass_kg: [f64; 2],
+    /// Payload volume left without / with margins, U.
+    pub payload_volume_u: [f64; 2],
+    /// Elapsed firing time without / with margins, s.
+    pub elapsed_time_s: [f64; 2],
+}
+
+/// The mission analysis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mission {
+    /// The mission Delta-V judged against, m/s.
+    pub delta_v_target_m_s: f64,
+    /// How it was decided (given, or paper eq 26 for escape).
+    pub delta_v_rule: Rule,
+    /// Average thrust the mission sees, `F throttle d`, N.
+    pub average_thrust_n: f64,
+    /// What the design's stack achieves.
+    pub achieves: Achieves,
+    /// What the target needs.
+    pub needs: Needs,
+    /// Mass and volume of the design's stack.
+    pub sizing: Sizing,
+    /// Firing time to the target.
+    pub firing_time: FiringTime,
+    /// Probability of reaching the target (the one definition, [`super::success`]).
+    pub success: Success,
+    /// Backloaded stage timing; `None` when no no-fuel stack reaches the target.
+    pub stage_timing: Option<StageTiming>,
+    /// Margins; `None` when the margined stack cannot reach the target.
+    pub margins: Option<Margins>,
+    /// The assumptions behind the numbers.
+    pub assumptions: Vec<&'static str>,
+}
+
+/// The assumptions every mission result states.
+const ASSUMPTIONS: [&str; 8] = [
+    "thrust: average thrust F x throttle x duty cycle; the lifetime counts operating hours, so a stage lasts L / d on the mission clock with the same impulse",
+    "capability: exact rocket equation per stage with each stage's loaded fuel, dry mass and unburnt fuel dropped",
+    "stages needed: paper eq 7 (fuel accounted) rounded up, and the numerical count; thesis eq 3.36 neglects fuel",
+    "sizing: thesis eqs 3.39-3.47, iEPS heights (board 1.6 mm, caps 2 x 2.5 mm, head 2.5 mm, 8 tanks x 9 cm^2, 1.5 g/cc, PPU 160 g / 3 cm), the design's stage height",
+    "escape Delta-V: paper eq 26 with the stack's initial acceleration F_avg / m0 and the pointing law's converged S (paper Table 2)",
+    "firing time: staged N_raw L (eq 10), un-staged eq 9, exact = rocket equation per stage fired in turn until the target",
+    "stage timing: fuel neglected (thesis eq 3.78), smallest feasible no-fuel stack",
+    "margins: table 11 low end (duty cycle 90 %, EP power 10 % as thrust margin, propellant 9.5 % carried and dropped unburnt); table 5 column 14 d / 85 %",
+];
+
+/// Runs the mission analysis of the design's stack.
+///
+/// # Errors
+/// When a closed form rejects the design (e.g. a stage count past what the spacecraft carries).
+pub fn mission(d: &Design) -> Result<Mission, DesignError> {
+    let stack = d.stage_stack();
+    let dv = d.mission.delta_v_target_m_s;
+    let cap = exact::delta_v(&stack, FuelModel::Loaded)?;
+    let cap_eq6 = analytic::delta_v_with_fuel(&stack)?;
+    let n_eq7 = analytic::stages_required_with_fuel(&stack, dv)?;
+    let n_nofuel = analytic::stages_required_no_fuel(&stack, dv)?;
+    let n_exact = exact::stages_required(&stack, dv, FuelModel::Loaded).ok();
+    let n_exact_nofuel = exact::stages_required(&stack, dv, FuelModel::Neglected).ok();
+
+    let hw = StageHardware::ieps();
+    let env = d.envelope();
+    let sz = sizing::size_stack_with_height(&stack, &hw, &env, d.stack.stage_height_m)?;
+
+    let t_unstaged = analytic::unstaged_time_with_fuel(&stack, dv)?;
+    let firing = exact::firing_time_to_delta_v(&stack, dv, FuelModel::Burned).ok();
+    let tau_exact = firing.as_ref().map(|f| f.total_time / t_unstaged);
+
+    let n_timing = n_exact_nofuel.unwrap_or(n_eq7.rounded).max(1);
+    let stage_timing = timing::savings(&TimingProblem {
+        initial_mass_kg: stack.initial_mass,
+        stage_dry_mass_kg: stack.stage_dry_mass,
+        thrust_n: stack.thrust,
+        lifetime_s: stack.lifetime,
+        stages: n_timing as usize,
+        delta_v_m_s: dv,
+    })
+    .ok()
+    .map(|t| StageTiming {
+        stages: n_timing,
+        lambda_n: t.lambda_n,
+        standard_total_s: t.standard.total_s,
+        optimal_total_s: t.optimal.total_s,
+        optimal_firing_times_s: t.optimal.firing_times_s.clone(),
+        max_saving_s: t.max_saving_s,
+        available_saving_s: t.available_saving_s,
+    });
+
+    let policy = MarginPolicy::recommended();
+    let mt = margins::missed_thrust_margins(Outage::Days14, Coverage::Partial85);
+    let margins = margins::margin_impact(&stack, &policy, &hw, &env, dv).ok().map(|i| Margins {
+        duty_cycle: policy.duty_cycle,
+        power_margin: policy.power_margin,
+        propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
+        missed_thrust_power_or_duty: mt.power_or_duty_cycle.value(),
+        missed_thrust_propellant: mt.propellant,
+        missed_thrust_flight_time: mt.flight_time,
+        stages_raw: [i.stages_nominal.raw, i.stages_with_margins.raw],
+        stages: [i.stages_nominal.rounded, i.stages_with_margins.rounded],
+        extra_stages: i.extra_stages,
+        delta_v_capability_m_s: [i.delta_v_capability_m_s.0, i.delta_v_capability_m_s.1],
+        fuel_per_stage_kg: [i.fuel_per_stage_kg.0, i.fuel_per_stage_kg.1],
+        payload_mass_kg: [i.payload_mass_kg.0, i.payload_mass_kg.1],
+        payload_volume_u: [
+            i.payload_volume_m3.0 / sizing::CUBESAT_UNIT_M3,
+            i.payload_volume_m3.1 / sizing::CUBESAT_UNIT_M3,
+        ],
+        elapsed_time_s: [i.elapsed_time_s.0, i.elapsed_time_s.1],
+    });
+
+    Ok(Mission {
+        delta_v_target_m_s: dv,
+        delta_v_rule: d.mission.delta_v_rule.clone(),
+        average_thrust_n: stack.thrust,
+        achieves: Achieves {
+            stages: stack.stages,
+            delta_v_capability_m_s: cap,
+            delta_v_capability_eq6_m_s: cap_eq6,
+            reaches_target: cap >= dv,
+            firing_time_all_stages_s: f64::from(stack.stages) * stack.lifetime,
+        },
+        needs: Needs {
+            stages_eq7_raw: n_eq7.raw,
+            stages_eq7: n_eq7.rounded,
+            stages_exact: n_exact,
+            stages_no_fuel_eq3_36_raw: n_nofuel.raw,
+            stages_no_fuel_eq3_36: n_nofuel.rounded,
+        },
+        sizing: Sizing {
+            stages: sz.stages,
+            fuel_per_stage_kg: sz.fuel_per_stage_kg,
+            stage_wet_mass_kg: sz.stage_wet_mass_kg,
+            stage_height_m: sz.stage_height_m,
+            system_mass_kg: sz.system_mass_kg,
+            system_height_m: sz.system_height_m,
+            system_volume_m3: sz.system_volume_m3,
+            system_volume_u: sz.system_volume_u(),
+            payload_mass_kg: sz.payload_mass_kg,
+            payload_volume_u: sz.payload_volume_u(),
+            fits: sz.fits(),
+        },
+        firing_time: FiringTime {
+            staged_eq10_s: analytic::staged_time_with_fuel(&stack, dv)?,
+            staged_exact_s: firing.as_ref().map(|f| f.total_time),
+            stage_times_exact_s: firing.map(|f| f.stage_times).unwrap_or_default(),
+            unstaged_eq9_s: t_unstaged,
+            tau_eq11: analytic::firing_time_ratio_with_fuel(&stack, dv)?,
+            tau_exact,
+        },
+        success: success::success(d)?,
+        stage_timing,
+        margins,
+        assumptions: ASSUMPTIONS.to_vec(),
+    })
+}
+
+/// Paper eqs 14-15 with the eq 5 mass average: the analytic Delta-V distribution of the design's
+/// stack (beside the one success definition, for paper Fig 8/10 comparisons).
+pub fn analytic_distribution(d: &Design) -> Result<analytic::DeltaVDistribution, DesignError> {
+    Ok(analytic::delta_v_distribution(&d.stage_stack(), MassAverage::WithFuel)?)
+}

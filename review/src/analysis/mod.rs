@@ -1,0 +1,13 @@
+//! The analyses of a design, each `fn(&Design, &Options) -> Result<TypedResult, DesignError>`
+//! with a `Serialize` result: the table, the JSON, the plots and the report's checks are
+//! renderings of these structs, so a quantity has one value and one name everywhere.
+
+pub mod degrade;
+pub mod eject;
+pub mod escape;
+pub mod fuse;
+pub mod mission;
+pub mod modes;
+pub mod simulate;
+pub mod study;
+pub mod success;

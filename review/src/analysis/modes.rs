@@ -1,0 +1,257 @@
+//! Natural frequencies of the stack held by its fuse wires (thesis section 2.1.2, eq 2.3,
+//! `k = N_mech A E / L`), the first-mode check at every boundary condition, the first mode vs
+//! stage count for 2 and 4 mechanisms (thesis Fig 2-5), and the random-vibration wire-load
+//! margin (Miles' equation and all-mode superposition on a launch PSD).
+//!
+//! Inputs are the design's: wire material (Young's modulus and UTS from the thermal-fuse table),
+//! wire diameter and length, wires per stage, wet stage mass (dry on request), bus mass = initial
+//! mass - wet stack, preload from the ejection springs, the first-mode requirement and Q.
+
+use crate::design::Design;
+use crate::error::DesignError;
+use serde::Serialize;
+use vibration::margin::{RandomCheck, RandomSettings, random_vibration_check};
+use vibration::sweep::{Sweep, SweepConfig, first_mode_sweep};
+use vibration::{Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring};
+
+/// Which boundary the mode table is for (the check covers all three).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum BoundaryChoice {
+    /// Stack on a rigid spacecraft.
+    Fixed,
+    /// Stack alone, free-free.
+    Free,
+    /// Bus mass at the end, free.
+    Bus,
+}
+
+/// What to analyse.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModesOptions {
+    /// Mechanisms per stage (`None`: the design's wires per stage).
+    pub mechanisms: Option<u32>,
+    /// Stages (`None`: the design's).
+    pub stages: Option<usize>,
+    /// Boundary of the mode table.
+    pub boundary: BoundaryChoice,
+    /// Dry stage masses instead of wet (launch) ones.
+    pub dry: bool,
+    /// Bus mass, kg (`None`: the design's).
+    pub bus_mass_kg: Option<f64>,
+    /// Largest stage count of the Fig 2-5 sweep.
+    pub sweep_max: usize,
+    /// Casing stiffness per mechanism in parallel with the wires, N/m (upper bound).
+    pub casing_stiffness_n_per_m: Option<f64>,
+    /// First-mode requirement, Hz (`None`: the design's).
+    pub requirement_hz: Option<f64>,
+    /// Q for Miles' equation (`None`: the design's).
+    pub q: Option<f64>,
+    /// Launch PSD (`None`: GEVS qualification) and where it came from.
+    pub psd: Option<(Psd, String)>,
+    /// Sigma multiple of the peak load.
+    pub sigma: f64,
+    /// Factor of safety on the wire strength.
+    pub factor_of_safety: f64,
+}
+
+impl Default for ModesOptions {
+    fn default() -> Self {
+        Self {
+            mechanisms: None,
+            stages: None,
+            boundary: BoundaryChoice::Fixed,
+            dry: false,
+            bus_mass_kg: None,
+            sweep_max: 10,
+            casing_stiffness_n_per_m: None,
+            requirement_hz: None,
+            q: None,
+            psd: None,
+            sigma: 3.0,
+            factor_of_safety: 1.25,
+        }
+    }
+}
+
+/// The chain the analysis is built on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModesInputs {
+    /// Wire material.
+    pub material: thermal_fuse::Material,
+    /// One wire as a spring.
+    pub wire: WireSpring,
+    /// One stage interface.
+    pub interface: Interface,
+    /// Stages in the chain.
+    pub stages: usize,
+    /// Mass of one stage in the chain, kg.
+    pub stage_mass_kg: f64,
+    /// Wet mass of one stage, kg.
+    pub wet_stage_mass_kg: f64,
+    /// Bus mass, kg.
+    pub bus_mass_kg: f64,
+    /// Boundary of the mode table.
+    pub boundary: Boundary,
+    /// First-mode requirement, Hz.
+    pub requirement_hz: f64,
+    /// Miles' equation settings.
+    pub settings: RandomSettings,
+    /// Launch PSD.
+    pub psd: Psd,
+    /// Where the PSD came from.
+    pub psd_source: String,
+}
+
+/// The first mode at one boundary condition.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FirstMode {
+    /// The boundary condition.
+    pub boundary: Boundary,
+    /// First elastic mode with the wires alone (tension-only bound), Hz; `None`: the chain has
+    /// no elastic mode here (one stage, free-free), so the check does not apply.
+    pub first_mode_hz: Option<f64>,
+    /// The same with the casing in parallel (upper bound), Hz.
+    pub first_mode_with_casing_hz: Option<f64>,
+}
+
+/// The modes analysis.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ModesAnalysis {
+    /// The chain's inputs.
+    pub inputs: ModesInputs,
+    /// The assumptions behind the numbers.
+    pub assumptions: &'static str,
+    /// Every mode of the chain at the chosen boundary.
+    pub modes: Modes,
+    /// The same with the casing in parallel.
+    pub modes_with_casing: Option<Modes>,
+    /// The first mode at every boundary condition.
+    pub first_mode_check: Vec<FirstMode>,
+    /// Thesis Fig 2-5: first mode vs stage count for 2 and 4 mechanisms.
+    pub fig_2_5_sweep: Sweep,
+    /// Random-vibration wire loads and margins (fixed base).
+    pub random_vibration: RandomCheck,
+    /// The chain at the chosen boundary (for mode-shape plots).
+    #[serde(skip)]
+    pub chain: Chain,
+}
+
+const ASSUMPTIONS: &str = "lumped spring-mass chain, one mass per stage, interface k = N A E / L (thesis eq 2.3); wires carry tension and compression (tension-only bound); casing in parallel = upper bound; random vibration on a fixed base (base excitation)";
+
+/// The chain's inputs from the design and the options.
+///
+/// # Errors
+/// [`DesignError::Option`] for a non-positive bus mass; vibration's own range errors.
+pub fn inputs(d: &Design, o: &ModesOptions) -> Result<ModesInputs, DesignError> {
+    let material = d.release.wire_material;
+    let props = material.props();
+    let mut wire = WireSpring {
+        youngs_modulus_pa: props.youngs_modulus_pa,
+        diameter_m: d.release.wire_diameter_m,
+        length_m: d.release.wire_length_m,
+        holding_strength_n: 0.0,
+    };
+    wire.holding_strength_n = props.uts_pa * wire.area_m2();
+    let sp = &d.springs;
+    let interface = Interface {
+        wire,
+        mechanisms: o.mechanisms.unwrap_or(d.release.wires_per_stage),
+        casing_stiffness_per_mechanism_n_per_m: o.casing_stiffness_n_per_m,
+        preload_n: f64::from(sp.per_interface) * sp.stiffness_n_per_m * sp.preload_compression_m,
+    };
+    interface.validate()?;
+    let bus_mass_kg = o.bus_mass_kg.unwrap_or(d.stack.bus_mass_kg);
+    if !(bus_mass_kg.is_finite() && bus_mass_kg > 0.0) {
+        return Err(DesignError::Option {
+            name: "bus mass (kg)",
+            value: bus_mass_kg.to_string(),
+            accepted: "> 0 (spacecraft initial mass - wet stack, or given)".into(),
+        });
+    }
+    let (psd, psd_source) = match &o.psd {
+        Some((p, src)) => (p.clone(), src.clone()),
+        None => (Psd::gevs_qualification(), "GEVS qualification (default)".to_string()),
+    };
+    Ok(ModesInputs {
+        material,
+        wire,
+        interface,
+        stages: o.stages.unwrap_or(d.stack.count as usize),
+        stage_mass_kg: if o.dry { d.stack.dry_mass_kg } else { d.stack.stage_wet_mass_kg },
+        wet_stage_mass_kg: d.stack.stage_wet_mass_kg,
+        bus_mass_kg,
+        boundary: match o.boundary {
+            BoundaryChoice::Fixed => Boundary::FixedBase,
+            BoundaryChoice::Free => Boundary::FreeFree,
+            BoundaryChoice::Bus => Boundary::BusAtEnd { bus_mass_kg },
+        },
+        requirement_hz: o.requirement_hz.unwrap_or(d.requirements.first_mode_hz),
+        settings: RandomSettings {
+            quality_factor: o.q.unwrap_or(d.requirements.q_factor),
+            sigma_multiple: o.sigma,
+            factor_of_safety: o.factor_of_safety,
+        },
+        psd,
+        psd_source,
+    })
+}
+
+/// The three boundary conditions, in report order.
+pub fn boundaries(bus_mass_kg: f64) -> [Boundary; 3] {
+    [Boundary::FixedBase, Boundary::FreeFree, Boundary::BusAtEnd { bus_mass_kg }]
+}
+
+/// Runs the modes analysis.
+///
+/// # Errors
+/// When the vibration crate rejects the chain (named, with the accepted range).
+pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError> {
+    let inp = inputs(d, o)?;
+    let masses = vec![inp.stage_mass_kg; inp.stages];
+    let chain_with = |bound, b| Chain::with_interface(masses.clone(), &inp.interface, bound, b);
+    let chain = chain_with(StiffnessBound::TensionOnly, inp.boundary)?;
+    let modes = chain.modes()?;
+    let casing = inp.interface.casing_stiffness_per_mechanism_n_per_m.is_some();
+    let modes_with_casing = if casing {
+        Some(chain_with(StiffnessBound::WithCasing, inp.boundary)?.modes()?)
+    } else {
+        None
+    };
+    let mut first_mode_check = Vec::new();
+    for b in boundaries(inp.bus_mass_kg) {
+        let lo = chain_with(StiffnessBound::TensionOnly, b)?.modes()?.first_elastic_hz();
+        let hi = if casing {
+            chain_with(StiffnessBound::WithCasing, b)?.modes()?.first_elastic_hz()
+        } else {
+            None
+        };
+        first_mode_check.push(FirstMode {
+            boundary: b,
+            first_mode_hz: lo,
+            first_mode_with_casing_hz: hi,
+        });
+    }
+    let fig_2_5_sweep = first_mode_sweep(&SweepConfig {
+        stage_mass_kg: inp.stage_mass_kg,
+        wire: inp.wire,
+        casing_stiffness_per_mechanism_n_per_m: inp
+            .interface
+            .casing_stiffness_per_mechanism_n_per_m,
+        bus_mass_kg: inp.bus_mass_kg,
+        max_stages: o.sweep_max,
+        mechanisms: vec![2, 4],
+        requirement_hz: inp.requirement_hz,
+    })?;
+    let random_vibration = random_vibration_check(&masses, &inp.interface, &inp.psd, inp.settings)?;
+    Ok(ModesAnalysis {
+        inputs: inp,
+        assumptions: ASSUMPTIONS,
+        modes,
+        modes_with_casing,
+        first_mode_check,
+        fig_2_5_sweep,
+        random_vibration,
+        chain,
+    })
+}

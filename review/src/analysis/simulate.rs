@@ -1,0 +1,404 @@
+//! The time-domain model the FMU exports ([`staging::model`]), run on the design at a fixed
+//! communication step as a system simulator would drive it, with an optional schedule of input
+//! changes (throttle, thrustFactor, thrustEnable, ejectCommand) so that the staging policies can
+//! be compared without an FMI importer.
+
+use crate::design::Design;
+use crate::error::DesignError;
+use serde::Serialize;
+use staging::model::{Inputs, Model, Outputs};
+use std::fmt;
+use std::str::FromStr;
+
+/// One of the model's inputs (the FMU's input variables).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "camelCase")]
+pub enum InputName {
+    /// `throttle`, 0..=1, relative to the design's operating thrust.
+    Throttle,
+    /// `thrustFactor`, 0..=1: degradation of the active stage.
+    ThrustFactor,
+    /// `thrustEnable`: 0 = a missed-thrust period.
+    ThrustEnable,
+    /// `ejectCommand`: a rising edge ejects the active stage.
+    EjectCommand,
+}
+
+impl InputName {
+    /// The FMU variable name.
+    pub fn id(self) -> &'static str {
+        match self {
+            InputName::Throttle => "throttle",
+            InputName::ThrustFactor => "thrustFactor",
+            InputName::ThrustEnable => "thrustEnable",
+            InputName::EjectCommand => "ejectCommand",
+        }
+    }
+}
+
+/// An input change at a time: `--input 100h:thrustFactor=0.75`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct InputChange {
+    /// When it takes effect (mission clock), s.
+    pub time_s: f64,
+    /// Which input.
+    pub input: InputName,
+    /// The new value (booleans as 0 or 1).
+    pub value: f64,
+}
+
+/// Why an `--input` argument was not understood.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+#[error(
+    "--input {given:?}: {why}; expected TIME:NAME=VALUE with TIME in s, h or d (e.g. 100h), NAME \
+     one of throttle, thrustFactor, thrustEnable, ejectCommand, e.g. 100h:thrustFactor=0.75"
+)]
+pub struct InputChangeError {
+    /// The argument as given.
+    pub given: String,
+    /// What is wrong.
+    pub why: String,
+}
+
+impl FromStr for InputChange {
+    type Err = InputChangeError;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        let err = |why: &str| InputChangeError { given: s.into(), why: why.into() };
+        let (time, rest) = s.split_once(':').ok_or_else(|| err("no `:` after the time"))?;
+        let (name, value) = rest.split_once('=').ok_or_else(|| err("no `=` before the value"))?;
+        let time = time.trim();
+        let (num, scale) = if let Some(t) = time.strip_suffix('d') {
+            (t, 86_400.0)
+        } else if let Some(t) = time.strip_suffix('h') {
+            (t, 3600.0)
+        } else {
+            (time.strip_suffix('s').unwrap_or(time), 1.0)
+        };
+        let t: f64 = num.trim().parse().map_err(|_| err("the time is not a number"))?;
+        if !(t.is_finite() && t >= 0.0) {
+            return Err(err("the time must be >= 0"));
+        }
+        let input = match name.trim() {
+            "throttle" => InputName::Throttle,
+            "thrustFactor" | "thrust_factor" => InputName::ThrustFactor,
+            "thrustEnable" | "thrust_enable" => InputName::ThrustEnable,
+            "ejectCommand" | "eject_command" => InputName::EjectCommand,
+            _ => return Err(err("unknown input name")),
+        };
+        let value: f64 = match value.trim() {
+            "true" => 1.0,
+            "false" => 0.0,
+            v => v.parse().map_err(|_| err("the value is not a number"))?,
+        };
+        let bounded = matches!(input, InputName::Throttle | InputName::ThrustFactor);
+        if !(value.is_finite() && (0.0..=1.0).contains(&value))
+            || (!bounded && value != 0.0 && value != 1.0)
+        {
+            return Err(err(if bounded {
+                "the value must be from 0 to 1"
+            } else {
+                "a boolean input takes 0, 1, true or false"
+            }));
+        }
+        Ok(InputChange { time_s: t * scale, input, value })
+    }
+}
+
+impl fmt::Display for InputChange {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}h:{}={}", self.time_s / 3600.0, self.input.id(), self.value)
+    }
+}
+
+/// How long and how finely to run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SimulateOptions {
+    /// Communication step, s.
+    pub step_s: f64,
+    /// Time limit on the mission clock, s (the run also ends at escape or when no stage is left).
+    pub max_time_s: f64,
+    /// Seed of the stage lifetimes (0: every stage lives the mean lifetime).
+    pub lifetime_seed: u64,
+    /// Input changes, applied at their times (the communication step is split there).
+    pub inputs: Vec<InputChange>,
+}
+
+impl Default for SimulateOptions {
+    fn default() -> Self {
+        Self {
+            step_s: 6.0 * 3600.0,
+            max_time_s: 400.0 * 86_400.0,
+            lifetime_seed: 0,
+            inputs: vec![],
+        }
+    }
+}
+
+/// Most communication steps one run may take (a bounded run: a smaller step or a longer limit
+/// is refused with this number).
+pub const MAX_STEPS: f64 = 5.0e6;
+
+/// The model's outputs at one communication point (FMU output names in the docs).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Snapshot {
+    /// Mission clock, s.
+    pub time_s: f64,
+    /// `mass`, kg.
+    pub mass_kg: f64,
+    /// `fuelMass`: fuel on board, kg.
+    pub fuel_mass_kg: f64,
+    /// `thrust`, N.
+    pub thrust_n: f64,
+    /// `deltaV` delivered, m/s.
+    pub delta_v_m_s: f64,
+    /// `deltaVCapacity`: predicted further Delta-V, m/s.
+    pub delta_v_capacity_m_s: f64,
+    /// `activeStage` (1-based, 0 when none is left).
+    pub active_stage: u32,
+    /// `stagesEjected`.
+    pub stages_ejected: u32,
+    /// `totalFiringTime`, s.
+    pub total_firing_time_s: f64,
+    /// `successProbability`.
+    pub success_probability: f64,
+    /// `stagingState` (`firing`, `charging`, `fusing`, `exhausted`).
+    pub staging_state: &'static str,
+    /// `orbit.r`, m (0 with the orbit off).
+    pub orbit_r_m: f64,
+    /// `orbit.specificEnergy`, J/kg.
+    pub orbit_specific_energy_j_per_kg: f64,
+    /// `orbit.escaped`.
+    pub orbit_escaped: bool,
+}
+
+impl Snapshot {
+    fn of(t: f64, o: &Outputs) -> Self {
+        Snapshot {
+            time_s: t,
+            mass_kg: o.mass,
+            fuel_mass_kg: o.fuel_mass,
+            thrust_n: o.thrust,
+            delta_v_m_s: o.delta_v,
+            delta_v_capacity_m_s: o.delta_v_capacity,
+            active_stage: o.active_stage,
+            stages_ejected: o.stages_ejected,
+            total_firing_time_s: o.total_firing_time,
+            success_probability: o.success_probability,
+            staging_state: o.staging_state.id(),
+            orbit_r_m: o.orbit_r,
+            orbit_specific_energy_j_per_kg: o.orbit_specific_energy,
+            orbit_escaped: o.orbit_escaped,
+        }
+    }
+}
+
+/// What ended the run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Ending {
+    /// The embedded orbit reached zero specific energy.
+    Escape,
+    /// No stage is left.
+    StagesSpent,
+    /// The time limit, before escape or the end of the stack.
+    TimeLimit,
+}
+
+impl Ending {
+    /// Words for tables.
+    pub fn text(self) -> &'static str {
+        match self {
+            Ending::Escape => "escape",
+            Ending::StagesSpent => "all stages spent",
+            Ending::TimeLimit => "time limit reached (no escape, stages left)",
+        }
+    }
+}
+
+/// A run of the time-domain model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Simulation {
+    /// The options it ran with.
+    pub options: SimulateOptions,
+    /// Communication steps taken.
+    pub steps: usize,
+    /// `staging.fuseTime`: fuse time of one release, s (thermal-fuse, calculated parameter).
+    pub fuse_time_s: f64,
+    /// `mission.deltaVTarget`, m/s.
+    pub delta_v_target_m_s: f64,
+    /// What ended the run.
+    pub ending: Ending,
+    /// Escape on the mission clock, s (only when the orbit escaped).
+    pub escape_time_s: Option<f64>,
+    /// When the last stage was spent, s.
+    pub exhausted_time_s: Option<f64>,
+    /// When each stage was released, s.
+    pub release_times_s: Vec<f64>,
+    /// Outputs after initialization (t = 0, the inputs at t = 0 applied).
+    pub initial: Snapshot,
+    /// Outputs at the end.
+    pub last: Snapshot,
+    /// Every communication point (for CSV and plots; not in the JSON).
+    #[serde(skip)]
+    pub samples: Vec<Snapshot>,
+}
+
+fn apply(inputs: &mut Inputs, c: &InputChange) {
+    match c.input {
+        InputName::Throttle => inputs.throttle = c.value,
+        InputName::ThrustFactor => inputs.thrust_factor = c.value,
+        InputName::ThrustEnable => inputs.thrust_enable = c.value != 0.0,
+        InputName::EjectCommand => inputs.eject_command = c.value != 0.0,
+    }
+}
+
+/// Runs the design's time-domain model (the FMU's).
+///
+/// # Errors
+/// [`DesignError::Option`] for a step or limit out of range or more than [`MAX_STEPS`] steps;
+/// [`DesignError::Model`] when the model rejects the design (e.g. the capacitor cannot fuse
+/// the wires) or an input.
+pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignError> {
+    let bad = |name, value: f64, accepted: &str| DesignError::Option {
+        name,
+        value: value.to_string(),
+        accepted: accepted.into(),
+    };
+    if !(o.step_s.is_finite() && o.step_s > 0.0) {
+        return Err(bad("communication step (s)", o.step_s, "must be > 0"));
+    }
+    if !(o.max_time_s.is_finite() && o.max_time_s > 0.0) {
+        return Err(bad("time limit (s)", o.max_time_s, "must be > 0"));
+    }
+    if o.max_time_s / o.step_s > MAX_STEPS {
+        return Err(bad(
+            "time limit / communication step",
+            o.max_time_s / o.step_s,
+            &format!("at most {MAX_STEPS} steps per run: raise the step or lower the limit"),
+        ));
+    }
+    let mut p = d.model_parameters();
+    p.lifetime_seed = o.lifetime_seed;
+    let mut model = Model::new(&p)?;
+    let mut changes = o.inputs.clone();
+    changes.sort_by(|a, b| a.time_s.total_cmp(&b.time_s));
+    let mut inputs = Inputs::default();
+    let mut next = 0;
+    while next < changes.len() && changes[next].time_s <= 0.0 {
+        apply(&mut inputs, &changes[next]);
+        next += 1;
+    }
+    model.set_inputs(&inputs)?;
+    let initial = Snapshot::of(0.0, &model.outputs());
+    let mut samples = vec![initial.clone()];
+    let (mut escape, mut exhausted, mut releases) = (None, None, Vec::new());
+    let mut steps = 0;
+    while model.time() < o.max_time_s && escape.is_none() && exhausted.is_none() {
+        let t = model.time();
+        // The step ends at the next communication point, the next input change or the limit.
+        let mut t_next = ((t / o.step_s).floor() + 1.0) * o.step_s;
+        if let Some(c) = changes.get(next) {
+            t_next = t_next.min(c.time_s);
+        }
+        let t_next = t_next.min(o.max_time_s);
+        let report = model.step(t, (t_next - t).max(0.0))?;
+        steps += 1;
+        escape = escape.or(report.escape_time);
+        exhausted = exhausted.or(report.exhausted_time);
+        if report.stages_released > 0 {
+            releases.push(report.last_release_time.unwrap_or(model.time()));
+        }
+        let mut changed = false;
+        while next < changes.len() && changes[next].time_s <= model.time() {
+            apply(&mut inputs, &changes[next]);
+            next += 1;
+            changed = true;
+        }
+        if changed {
+            model.set_inputs(&inputs)?;
+        }
+        samples.push(Snapshot::of(model.time(), &model.outputs()));
+    }
+    let ending = if escape.is_some() {
+        Ending::Escape
+    } else if exhausted.is_some() {
+        Ending::StagesSpent
+    } else {
+        Ending::TimeLimit
+    };
+    let last = samples.last().cloned().unwrap_or_else(|| initial.clone());
+    Ok(Simulation {
+        options: o.clone(),
+        steps,
+        fuse_time_s: model.fuse_time(),
+        delta_v_target_m_s: p.delta_v_target,
+        ending,
+        escape_time_s: escape,
+        exhausted_time_s: exhausted,
+        release_times_s: releases,
+        initial,
+        last,
+        samples,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn input_changes_parse_with_units() {
+        let c: InputChange = "100h:thrustFactor=0.75".parse().unwrap();
+        assert_eq!((c.time_s, c.input, c.value), (360_000.0, InputName::ThrustFactor, 0.75));
+        let c: InputChange = "2d:thrustEnable=false".parse().unwrap();
+        assert_eq!((c.time_s, c.value), (172_800.0, 0.0));
+        let c: InputChange = "30:ejectCommand=1".parse().unwrap();
+        assert_eq!(c.time_s, 30.0);
+        for bad in [
+            "100h",
+            "100h:throttle",
+            "x:throttle=1",
+            "1h:thrust=1",
+            "1h:throttle=2",
+            "1h:ejectCommand=0.5",
+            "-1h:throttle=1",
+        ] {
+            let e = bad.parse::<InputChange>().unwrap_err().to_string();
+            assert!(e.contains("expected TIME:NAME=VALUE"), "{bad}: {e}");
+        }
+    }
+
+    #[test]
+    fn a_missed_thrust_start_value_is_in_the_first_sample() {
+        let d = Design::default_design();
+        let o = SimulateOptions {
+            max_time_s: 86_400.0,
+            inputs: vec!["0h:thrustEnable=false".parse().unwrap()],
+            ..SimulateOptions::default()
+        };
+        let s = simulate(&d, &o).unwrap();
+        assert_eq!(s.initial.thrust_n, 0.0);
+        assert_eq!(s.last.delta_v_m_s, 0.0);
+        assert_eq!(s.ending, Ending::TimeLimit);
+    }
+
+    #[test]
+    fn an_input_change_splits_the_step_at_its_time() {
+        // Thrust off from 3 h to 9 h, 6 h steps: the model fires exactly 3 h + (24 - 9) h = 18 h.
+        let d = Design::default_design();
+        let o = SimulateOptions {
+            max_time_s: 86_400.0,
+            inputs: vec![
+                "3h:thrustEnable=0".parse().unwrap(),
+                "9h:thrustEnable=1".parse().unwrap(),
+            ],
+            ..SimulateOptions::default()
+        };
+        let s = simulate(&d, &o).unwrap();
+        assert!(
+            (s.last.total_firing_time_s - 18.0 * 3600.0).abs() < 1e-6,
+            "{}",
+            s.last.total_firing_time_s
+        );
+    }
+}

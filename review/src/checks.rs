@@ -1,0 +1,629 @@
+//! The design checks: each reads typed fields of one analysis and judges them against a limit
+//! with a stated source, so a renamed field fails to compile instead of turning a check into "not
+//! evaluated". A check whose analysis did not run is FAIL ("not evaluated"): an unverified design
+//! is not a passing one. A check that does not apply to the design (no elastic mode) is N/A; a
+//! statistical check on too few runs to resolve its limit is WARN "not resolved".
+
+use crate::analysis::modes::ModesAnalysis;
+use crate::design::Design;
+use crate::report::{Outcome, ReviewOptions, Sections};
+use crate::scenario::Target;
+use serde::Serialize;
+use vibration::Boundary;
+
+/// Verdict of one design check.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub enum Verdict {
+    /// Meets the limit.
+    #[serde(rename = "PASS")]
+    Pass,
+    /// Meets the hard limit but not a recommended one, or not resolved by the sample size.
+    #[serde(rename = "WARN")]
+    Warn,
+    /// Does not meet the limit, or could not be evaluated.
+    #[serde(rename = "FAIL")]
+    Fail,
+    /// Does not apply to this design.
+    #[serde(rename = "N/A")]
+    NotApplicable,
+}
+
+impl Verdict {
+    /// Upper-case text.
+    pub fn text(self) -> &'static str {
+        match self {
+            Self::Pass => "PASS",
+            Self::Warn => "WARN",
+            Self::Fail => "FAIL",
+            Self::NotApplicable => "N/A",
+        }
+    }
+}
+
+/// One row of the design-check summary.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Check {
+    /// Stable identifier (`delta-v-capability`, ...).
+    pub id: String,
+    /// What is checked.
+    pub name: String,
+    /// The verdict.
+    pub verdict: Verdict,
+    /// The value found, in `unit` (`None` when not evaluated).
+    pub value: Option<f64>,
+    /// The limit, in `unit` (`None` for a pass/fail property).
+    pub limit: Option<f64>,
+    /// Unit of `value` and `limit` (empty for a ratio or count).
+    pub unit: &'static str,
+    /// The value as a reader sees it, with context.
+    pub value_text: String,
+    /// The limit as a reader sees it.
+    pub limit_text: String,
+    /// Where the limit (and the method) comes from.
+    pub source: &'static str,
+}
+
+/// Significant-digit formatting shared by the check texts.
+fn sig(v: f64, digits: usize) -> String {
+    if !v.is_finite() {
+        return v.to_string();
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let mag = v.abs().log10().floor() as i32;
+    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
+}
+
+struct Builder {
+    out: Vec<Check>,
+}
+
+impl Builder {
+    #[allow(clippy::too_many_arguments)]
+    fn push(
+        &mut self,
+        id: &str,
+        name: impl Into<String>,
+        verdict: Verdict,
+        value: Option<f64>,
+        limit: Option<f64>,
+        unit: &'static str,
+        value_text: String,
+        limit_text: String,
+        source: &'static str,
+    ) {
+        self.out.push(Check {
+            id: id.into(),
+            name: name.into(),
+            verdict,
+            value,
+            limit,
+            unit,
+            value_text,
+            limit_text,
+            source,
+        });
+    }
+
+    /// PASS when `value >= limit`, else FAIL.
+    fn at_least(
+        &mut self,
+        id: &str,
+        name: &str,
+        v: f64,
+        lim: f64,
+        unit: &'static str,
+        src: &'static str,
+    ) {
+        let verdict = if v >= lim { Verdict::Pass } else { Verdict::Fail };
+        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        self.push(
+            id,
+            name,
+            verdict,
+            Some(v),
+            Some(lim),
+            unit,
+            format!("{}{u}", sig(v, 4)),
+            format!(">= {}{u}", sig(lim, 4)),
+            src,
+        );
+    }
+
+    /// PASS when `value <= limit`, else FAIL.
+    fn at_most(
+        &mut self,
+        id: &str,
+        name: &str,
+        v: f64,
+        lim: f64,
+        unit: &'static str,
+        src: &'static str,
+    ) {
+        let verdict = if v <= lim { Verdict::Pass } else { Verdict::Fail };
+        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
+        self.push(
+            id,
+            name,
+            verdict,
+            Some(v),
+            Some(lim),
+            unit,
+            format!("{}{u}", sig(v, 4)),
+            format!("<= {}{u}", sig(lim, 4)),
+            src,
+        );
+    }
+
+    /// FAIL "not evaluated" with the analysis' error.
+    fn not_evaluated<T>(&mut self, id: &str, name: &str, o: &Outcome<T>, src: &'static str) {
+        let why = o.error().unwrap_or("number missing from the analysis");
+        self.push(
+            id,
+            name,
+            Verdict::Fail,
+            None,
+            None,
+            "",
+            format!("not evaluated: {why}"),
+            String::new(),
+            src,
+        );
+    }
+}
+
+/// Runs needed before a 1st/99th percentile is resolved (at least one run beyond each tail).
+pub const PERCENTILE_RUNS: usize = 200;
+/// Runs needed before zero re-contacts support "below 1 %" (rule of three: 95 % bound 3 / N).
+pub const RECONTACT_RUNS: usize = 300;
+
+/// Builds every check of the review from the typed results.
+pub fn checks(d: &Design, s: &Sections, o: &ReviewOptions) -> Vec<Check> {
+    let mut b = Builder { out: Vec::new() };
+    mission(d, s, &mut b);
+    degrade(s, &mut b);
+    simulate(d, s, &mut b);
+    fuse(s, &mut b);
+    eject(d, s, &mut b);
+    study(d, s, o, &mut b);
+    modes(d, s, &mut b);
+    b.out
+}
+
+fn mission(d: &Design, s: &Sections, b: &mut Builder) {
+    const DV_SRC: &str =
+        "exact rocket equation per stage; target: paper eq 26 (escape) or scenario";
+    const MG_SRC: &str = "margins tables 5 and 11 (duty cycle, missed thrust, propellant reserve)";
+    const SP_SRC: &str =
+        "normal Delta-V, exact mean and paper eq 15 spread (the FMU's successProbability at t = 0)";
+    const VOL_SRC: &str = "thesis eqs 3.43-3.47 with the design's stage height";
+    const MASS_SRC: &str = "thesis eqs 3.39-3.42; payload = initial mass - stack";
+    let names = [
+        (
+            "delta-v-capability",
+            "Delta-V capability of the design's stack vs mission target",
+            DV_SRC,
+        ),
+        ("margins-stages", "Stages vs stages needed with system margins", MG_SRC),
+        ("success-probability", "Probability of reaching the mission Delta-V", SP_SRC),
+        ("stack-volume", "Stack volume vs spacecraft form factor", VOL_SRC),
+        ("stack-mass", "Stack wet mass vs spacecraft mass", MASS_SRC),
+    ];
+    let Some(m) = s.mission.ok() else {
+        for (id, name, src) in names {
+            b.not_evaluated(id, name, &s.mission, src);
+        }
+        return;
+    };
+    let a = &m.achieves;
+    let need = m.needs.stages_exact.map_or("unreachable".into(), |n| format!("{n} needed"));
+    b.push(
+        names[0].0,
+        names[0].1,
+        if a.reaches_target { Verdict::Pass } else { Verdict::Fail },
+        Some(a.delta_v_capability_m_s),
+        Some(m.delta_v_target_m_s),
+        "m/s",
+        format!("{} m/s ({} stages; {need})", sig(a.delta_v_capability_m_s, 4), a.stages),
+        format!(">= {} m/s", sig(m.delta_v_target_m_s, 4)),
+        DV_SRC,
+    );
+    match &m.margins {
+        Some(g) => {
+            let have = d.stack.count;
+            b.push(
+                names[1].0,
+                names[1].1,
+                if have >= g.stages[1] { Verdict::Pass } else { Verdict::Warn },
+                Some(f64::from(have)),
+                Some(f64::from(g.stages[1])),
+                "",
+                format!("{have} stages"),
+                format!(">= {} stages (nominal {})", g.stages[1], g.stages[0]),
+                MG_SRC,
+            );
+        }
+        None => b.push(
+            names[1].0,
+            names[1].1,
+            Verdict::Fail,
+            None,
+            None,
+            "",
+            "the margined stack cannot reach the target".into(),
+            String::new(),
+            MG_SRC,
+        ),
+    }
+    b.at_least(
+        names[2].0,
+        names[2].1,
+        m.success.probability,
+        d.requirements.success_probability,
+        "",
+        SP_SRC,
+    );
+    b.at_most(
+        names[3].0,
+        names[3].1,
+        m.sizing.system_volume_u,
+        d.spacecraft.volume_u,
+        "U",
+        VOL_SRC,
+    );
+    let sz = &m.sizing;
+    b.push(
+        names[4].0,
+        names[4].1,
+        if sz.payload_mass_kg > 0.0 { Verdict::Pass } else { Verdict::Fail },
+        Some(sz.system_mass_kg),
+        Some(d.spacecraft.initial_mass_kg),
+        "kg",
+        format!(
+            "{} kg (payload left {} kg)",
+            sig(sz.system_mass_kg, 4),
+            sig(sz.payload_mass_kg, 4)
+        ),
+        format!("< {} kg", sig(d.spacecraft.initial_mass_kg, 4)),
+        MASS_SRC,
+    );
+}
+
+fn degrade(s: &Sections, b: &mut Builder) {
+    const ID: &str = "degraded-stage";
+    const NAME: &str = "Degraded stage 1 (75 % thrust after 100 h): hold-and-eject success";
+    const SRC: &str =
+        "paper eqs 17-22, Monte Carlo of paper Fig 9; the hold cut to the stage's remaining life";
+    let Some(r) = s.degrade.ok() else {
+        b.not_evaluated(ID, NAME, &s.degrade, SRC);
+        return;
+    };
+    let p = r.monte_carlo.hold.success_probability;
+    let hold = if r.hold_limited {
+        format!(
+            "eq 22 asks a {} h hold, the stage has {} h left: held {} h",
+            sig(r.decision.hold_time / 3600.0, 4),
+            sig(r.max_hold_s / 3600.0, 4),
+            sig(r.hold_flown_s / 3600.0, 4)
+        )
+    } else {
+        format!("hold {} h, eq 22", sig(r.hold_flown_s / 3600.0, 4))
+    };
+    let limit = r.success_level.min(0.99);
+    let verdict = if p >= limit { Verdict::Pass } else { Verdict::Warn };
+    b.push(
+        ID,
+        NAME,
+        verdict,
+        Some(p),
+        Some(limit),
+        "",
+        format!("{} ({hold})", sig(p, 4)),
+        format!(">= {}", sig(limit, 4)),
+        SRC,
+    );
+}
+
+fn simulate(d: &Design, s: &Sections, b: &mut Builder) {
+    const SRC: &str =
+        "staging::model (the FMU's model): staging sequence with fuse and charge times";
+    let escape = d.mission.target == Target::Escape && d.orbit.enabled;
+    let (id, name) = if escape {
+        ("model-escape", "Escape reached in the time-domain model with its orbit")
+    } else {
+        ("model-delta-v", "Delta-V delivered by the time-domain model")
+    };
+    let Some(m) = s.simulate.ok() else {
+        b.not_evaluated(id, name, &s.simulate, SRC);
+        return;
+    };
+    if escape {
+        let limit = "specific energy reaches 0 before the stack is spent".to_string();
+        match m.escape_time_s {
+            Some(t) => b.push(
+                id,
+                name,
+                Verdict::Pass,
+                Some(t / 86_400.0),
+                None,
+                "days",
+                format!("after {} days", sig(t / 86_400.0, 4)),
+                limit,
+                SRC,
+            ),
+            None => b.push(
+                id,
+                name,
+                Verdict::Fail,
+                None,
+                None,
+                "days",
+                format!("no escape: {}", m.ending.text()),
+                limit,
+                SRC,
+            ),
+        }
+    } else {
+        b.at_least(id, name, m.last.delta_v_m_s, m.delta_v_target_m_s, "m/s", SRC);
+    }
+}
+
+fn fuse(s: &Sections, b: &mut Builder) {
+    const SRC: &str =
+        "thesis 2.1.1/2.4.1; lumped electrothermal transient with ESR; every wire must melt";
+    const EN_SRC: &str = "thesis eq 2.2 energy to melt; Fig 2-4 energy available behind the ESR";
+    const HOLD_SRC: &str =
+        "wire UTS x area (thesis 2.1: ~16 N for SS304 0.203 mm) with safety factor";
+    let ids = [
+        ("release", "Capacitor releases the stage (every wire melts)", SRC),
+        ("fuse-energy", "Fuse energy margin (available to wires / needed)", EN_SRC),
+        ("wire-load", "Wires hold the static spring and handling load", HOLD_SRC),
+    ];
+    let Some(f) = s.fuse.ok() else {
+        for (id, name, src) in ids {
+            b.not_evaluated(id, name, &s.fuse, src);
+        }
+        return;
+    };
+    let limit = "every wire melts within the time limit".to_string();
+    match (&f.release.release_time_s, &f.release.why_not) {
+        (Some(t), _) => b.push(
+            ids[0].0,
+            ids[0].1,
+            Verdict::Pass,
+            Some(t * 1e3),
+            None,
+            "ms",
+            format!("released after {} ms", sig(t * 1e3, 3)),
+            limit,
+            SRC,
+        ),
+        (None, why) => b.push(
+            ids[0].0,
+            ids[0].1,
+            Verdict::Fail,
+            None,
+            None,
+            "ms",
+            format!("not released: {}", why.as_deref().unwrap_or("")),
+            limit,
+            SRC,
+        ),
+    }
+    let r = f.check.energy_margin;
+    let v = if r >= 2.0 {
+        Verdict::Pass
+    } else if r >= 1.0 {
+        Verdict::Warn
+    } else {
+        Verdict::Fail
+    };
+    b.push(
+        ids[1].0,
+        ids[1].1,
+        v,
+        Some(r),
+        Some(2.0),
+        "",
+        format!("{} x", sig(r, 3)),
+        ">= 2 x (>= 1 x fuses at all)".into(),
+        EN_SRC,
+    );
+    let m = f.check.load_margin;
+    b.push(
+        ids[2].0,
+        ids[2].1,
+        if m >= 0.0 { Verdict::Pass } else { Verdict::Fail },
+        Some(m),
+        Some(0.0),
+        "",
+        format!("margin of safety {}", sig(m, 3)),
+        ">= 0".into(),
+        HOLD_SRC,
+    );
+}
+
+fn eject(d: &Design, s: &Sections, b: &mut Builder) {
+    const SRC: &str = "MuJoCo ejection; limit from the scenario (deployer practice)";
+    const XC_SRC: &str =
+        "rapier3d-f64 on the same design; tolerances 1 % (velocity), 5 % (tip-off)";
+    let ids = [
+        ("separation-velocity", "Separation velocity, nominal release", SRC),
+        ("cross-check", "MuJoCo-rapier cross-check of the nominal ejection", XC_SRC),
+    ];
+    let Some(e) = s.eject.ok().and_then(|e| e.ejections.first()) else {
+        for (id, name, src) in ids {
+            b.not_evaluated(id, name, &s.eject, src);
+        }
+        return;
+    };
+    b.at_least(
+        ids[0].0,
+        ids[0].1,
+        e.result.separation_velocity_m_s,
+        d.requirements.min_separation_velocity_m_s,
+        "m/s",
+        SRC,
+    );
+    match &e.cross_check {
+        Some(c) => {
+            let cc = &c.comparison;
+            let tip = match cc.tip_off_rel_diff {
+                Some(r) => format!("tip-off {} %", sig(r * 100.0, 2)),
+                None => {
+                    format!("tip-off {} deg/s apart (near zero)", sig(cc.tip_off_abs_diff_deg_s, 2))
+                }
+            };
+            let ok = c.separation_agrees && c.tip_off_agrees;
+            b.push(
+                ids[1].0,
+                ids[1].1,
+                if ok { Verdict::Pass } else { Verdict::Warn },
+                Some(cc.separation_velocity_rel_diff),
+                Some(mechanism::rapier::SEPARATION_TOLERANCE_REL),
+                "",
+                format!("velocity {} %, {tip}", sig(cc.separation_velocity_rel_diff * 100.0, 2)),
+                "engines agree within tolerance".into(),
+                XC_SRC,
+            );
+        }
+        None => b.not_evaluated(ids[1].0, ids[1].1, &s.eject, XC_SRC),
+    }
+}
+
+fn study(d: &Design, s: &Sections, o: &ReviewOptions, b: &mut Builder) {
+    const SRC: &str = "Monte Carlo separation study (MuJoCo); limit from the scenario";
+    let ids = [
+        ("tip-off-p99", "Tip-off rate of the ejected stage, 99th percentile"),
+        ("clearance-p01", "Minimum stage-bus clearance, 1st percentile"),
+        ("recontact", "Re-contact probability"),
+    ];
+    let Some(st) = s.study.ok() else {
+        for (id, name) in ids {
+            b.not_evaluated(id, name, &s.study, SRC);
+        }
+        return;
+    };
+    let r = &st.result;
+    let n = r.runs.len();
+    let quick = if o.quick { ", quick run" } else { "" };
+    let resolved = n >= PERCENTILE_RUNS;
+    let tip_limit = d.requirements.tip_off_deg_s;
+    let clr_limit = d.requirements.min_clearance_m * 1e3;
+    // A percentile the sample cannot resolve is WARN unless the sample already fails it.
+    let pct = |b: &mut Builder, id: &str, name: &str, v: f64, lim: f64, at_most: bool| {
+        let meets = if at_most { v <= lim } else { v >= lim };
+        let verdict = match (meets, resolved) {
+            (false, _) => Verdict::Fail,
+            (true, true) => Verdict::Pass,
+            (true, false) => Verdict::Warn,
+        };
+        let note = if resolved {
+            format!("{n} runs{quick}")
+        } else {
+            format!("not resolved: {n} runs{quick}, {PERCENTILE_RUNS} needed")
+        };
+        let op = if at_most { "<=" } else { ">=" };
+        let unit = if at_most { "deg/s" } else { "mm" };
+        b.push(
+            id,
+            name,
+            verdict,
+            Some(v),
+            Some(lim),
+            unit,
+            format!("{} {unit} ({note})", sig(v, 4)),
+            format!("{op} {} {unit}", sig(lim, 4)),
+            SRC,
+        );
+    };
+    pct(b, ids[0].0, ids[0].1, r.tip_off_deg_s.p99, tip_limit, true);
+    pct(b, ids[1].0, ids[1].1, r.min_clearance_m.p01 * 1e3, clr_limit, false);
+    let hits = r.runs.iter().filter(|x| x.recontact).count();
+    let p = r.recontact_probability;
+    let verdict = if hits > 0 {
+        Verdict::Fail
+    } else if n >= RECONTACT_RUNS {
+        Verdict::Pass
+    } else {
+        Verdict::Warn
+    };
+    let note = if hits == 0 && n < RECONTACT_RUNS {
+        format!(
+            "0 of {n} runs{quick}: not resolved, {RECONTACT_RUNS} runs needed to bound it below 1 %"
+        )
+    } else {
+        format!("{hits} of {n} runs{quick}")
+    };
+    b.push(
+        ids[2].0,
+        ids[2].1,
+        verdict,
+        Some(p),
+        Some(0.0),
+        "",
+        format!("{} ({note})", sig(p, 3)),
+        "0".into(),
+        SRC,
+    );
+}
+
+fn modes(d: &Design, s: &Sections, b: &mut Builder) {
+    const SRC: &str = "thesis eq 2.3 chain, Fig 2-5; requirement from the scenario";
+    const RV_SRC: &str =
+        "Miles' equation (3 sigma) and modal superposition on the GEVS qualification PSD";
+    let Some(m): Option<&ModesAnalysis> = s.modes.ok() else {
+        b.not_evaluated("first-mode", "First natural frequency", &s.modes, SRC);
+        b.not_evaluated(
+            "random-vibration",
+            "Fuse wires hold the random-vibration load (worst interface)",
+            &s.modes,
+            RV_SRC,
+        );
+        return;
+    };
+    for c in &m.first_mode_check {
+        let (id, label) = match c.boundary {
+            Boundary::FixedBase => ("first-mode-fixed", "fixed"),
+            Boundary::FreeFree => ("first-mode-free", "free-free"),
+            Boundary::BusAtEnd { .. } => ("first-mode-bus", "bus-at-end"),
+        };
+        let name = format!("First natural frequency, {label} boundary");
+        match c.first_mode_hz {
+            Some(f) => b.at_least(id, &name, f, d.requirements.first_mode_hz, "Hz", SRC),
+            None => b.push(
+                id,
+                name,
+                Verdict::NotApplicable,
+                None,
+                Some(d.requirements.first_mode_hz),
+                "Hz",
+                format!(
+                    "no elastic mode ({} stage(s), {label}: rigid-body motion only)",
+                    m.inputs.stages
+                ),
+                format!(">= {} Hz", sig(d.requirements.first_mode_hz, 4)),
+                SRC,
+            ),
+        }
+    }
+    let rv = &m.random_vibration;
+    let worst = rv.interfaces.get(rv.governing_stage);
+    let (load, hold) =
+        worst.map_or((f64::NAN, f64::NAN), |i| (i.peak_tension_n, i.holding_strength_n));
+    let mos = rv.min_margin_of_safety;
+    b.push(
+        "random-vibration",
+        "Fuse wires hold the random-vibration load (worst interface)",
+        if mos >= 0.0 { Verdict::Pass } else { Verdict::Fail },
+        Some(mos),
+        Some(0.0),
+        "",
+        format!("MoS {} ({} N peak vs {} N held)", sig(mos, 3), sig(load, 4), sig(hold, 4)),
+        "MoS >= 0".into(),
+        RV_SRC,
+    );
+}

@@ -1,0 +1,565 @@
+//! One resolved design: the scenario turned into SI values once, with every open quantity decided
+//! by its documented rule, so that every analysis, the report and the FMU parameters see the same
+//! numbers (ARCHITECTURE.md, "one design").
+//!
+//! The rules, each applied here and nowhere else:
+//! - **Thrust.** The thruster fires at the operating thrust `F_op = F throttle`; the duty cycle is
+//!   modelled as reduced continuous thrust (margins paper, section 3), so the mission sees the
+//!   average thrust `F_avg = F_op d` and the mass flow `F_avg / c`. A stage's lifetime `L` counts
+//!   operating hours: on the mission clock it lasts `L / d`. Its impulse `F_op L` and the fuel it
+//!   burns `F_op L / c` do not depend on `d`. The time-domain model (and the FMU) apply the same
+//!   rule: its `thruster.thrust` parameter is `F_op`, its `throttle` input starts at 1.
+//! - **Fuel per stage.** As given, or `F_op L / c`, what one lifetime burns (paper section II).
+//! - **Stage count.** As given, or `"auto"`: the fewest stages whose exact Delta-V (rocket
+//!   equation per stage with the loaded fuel, [`staging::exact::stages_required`]) reaches the
+//!   mission target.
+//! - **Stage height.** As given, or `"auto"`: thesis eq 3.41 with the published iEPS component
+//!   heights and this stage's fuel column.
+//! - **Mission Delta-V.** As given, or for an escape target paper eq 26 with the stack's initial
+//!   acceleration `F_avg / m0` and the pointing law's converged S (paper Table 2).
+
+use crate::error::DesignError;
+use crate::scenario::{self as sc, OrAuto, Problem, Scenario};
+use mechanism::{BoxBody, InterfaceSpec, StackDesign};
+use serde::Serialize;
+use serde_with::{As, DisplayFromStr};
+use staging::analytic::{self, G0, StageStack};
+use staging::exact::{self, FuelModel};
+use staging::sizing::{CUBESAT_UNIT_M3, Envelope, StageHardware};
+
+/// Seconds per hour, for the scenario's hour keys.
+const HOUR_S: f64 = 3600.0;
+
+/// How a quantity the scenario could leave open got its value.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Rule {
+    /// Given in the scenario.
+    Given,
+    /// Computed by the named rule (equation and assumption).
+    Computed(String),
+}
+
+impl Rule {
+    /// Short text for tables: `given` or the rule.
+    pub fn text(&self) -> &str {
+        match self {
+            Rule::Given => "given",
+            Rule::Computed(why) => why,
+        }
+    }
+}
+
+/// The spacecraft carrying the stack.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Spacecraft {
+    /// Wet mass at the start, stack included, kg.
+    pub initial_mass_kg: f64,
+    /// Volume of the form factor, m^3.
+    pub volume_m3: f64,
+    /// Volume of the form factor, CubeSat units (1 U = 1e-3 m^3).
+    pub volume_u: f64,
+}
+
+/// The thrusters and the one effective-thrust rule (module docs).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Propulsion {
+    /// Thrust at full throttle, N.
+    pub full_thrust_n: f64,
+    /// Commanded throttle, (0, 1].
+    pub throttle: f64,
+    /// Fraction of time thrusting, (0, 1].
+    pub duty_cycle: f64,
+    /// Thrust while firing, `F throttle`, N.
+    pub operating_thrust_n: f64,
+    /// Thrust averaged over the duty cycle, `F throttle d`, N: what the mission sees.
+    pub average_thrust_n: f64,
+    /// Specific impulse, s.
+    pub specific_impulse_s: f64,
+    /// Exhaust velocity `c = Isp g0`, m/s (paper eq 4).
+    pub exhaust_velocity_m_s: f64,
+}
+
+/// The stack of identical stages, as the scenario gives it (or as its rules size it).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Stack {
+    /// Number of stages.
+    pub count: u32,
+    /// How the count was decided.
+    pub count_rule: Rule,
+    /// Dry mass of one stage, kg.
+    pub dry_mass_kg: f64,
+    /// Fuel loaded in one stage, kg.
+    pub fuel_mass_kg: f64,
+    /// How the fuel was decided.
+    pub fuel_rule: Rule,
+    /// Wet mass of one stage, kg.
+    pub stage_wet_mass_kg: f64,
+    /// Wet mass of the whole stack, kg.
+    pub wet_mass_kg: f64,
+    /// Spacecraft mass without the stack (bus and payload), kg.
+    pub bus_mass_kg: f64,
+    /// Mean lifetime of a stage in operating time, s.
+    pub lifetime_s: f64,
+    /// Standard deviation of the lifetime, s.
+    pub lifetime_sigma_s: f64,
+    /// Side of the square stage footprint, m.
+    pub base_side_m: f64,
+    /// Height of one stage, m.
+    pub stage_height_m: f64,
+    /// How the height was decided.
+    pub height_rule: Rule,
+}
+
+/// What the stack must deliver.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Mission {
+    /// Escape or a given Delta-V.
+    pub target: sc::Target,
+    /// The mission Delta-V every analysis judges against, m/s.
+    pub delta_v_target_m_s: f64,
+    /// How it was decided.
+    pub delta_v_rule: Rule,
+    /// Lifetime-spread sigmas the design must cover (paper eq 16).
+    pub success_sigmas: f64,
+}
+
+/// The release circuit of one stage: ultracapacitor, harness and fuse wires.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Release {
+    /// Capacitance, F.
+    pub capacitance_f: f64,
+    /// Equivalent series resistance, Ohm.
+    pub esr_ohm: f64,
+    /// Voltage at the start of fusing, V.
+    pub charge_voltage_v: f64,
+    /// Bus power while charging, W.
+    pub charge_power_w: f64,
+    /// Lead and contact resistance in series with the wires, Ohm.
+    pub harness_resistance_ohm: f64,
+    /// Wire material.
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub wire_material: thermal_fuse::Material,
+    /// Wire diameter, m.
+    pub wire_diameter_m: f64,
+    /// Free wire length between the terminals, m.
+    pub wire_length_m: f64,
+    /// Wires (fuse-wire mechanisms) per stage interface.
+    pub wires_per_stage: u32,
+    /// How one stage's wires sit on the capacitor.
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub wire_topology: thermal_fuse::Topology,
+}
+
+/// The ejection springs of one interface and the routing switch.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Springs {
+    /// Springs per interface.
+    pub per_interface: u32,
+    /// Rate of one spring, N/m.
+    pub stiffness_n_per_m: f64,
+    /// Uncompressed length, m.
+    pub free_length_m: f64,
+    /// Compression while the stage is held, m.
+    pub preload_compression_m: f64,
+    /// Separation at which the routing switch hands control to the next stage, m.
+    pub switch_travel_m: f64,
+}
+
+/// The central body and the initial circular orbit.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Orbit {
+    /// Whether the time-domain model propagates the orbit.
+    pub enabled: bool,
+    /// Gravitational parameter, m^3/s^2.
+    pub mu_m3_s2: f64,
+    /// Radius of the initial circular orbit, m.
+    pub initial_radius_m: f64,
+    /// Thrust pointing law.
+    pub pointing: sc::Pointing,
+}
+
+/// The limits the review judges against, SI (angles per second in deg/s, as specified).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Requirements {
+    /// Minimum first natural frequency, Hz.
+    pub first_mode_hz: f64,
+    /// Resonant amplification for Miles' equation.
+    pub q_factor: f64,
+    /// Maximum tip-off rate of an ejected stage, deg/s.
+    pub tip_off_deg_s: f64,
+    /// Minimum relative separation velocity, m/s.
+    pub min_separation_velocity_m_s: f64,
+    /// Minimum stage-bus clearance while separating, m.
+    pub min_clearance_m: f64,
+    /// Required probability of reaching the mission Delta-V.
+    pub success_probability: f64,
+}
+
+/// The resolved design every analysis takes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Design {
+    /// The spacecraft.
+    pub spacecraft: Spacecraft,
+    /// The thrusters and the effective-thrust rule.
+    pub propulsion: Propulsion,
+    /// The stack.
+    pub stack: Stack,
+    /// The mission target.
+    pub mission: Mission,
+    /// When a stage is released.
+    pub policy: sc::Policy,
+    /// The release circuit.
+    pub release: Release,
+    /// Ejection springs and routing switch.
+    pub springs: Springs,
+    /// The orbit.
+    pub orbit: Orbit,
+    /// The limits.
+    pub requirements: Requirements,
+}
+
+impl Design {
+    /// Resolves a validated scenario once (module docs list the rules).
+    ///
+    /// # Errors
+    /// [`DesignError::Invalid`] naming each problem that needs several fields together (the
+    /// stack heavier than the spacecraft, a target the stage design cannot reach with `"auto"`
+    /// stages); [`DesignError::Analytic`] when a closed form rejects the values.
+    pub fn resolve(s: &Scenario) -> Result<Design, DesignError> {
+        let th = &s.thruster;
+        let full = th.thrust_mn * 1e-3;
+        let operating = full * th.throttle;
+        let c = th.specific_impulse_s * G0;
+        let propulsion = Propulsion {
+            full_thrust_n: full,
+            throttle: th.throttle,
+            duty_cycle: th.duty_cycle,
+            operating_thrust_n: operating,
+            average_thrust_n: operating * th.duty_cycle,
+            specific_impulse_s: th.specific_impulse_s,
+            exhaust_velocity_m_s: c,
+        };
+        let st = &s.stages;
+        let lifetime_s = st.lifetime_h * HOUR_S;
+        let (fuel, fuel_rule) = match st.fuel_mass_kg {
+            Some(f) => (f, Rule::Given),
+            None => (
+                operating * lifetime_s / c,
+                Rule::Computed(
+                    "F throttle L / c: what one lifetime burns (paper section II)".into(),
+                ),
+            ),
+        };
+        let m0 = s.spacecraft.initial_mass_kg;
+        let mut stack = Stack {
+            count: 0,
+            count_rule: Rule::Given,
+            dry_mass_kg: st.dry_mass_kg,
+            fuel_mass_kg: fuel,
+            fuel_rule,
+            stage_wet_mass_kg: st.dry_mass_kg + fuel,
+            wet_mass_kg: 0.0,
+            bus_mass_kg: 0.0,
+            lifetime_s,
+            lifetime_sigma_s: st.lifetime_sigma_h * HOUR_S,
+            base_side_m: st.base_side_mm * 1e-3,
+            stage_height_m: 0.0,
+            height_rule: Rule::Given,
+        };
+        let orbit = Orbit {
+            enabled: s.orbit.enabled,
+            mu_m3_s2: s.orbit.mu_m3_s2,
+            initial_radius_m: s.orbit.initial_radius_km * 1e3,
+            pointing: s.orbit.pointing,
+        };
+        let mut design = Design {
+            spacecraft: Spacecraft {
+                initial_mass_kg: m0,
+                volume_m3: s.spacecraft.volume_u * CUBESAT_UNIT_M3,
+                volume_u: s.spacecraft.volume_u,
+            },
+            propulsion,
+            stack: stack.clone(),
+            mission: Mission {
+                target: s.mission.target,
+                delta_v_target_m_s: 0.0,
+                delta_v_rule: Rule::Given,
+                success_sigmas: s.mission.success_sigmas,
+            },
+            policy: s.staging.policy,
+            release: Release {
+                capacitance_f: s.staging.capacitance_f,
+                esr_ohm: s.staging.esr_ohm,
+                charge_voltage_v: s.staging.charge_voltage_v,
+                charge_power_w: s.staging.charge_power_w,
+                harness_resistance_ohm: s.staging.harness_resistance_ohm,
+                wire_material: s.staging.wire_material,
+                wire_diameter_m: s.staging.wire_diameter_mm * 1e-3,
+                wire_length_m: s.staging.wire_length_mm * 1e-3,
+                wires_per_stage: s.staging.mechanisms_per_stage,
+                wire_topology: s.staging.wire_topology,
+            },
+            springs: Springs {
+                per_interface: s.springs.per_interface,
+                stiffness_n_per_m: s.springs.stiffness_n_per_m,
+                free_length_m: s.springs.free_length_mm * 1e-3,
+                preload_compression_m: s.springs.preload_compression_mm * 1e-3,
+                switch_travel_m: s.routing_switch.plunger_travel_mm * 1e-3,
+            },
+            orbit,
+            requirements: Requirements {
+                first_mode_hz: s.requirements.first_mode_hz,
+                q_factor: s.requirements.q_factor,
+                tip_off_deg_s: s.requirements.tip_off_deg_s,
+                min_separation_velocity_m_s: s.requirements.min_separation_velocity_m_s,
+                min_clearance_m: s.requirements.min_clearance_mm * 1e-3,
+                success_probability: s.requirements.success_probability,
+            },
+        };
+
+        // The mission Delta-V: escape needs only the initial acceleration, not the count.
+        let (dv, dv_rule) = match s.mission.target {
+            sc::Target::DeltaV => (s.mission.delta_v_m_s, Rule::Given),
+            sc::Target::Escape => {
+                let probe = design.stage_stack_with(1);
+                let scale = design.pointing().scale_factor();
+                let dv = analytic::stack_escape_delta_v(
+                    &probe,
+                    design.orbit.mu_m3_s2,
+                    design.orbit.initial_radius_m,
+                    scale,
+                )?;
+                (
+                    dv,
+                    Rule::Computed(format!(
+                        "escape: paper eq 26 with a_p = F_avg / m0 and S = {scale} ({} pointing, paper Table 2)",
+                        design.pointing_name()
+                    )),
+                )
+            }
+        };
+        design.mission.delta_v_target_m_s = dv;
+        design.mission.delta_v_rule = dv_rule;
+
+        stack.count = match st.count {
+            OrAuto::Value(n) => n,
+            OrAuto::Auto => {
+                let n = exact::stages_required(&design.stage_stack_with(1), dv, FuelModel::Loaded)
+                    .map_err(|e| match e {
+                        analytic::AnalyticError::Unreachable { max_m_s, stages, .. } => {
+                            DesignError::Invalid(vec![Problem {
+                                key: "stages.count".into(),
+                                value: "\"auto\"".into(),
+                                accepted: format!(
+                                    "no stage count reaches the mission Delta-V {dv:.1} m/s: the \
+                                     most stages that fit on the {m0} kg spacecraft ({stages}) give \
+                                     {max_m_s:.1} m/s (exact rocket equation); raise thrust x \
+                                     lifetime or lower the target"
+                                ),
+                            }])
+                        }
+                        other => DesignError::Analytic(other),
+                    })?;
+                stack.count_rule = Rule::Computed(format!(
+                    "auto: fewest stages whose exact Delta-V reaches {dv:.1} m/s"
+                ));
+                n
+            }
+        };
+        stack.wet_mass_kg = f64::from(stack.count) * stack.stage_wet_mass_kg;
+        stack.bus_mass_kg = m0 - stack.wet_mass_kg;
+        if stack.bus_mass_kg <= 0.0 {
+            return Err(DesignError::Invalid(vec![Problem {
+                key: "spacecraft.initial_mass_kg".into(),
+                value: m0.to_string(),
+                accepted: format!(
+                    "must exceed the wet stack mass {:.4} kg ({} stages x ({} kg dry + {:.4} kg \
+                     fuel)); lower stages.count or the stage mass",
+                    stack.wet_mass_kg, stack.count, stack.dry_mass_kg, stack.fuel_mass_kg
+                ),
+            }]));
+        }
+        (stack.stage_height_m, stack.height_rule) = match st.height_mm {
+            OrAuto::Value(h) => (h * 1e-3, Rule::Given),
+            OrAuto::Auto => (
+                StageHardware::ieps().stage_height_m(fuel),
+                Rule::Computed(
+                    "auto: thesis eq 3.41, iEPS component heights and this fuel column".into(),
+                ),
+            ),
+        };
+        design.stack = stack;
+        Ok(design)
+    }
+
+    /// The embedded default scenario, resolved.
+    pub fn default_design() -> Design {
+        Design::resolve(&Scenario::default_scenario())
+            .expect("the embedded default scenario resolves (tested)")
+    }
+
+    /// The stack as the analytical framework sees it, on the mission clock: average thrust
+    /// `F_avg`, lifetime `L / d` and its sigma `sigma_L / d` (so the impulse `F_op L` is kept),
+    /// the loaded fuel. Every closed form, exact reference and Monte Carlo takes this.
+    pub fn stage_stack(&self) -> StageStack {
+        self.stage_stack_with(self.stack.count)
+    }
+
+    /// [`Design::stage_stack`] with another stage count (for sweeps over N).
+    pub fn stage_stack_with(&self, stages: u32) -> StageStack {
+        let d = self.propulsion.duty_cycle;
+        StageStack {
+            initial_mass: self.spacecraft.initial_mass_kg,
+            stages,
+            stage_dry_mass: self.stack.dry_mass_kg,
+            fuel_per_stage: self.stack.fuel_mass_kg,
+            thrust: self.propulsion.average_thrust_n,
+            specific_impulse: self.propulsion.specific_impulse_s,
+            lifetime: self.stack.lifetime_s / d,
+            lifetime_sigma: self.stack.lifetime_sigma_s / d,
+        }
+    }
+
+    /// The pointing law as the analytical framework names it.
+    pub fn pointing(&self) -> analytic::Pointing {
+        match self.orbit.pointing {
+            sc::Pointing::Angular => analytic::Pointing::Angular,
+            sc::Pointing::Velocity => analytic::Pointing::Velocity,
+        }
+    }
+
+    /// The pointing law as the trajectory module names it.
+    pub fn pointing_law(&self) -> staging::trajectory::PointingLaw {
+        match self.orbit.pointing {
+            sc::Pointing::Angular => staging::trajectory::PointingLaw::Angular,
+            sc::Pointing::Velocity => staging::trajectory::PointingLaw::Velocity,
+        }
+    }
+
+    fn pointing_name(&self) -> &'static str {
+        match self.orbit.pointing {
+            sc::Pointing::Angular => "angular",
+            sc::Pointing::Velocity => "velocity",
+        }
+    }
+
+    /// The time-domain model's parameters (= the FMU's parameter table, same names in the field
+    /// docs of [`staging::model::Parameters`]): `thruster.thrust` is the operating thrust
+    /// `F throttle` (the model's `throttle` input then starts at 1), mean lifetimes
+    /// (`stage.lifetimeSeed` 0).
+    pub fn model_parameters(&self) -> staging::model::Parameters {
+        use staging::model::{Parameters, Pointing, Policy};
+        let r = &self.release;
+        Parameters {
+            initial_mass: self.spacecraft.initial_mass_kg,
+            stage_count: self.stack.count,
+            stage_dry_mass: self.stack.dry_mass_kg,
+            stage_fuel_mass: self.stack.fuel_mass_kg,
+            lifetime: self.stack.lifetime_s,
+            lifetime_sigma: self.stack.lifetime_sigma_s,
+            lifetime_seed: 0,
+            thrust: self.propulsion.operating_thrust_n,
+            specific_impulse: self.propulsion.specific_impulse_s,
+            duty_cycle: self.propulsion.duty_cycle,
+            delta_v_target: self.mission.delta_v_target_m_s,
+            success_sigmas: self.mission.success_sigmas,
+            policy: match self.policy {
+                sc::Policy::FireToLifetime => Policy::FireToLifetime,
+                sc::Policy::ImmediateEject => Policy::ImmediateEject,
+                sc::Policy::HoldAndEject => Policy::HoldAndEject,
+                sc::Policy::BackloadedOptimum => Policy::BackloadedOptimum,
+            },
+            capacitance: r.capacitance_f,
+            esr: r.esr_ohm,
+            charge_voltage: r.charge_voltage_v,
+            charge_power: r.charge_power_w,
+            wire_material: r.wire_material,
+            wire_diameter: r.wire_diameter_m,
+            wire_length: r.wire_length_m,
+            wires_per_stage: r.wires_per_stage,
+            orbit_enabled: self.orbit.enabled,
+            orbit_mu: self.orbit.mu_m3_s2,
+            orbit_initial_radius: self.orbit.initial_radius_m,
+            orbit_pointing: match self.orbit.pointing {
+                sc::Pointing::Angular => Pointing::Angular,
+                sc::Pointing::Velocity => Pointing::Velocity,
+            },
+        }
+    }
+
+    /// The release circuit of one stage, in vacuum, for thermal-fuse.
+    pub fn fuse_design(&self) -> thermal_fuse::Design {
+        let r = &self.release;
+        thermal_fuse::Design::uniform(
+            thermal_fuse::Capacitor {
+                capacitance_f: r.capacitance_f,
+                esr_ohm: r.esr_ohm,
+                initial_voltage_v: r.charge_voltage_v,
+                leakage_resistance_ohm: None,
+            },
+            r.harness_resistance_ohm,
+            thermal_fuse::Wire {
+                material: r.wire_material,
+                diameter_m: r.wire_diameter_m,
+                length_m: r.wire_length_m,
+                contact_resistance_ohm: 0.0,
+            },
+            r.wires_per_stage as usize,
+            r.wire_topology,
+            thermal_fuse::Environment::Vacuum,
+        )
+    }
+
+    /// The spacecraft envelope for the sizing (square stage footprint, form-factor volume).
+    pub fn envelope(&self) -> Envelope {
+        let side = self.stack.base_side_m;
+        Envelope { base_area_m2: side * side, volume_m3: self.spacecraft.volume_m3 }
+    }
+
+    /// The stack as rigid bodies for the mechanism crate: stages as boxes of footprint x the
+    /// resolved stage height with the wet stage mass; the bus (the rest of the mass) fills the
+    /// rest of the form factor's height (volume / footprint).
+    ///
+    /// # Errors
+    /// [`DesignError::Invalid`] (`stages.height_mm`) when the stages fill the whole envelope.
+    pub fn stack_design(&self) -> Result<StackDesign, DesignError> {
+        let n = self.stack.count as usize;
+        let side = self.stack.base_side_m;
+        let h = self.stack.stage_height_m;
+        // The form factor's height: a 1 U cube per 0.1 m, as CubeSats are specified.
+        let envelope_h = self.spacecraft.volume_u * 0.1;
+        let bus_h = envelope_h - n as f64 * h;
+        if bus_h <= 0.0 {
+            return Err(DesignError::Invalid(vec![Problem {
+                key: "stages.height_mm".into(),
+                value: format!("{:.4}", h * 1e3),
+                accepted: format!(
+                    "{n} stages of {:.2} mm fill the {} U envelope ({:.0} mm): no room is left \
+                     for the bus; fewer or lower stages, or a larger form factor",
+                    h * 1e3,
+                    self.spacecraft.volume_u,
+                    envelope_h * 1e3
+                ),
+            }]));
+        }
+        let sp = &self.springs;
+        let d = StackDesign {
+            bus: BoxBody::uniform(self.stack.bus_mass_kg, [side, side, bus_h]),
+            stages: vec![BoxBody::uniform(self.stack.stage_wet_mass_kg, [side, side, h]); n],
+            interface: InterfaceSpec::default_with(
+                self.release.wires_per_stage as usize,
+                sp.per_interface as usize,
+                sp.stiffness_n_per_m,
+                sp.free_length_m,
+                sp.preload_compression_m,
+                sp.switch_travel_m,
+            ),
+        };
+        d.validate()?;
+        Ok(d)
+    }
+}
+
+#[cfg(test)]
+mod tests;

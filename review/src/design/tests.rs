@@ -1,0 +1,99 @@
+//! The resolution rules: one value per quantity, as the module docs state them.
+
+use super::*;
+
+fn design(sets: &[&str]) -> Design {
+    let o: Vec<sc::Override> = sets.iter().map(|s| s.parse().unwrap()).collect();
+    Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap()
+}
+
+#[test]
+fn default_is_the_paper_baseline() {
+    let d = Design::default_design();
+    assert_eq!(d.stack.count, 8);
+    assert_eq!(d.stack.count_rule, Rule::Given);
+    // DESIGN.md: fuel per stage F L / c = 0.1175 kg.
+    assert!((d.stack.fuel_mass_kg - 0.1175).abs() < 5e-5, "{}", d.stack.fuel_mass_kg);
+    assert_eq!(d.propulsion.average_thrust_n, 0.64e-3);
+    // Paper eq 27 / VALIDATION.md: GEO escape of the baseline needs 2695 m/s (0.2 %).
+    let dv = d.mission.delta_v_target_m_s;
+    assert!((dv - 2695.0).abs() < 0.002 * 2695.0, "{dv}");
+    assert_eq!(d.stack.stage_height_m, 19.98e-3);
+    assert_eq!(d.orbit.initial_radius_m, 42_164e3);
+}
+
+#[test]
+fn duty_cycle_keeps_the_stage_impulse_and_stretches_its_life() {
+    let full = design(&[]).stage_stack();
+    let half = design(&["thruster.duty_cycle=0.5"]).stage_stack();
+    assert_eq!(half.thrust, 0.5 * full.thrust);
+    assert_eq!(half.lifetime, 2.0 * full.lifetime);
+    assert_eq!(half.stage_impulse(), full.stage_impulse());
+    assert_eq!(half.fuel_per_stage, full.fuel_per_stage);
+}
+
+#[test]
+fn throttle_lowers_thrust_and_the_fuel_one_lifetime_burns() {
+    let d = design(&["thruster.throttle=0.5"]);
+    assert_eq!(d.propulsion.operating_thrust_n, 0.32e-3);
+    let s = d.stage_stack();
+    assert!((s.fuel_per_stage - s.fuel_burned_per_stage()).abs() < 1e-15);
+    // The FMU's model is given the operating thrust, so it needs no throttle input to agree.
+    assert_eq!(d.model_parameters().thrust, 0.32e-3);
+}
+
+#[test]
+fn given_fuel_is_the_fuel_everywhere() {
+    let d = design(&["stages.fuel_mass_kg=0.05"]);
+    assert_eq!(d.stack.fuel_mass_kg, 0.05);
+    assert_eq!(d.stage_stack().fuel_per_stage, 0.05);
+    assert_eq!(d.model_parameters().stage_fuel_mass, 0.05);
+    assert_eq!(d.stack_design().unwrap().stages[0].mass_kg, d.stack.dry_mass_kg + 0.05);
+}
+
+#[test]
+fn auto_count_is_the_exact_count_for_the_target() {
+    let d = design(&["stages.count=\"auto\""]);
+    let n =
+        exact::stages_required(&d.stage_stack(), d.mission.delta_v_target_m_s, FuelModel::Loaded)
+            .unwrap();
+    assert_eq!(d.stack.count, n);
+    assert_eq!(n, 8);
+    assert!(matches!(d.stack.count_rule, Rule::Computed(_)));
+}
+
+#[test]
+fn auto_height_is_thesis_eq_3_41() {
+    // Target performance: F L / c = 0.3759 kg of fuel per stage -> 43.91 mm (thesis Table 3.2).
+    let d = design(&[
+        "thruster.thrust_mn=2.56",
+        "thruster.specific_impulse_s=2500",
+        "stages.lifetime_h=1000",
+        "stages.count=2",
+        "stages.height_mm=\"auto\"",
+    ]);
+    assert!((d.stack.stage_height_m * 1e3 - 43.91).abs() < 0.01, "{}", d.stack.stage_height_m);
+    let mj = d.stack_design().unwrap();
+    assert_eq!(mj.stages[0].size_m[2], d.stack.stage_height_m);
+}
+
+#[test]
+fn a_stack_heavier_than_the_spacecraft_is_named() {
+    let o = ["stages.count=20".parse().unwrap()];
+    let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+    assert!(
+        e.contains("`spacecraft.initial_mass_kg` = 4: must exceed the wet stack mass 4.3494 kg"),
+        "{e}"
+    );
+}
+
+#[test]
+fn an_unreachable_auto_count_says_what_the_most_stages_give() {
+    let o = [
+        "stages.count=\"auto\"".parse().unwrap(),
+        "mission.target=\"delta-v\"".parse().unwrap(),
+        "mission.delta_v_m_s=20000".parse().unwrap(),
+    ];
+    let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+    assert!(e.contains("no stage count reaches the mission Delta-V 20000.0 m/s"), "{e}");
+}

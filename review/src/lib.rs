@@ -1,0 +1,28 @@
+//! `review`: one resolved design of a staged-propulsion stack and the typed analyses of it.
+//!
+//! ```text
+//! scenario text --parse--> Scenario --resolve (once)--> Design --> analyses (typed results) --> checks
+//! ```
+//!
+//! - [`scenario`]: the TOML scenario format (partial files over the embedded default, `--set`
+//!   overrides, every problem named with key, value and accepted range).
+//! - [`design`]: [`Design::resolve`] applies each design rule once (effective thrust, fuel,
+//!   stage count, stage height, mission Delta-V) and hands the same values to every consumer:
+//!   the analytical framework, the time-domain model (the FMU's parameters), thermal-fuse,
+//!   vibration and mechanism.
+//! - [`analysis`]: every analysis as `fn(&Design, &Options) -> Result<TypedResult>`, each result
+//!   `Serialize`; tables, JSON, plots and the report are renderings of these structs.
+//!
+//! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
+//! package and design synthesis, call this crate.
+
+pub mod analysis;
+pub mod checks;
+pub mod design;
+pub mod error;
+pub mod report;
+pub mod scenario;
+
+pub use design::Design;
+pub use error::DesignError;
+pub use scenario::{Override, Scenario, ScenarioError};
