@@ -390,6 +390,7 @@ impl Design {
             ),
         };
         design.stack = stack;
+        limits::check(&design)?;
         Ok(design)
     }
 
@@ -561,5 +562,6 @@ impl Design {
     }
 }
 
+mod limits;
 #[cfg(test)]
 mod tests;

@@ -97,3 +97,18 @@ fn an_unreachable_auto_count_says_what_the_most_stages_give() {
     let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
     assert!(e.contains("no stage count reaches the mission Delta-V 20000.0 m/s"), "{e}");
 }
+
+#[test]
+fn an_orbit_inside_the_earth_is_refused() {
+    for r_km in ["0.5", "100", "6400"] {
+        let o = [format!("orbit.initial_radius_km={r_km}").parse().unwrap()];
+        let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+        assert!(
+            e.contains("`orbit.initial_radius_km`") && e.contains("at least 6478.137 km"),
+            "{e}"
+        );
+    }
+    // LEO at 500 km is a design.
+    let o = ["orbit.initial_radius_km=6878".parse().unwrap()];
+    assert!(Design::resolve(&Scenario::parse("", &o).unwrap()).is_ok());
+}
