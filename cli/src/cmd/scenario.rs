@@ -15,10 +15,11 @@ pub struct Args {
     #[arg(long, conflicts_with = "check")]
     print_default: bool,
 
-    /// Check a scenario file (with any `--set` overrides): report every problem with its key,
-    /// value and accepted range, or show the resolved design (what each "auto" became).
-    #[arg(long, value_name = "FILE")]
-    check: Option<PathBuf>,
+    /// Check a scenario file (without FILE: the `--scenario` in force, or the default), with any
+    /// `--set` overrides: report every problem with its key, value and accepted range, or show
+    /// the resolved design (what each "auto" became).
+    #[arg(long, value_name = "FILE", num_args = 0..=1)]
+    check: Option<Option<PathBuf>>,
 }
 
 /// Runs the subcommand.
@@ -32,18 +33,23 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             "nothing to do: give --print-default or --check FILE (see `stagesim scenario --help`)"
         );
     };
-    let s = load_scenario(Some(path), &ctx.overrides)?;
-    let d = Design::resolve(&s).with_context(|| format!("scenario file {}", path.display()))?;
+    let (s, name) = match path {
+        Some(p) => {
+            (load_scenario(Some(p), &ctx.overrides)?, format!("scenario file {}", p.display()))
+        }
+        None => (ctx.scenario.clone(), ctx.scenario_name()),
+    };
+    let d = Design::resolve(&s).with_context(|| name.clone())?;
     if ctx.json {
         return ctx.print_json(&serde_json::json!({
-            "file": path,
+            "scenario_name": name,
             "valid": true,
             "scenario": s,
             "design": d,
         }));
     }
     let mut t = Table::new(
-        format!("{}: valid scenario, resolved design", path.display()),
+        format!("{name}: valid scenario, resolved design"),
         &["quantity", "value", "unit", "rule"],
     );
     t.row(["stages", &d.stack.count.to_string(), "", d.stack.count_rule.text()])

@@ -238,6 +238,8 @@ pub struct Simulation {
     pub initial: Snapshot,
     /// Outputs at the end.
     pub last: Snapshot,
+    /// The FMU parameter start values that run the same design in the FMU (FMI names).
+    pub fmu_parameters: Vec<(&'static str, crate::design::FmuValue)>,
     /// Every communication point (for CSV and plots; not in the JSON).
     #[serde(skip)]
     pub samples: Vec<Snapshot>,
@@ -336,6 +338,7 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
         escape_time_s: escape,
         exhausted_time_s: exhausted,
         release_times_s: releases,
+        fmu_parameters: d.fmu_parameters(),
         initial,
         last,
         samples,

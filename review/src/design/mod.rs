@@ -30,6 +30,18 @@ use staging::sizing::{CUBESAT_UNIT_M3, Envelope, StageHardware};
 /// Seconds per hour, for the scenario's hour keys.
 const HOUR_S: f64 = 3600.0;
 
+/// An FMU parameter value as FMI 2.0 types it (enumerations as their item index).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum FmuValue {
+    /// fmi2Real.
+    Real(f64),
+    /// fmi2Integer or an Enumeration item (1-based).
+    Integer(i64),
+    /// fmi2Boolean.
+    Boolean(bool),
+}
+
 /// How a quantity the scenario could leave open got its value.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 #[serde(rename_all = "kebab-case")]
@@ -487,6 +499,48 @@ impl Design {
                 sc::Pointing::Velocity => Pointing::Velocity,
             },
         }
+    }
+
+    /// The FMU's parameter start values for this design, by FMI variable name (the table of
+    /// `fmu/src/vars.rs`; enumerations as their 1-based item index): what an importer (or an
+    /// SSP file) sets so that the FMU runs this design. The same values as
+    /// [`Design::model_parameters`]; the FMU's `throttle` input then starts at 1.
+    pub fn fmu_parameters(&self) -> Vec<(&'static str, FmuValue)> {
+        use FmuValue::{Boolean, Integer, Real};
+        let p = self.model_parameters();
+        let item = |i: Option<usize>| Integer(i.map_or(0, |i| i as i64 + 1));
+        vec![
+            ("spacecraft.initialMass", Real(p.initial_mass)),
+            ("stage.count", Integer(i64::from(p.stage_count))),
+            ("stage.dryMass", Real(p.stage_dry_mass)),
+            ("stage.fuelMass", Real(p.stage_fuel_mass)),
+            ("stage.lifetime", Real(p.lifetime)),
+            ("stage.lifetimeSigma", Real(p.lifetime_sigma)),
+            ("thruster.thrust", Real(p.thrust)),
+            ("thruster.specificImpulse", Real(p.specific_impulse)),
+            ("thruster.dutyCycle", Real(p.duty_cycle)),
+            ("mission.deltaVTarget", Real(p.delta_v_target)),
+            ("mission.successSigmas", Real(p.success_sigmas)),
+            (
+                "staging.policy",
+                item(staging::model::Policy::ALL.iter().position(|&x| x == p.policy)),
+            ),
+            ("staging.capacitance", Real(p.capacitance)),
+            ("staging.esr", Real(p.esr)),
+            ("staging.chargeVoltage", Real(p.charge_voltage)),
+            ("staging.chargePower", Real(p.charge_power)),
+            ("staging.wireMaterial", Integer(p.wire_material.index() as i64 + 1)),
+            ("staging.wireDiameter", Real(p.wire_diameter)),
+            ("staging.wireLength", Real(p.wire_length)),
+            ("staging.wiresPerStage", Integer(i64::from(p.wires_per_stage))),
+            ("orbit.enabled", Boolean(p.orbit_enabled)),
+            ("orbit.mu", Real(p.orbit_mu)),
+            ("orbit.initialRadius", Real(p.orbit_initial_radius)),
+            (
+                "orbit.pointing",
+                item(staging::model::Pointing::ALL.iter().position(|&x| x == p.orbit_pointing)),
+            ),
+        ]
     }
 
     /// The release circuit of one stage, in vacuum, for thermal-fuse.
