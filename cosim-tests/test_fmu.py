@@ -123,9 +123,10 @@ def test_default_experiment_matches_stagesim_escape(fmu_path, stagesim_bin):
     interval of firing (60 s in 13.2e6 s) plus the coast-induced trajectory change, measured at
     ~1e-6 relative; asserted at 1e-5.
     """
-    ref = json.loads(subprocess.run([stagesim_bin, "escape", "--staged", "--json"], check=True,
-                                    capture_output=True, text=True).stdout)["staged"]
-    assert ref["escaped"]
+    staged = json.loads(subprocess.run([stagesim_bin, "escape", "--staged", "--json"], check=True,
+                                       capture_output=True, text=True).stdout)["staged"]
+    assert staged["escaped"]
+    ref = staged["run"]
     res = simulate_fmu(fmu_path, output_interval=60.0,
                        output=["orbit.escaped", "totalFiringTime", "deltaV", "stagesEjected"])
     i = np.nonzero(res["orbit.escaped"])[0][0]
@@ -136,13 +137,13 @@ def test_default_experiment_matches_stagesim_escape(fmu_path, stagesim_bin):
     assert res["deltaV"][i - 1] - 1e-5 * ref["delta_v_m_s"] <= ref["delta_v_m_s"] \
         <= res["deltaV"][i] + 1e-5 * ref["delta_v_m_s"]
     # Stages used: the ones ejected before escape plus the one firing at escape.
-    assert ref["stages"][-1]["reason"] == "Escape"
+    assert ref["stages"][-1]["reason"] == "escape"
     assert int(res["stagesEjected"][i]) + 1 == len(ref["stages"]) == 8
     # Escape time on the mission clock = firing time + the coasts of 7 releases (each charge plus
     # fuse time, a few minutes): within one output interval plus 7 coasts of stagesim's.
     coast = res["time"][i] - fired_after
     assert 0.0 < coast < 7 * 3600.0
-    assert res["time"][i - 1] - tol <= ref["escape_time_s"] + coast <= res["time"][i] + tol
+    assert res["time"][i - 1] - tol <= staged["escape_time_s"] + coast <= res["time"][i] + tol
 
 
 def run(s, vr, dts, inputs=None):

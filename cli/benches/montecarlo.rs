@@ -7,7 +7,8 @@ mod common;
 
 use std::hint::black_box;
 
-use staging::analytic::{self, Degradation, EARTH_MU, GEO_RADIUS, HOUR, MassAverage, StageStack};
+use staging::analytic::{self, Degradation, HOUR, MassAverage, StageStack};
+use staging::constants::{MU_EARTH, R_GEO};
 use staging::exact::{self, FuelModel};
 use staging::montecarlo::{self, MonteCarloConfig};
 
@@ -88,7 +89,7 @@ fn main() {
         )
     });
     common::bench("analytic::escape_stages_required (paper eqs 26-27)", 1, note, || {
-        analytic::escape_stages_required(black_box(&s), EARTH_MU, GEO_RADIUS, 0.7555)
+        analytic::escape_stages_required(black_box(&s), MU_EARTH, R_GEO, 0.7555)
     });
     common::bench("exact::delta_v, 8 stages (reference)", 1, "reference", || {
         exact::delta_v(black_box(&s), FuelModel::Burned)

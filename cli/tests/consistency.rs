@@ -166,7 +166,7 @@ fn check_case(case: &Case) {
             .expect("degrade");
             same(case, "Delta-V target (degrade)", num(&dg, "/delta_v_target_m_s"), target);
             same(case, "stage count (degrade)", num(&dg, "/stack/stages"), n);
-            same(case, "average thrust (degrade)", num(&dg, "/stack/thrust"), f_avg);
+            same(case, "average thrust (degrade)", num(&dg, "/stack/thrust_n"), f_avg);
         }
 
         // fuse, simulate (the FMU's model) and eject: one release circuit, one release time.

@@ -7,9 +7,8 @@
 
 use thiserror::Error;
 
-use crate::analytic::{
-    self, AnalyticError, EARTH_MU, GEO_RADIUS, HOUR, Pointing, StageStack, StagesRequired,
-};
+use crate::analytic::{self, AnalyticError, HOUR, Pointing, StageStack, StagesRequired};
+use crate::constants::{MU_EARTH, R_GEO};
 use crate::exact::{self, FuelModel};
 
 /// Volume of one CubeSat unit (10 cm x 10 cm x 10 cm), m^3.
@@ -251,7 +250,7 @@ pub fn escape_design(
     envelope: &Envelope,
     pointing: Pointing,
 ) -> Result<MissionDesign, SizingError> {
-    let dv = analytic::stack_escape_delta_v(stack, EARTH_MU, GEO_RADIUS, pointing.scale_factor())?;
+    let dv = analytic::stack_escape_delta_v(stack, MU_EARTH, R_GEO, pointing.scale_factor())?;
     design_for_delta_v(stack, hardware, envelope, dv)
 }
 

@@ -172,25 +172,25 @@ fn hold_and_eject_342_hours() {
 /// (eq 27); tolerance 0.2 %.
 #[test]
 fn geo_escape_baseline() {
-    use analytic::{EARTH_MU, GEO_RADIUS, Pointing};
+    use analytic::Pointing;
+    use staging::constants::{MU_EARTH, R_GEO};
     let s = StageStack::baseline();
     let sf = Pointing::Angular.scale_factor();
-    let gamma =
-        analytic::acceleration_ratio(EARTH_MU, GEO_RADIUS, s.initial_acceleration()).unwrap();
+    let gamma = analytic::acceleration_ratio(MU_EARTH, R_GEO, s.initial_acceleration()).unwrap();
     assert!((gamma / 7.14e-4 - 1.0).abs() <= 2e-3, "{gamma}");
-    let dv = analytic::stack_escape_delta_v(&s, EARTH_MU, GEO_RADIUS, sf).unwrap();
+    let dv = analytic::stack_escape_delta_v(&s, MU_EARTH, R_GEO, sf).unwrap();
     assert!((dv / 2695.0 - 1.0).abs() <= 2e-3, "{dv}");
-    let n = analytic::escape_stages_required(&s, EARTH_MU, GEO_RADIUS, sf).unwrap();
+    let n = analytic::escape_stages_required(&s, MU_EARTH, R_GEO, sf).unwrap();
     assert!((n.raw / 7.55 - 1.0).abs() <= 2e-3, "{}", n.raw);
     assert_eq!(n.rounded, 8);
     // eq 28 at the raw count gives back the stack's own impulse; eq 29 equals eq 11 at dV_esc.
-    let fl = analytic::escape_stage_impulse(&s, n.raw, EARTH_MU, GEO_RADIUS, sf).unwrap();
+    let fl = analytic::escape_stage_impulse(&s, n.raw, MU_EARTH, R_GEO, sf).unwrap();
     assert!((fl / s.stage_impulse() - 1.0).abs() < 1e-12);
-    let tau = analytic::escape_firing_time_ratio(&s, EARTH_MU, GEO_RADIUS, sf).unwrap();
+    let tau = analytic::escape_firing_time_ratio(&s, MU_EARTH, R_GEO, sf).unwrap();
     assert!((tau - analytic::firing_time_ratio_with_fuel(&s, dv).unwrap()).abs() < 1e-15);
     // eq 25 and eq 24 are inverses.
     let a = s.initial_acceleration();
-    let t = analytic::escape_time(EARTH_MU, GEO_RADIUS, a, sf).unwrap();
-    let back = analytic::scale_factor_from_escape_time(EARTH_MU, GEO_RADIUS, a, t).unwrap();
+    let t = analytic::escape_time(MU_EARTH, R_GEO, a, sf).unwrap();
+    let back = analytic::scale_factor_from_escape_time(MU_EARTH, R_GEO, a, t).unwrap();
     assert!((back - sf).abs() < 1e-12);
 }

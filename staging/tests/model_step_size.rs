@@ -1,5 +1,5 @@
 //! Step-size independence: the model's results do not depend on the communication step
-//! (DESIGN.md: one 10-day step and 14 400 one-minute steps agree to the integrator tolerance).
+//! (ARCHITECTURE.md: one 10-day step and 14 400 one-minute steps agree to the integrator tolerance).
 
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;

@@ -4,9 +4,7 @@
 use staging::trajectory::PointingLaw;
 use staging::trajectory::dynamics::{G0, MU_EARTH, R_GEO, specific_energy};
 use staging::trajectory::escape::{EscapeProblem, PropulsionModel, StageEnd, propagate_escape};
-use staging::trajectory::s_factor::{
-    PAPER_TABLE_2, escape_delta_v_eq26, escape_time_eq25, s_factor,
-};
+use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
 
 const HOUR: f64 = 3600.0;
 
@@ -32,9 +30,11 @@ fn geo_baseline_gamma_and_eq26_delta_v() {
     let p = EscapeProblem::geo_baseline();
     let gamma = p.gamma();
     assert!((gamma / 7.14e-4 - 1.0).abs() < 2e-3, "gamma {gamma}");
-    let dv = escape_delta_v_eq26(R_GEO, p.initial_acceleration(), 0.7555);
+    let dv = staging::analytic::escape_delta_v(MU_EARTH, R_GEO, p.initial_acceleration(), 0.7555)
+        .unwrap();
     assert!((dv / 2695.0 - 1.0).abs() < 2e-3, "eq 26 Delta-V {dv}");
-    let t = escape_time_eq25(R_GEO, p.initial_acceleration(), 0.7555);
+    let t =
+        staging::analytic::escape_time(MU_EARTH, R_GEO, p.initial_acceleration(), 0.7555).unwrap();
     assert!((t - dv / p.initial_acceleration()).abs() < 1e-6);
 }
 
@@ -102,7 +102,8 @@ fn geo_baseline_escape_unstaged_and_staged() {
     assert!(tau < 1.0 && tau > 0.85, "tau {tau}");
     // Paper eq 29 with the eq 26 Delta-V (S = 0.7555): tau = 0.923; the propagated ratio is lower
     // (0.903) because the staged spacecraft's acceleration grows faster than eq 26 assumes.
-    let dv = escape_delta_v_eq26(R_GEO, p.initial_acceleration(), 0.7555);
+    let dv = staging::analytic::escape_delta_v(MU_EARTH, R_GEO, p.initial_acceleration(), 0.7555)
+        .unwrap();
     let (ms, m0, fl) = (0.1, p.m0, p.thrust * 500.0 * HOUR);
     let tau29 =
         1.0 / (1.0 - (-dv / c).exp()) * (1.0 + 0.5 * ms / m0) / (0.5 + 0.5 * ms * c / fl + c / dv);

@@ -121,7 +121,7 @@ fn esr_sweep_lower_esr_fuses_faster() {
 
 #[test]
 fn pure_tin_against_200_mohm_does_not_fuse() {
-    // DESIGN.md / thesis 2.1.1: a tin wire holding 40 N (1.84 mm) has ~0.3 mOhm against the
+    // ARCHITECTURE.md / thesis 2.1.1: a tin wire holding 40 N (1.84 mm) has ~0.3 mOhm against the
     // 200 mOhm ESR: almost no power reaches it. A normal NotFused outcome.
     let d = thermal_fuse::survey::diameter_for_load(Material::PureTin, 40.0, 1.0).unwrap();
     let mut design = Design::thesis_vacuum_test(0.0);

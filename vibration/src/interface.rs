@@ -2,7 +2,7 @@
 //! optional ceramic-casing compression spring in parallel (thesis section 2.1.2, last paragraph).
 //!
 //! Material data (Young's modulus, holding strength) are plain inputs here: they belong to the
-//! thermal-fuse crate's materials table, and this crate depends on none of ours (DESIGN.md).
+//! thermal-fuse crate's materials table, and this crate depends on none of ours (ARCHITECTURE.md).
 
 use crate::error::VibrationError;
 

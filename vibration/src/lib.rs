@@ -22,7 +22,7 @@
 //! - [`margin`]: 3-sigma interface wire load vs holding strength, margin of safety.
 //!
 //! Material data (Young's modulus, wire strength) are inputs: the materials table lives in the
-//! `thermal-fuse` crate, and this crate depends on none of ours (DESIGN.md).
+//! `thermal-fuse` crate, and this crate depends on none of ours (ARCHITECTURE.md).
 
 pub mod chain;
 pub mod closed_form;

@@ -3,7 +3,7 @@
 //!
 //! Assumptions reproducing the row: SS304 wire 0.203 mm x 6.35 mm, E = 193 GPa (k = 9.84e5 N/m
 //! per wire); wet stage = dry 0.1 kg + fuel F L / c = 0.64 mN x 500 h / (1000 s x g0) = 0.1175 kg
-//! (DESIGN.md default scenario); dry stage 0.1 kg; lumped chain, wires carry tension and
+//! (ARCHITECTURE.md default scenario); dry stage 0.1 kg; lumped chain, wires carry tension and
 //! compression (thesis eq 2.3, no casing).
 
 use vibration::sweep::{SweepConfig, Verdict, first_mode_sweep};

@@ -96,7 +96,6 @@ pub fn print_tables(d: &Design, m: &Mission) {
         &["quantity", "value", "unit"],
     );
     t.row(["mission Delta-V", &sig(m.delta_v_target_m_s, 5), "m/s"])
-        .row(["  from", &target, ""])
         .row(["average thrust F x throttle x duty", &sig(m.average_thrust_n * 1e3, 4), "mN"])
         .row([
             format!("Delta-V capability of the {} stages, exact", a.stages),
@@ -177,6 +176,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ]);
     }
     t.print();
+    println!("mission Delta-V: {target}");
 
     if let Some(i) = &m.margins {
         let mut t = Table::new(

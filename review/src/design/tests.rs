@@ -12,7 +12,7 @@ fn default_is_the_paper_baseline() {
     let d = Design::default_design();
     assert_eq!(d.stack.count, 8);
     assert_eq!(d.stack.count_rule, Rule::Given);
-    // DESIGN.md: fuel per stage F L / c = 0.1175 kg.
+    // ARCHITECTURE.md: fuel per stage F L / c = 0.1175 kg.
     assert!((d.stack.fuel_mass_kg - 0.1175).abs() < 5e-5, "{}", d.stack.fuel_mass_kg);
     assert_eq!(d.propulsion.average_thrust_n, 0.64e-3);
     // Paper eq 27 / VALIDATION.md: GEO escape of the baseline needs 2695 m/s (0.2 %).

@@ -147,7 +147,7 @@ pub struct Staging {
     pub wire_topology: thermal_fuse::Topology,
 }
 
-/// Staging policy (DESIGN.md, `staging::model`).
+/// Staging policy (ARCHITECTURE.md, `staging::model`).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
 pub enum Policy {

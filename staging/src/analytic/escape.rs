@@ -5,12 +5,6 @@ use super::error::{AnalyticError, positive};
 use super::stack::StageStack;
 use super::stages::{StagesRequired, stages_required_with_fuel};
 
-/// Earth's gravitational parameter, m^3/s^2.
-pub const EARTH_MU: f64 = 3.986_004_418e14;
-
-/// Radius of geostationary orbit, m (the paper's starting orbit, section VI).
-pub const GEO_RADIUS: f64 = 42_164e3;
-
 /// Thrust pointing law during the escape spiral (paper section VI).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]

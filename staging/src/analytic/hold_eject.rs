@@ -11,8 +11,10 @@ pub struct Degradation {
     /// The degraded stage `n`, 1-based (1 = the first stage fired).
     pub stage: u32,
     /// Firing times of stages `1..n-1`, s (paper eq 17); length must be `n - 1`.
+    #[cfg_attr(feature = "serde", serde(rename = "previous_firing_times_s"))]
     pub previous_firing_times: Vec<f64>,
     /// Time stage `n` fired at nominal thrust before the drop, `t_n^-`, s (paper eq 18).
+    #[cfg_attr(feature = "serde", serde(rename = "time_before_drop_s"))]
     pub time_before_drop: f64,
     /// Thrust reduction factor `zeta` in (0, 1]: degraded thrust is `zeta F` (paper section V.A).
     pub thrust_factor: f64,
@@ -37,16 +39,22 @@ pub enum HoldRegime {
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct HoldDecision {
     /// Delta-V of stages `1..n-1`, m/s (paper eq 17).
+    #[cfg_attr(feature = "serde", serde(rename = "delta_v_previous_m_s"))]
     pub delta_v_previous: f64,
     /// Delta-V of stage `n` before the drop, m/s (paper eq 18).
+    #[cfg_attr(feature = "serde", serde(rename = "delta_v_before_drop_m_s"))]
     pub delta_v_before_drop: f64,
     /// Worst-case (`k`-sigma) Delta-V of stages `n+1..N`, m/s (paper eq 19).
+    #[cfg_attr(feature = "serde", serde(rename = "delta_v_remaining_m_s"))]
     pub delta_v_remaining: f64,
     /// Time-averaged mass over stages `n+1..N`, kg (paper eq 20 / thesis eq 3.66).
+    #[cfg_attr(feature = "serde", serde(rename = "remaining_mass_average_kg"))]
     pub remaining_mass_average: f64,
     /// Delta-V the degraded stage must still give, `dV_n^+`, m/s (paper eq 21).
+    #[cfg_attr(feature = "serde", serde(rename = "delta_v_required_m_s"))]
     pub delta_v_required: f64,
     /// Required further firing at reduced thrust, `t_n^+`, s (paper eq 22); <= 0 means none.
+    #[cfg_attr(feature = "serde", serde(rename = "hold_time_s"))]
     pub hold_time: f64,
     /// Decision for the given `t*`.
     pub regime: HoldRegime,

@@ -22,9 +22,9 @@ pub use distribution::{
 };
 pub use error::AnalyticError;
 pub use escape::{
-    EARTH_MU, GEO_RADIUS, Pointing, WIESEL_SCALE_FACTOR, acceleration_ratio, circular_velocity,
-    escape_delta_v, escape_firing_time_ratio, escape_stage_impulse, escape_stages_required,
-    escape_time, scale_factor_from_escape_time, stack_escape_delta_v,
+    Pointing, WIESEL_SCALE_FACTOR, acceleration_ratio, circular_velocity, escape_delta_v,
+    escape_firing_time_ratio, escape_stage_impulse, escape_stages_required, escape_time,
+    scale_factor_from_escape_time, stack_escape_delta_v,
 };
 pub use firing_time::{
     firing_time_ratio, firing_time_ratio_no_fuel, firing_time_ratio_with_fuel, staged_time_no_fuel,

@@ -3,12 +3,7 @@
 
 use super::error::{AnalyticError, non_negative, positive};
 
-/// Standard gravity, m/s^2: converts specific impulse (s) to exhaust velocity, `c = Isp g0`
-/// (paper eq 4).
-pub const G0: f64 = 9.80665;
-
-/// Seconds in one hour (the sources quote lifetimes in hours).
-pub const HOUR: f64 = 3600.0;
+pub use crate::constants::{G0, HOUR};
 
 /// A stack of `stages` identical stages on a spacecraft of initial wet mass `initial_mass`.
 ///
@@ -20,25 +15,32 @@ pub const HOUR: f64 = 3600.0;
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct StageStack {
     /// Initial spacecraft wet mass `m0`, kg.
+    #[cfg_attr(feature = "serde", serde(rename = "initial_mass_kg"))]
     pub initial_mass: f64,
     /// Number of stages `N`.
     pub stages: u32,
     /// Dry mass of one stage `m_s`, kg.
+    #[cfg_attr(feature = "serde", serde(rename = "stage_dry_mass_kg"))]
     pub stage_dry_mass: f64,
     /// Fuel loaded in one stage, kg.
+    #[cfg_attr(feature = "serde", serde(rename = "fuel_per_stage_kg"))]
     pub fuel_per_stage: f64,
     /// Thrust of the active stage `F`, N.
+    #[cfg_attr(feature = "serde", serde(rename = "thrust_n"))]
     pub thrust: f64,
     /// Specific impulse `Isp`, s.
+    #[cfg_attr(feature = "serde", serde(rename = "specific_impulse_s"))]
     pub specific_impulse: f64,
     /// Mean stage lifetime `L`, s.
+    #[cfg_attr(feature = "serde", serde(rename = "lifetime_s"))]
     pub lifetime: f64,
     /// Standard deviation of the stage lifetime `sigma_L`, s (paper eq 13).
+    #[cfg_attr(feature = "serde", serde(rename = "lifetime_sigma_s"))]
     pub lifetime_sigma: f64,
 }
 
 impl StageStack {
-    /// The paper's baseline (paper Table 1, DESIGN.md default scenario): 4 kg 3U CubeSat, 8 stages
+    /// The paper's baseline (paper Table 1, ARCHITECTURE.md default scenario): 4 kg 3U CubeSat, 8 stages
     /// of 0.1 kg dry mass, 0.64 mN, 1000 s, 500 h lifetime with sigma 50 h, fuel per stage
     /// `F L / c` (0.1175 kg).
     pub fn baseline() -> Self {

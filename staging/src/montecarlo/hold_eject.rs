@@ -12,6 +12,7 @@ use crate::exact::FuelModel;
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct HoldComparison {
     /// Extra firing of the degraded stage in the hold choice, s.
+    #[cfg_attr(feature = "serde", serde(rename = "hold_time_s"))]
     pub hold_time: f64,
     /// The degraded stage ejected at the drop.
     pub immediate: MonteCarloResult,

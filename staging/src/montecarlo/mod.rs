@@ -37,6 +37,7 @@ pub struct MonteCarloConfig {
     pub bins: usize,
     /// Histogram range, m/s; `None` = centred on the Delta-V at mean lifetimes, +- 7 approximate
     /// standard deviations.
+    #[cfg_attr(feature = "serde", serde(rename = "range_m_s"))]
     pub range: Option<(f64, f64)>,
 }
 
@@ -81,6 +82,7 @@ pub struct MonteCarloResult {
     /// Histogram of the Delta-V samples.
     pub histogram: Histogram,
     /// Delta-V counted as success (sample >= target), m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "target_delta_v_m_s"))]
     pub target_delta_v: f64,
     /// Fraction of samples reaching `target_delta_v`.
     pub success_probability: f64,

@@ -8,12 +8,16 @@ pub struct Summary {
     /// Number of samples.
     pub samples: u64,
     /// Sample mean, m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "mean_m_s"))]
     pub mean: f64,
     /// Sample standard deviation (n - 1 denominator), m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "std_dev_m_s"))]
     pub std_dev: f64,
     /// Smallest sample, m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "min_m_s"))]
     pub min: f64,
     /// Largest sample, m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "max_m_s"))]
     pub max: f64,
 }
 
@@ -29,8 +33,10 @@ impl Summary {
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct Histogram {
     /// Lower edge of the first bin, m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "lower_m_s"))]
     pub lower: f64,
     /// Upper edge of the last bin, m/s.
+    #[cfg_attr(feature = "serde", serde(rename = "upper_m_s"))]
     pub upper: f64,
     /// Samples per bin.
     pub counts: Vec<u64>,

@@ -7,16 +7,7 @@
 
 use super::integrator::OdeSystem;
 
-/// Earth's gravitational parameter (m^3/s^2), EGM96/WGS-84 value.
-pub const MU_EARTH: f64 = 3.986_004_418e14;
-/// Radius of the geostationary orbit (m), DESIGN.md default start (42 164 km).
-pub const R_GEO: f64 = 42_164.0e3;
-/// Standard gravity (m/s^2), for exhaust velocity `c = g0 Isp`.
-pub const G0: f64 = 9.806_65;
-/// Mean Earth-Moon distance (m), for the scale circle of the spiral plot (thesis Fig 3-2).
-pub const MOON_ORBIT_RADIUS: f64 = 384_400.0e3;
-/// Mean equatorial radius of the Earth (m).
-pub const R_EARTH: f64 = 6_378.137e3;
+pub use crate::constants::{G0, MOON_ORBIT_RADIUS, MU_EARTH, R_EARTH, R_GEO};
 
 /// Index of the radius `r` (m) in [`PolarState`].
 pub const R: usize = 0;

@@ -88,7 +88,7 @@ impl EscapeProblem {
         }
     }
 
-    /// The baseline stack of DESIGN.md: `stages` stages of 0.1 kg dry mass, lifetime 500 h, fuel
+    /// The baseline stack of ARCHITECTURE.md: `stages` stages of 0.1 kg dry mass, lifetime 500 h, fuel
     /// `F L / c` per stage.
     pub fn baseline_staging(&self, stages: u32) -> Staging {
         let lifetime = 500.0 * 3600.0;
@@ -170,12 +170,16 @@ pub struct StageRecord {
     /// Stage number, 1-based.
     pub index: u32,
     /// Firing start (s).
+    #[cfg_attr(feature = "serde", serde(rename = "start_s"))]
     pub start: f64,
     /// Firing end (s).
+    #[cfg_attr(feature = "serde", serde(rename = "end_s"))]
     pub end: f64,
     /// Spacecraft mass at the end of firing, before the drop (kg).
+    #[cfg_attr(feature = "serde", serde(rename = "mass_at_end_kg"))]
     pub mass_at_end: f64,
     /// Unburnt fuel dropped with the stage (kg).
+    #[cfg_attr(feature = "serde", serde(rename = "unburnt_fuel_kg"))]
     pub unburnt_fuel: f64,
     /// Why it stopped.
     pub reason: StageEnd,
@@ -188,15 +192,23 @@ pub struct EscapeResult {
     /// Whether specific energy reached zero.
     pub escaped: bool,
     /// Escape time, or the time propagation stopped (s).
+    #[cfg_attr(feature = "serde", serde(rename = "end_time_s"))]
     pub time: f64,
     /// Total firing time (s); equals `time` for continuous thrust.
+    #[cfg_attr(feature = "serde", serde(rename = "firing_time_s"))]
     pub firing_time: f64,
     /// State at that time.
+    #[cfg_attr(
+        feature = "serde",
+        serde(rename = "final_state_r_m_theta_rad_vr_m_s_vtheta_m_s_mass_kg")
+    )]
     pub final_state: PolarState,
     /// Final mass (kg).
+    #[cfg_attr(feature = "serde", serde(rename = "final_mass_kg"))]
     pub final_mass: f64,
     /// Delta-V delivered (m/s): `sum c ln(m_start / m_end)` over the firings with mass loss (the
     /// rocket equation holds for any thrust direction), `a_p t` at constant acceleration.
+    #[cfg_attr(feature = "serde", serde(rename = "delta_v_m_s"))]
     pub delta_v: f64,
     /// Revolutions about the central body, `theta / 2 pi`.
     pub revolutions: f64,

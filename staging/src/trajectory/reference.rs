@@ -201,16 +201,21 @@ pub struct ThrustReduction {
     /// Largest `C` with `|F_f| <= F` (thesis eq 4.51).
     pub c: f64,
     /// Reduced reference acceleration `C F / m0` (m/s^2).
+    #[cfg_attr(feature = "serde", serde(rename = "a_p_m_s2"))]
     pub a_p: f64,
     /// Reference escape time (s), thesis eq 4.47.
+    #[cfg_attr(feature = "serde", serde(rename = "escape_time_s"))]
     pub escape_time: f64,
     /// Mass at escape (kg).
+    #[cfg_attr(feature = "serde", serde(rename = "final_mass_kg"))]
     pub final_mass: f64,
     /// Feed-forward thrust at escape `[F_r,f, F_theta,f]` (N), thesis eqs 4.49-4.50.
+    #[cfg_attr(feature = "serde", serde(rename = "final_thrust_r_theta_n"))]
     pub final_thrust: [f64; 2],
     /// Stages emptied and dropped before escape (0 unstaged).
     pub stages_dropped: u32,
     /// Fuel the last stage would need beyond its load to reach escape (kg; 0 = enough stages).
+    #[cfg_attr(feature = "serde", serde(rename = "fuel_shortfall_kg"))]
     pub fuel_shortfall: f64,
 }
 

@@ -4,7 +4,6 @@
 //! with a **constant propulsive acceleration** `a_p` (no mass loss) from a circular orbit, and
 //! `gamma = a_p / (mu / r0^2)`. In units `mu = r0 = 1` the problem depends on `gamma` alone.
 
-use super::dynamics::MU_EARTH;
 use super::error::TrajectoryError;
 use super::escape::{EscapeProblem, PropulsionModel, propagate_escape};
 use super::integrator::{Stats, Tolerances};
@@ -71,18 +70,4 @@ pub fn s_factor(gamma: f64, pointing: PointingLaw, rtol: f64) -> Result<SFactor,
         revolutions: res.revolutions,
         stats: res.stats,
     })
-}
-
-/// Escape time (s) of paper eq 25, `t = v0 / a_p (1 - S gamma^(1/4))`, about Earth from radius
-/// `r0` (m) with acceleration `a_p` (m/s^2).
-pub fn escape_time_eq25(r0: f64, a_p: f64, s: f64) -> f64 {
-    let v0 = (MU_EARTH / r0).sqrt();
-    let gamma = a_p * r0 * r0 / MU_EARTH;
-    v0 / a_p * (1.0 - s * gamma.powf(0.25))
-}
-
-/// Escape Delta-V (m/s) of paper eq 26, `v0 (1 - S gamma^(1/4))`, about Earth from radius `r0` (m)
-/// with acceleration `a_p` (m/s^2).
-pub fn escape_delta_v_eq26(r0: f64, a_p: f64, s: f64) -> f64 {
-    a_p * escape_time_eq25(r0, a_p, s)
 }

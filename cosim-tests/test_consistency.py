@@ -1,0 +1,60 @@
+"""One design in the FMU and in stagesim (issue 13): the packaged FMU, given the start values that
+`stagesim simulate --json` lists for a scenario (`fmu_parameters`, the resolved design), runs the
+same design as `stagesim simulate` and agrees with `stagesim mission` on the success probability
+and the Delta-V capacity at t = 0, and with `simulate` on the staging sequence, Delta-V and escape.
+
+Each scenario is given as `--set` overrides of the embedded default, the same way a user writes
+them. Tolerances: t = 0 quantities are the same closed forms (1e-12 relative); the run is sampled at
+the same 6 h communication step as `simulate`, so events agree to within one step.
+"""
+
+import json
+import subprocess
+
+import pytest
+from fmpy import simulate_fmu
+
+STEP_S = 6 * 3600.0
+
+CASES = {
+    "default": [],
+    "throttle 0.5": ["thruster.throttle=0.5", "stages.count=auto"],
+    "duty cycle 0.5": ["thruster.duty_cycle=0.5"],
+    "fuel 0.05 kg": ["stages.fuel_mass_kg=0.05"],
+    "3 stages": ["stages.count=3"],
+    "orbit disabled": ["orbit.enabled=false"],
+}
+
+
+def stagesim(binary, sets, *args):
+    cmd = [binary]
+    for s in sets:
+        cmd += ["--set", s]
+    out = subprocess.run(cmd + ["--json", *args], check=True, capture_output=True, text=True)
+    return json.loads(out.stdout)
+
+
+@pytest.mark.parametrize("name", list(CASES))
+def test_fmu_runs_the_design_stagesim_reviews(fmu_path, stagesim_bin, name):
+    sets = CASES[name]
+    sim = stagesim(stagesim_bin, sets, "simulate", "--step-h", "6")
+    mission = stagesim(stagesim_bin, sets, "mission")["mission"]
+    start = dict((k, v) for k, v in sim["fmu_parameters"])
+    stop = sim["last"]["time_s"]
+    res = simulate_fmu(fmu_path, start_values=start, stop_time=stop, output_interval=STEP_S,
+                       output=["successProbability", "deltaVCapacity", "thrust", "deltaV",
+                               "stagesEjected", "orbit.escaped", "mass"])
+
+    # t = 0: the one success definition and the capacity, as mission and simulate give them.
+    assert res["successProbability"][0] == pytest.approx(mission["success"]["probability"], rel=1e-12)
+    assert res["successProbability"][0] == pytest.approx(sim["initial"]["success_probability"], rel=1e-12)
+    assert res["deltaVCapacity"][0] == pytest.approx(mission["achieves"]["delta_v_capability_m_s"], rel=1e-12)
+    assert res["thrust"][0] == pytest.approx(mission["average_thrust_n"], rel=1e-12)
+
+    # The run: same staging, Delta-V and mass at the end as stagesim's time-domain run.
+    assert int(res["stagesEjected"][-1]) == sim["last"]["stages_ejected"]
+    assert res["deltaV"][-1] == pytest.approx(sim["last"]["delta_v_m_s"], rel=1e-9)
+    assert res["mass"][-1] == pytest.approx(sim["last"]["mass_kg"], rel=1e-9)
+    if sim["escape_time_s"] is not None:
+        i = next(k for k, e in enumerate(res["orbit.escaped"]) if e)
+        assert res["time"][i - 1] < sim["escape_time_s"] <= res["time"][i]
