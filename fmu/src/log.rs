@@ -17,7 +17,7 @@ pub enum Category {
     Warning,
     /// Staging events and state-machine transitions (only with debug logging on).
     Events,
-    /// Every FMI call (only with debug logging on).
+    /// Every FMI call: only when the importer names `logCalls` in fmi2SetDebugLogging.
     Calls,
 }
 
@@ -58,6 +58,14 @@ impl Category {
     }
 }
 
+/// Always on: errors and warnings.
+const ALWAYS: u8 = 1 << (Category::Error as u8) | 1 << (Category::Warning as u8);
+/// What "debug logging on" means without named categories (`loggingOn` of fmi2Instantiate, or
+/// fmi2SetDebugLogging with nCategories = 0): staging events besides errors and warnings. Call
+/// tracing (`logCalls`, a message per FMI call) floods an importer's log and slows every call, so
+/// it is on only when the importer asks for it by name.
+const DEFAULT_DEBUG: u8 = ALWAYS | 1 << (Category::Events as u8);
+
 /// The importer's logger with its environment and the instance name, plus which categories are on.
 #[derive(Debug)]
 pub struct Logger {
@@ -76,12 +84,7 @@ impl Logger {
         env: fmi2ComponentEnvironment,
         instance: &str,
     ) -> Logger {
-        Logger {
-            callback,
-            env,
-            instance: c_string(instance),
-            enabled: Category::Error.bit() | Category::Warning.bit(),
-        }
+        Logger { callback, env, instance: c_string(instance), enabled: ALWAYS }
     }
 
     /// The instance name as given to `fmi2Instantiate`.
@@ -89,12 +92,14 @@ impl Logger {
         self.instance.to_string_lossy().into_owned()
     }
 
-    /// Turns debug logging on (`on`) or off for `categories` (all of them when empty). Errors and
-    /// warnings stay on unless named explicitly. Returns the first unknown category name, if any.
+    /// Turns debug logging on (`on`) or off for `categories`. With none named, on means the
+    /// default set (errors, warnings, events; `logCalls` only by name) and off means errors and
+    /// warnings only. Errors and warnings stay on unless named explicitly. Returns the first
+    /// unknown category name, if any (then nothing changes).
     pub fn set_debug(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
         let mut bits = 0u8;
         if categories.is_empty() {
-            bits = Category::ALL.iter().fold(0, |b, c| b | c.bit());
+            bits = DEFAULT_DEBUG;
         } else {
             for name in categories {
                 match Category::from_name(name) {
@@ -106,7 +111,7 @@ impl Logger {
         if on {
             self.enabled |= bits;
         } else if categories.is_empty() {
-            self.enabled = Category::Error.bit() | Category::Warning.bit();
+            self.enabled = ALWAYS;
         } else {
             self.enabled &= !bits;
         }
@@ -166,7 +171,22 @@ mod tests {
         l.set_debug(true, &[]).unwrap();
         assert!(l.enabled(Category::Events));
         l.set_debug(false, &[]).unwrap();
+        assert!(!l.enabled(Category::Calls), "off for all categories switches logCalls off too");
         assert!(l.enabled(Category::Error) && !l.enabled(Category::Events));
         assert_eq!(l.set_debug(true, &["bogus".into()]), Err("bogus".into()));
+    }
+
+    /// Issue 15 item 8: debug logging without named categories (fmi2Instantiate's loggingOn, or
+    /// fmi2SetDebugLogging(true) with none) gives events, errors and warnings, not a message per
+    /// call; `logCalls` comes on only when named.
+    #[test]
+    fn call_tracing_only_when_named() {
+        let mut l = Logger::new(None, std::ptr::null_mut(), "x");
+        l.set_debug(true, &[]).unwrap();
+        assert!(l.enabled(Category::Events) && l.enabled(Category::Error));
+        assert!(l.enabled(Category::Warning));
+        assert!(!l.enabled(Category::Calls), "logCalls on without being asked for");
+        l.set_debug(true, &["logCalls".into()]).unwrap();
+        assert!(l.enabled(Category::Calls));
     }
 }
