@@ -305,3 +305,124 @@ def test_robustness(md, unzipdir, vr):
         s.setDebugLogging(True, ["100%s"])
     assert "'100%s'" in messages[-1][2]
     s.freeInstance()
+
+
+def slave(md, unzipdir, name, messages=None, logging_on=False):
+    """An instantiated FMU2Slave; with `messages`, its log is captured there."""
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName=name)
+    cb = capturing_callbacks(messages) if messages is not None else None
+    s.instantiate(callbacks=cb, loggingOn=logging_on)
+    s._keep_callbacks = cb  # the ctypes callbacks must outlive the instance
+    return s
+
+
+def test_first_sample_reflects_start_values_of_inputs(fmu_path):
+    """Issue 15 item 1: with thrustEnable = false as a start value, the outputs at t = 0 (and
+    after) show no thrust, not the thrust of the default inputs."""
+    res = simulate_fmu(fmu_path, stop_time=2 * HOUR, output_interval=HOUR,
+                       start_values={"thrustEnable": False, "orbit.enabled": False},
+                       output=["thrust", "massFlow", "acceleration"])
+    assert res["time"][0] == 0.0
+    for name in ["thrust", "massFlow", "acceleration"]:
+        assert list(res[name]) == [0.0] * len(res), name
+
+
+def test_inputs_set_in_initialization_mode_shape_the_first_outputs(md, unzipdir, vr):
+    s = start(md, unzipdir, "init-inputs", [("Boolean", vr["orbit.enabled"], False),
+                                             ("Real", vr["throttle"], 0.5)])
+    thrust = s.getReal([vr["thrust"]])[0]
+    assert thrust == pytest.approx(0.5 * 0.64e-3, rel=1e-12)
+    s.freeInstance()
+
+
+def test_step_past_stop_time_is_an_error(md, unzipdir, vr):
+    """Issue 15 item 6: with stopTimeDefined, fmi2DoStep past stopTime returns fmi2Error and says
+    why; up to stopTime it runs."""
+    from fmpy.fmi1 import FMICallException
+    messages = []
+    s = slave(md, unzipdir, "stop", messages)
+    s.setupExperiment(startTime=0.0, stopTime=2 * HOUR)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, HOUR)
+    s.doStep(HOUR, HOUR)
+    with pytest.raises(FMICallException):
+        s.doStep(2 * HOUR, 60.0)
+    assert messages[-1][1] == "logStatusError"
+    assert "fmi2DoStep" in messages[-1][2] and "stopTime = 7200 s" in messages[-1][2]
+    s.freeInstance()
+
+
+def test_logging_on_traces_events_not_calls(md, unzipdir, vr):
+    """Issue 15 item 8: loggingOn (and fmi2SetDebugLogging without categories) gives events and
+    errors; a message per FMI call only when the importer asks for logCalls."""
+    messages = []
+    s = slave(md, unzipdir, "quiet", messages, logging_on=True)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    s.doStep(0.0, 600 * HOUR)  # crosses the first staging
+    s.setDebugLogging(True, [])
+    s.doStep(600 * HOUR, HOUR)
+    categories = {c for (_, c, _) in messages}
+    assert "logCalls" not in categories, messages[:5]
+    assert "logEvents" in categories
+    s.setDebugLogging(True, ["logCalls"])
+    s.doStep(601 * HOUR, HOUR)
+    assert ("logCalls", "fmi2DoStep") in {(c, m) for (_, c, m) in messages}
+    s.freeInstance()
+
+
+def test_status_messages_name_the_kind_passed(md, unzipdir, vr):
+    """Issue 15 item 10: fmi2GetStringStatus (and the other fmi2Get*Status) name the kind they
+    were given, not fmi2PendingStatus whatever it was."""
+    from ctypes import byref, c_int, c_double
+    from fmpy.fmi1 import FMICallException
+    from fmpy.fmi2 import fmi2String
+    messages = []
+    s = slave(md, unzipdir, "status", messages)
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    names = ["fmi2DoStepStatus", "fmi2PendingStatus", "fmi2LastSuccessfulTime", "fmi2Terminated"]
+    for kind, name in enumerate(names):
+        with pytest.raises(FMICallException):
+            s.fmi2GetStringStatus(s.component, kind, byref(fmi2String(b"")))
+        assert f"status kind {name}" in messages[-1][2], (kind, messages[-1])
+        s.reset()
+        s.setupExperiment(startTime=0.0)
+        s.enterInitializationMode()
+        s.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.fmi2GetStringStatus(s.component, 99, byref(fmi2String(b"")))
+    assert "status kind 99 (not an fmi2StatusKind)" in messages[-1][2]
+    s.reset()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    with pytest.raises(FMICallException):
+        s.fmi2GetRealStatus(s.component, 3, byref(c_double()))
+    assert "fmi2Terminated" in messages[-1][2] and "fmi2GetBooleanStatus" in messages[-1][2]
+    # The status functions are for after initialization only (state table).
+    s.reset()
+    with pytest.raises(FMICallException):
+        s.fmi2GetBooleanStatus(s.component, 3, byref(c_int()))
+    assert "illegal call in state 'instantiated'" in messages[-1][2]
+    s.freeInstance()
+
+
+def test_stale_handles_are_refused(md, unzipdir, vr):
+    """Issue 15 item 9: a call on a freed instance returns fmi2Error and a second
+    fmi2FreeInstance is a no-op (the handle is looked up, not read: `cargo test -p fmu --test
+    abi` checks that under valgrind)."""
+    from fmpy.fmi1 import FMICallException
+    s = slave(md, unzipdir, "stale")
+    c = s.component
+    s.fmi2FreeInstance(c)
+    s.fmi2FreeInstance(c)
+    with pytest.raises(FMICallException):
+        s.fmi2DoStep(c, 0.0, 1.0, 1)
+    with pytest.raises(FMICallException):
+        s.fmi2Reset(c)
+    s.freeLibrary()

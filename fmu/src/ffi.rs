@@ -71,6 +71,18 @@ pub const FMI2_LAST_SUCCESSFUL_TIME: fmi2StatusKind = 2;
 /// `fmi2Terminated`.
 pub const FMI2_TERMINATED: fmi2StatusKind = 3;
 
+/// The standard's name of a status kind (`fmi2DoStepStatus` ...), or a description of an
+/// out-of-range value, for the messages of the `fmi2Get*Status` functions.
+pub fn status_kind_name(kind: fmi2StatusKind) -> String {
+    match kind {
+        FMI2_DO_STEP_STATUS => "fmi2DoStepStatus".into(),
+        FMI2_PENDING_STATUS => "fmi2PendingStatus".into(),
+        FMI2_LAST_SUCCESSFUL_TIME => "fmi2LastSuccessfulTime".into(),
+        FMI2_TERMINATED => "fmi2Terminated".into(),
+        other => format!("{other} (not an fmi2StatusKind)"),
+    }
+}
+
 /// The importer's printf-style logger (`fmi2CallbackLogger`): environment, instance name, status,
 /// category, message format, then the format's arguments.
 pub type fmi2CallbackLogger = Option<

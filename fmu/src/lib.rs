@@ -24,9 +24,13 @@ pub mod vars;
 pub mod xml;
 
 use ffi::*;
-use instance::{Instance, Op, Snapshot, ValueType};
+use instance::{Function, Instance, Op, Snapshot, ValueType};
+use std::cell::Cell;
+use std::collections::BTreeSet;
 use std::ffi::{CStr, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
+use std::sync::Mutex;
+use std::sync::atomic::{AtomicU64, Ordering};
 
 /// modelDescription.xml of the packaged FMU: the table, and as default experiment the baseline's
 /// GEO escape (stop time = the model's escape time rounded up to a whole day).
@@ -46,39 +50,72 @@ pub fn model_description_xml() -> Result<String, String> {
     xml::model_description(experiment).map_err(|e| format!("writing modelDescription.xml: {e}"))
 }
 
-/// Marks a live instance handle; cleared when it is freed.
-const HANDLE_MAGIC: u64 = 0x5354_4753_494d_464d;
+/// Addresses of the live instances: inserted by [`fmi2Instantiate`], removed by
+/// [`fmi2FreeInstance`]. Every call looks its handle up here before dereferencing it, so a stale
+/// handle (after fmi2FreeInstance, or freed twice) or a foreign pointer (an FMU state passed as
+/// the component) is refused without touching memory that may have been freed. A `BTreeSet` has a
+/// `const` constructor (no lazy initialisation) and a lookup among a few instances costs
+/// nanoseconds; the lock is held for the lookup only, not during the call.
+static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-/// What an `fmi2Component` points to.
-struct Handle {
-    magic: u64,
-    inst: Instance,
+/// Number of fmi2FreeInstance calls that freed an instance, incremented under [`LIVE`]'s lock.
+static FREES: AtomicU64 = AtomicU64::new(0);
+
+thread_local! {
+    /// The handle this thread last found live, with the [`FREES`] count at that moment: while no
+    /// instance has been freed since, it is still live, and the check costs one load instead of
+    /// a lock (a master steps the same instance over and over; the lock would add a tenth to a
+    /// short step). The initial count `u64::MAX` never matches.
+    static LAST_LIVE: Cell<(usize, u64)> = const { Cell::new((0, u64::MAX)) };
 }
 
-/// Runs `f` on the instance behind `c`, with panics caught and turned into a logged fmi2Error.
+/// The live-instance registry, also after a panic elsewhere poisoned its lock (the set itself is
+/// never left half-updated: insert and remove are single operations).
+fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
+    LIVE.lock().unwrap_or_else(std::sync::PoisonError::into_inner)
+}
+
+/// Whether `c` is a live instance handle (see [`LIVE`] and [`LAST_LIVE`]). Never reads `*c`.
+fn is_live(c: fmi2Component) -> bool {
+    let c = c as usize;
+    if LAST_LIVE.with(Cell::get) == (c, FREES.load(Ordering::Acquire)) {
+        return true;
+    }
+    let set = live();
+    let ok = set.contains(&c);
+    if ok {
+        // Read under the lock, where frees (which count under it) cannot move it.
+        LAST_LIVE.with(|l| l.set((c, FREES.load(Ordering::Acquire))));
+    }
+    ok
+}
+
+/// Runs `f` on the instance behind `c` once the state table allows `function` in the instance's
+/// state ([`Instance::enter`]), with panics caught and turned into a logged fmi2Error. A handle
+/// that is not a live instance gets fmi2Error without being read (there is no logger to tell).
 ///
 /// # Safety
-/// `c` must be NULL or a pointer returned by [`fmi2Instantiate`] and not yet freed.
+/// `c` must be NULL or a pointer returned by [`fmi2Instantiate`]; a freed one is refused.
 unsafe fn with(
     c: fmi2Component,
-    function: &str,
+    function: Function,
     f: impl FnOnce(&mut Instance) -> fmi2Status,
 ) -> fmi2Status {
-    if c.is_null() {
+    if c.is_null() || !is_live(c) {
         return fmi2Status::fmi2Error;
     }
-    // SAFETY: the caller passes a handle from fmi2Instantiate (the magic guards against some
-    // foreign pointers, e.g. an FMU state passed as the component).
-    let h = unsafe { &mut *(c as *mut Handle) };
-    if h.magic != HANDLE_MAGIC {
-        return fmi2Status::fmi2Error;
-    }
-    let inst = &mut h.inst;
-    inst.trace(function);
-    match catch_unwind(AssertUnwindSafe(|| f(&mut *inst))) {
+    // SAFETY: `c` is in the registry, so it is a Box<Instance> from fmi2Instantiate not yet
+    // freed; the standard forbids concurrent calls on one instance, so nothing frees it meanwhile.
+    let inst = unsafe { &mut *(c as *mut Instance) };
+    let name = function.name();
+    inst.trace(name);
+    match catch_unwind(AssertUnwindSafe(|| match inst.enter(function) {
+        Ok(()) => f(&mut *inst),
+        Err(m) => inst.fail(name, &m),
+    })) {
         Ok(status) => status,
         Err(_) => {
-            catch_unwind(AssertUnwindSafe(|| inst.fail(function, "internal error (panic caught)")))
+            catch_unwind(AssertUnwindSafe(|| inst.fail(name, "internal error (panic caught)")))
                 .unwrap_or(fmi2Status::fmi2Error)
         }
     }
@@ -142,7 +179,8 @@ pub extern "C" fn fmi2GetVersion() -> fmi2String {
     c"2.0".as_ptr()
 }
 
-/// `fmi2SetDebugLogging`: switches the debug categories (`logEvents`, `logCalls`) on or off.
+/// `fmi2SetDebugLogging`: switches categories on or off; with none named, on means errors,
+/// warnings and `logEvents` (`logCalls`, a message per call, only when named).
 ///
 /// # Safety
 /// FMI contract: `c` from fmi2Instantiate; `categories` holds `n` C strings.
@@ -153,7 +191,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     n: usize,
     categories: *const fmi2String,
 ) -> fmi2Status {
-    let f = "fmi2SetDebugLogging";
+    let f = Function::SetDebugLogging;
     // SAFETY: FMI contract on every pointer.
     unsafe {
         with(c, f, |inst| {
@@ -163,7 +201,7 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
                     list.iter().map(|p| text(*p, "category")).collect::<Op<Vec<String>>>()?;
                 inst.set_debug_logging(logging_on != FMI2_FALSE, &names)
             })();
-            inst.finish(f, r)
+            inst.finish(f.name(), r)
         })
     }
 }
@@ -217,36 +255,37 @@ pub unsafe extern "C" fn fmi2Instantiate(
         if logging_on != FMI2_FALSE {
             let _ = inst.set_debug_logging(true, &[]);
         }
-        Box::into_raw(Box::new(Handle { magic: HANDLE_MAGIC, inst })) as fmi2Component
+        let c = Box::into_raw(Box::new(inst));
+        live().insert(c as usize);
+        c as fmi2Component
     }));
     made.unwrap_or(std::ptr::null_mut())
 }
 
-/// `fmi2FreeInstance`: frees the instance and every FMU state it handed out. NULL is a no-op.
+/// `fmi2FreeInstance`: frees the instance and every FMU state it handed out. NULL, and a handle
+/// that is not a live instance (already freed, or foreign), are no-ops: the handle is looked up in
+/// the registry, never read.
 ///
 /// # Safety
-/// `c` NULL or from fmi2Instantiate, not used afterwards.
+/// `c` NULL or from fmi2Instantiate.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-    if c.is_null() {
-        return;
+    {
+        let mut set = live();
+        if c.is_null() || !set.remove(&(c as usize)) {
+            return;
+        }
+        FREES.fetch_add(1, Ordering::Release);
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
-        let h = c as *mut Handle;
-        // SAFETY: a handle from fmi2Instantiate, freed exactly once (the magic is cleared first so
-        // a second free of the same still-mapped block is refused).
-        unsafe {
-            if (*h).magic != HANDLE_MAGIC {
-                return;
-            }
-            (*h).magic = 0;
-            drop(Box::from_raw(h));
-        }
+        // SAFETY: `c` was in the registry (a live Box<Instance> from fmi2Instantiate) and has
+        // just been removed from it under the lock, so this is its one and only free.
+        drop(unsafe { Box::from_raw(c as *mut Instance) });
     }));
 }
 
-/// `fmi2SetupExperiment`: the start time (tolerance and stop time are not needed: every event is
-/// resolved exactly and the model runs past any stop time).
+/// `fmi2SetupExperiment`: the start time, and the stop time when `stop_time_defined` (steps past
+/// it are then refused). The tolerance is not needed: every event is resolved exactly.
 ///
 /// # Safety
 /// FMI contract on `c`.
@@ -256,15 +295,16 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
     _tolerance_defined: fmi2Boolean,
     _tolerance: fmi2Real,
     start_time: fmi2Real,
-    _stop_time_defined: fmi2Boolean,
-    _stop_time: fmi2Real,
+    stop_time_defined: fmi2Boolean,
+    stop_time: fmi2Real,
 ) -> fmi2Status {
-    let f = "fmi2SetupExperiment";
+    let f = Function::SetupExperiment;
+    let stop = (stop_time_defined != FMI2_FALSE).then_some(stop_time);
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
-            let r = i.setup_experiment(start_time);
-            i.finish(f, r)
+            let r = i.setup_experiment(start_time, stop);
+            i.finish(f.name(), r)
         })
     }
 }
@@ -275,12 +315,12 @@ pub unsafe extern "C" fn fmi2SetupExperiment(
 /// FMI contract on `c`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-    let f = "fmi2EnterInitializationMode";
+    let f = Function::EnterInitializationMode;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = i.enter_initialization();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -292,12 +332,12 @@ pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2St
 /// FMI contract on `c`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-    let f = "fmi2ExitInitializationMode";
+    let f = Function::ExitInitializationMode;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = i.exit_initialization();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -308,12 +348,12 @@ pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Sta
 /// FMI contract on `c`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-    let f = "fmi2Terminate";
+    let f = Function::Terminate;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = i.terminate();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -326,7 +366,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
 pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        with(c, "fmi2Reset", |i| {
+        with(c, Function::Reset, |i| {
             i.reset();
             fmi2Status::fmi2OK
         })
@@ -339,7 +379,7 @@ pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
 /// FMI contract on `vr` (`nvr` elements).
 unsafe fn get_values<T: Copy>(
     c: fmi2Component,
-    f: &str,
+    f: Function,
     ty: ValueType,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -362,7 +402,7 @@ unsafe fn get_values<T: Copy>(
                 }
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -373,7 +413,7 @@ unsafe fn get_values<T: Copy>(
 /// FMI contract on `vr` and `value` (`nvr` elements).
 unsafe fn set_values<T: Copy>(
     c: fmi2Component,
-    f: &str,
+    f: Function,
     ty: ValueType,
     vr: *const fmi2ValueReference,
     nvr: usize,
@@ -396,7 +436,7 @@ unsafe fn set_values<T: Copy>(
                 }
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -413,7 +453,7 @@ pub unsafe extern "C" fn fmi2GetReal(
     value: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { get_values(c, "fmi2GetReal", ValueType::Real, vr, nvr, value, |x| x) }
+    unsafe { get_values(c, Function::GetReal, ValueType::Real, vr, nvr, value, |x| x) }
 }
 
 /// `fmi2GetInteger` (Integer and Enumeration variables).
@@ -429,7 +469,9 @@ pub unsafe extern "C" fn fmi2GetInteger(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        get_values(c, "fmi2GetInteger", ValueType::Integer, vr, nvr, value, |x| x as fmi2Integer)
+        get_values(c, Function::GetInteger, ValueType::Integer, vr, nvr, value, |x| {
+            x as fmi2Integer
+        })
     }
 }
 
@@ -446,7 +488,7 @@ pub unsafe extern "C" fn fmi2GetBoolean(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        get_values(c, "fmi2GetBoolean", ValueType::Boolean, vr, nvr, value, |x| {
+        get_values(c, Function::GetBoolean, ValueType::Boolean, vr, nvr, value, |x| {
             if x != 0.0 { FMI2_TRUE } else { FMI2_FALSE }
         })
     }
@@ -464,7 +506,7 @@ pub unsafe extern "C" fn fmi2GetString(
     _value: *mut fmi2String,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { no_strings(c, "fmi2GetString", vr, nvr) }
+    unsafe { no_strings(c, Function::GetString, vr, nvr) }
 }
 
 /// `fmi2SetReal`.
@@ -479,7 +521,7 @@ pub unsafe extern "C" fn fmi2SetReal(
     value: *const fmi2Real,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { set_values(c, "fmi2SetReal", ValueType::Real, vr, nvr, value, |x| x) }
+    unsafe { set_values(c, Function::SetReal, ValueType::Real, vr, nvr, value, |x| x) }
 }
 
 /// `fmi2SetInteger` (Integer and Enumeration variables).
@@ -494,7 +536,7 @@ pub unsafe extern "C" fn fmi2SetInteger(
     value: *const fmi2Integer,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { set_values(c, "fmi2SetInteger", ValueType::Integer, vr, nvr, value, f64::from) }
+    unsafe { set_values(c, Function::SetInteger, ValueType::Integer, vr, nvr, value, f64::from) }
 }
 
 /// `fmi2SetBoolean`.
@@ -510,7 +552,7 @@ pub unsafe extern "C" fn fmi2SetBoolean(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        set_values(c, "fmi2SetBoolean", ValueType::Boolean, vr, nvr, value, |x| {
+        set_values(c, Function::SetBoolean, ValueType::Boolean, vr, nvr, value, |x| {
             if x != FMI2_FALSE { 1.0 } else { 0.0 }
         })
     }
@@ -528,7 +570,7 @@ pub unsafe extern "C" fn fmi2SetString(
     _value: *const fmi2String,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { no_strings(c, "fmi2SetString", vr, nvr) }
+    unsafe { no_strings(c, Function::SetString, vr, nvr) }
 }
 
 /// String access: OK for an empty list, otherwise the first value reference is unknown.
@@ -537,7 +579,7 @@ pub unsafe extern "C" fn fmi2SetString(
 /// FMI contract on `vr`.
 unsafe fn no_strings(
     c: fmi2Component,
-    f: &str,
+    f: Function,
     vr: *const fmi2ValueReference,
     nvr: usize,
 ) -> fmi2Status {
@@ -550,7 +592,7 @@ unsafe fn no_strings(
                     Err(format!("unknown value reference {v}: this FMU has no String variables"))
                 }
             });
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -562,7 +604,7 @@ unsafe fn no_strings(
 /// FMI contract on every pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    let f = "fmi2GetFMUstate";
+    let f = Function::GetFmuState;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -574,7 +616,7 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
                 *state = p as fmi2FMUstate;
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -585,12 +627,12 @@ pub unsafe extern "C" fn fmi2GetFMUstate(c: fmi2Component, state: *mut fmi2FMUst
 /// FMI contract on every pointer.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2SetFMUstate(c: fmi2Component, state: fmi2FMUstate) -> fmi2Status {
-    let f = "fmi2SetFMUstate";
+    let f = Function::SetFmuState;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = i.set_state(state as *mut Snapshot);
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -604,7 +646,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
     c: fmi2Component,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let f = "fmi2FreeFMUstate";
+    let f = Function::FreeFmuState;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -616,7 +658,7 @@ pub unsafe extern "C" fn fmi2FreeFMUstate(
                 *state = std::ptr::null_mut();
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -631,7 +673,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
     state: fmi2FMUstate,
     size: *mut usize,
 ) -> fmi2Status {
-    let f = "fmi2SerializedFMUstateSize";
+    let f = Function::SerializedFmuStateSize;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -642,7 +684,7 @@ pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
                 *size = i.serialize(state as *mut Snapshot)?.len();
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -659,7 +701,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
     bytes: *mut fmi2Byte,
     size: usize,
 ) -> fmi2Status {
-    let f = "fmi2SerializeFMUstate";
+    let f = Function::SerializeFmuState;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -675,7 +717,7 @@ pub unsafe extern "C" fn fmi2SerializeFMUstate(
                 out.copy_from_slice(&data);
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -691,7 +733,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
     size: usize,
     state: *mut fmi2FMUstate,
 ) -> fmi2Status {
-    let f = "fmi2DeSerializeFMUstate";
+    let f = Function::DeSerializeFmuState;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -704,7 +746,7 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
                 *state = p as fmi2FMUstate;
                 Ok(())
             })();
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -713,9 +755,9 @@ pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
 ///
 /// # Safety
 /// FMI contract on `c`.
-unsafe fn unsupported(c: fmi2Component, function: &str, why: &str) -> fmi2Status {
+unsafe fn unsupported(c: fmi2Component, function: Function, why: &str) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { with(c, function, |i| i.fail(function, &format!("not supported: {why}"))) }
+    unsafe { with(c, function, |i| i.fail(function.name(), &format!("not supported: {why}"))) }
 }
 
 /// `fmi2GetDirectionalDerivative`: not supported (providesDirectionalDerivative = false).
@@ -734,7 +776,7 @@ pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        unsupported(c, "fmi2GetDirectionalDerivative", "providesDirectionalDerivative is false")
+        unsupported(c, Function::GetDirectionalDerivative, "providesDirectionalDerivative is false")
     }
 }
 
@@ -758,7 +800,7 @@ pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
     unsafe {
         unsupported(
             c,
-            "fmi2SetRealInputDerivatives",
+            Function::SetRealInputDerivatives,
             "canInterpolateInputs is false: inputs are held constant over a step",
         )
     }
@@ -777,7 +819,7 @@ pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
     _value: *mut fmi2Real,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
-    unsafe { unsupported(c, "fmi2GetRealOutputDerivatives", "maxOutputDerivativeOrder is 0") }
+    unsafe { unsupported(c, Function::GetRealOutputDerivatives, "maxOutputDerivativeOrder is 0") }
 }
 
 /// `fmi2DoStep`: advances from `t` (must be the FMU time) by `h > 0` seconds, resolving every
@@ -792,12 +834,12 @@ pub unsafe extern "C" fn fmi2DoStep(
     h: fmi2Real,
     _no_set_fmu_state_prior: fmi2Boolean,
 ) -> fmi2Status {
-    let f = "fmi2DoStep";
+    let f = Function::DoStep;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
             let r = i.do_step(t, h);
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -812,25 +854,51 @@ pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
     unsafe {
         unsupported(
             c,
-            "fmi2CancelStep",
+            Function::CancelStep,
             "canRunAsynchronuously is false: there is no step to cancel",
         )
     }
 }
 
-/// `fmi2GetStatus`: not supported (fmi2DoStep never returns fmi2Pending).
+/// `fmi2GetStatus`: no status kind is a fmi2Status here (fmi2DoStepStatus and
+/// fmi2PendingStatus exist only for asynchronous steps, and fmi2DoStep never returns fmi2Pending).
 ///
 /// # Safety
 /// FMI contract on `c`.
 #[unsafe(no_mangle)]
 pub unsafe extern "C" fn fmi2GetStatus(
     c: fmi2Component,
-    _kind: fmi2StatusKind,
+    kind: fmi2StatusKind,
     _value: *mut fmi2Status,
 ) -> fmi2Status {
     // SAFETY: FMI contract.
     unsafe {
-        unsupported(c, "fmi2GetStatus", "fmi2DoStep is synchronous and never returns fmi2Pending")
+        unsupported(
+            c,
+            Function::GetStatus,
+            &status_message(
+                kind,
+                "fmi2GetStatus",
+                "fmi2DoStep is synchronous and never returns fmi2Pending",
+            ),
+        )
+    }
+}
+
+/// The message for a status kind the called `fmi2Get*Status` does not answer: the kind named as
+/// passed, and where (if anywhere) it is answered.
+fn status_message(kind: fmi2StatusKind, function: &str, why: &str) -> String {
+    let answered_by = match kind {
+        FMI2_LAST_SUCCESSFUL_TIME => Some("fmi2GetRealStatus"),
+        FMI2_TERMINATED => Some("fmi2GetBooleanStatus"),
+        _ => None,
+    };
+    let name = status_kind_name(kind);
+    match answered_by {
+        Some(other) if other != function => {
+            format!("status kind {name}: not a {function} kind, ask {other}")
+        }
+        _ => format!("status kind {name}: {why}"),
     }
 }
 
@@ -844,7 +912,7 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Real,
 ) -> fmi2Status {
-    let f = "fmi2GetRealStatus";
+    let f = Function::GetRealStatus;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -854,11 +922,13 @@ pub unsafe extern "C" fn fmi2GetRealStatus(
                 *value = i.time();
                 Ok(())
             } else {
-                Err(format!(
-                    "status kind {kind}: only fmi2LastSuccessfulTime ({FMI2_LAST_SUCCESSFUL_TIME}) is a Real status"
+                Err(status_message(
+                    kind,
+                    "fmi2GetRealStatus",
+                    "only fmi2LastSuccessfulTime is a Real status",
                 ))
             };
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
@@ -877,8 +947,8 @@ pub unsafe extern "C" fn fmi2GetIntegerStatus(
     unsafe {
         unsupported(
             c,
-            "fmi2GetIntegerStatus",
-            &format!("status kind {kind}: FMI 2.0 defines no Integer status"),
+            Function::GetIntegerStatus,
+            &status_message(kind, "fmi2GetIntegerStatus", "FMI 2.0 defines no Integer status"),
         )
     }
 }
@@ -894,7 +964,7 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
     kind: fmi2StatusKind,
     value: *mut fmi2Boolean,
 ) -> fmi2Status {
-    let f = "fmi2GetBooleanStatus";
+    let f = Function::GetBooleanStatus;
     // SAFETY: FMI contract.
     unsafe {
         with(c, f, |i| {
@@ -904,16 +974,19 @@ pub unsafe extern "C" fn fmi2GetBooleanStatus(
                 *value = FMI2_FALSE;
                 Ok(())
             } else {
-                Err(format!(
-                    "status kind {kind}: only fmi2Terminated ({FMI2_TERMINATED}) is a Boolean status"
+                Err(status_message(
+                    kind,
+                    "fmi2GetBooleanStatus",
+                    "only fmi2Terminated is a Boolean status",
                 ))
             };
-            i.finish(f, r)
+            i.finish(f.name(), r)
         })
     }
 }
 
-/// `fmi2GetStringStatus`: not supported (fmi2PendingStatus needs asynchronous steps).
+/// `fmi2GetStringStatus`: not supported (its one kind, fmi2PendingStatus, needs asynchronous
+/// steps); the message names the kind actually passed.
 ///
 /// # Safety
 /// FMI contract on `c`.
@@ -923,14 +996,13 @@ pub unsafe extern "C" fn fmi2GetStringStatus(
     kind: fmi2StatusKind,
     _value: *mut fmi2String,
 ) -> fmi2Status {
+    let why = if kind == FMI2_PENDING_STATUS {
+        "it needs asynchronous steps, which this FMU does not do"
+    } else {
+        "only fmi2PendingStatus is a String status, and it needs asynchronous steps"
+    };
     // SAFETY: FMI contract.
     unsafe {
-        unsupported(
-            c,
-            "fmi2GetStringStatus",
-            &format!(
-                "status kind {kind}: fmi2PendingStatus needs asynchronous steps, which this FMU does not do"
-            ),
-        )
+        unsupported(c, Function::GetStringStatus, &status_message(kind, "fmi2GetStringStatus", why))
     }
 }

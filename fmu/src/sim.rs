@@ -105,6 +105,15 @@ impl Sim {
         }
     }
 
+    /// Ends initialization: builds the model and applies the inputs set so far at the start time.
+    /// That is recorded as a zero-length step, so the history a deserialization replays applies
+    /// them too; afterwards the parameters are frozen ([`Sim::started`]).
+    pub fn initialize(&mut self) -> Result<(), SimError> {
+        self.ensure_model()?;
+        self.step(0.0)?;
+        Ok(())
+    }
+
     /// FMU time, s.
     pub fn time(&self) -> f64 {
         self.start_time + self.model.as_ref().map_or(0.0, Model::time)
@@ -118,11 +127,27 @@ impl Sim {
             Access::FuseTime => self.ensure_model()?.fuse_time(),
             Access::Output(get) => {
                 if self.outputs.is_none() {
-                    self.outputs = Some(self.ensure_model()?.outputs());
+                    self.outputs = Some(self.current_outputs()?);
                 }
                 self.outputs.as_ref().map_or(0.0, get)
             }
         })
+    }
+
+    /// The outputs at the current time. Before initialization ends (nothing stepped yet) they
+    /// are those of the inputs set so far, as [`Sim::initialize`] will apply them: computed on a
+    /// copy, since parameters may still change and discard the model. Afterwards the model's
+    /// own: an input set between steps acts from the next step on (no direct feedthrough).
+    fn current_outputs(&mut self) -> Result<Outputs, SimError> {
+        let inputs = self.inputs;
+        let started = self.started();
+        let model = self.ensure_model()?;
+        if started || *model.inputs() == inputs {
+            return Ok(model.outputs());
+        }
+        let mut initial = model.clone();
+        initial.set_inputs(&inputs)?;
+        Ok(initial.outputs())
     }
 
     /// Writes `var` after the table's range check; parameters only while the model has not been
