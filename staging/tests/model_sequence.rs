@@ -196,3 +196,43 @@ fn bad_parameters_and_inputs_are_rejected_with_messages() {
     assert!(m.step(0.0, -1.0).is_err());
     assert!(m.step(0.0, f64::INFINITY).is_err());
 }
+
+/// Issue 13 (one design): the wire topology and the harness resistance reach the fuse solve.
+/// Parallel wires each melt on their own; a series string opens at its first melt, so with two
+/// wires one never melts and the model refuses the design instead of reporting a release
+/// (thermal-fuse's ideal transient melts two identical series wires in the same instant).
+#[test]
+fn wire_topology_and_harness_resistance_drive_the_fuse_time() {
+    use staging::model::{ModelError, Topology};
+    let base = Parameters::baseline();
+    assert_eq!(base.wire_topology, Topology::Parallel);
+    assert_eq!(base.harness_resistance, 0.0);
+    let t_parallel = Model::new(&base).unwrap().fuse_time();
+
+    let series = Parameters { wire_topology: Topology::Series, ..base };
+    match Model::new(&series) {
+        Err(e @ ModelError::SeriesString { wires: 2 }) => {
+            let m = e.to_string();
+            assert!(
+                m.contains("in series") && m.contains("the first wire to melt opens the circuit"),
+                "{m}"
+            );
+        }
+        other => panic!("a 2-wire series string must be refused, got {other:?}"),
+    }
+    // One wire: series and parallel are the same circuit.
+    let one = |topology| Parameters { wires_per_stage: 1, wire_topology: topology, ..base };
+    let t1p = Model::new(&one(Topology::Parallel)).unwrap().fuse_time();
+    let t1s = Model::new(&one(Topology::Series)).unwrap().fuse_time();
+    assert_eq!(t1p, t1s);
+
+    // Harness resistance in series with the wires: less current, slower fusing; too much and
+    // nothing melts.
+    let slow = Parameters { harness_resistance: 0.05, ..base };
+    let t_slow = Model::new(&slow).unwrap().fuse_time();
+    assert!(t_slow > t_parallel, "harness 0.05 Ohm: {t_slow} s vs {t_parallel} s");
+    let dead = Parameters { harness_resistance: 100.0, ..base };
+    assert!(matches!(Model::new(&dead), Err(ModelError::DoesNotFuse { .. })));
+    let bad = Parameters { harness_resistance: -1.0, ..base };
+    assert!(bad.validate().unwrap_err().to_string().contains("staging.harnessResistance"));
+}

@@ -112,6 +112,10 @@ pub enum Topology {
 }
 
 impl Topology {
+    /// Both topologies, in the order of interfaces that enumerate them (the FMU's
+    /// `staging.wireTopology`: parallel, the baseline, first).
+    pub const ALL: [Topology; 2] = [Topology::Parallel, Topology::Series];
+
     /// Lower-case identifier (`series`, `parallel`).
     pub fn id(self) -> &'static str {
         match self {

@@ -3,7 +3,8 @@
 //! fusing, and the bus-power charge times (thesis sections 2.1.1 and 2.4.1).
 
 use thermal_fuse::{
-    Capacitor, ChargeSource, Design, Environment, SolverOptions, Topology, Wire, charge, release,
+    Capacitor, ChargeSource, Design, Environment, FuseStatus, SolverOptions, Topology, Wire,
+    charge, release,
 };
 
 use super::error::ModelError;
@@ -13,7 +14,7 @@ use super::params::Parameters;
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Circuit {
     /// `staging.fuseTime`: discharge until every wire of the stage has melted (thermal-fuse lumped
-    /// transient, wires in parallel, vacuum), s.
+    /// transient, `staging.wireTopology`, through `staging.harnessResistance`, vacuum), s.
     pub fuse_time: f64,
     /// Ideal-capacitance voltage when the last wire opens, V.
     pub voltage_after_fuse: f64,
@@ -28,9 +29,14 @@ impl Circuit {
     /// Solves the fusing transient and the two charges for `p`.
     ///
     /// # Errors
-    /// [`ModelError::DoesNotFuse`] when the capacitor cannot release a stage; thermal-fuse's
-    /// range errors otherwise.
+    /// [`ModelError::SeriesString`] for more than one wire in series (the first melt opens the
+    /// string, the others stay whole); [`ModelError::DoesNotFuse`] when no wire melts;
+    /// [`ModelError::PartialRelease`] when thermal-fuse reports that some but not all do, since a
+    /// stage held by an unmelted wire is not released; thermal-fuse's range errors otherwise.
     pub fn solve(p: &Parameters) -> Result<Circuit, ModelError> {
+        if p.wire_topology == Topology::Series && p.wires_per_stage > 1 {
+            return Err(ModelError::SeriesString { wires: p.wires_per_stage });
+        }
         let capacitor = Capacitor {
             capacitance_f: p.capacitance,
             esr_ohm: p.esr,
@@ -45,13 +51,21 @@ impl Circuit {
         };
         let design = Design::uniform(
             capacitor,
-            0.0,
+            p.harness_resistance,
             wire,
             p.wires_per_stage as usize,
-            Topology::Parallel,
+            p.wire_topology,
             Environment::Vacuum,
         );
         let outcome = release(&design, &SolverOptions::default())?;
+        if outcome.status == FuseStatus::PartiallyReleased {
+            return Err(ModelError::PartialRelease {
+                topology: p.wire_topology,
+                released: outcome.wires.iter().filter(|w| w.release_time_s.is_some()).count()
+                    as u32,
+                wires: p.wires_per_stage,
+            });
+        }
         let Some(fuse_time) = outcome.stage_release_time_s() else {
             return Err(ModelError::DoesNotFuse {
                 material: p.wire_material.id(),

@@ -51,6 +51,30 @@ pub enum ModelError {
         /// Charge voltage, V.
         voltage_v: f64,
     },
+    /// More than one fuse wire per stage in series: the first wire to melt opens the string, so
+    /// the others never melt and the stage stays attached. (thermal-fuse's ideal transient melts
+    /// identical wires in the same instant; real wires differ, and any difference leaves all but
+    /// one intact. Uneven wires it reports as [`ModelError::PartialRelease`].)
+    #[error(
+        "the staging circuit releases no stage: {wires} fuse wires in series (staging.wireTopology = series): the first wire to melt opens the circuit, so the others never melt; use parallel wiring or one wire per stage"
+    )]
+    SeriesString {
+        /// Wires per stage (> 1).
+        wires: u32,
+    },
+    /// thermal-fuse reports that some wires of a stage melt and others do not, so the stage
+    /// stays attached.
+    #[error(
+        "the staging circuit releases no stage: only {released} of {wires} fuse wires melt ({topology} wiring): the discharge opens the circuit or is spent before the others melt"
+    )]
+    PartialRelease {
+        /// `staging.wireTopology`.
+        topology: thermal_fuse::Topology,
+        /// Wires that melted.
+        released: u32,
+        /// Wires per stage.
+        wires: u32,
+    },
     /// thermal-fuse rejected the circuit or the charge.
     #[error("staging circuit: {0}")]
     Fuse(#[from] thermal_fuse::FuseError),

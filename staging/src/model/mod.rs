@@ -37,6 +37,9 @@ pub use params::{MAX_STAGES, Parameters, Pointing, Policy};
 /// The fuse-wire material (`staging.wireMaterial`): thermal-fuse's materials table, whose
 /// [`Material::ALL`] order is the FMU enumeration's.
 pub use thermal_fuse::Material;
+/// How a stage's fuse wires are connected (`staging.wireTopology`); [`Topology::ALL`] order is
+/// the FMU enumeration's.
+pub use thermal_fuse::Topology;
 
 use orbit::Orbit;
 use rand::SeedableRng;

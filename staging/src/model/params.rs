@@ -1,7 +1,7 @@
 //! Parameters of the time-domain model: the FMU's parameter table (DESIGN.md "FMU variables"),
 //! in SI units, with their accepted ranges.
 
-use thermal_fuse::Material;
+use thermal_fuse::{Material, Topology};
 
 use super::error::ModelError;
 use crate::analytic::{G0, HOUR, StageStack};
@@ -122,8 +122,16 @@ pub struct Parameters {
     pub wire_diameter: f64,
     /// `staging.wireLength`: free length between the terminals, m.
     pub wire_length: f64,
-    /// `staging.wiresPerStage`: one wire per mechanism, wired in parallel, 1..=64.
+    /// `staging.wiresPerStage`: one wire per mechanism, 1..=64.
     pub wires_per_stage: u32,
+    /// `staging.wireTopology`: how a stage's wires are connected to the capacitor. Parallel (the
+    /// baseline): each wire has its own branch and melts on its own. Series: one string, so the
+    /// first wire to melt opens the circuit and the others never melt; with more than one wire
+    /// per stage the model then refuses the design ([`ModelError::SeriesString`]).
+    pub wire_topology: Topology,
+    /// `staging.harnessResistance`: lead and contact resistance in series with the wires
+    /// (between the capacitor and the wire network), Ohm; 0 in the baseline.
+    pub harness_resistance: f64,
     /// `orbit.enabled`: integrate the embedded planar orbit.
     pub orbit_enabled: bool,
     /// `orbit.mu`: gravitational parameter, m^3/s^2.
@@ -150,7 +158,8 @@ impl Parameters {
     /// `F L / c` = 0.1175 kg of fuel, 0.64 mN, 1000 s, 500 h (sigma 50 h, mean lifetimes),
     /// fire to lifetime, target = GEO escape Delta-V (paper eq 27 with angular pointing:
     /// 2695 m/s), 3 sigma; 4 F / 0.2 Ohm capacitor charged to 4.4 V at 0.05 W (thesis Fig 2-13);
-    /// SS304 wires 0.203 mm x 6.35 mm, 2 per stage; orbit off, GEO radius, angular pointing.
+    /// SS304 wires 0.203 mm x 6.35 mm, 2 per stage in parallel, no harness resistance; orbit off,
+    /// GEO radius, angular pointing.
     pub fn baseline() -> Self {
         let s = StageStack::baseline();
         Parameters {
@@ -175,6 +184,8 @@ impl Parameters {
             wire_diameter: 0.203e-3,
             wire_length: 6.35e-3,
             wires_per_stage: 2,
+            wire_topology: Topology::Parallel,
+            harness_resistance: 0.0,
             orbit_enabled: false,
             orbit_mu: crate::trajectory::MU_EARTH,
             orbit_initial_radius: crate::trajectory::R_GEO,
@@ -204,6 +215,13 @@ impl Parameters {
     /// Checks every parameter and their combination; the error names the parameter (FMU name),
     /// the value and the accepted range.
     pub fn validate(&self) -> Result<(), ModelError> {
+        self.validate_ranges()?;
+        self.validate_combination()
+    }
+
+    /// Checks each parameter on its own against its accepted range (what an interface that
+    /// declares per-parameter ranges, the FMU's, must agree with).
+    pub fn validate_ranges(&self) -> Result<(), ModelError> {
         let p = self;
         check("spacecraft.initialMass", p.initial_mass, p.initial_mass > 0.0, "(0, inf) kg")?;
         if !(1..=MAX_STAGES).contains(&p.stage_count) {
@@ -252,6 +270,18 @@ impl Parameters {
             p.orbit_initial_radius > 0.0,
             "(0, inf) m",
         )?;
+        check(
+            "staging.harnessResistance",
+            p.harness_resistance,
+            p.harness_resistance >= 0.0,
+            "[0, inf) Ohm",
+        )?;
+        Ok(())
+    }
+
+    /// Checks the combinations of parameters that are each in range.
+    pub fn validate_combination(&self) -> Result<(), ModelError> {
+        let p = self;
         // Combination: the bus must keep a positive mass after every stage (dry + fuel) is gone.
         let stack_mass = f64::from(p.stage_count) * (p.stage_dry_mass + p.stage_fuel_mass);
         if stack_mass >= p.initial_mass {
