@@ -45,7 +45,7 @@ restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>V
 <th>start</th><th>description</th></tr>\n",
         esc(&guid())
     );
-    for v in &VARIABLES {
+    for v in VARIABLES {
         let ty = match v.kind {
             Kind::Enumeration(e) => format!("Enumeration {}", e.name),
             k => k.name().to_string(),
@@ -72,7 +72,7 @@ restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>V
     h.push_str("</table>\n<h2>Enumerations</h2>\n");
     for e in ENUM_TYPES {
         let _ = writeln!(h, "<h3>{}</h3>\n<p>{}</p>\n<ol>", esc(e.name), esc(e.description));
-        for (name, desc) in e.items {
+        for (name, desc) in e.items() {
             let _ = writeln!(h, "<li><code>{}</code>: {}</li>", esc(name), esc(desc));
         }
         h.push_str("</ol>\n");

@@ -410,3 +410,72 @@ pub fn kind_matches(var: &Variable, want: Kind) -> bool {
         (a, b) => std::mem::discriminant(&a) == std::mem::discriminant(&b),
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use staging::model::{Material, Topology};
+
+    /// The value just outside `bound` (below a min, above a max): the next double for Reals,
+    /// the next integer otherwise.
+    fn outside(var: &Variable, bound: f64, below: bool) -> f64 {
+        match (var.kind, below) {
+            (Kind::Real, true) => bound.next_down(),
+            (Kind::Real, false) => bound.next_up(),
+            (_, true) => bound - 1.0,
+            (_, false) => bound + 1.0,
+        }
+    }
+
+    /// Issue 15 item 7: every settable variable's declared min and max (modelDescription.xml)
+    /// is what the FMU and the model accept: the bound itself is taken by the table's check and
+    /// by the model's own range check, the value just outside is refused. (thruster.dutyCycle
+    /// declared min = 0 and the model rejected 0 at fmi2ExitInitializationMode.)
+    #[test]
+    fn declared_ranges_are_what_the_model_accepts() {
+        let mut checked = 0;
+        for var in VARIABLES
+            .iter()
+            .filter(|v| matches!(v.access, Access::Param { .. } | Access::Input { .. }))
+        {
+            for (bound, below) in [(var.min, true), (var.max, false)] {
+                let Some(x) = bound else { continue };
+                let mut sim = Sim::new();
+                sim.set(var, x)
+                    .unwrap_or_else(|e| panic!("{} = {x} (declared bound): {e}", var.name));
+                if let Access::Param { .. } = var.access
+                    && let Err(e) = sim.params().validate_ranges()
+                {
+                    panic!("{} = {x} is a declared bound but the model rejects it: {e}", var.name);
+                }
+                let out = outside(var, x, below);
+                assert!(Sim::new().set(var, out).is_err(), "{} = {out} accepted", var.name);
+                checked += 1;
+            }
+        }
+        assert!(checked > 30, "only {checked} bounds checked");
+    }
+
+    /// Enumeration items are the libraries' `ALL` in order, with the libraries' ids, and an
+    /// item value sets the matching library value.
+    #[test]
+    fn enumerations_are_the_libraries_all() {
+        let ids: Vec<&str> = vars::WIRE_MATERIAL.items().map(|i| i.0).collect();
+        let lib: Vec<&str> = Material::ALL.iter().map(|m| m.id()).collect();
+        assert_eq!(ids, lib);
+        let topo: Vec<&str> = vars::WIRE_TOPOLOGY.items().map(|i| i.0).collect();
+        assert_eq!(topo, ["parallel", "series"]);
+        let row = |name| VARIABLES.iter().find(|v| v.name == name).expect(name);
+        for (i, m) in Material::ALL.iter().enumerate() {
+            let mut sim = Sim::new();
+            sim.set(row("staging.wireMaterial"), (i + 1) as f64).unwrap();
+            assert_eq!(sim.params().wire_material, *m);
+        }
+        let mut sim = Sim::new();
+        assert_eq!(sim.get(row("staging.wireTopology")).unwrap(), 1.0, "parallel by default");
+        sim.set(row("staging.wireTopology"), 2.0).unwrap();
+        assert_eq!(sim.params().wire_topology, Topology::Series);
+        sim.set(row("staging.harnessResistance"), 0.02).unwrap();
+        assert_eq!(sim.params().harness_resistance, 0.02);
+    }
+}

@@ -3,7 +3,9 @@
 //! writes it. The C functions and modelDescription.xml both come from [`VARIABLES`], so the
 //! interface the importer reads is the interface the code implements.
 
-use staging::model::{Inputs, Material, Outputs, Parameters, Pointing, Policy, StagingState};
+use staging::model::{
+    Inputs, Material, Outputs, Parameters, Pointing, Policy, StagingState, Topology,
+};
 
 /// FMI type of a variable; enumerations name their [`EnumType`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -77,79 +79,118 @@ impl Variability {
     }
 }
 
-/// An enumeration type: its name in `<TypeDefinitions>` and its items (value = 1-based index).
-#[derive(Debug, PartialEq)]
+/// An enumeration type: its name in `<TypeDefinitions>` and its items (value = 1-based index),
+/// generated from the library enum's `ALL` (so the FMU's items are the library's, in its order).
+#[derive(Debug)]
 pub struct EnumType {
     /// `<SimpleType name=...>`.
     pub name: &'static str,
     /// What the type selects.
     pub description: &'static str,
-    /// `(item name, description)`; the item's value is its 1-based position.
-    pub items: &'static [(&'static str, &'static str)],
+    /// Number of items (`ALL.len()` of the library enum).
+    pub len: usize,
+    /// `(item name, description)` of the item at 0-based position `i < len`: the library's id.
+    pub item: fn(usize) -> (&'static str, &'static str),
+}
+
+impl EnumType {
+    /// `(name, description)` of every item, in value order (value = position + 1).
+    pub fn items(&self) -> impl Iterator<Item = (&'static str, &'static str)> + '_ {
+        (0..self.len).map(|i| (self.item)(i))
+    }
+}
+
+impl PartialEq for EnumType {
+    fn eq(&self, other: &Self) -> bool {
+        self.name == other.name
+    }
+}
+
+fn policy_description(p: Policy) -> &'static str {
+    match p {
+        Policy::FireToLifetime => {
+            "Every stage fires until its lifetime ends or its fuel runs out (paper section II)"
+        }
+        Policy::ImmediateEject => {
+            "A stage whose thrustFactor drops below 1 is ejected at once (paper section V.A)"
+        }
+        Policy::HoldAndEject => {
+            "A degraded stage fires on for t_n^+ (paper eqs 17-22), then is ejected"
+        }
+        Policy::BackloadedOptimum => {
+            "Optimal firing-time schedule, first stage shortened (thesis eqs 3.77-3.86)"
+        }
+    }
 }
 
 /// `staging.policy`: when the active stage is ejected.
 pub static POLICY: EnumType = EnumType {
     name: "StagingPolicy",
     description: "When the active stage is ejected",
-    items: &[
-        (
-            "fireToLifetime",
-            "Every stage fires until its lifetime ends or its fuel runs out (paper section II)",
-        ),
-        (
-            "immediateEject",
-            "A stage whose thrustFactor drops below 1 is ejected at once (paper section V.A)",
-        ),
-        ("holdAndEject", "A degraded stage fires on for t_n^+ (paper eqs 17-22), then is ejected"),
-        (
-            "backloadedOptimum",
-            "Optimal firing-time schedule, first stage shortened (thesis eqs 3.77-3.86)",
-        ),
-    ],
+    len: Policy::ALL.len(),
+    item: |i| (Policy::ALL[i].id(), policy_description(Policy::ALL[i])),
 };
 
-/// `staging.wireMaterial`: fuse-wire material.
+/// `staging.wireMaterial`: fuse-wire material, thermal-fuse's materials table.
 pub static WIRE_MATERIAL: EnumType = EnumType {
     name: "WireMaterial",
     description: "Fuse-wire material (thermal-fuse materials table)",
-    items: &[
-        ("ss304", "AISI 304 stainless steel (the thesis's wire)"),
-        ("ss316", "AISI 316 stainless steel"),
-        ("nichrome8020", "Nichrome 80/20"),
-        ("pureTin", "Pure tin"),
-        ("beCuC17200", "Beryllium copper C17200"),
-        ("al6061T6", "Aluminium 6061-T6"),
-        ("al7075T6", "Aluminium 7075-T6"),
-        ("copper", "Copper C11000"),
-        ("ti6Al4V", "Ti-6Al-4V"),
-    ],
+    len: Material::ALL.len(),
+    item: |i| (Material::ALL[i].id(), Material::ALL[i].name()),
+};
+
+/// `staging.wireTopology`: how a stage's fuse wires are connected.
+pub static WIRE_TOPOLOGY: EnumType = EnumType {
+    name: "WireTopology",
+    description: "How a stage's fuse wires are connected to the capacitor",
+    len: Topology::ALL.len(),
+    item: |i| {
+        let t = Topology::ALL[i];
+        let d = match t {
+            Topology::Parallel => "One branch per wire: each wire melts on its own",
+            Topology::Series => {
+                "One string: the first wire to melt opens the circuit (more than one wire is refused)"
+            }
+        };
+        (t.id(), d)
+    },
 };
 
 /// `orbit.pointing`: thrust direction of the embedded orbit.
 pub static POINTING: EnumType = EnumType {
     name: "Pointing",
     description: "Thrust direction of the embedded orbit (thesis section 3.1.1)",
-    items: &[
-        ("angular", "Thrust along theta-hat (a face kept towards Earth)"),
-        ("velocity", "Thrust along the velocity vector"),
-    ],
+    len: Pointing::ALL.len(),
+    item: |i| {
+        let p = Pointing::ALL[i];
+        let d = match p {
+            Pointing::Angular => "Thrust along theta-hat (a face kept towards Earth)",
+            Pointing::Velocity => "Thrust along the velocity vector",
+        };
+        (p.id(), d)
+    },
 };
 
 /// `stagingState`: phase of the staging sequence.
 pub static STAGING_STATE: EnumType = EnumType {
     name: "StagingState",
     description: "Phase of the staging sequence",
-    items: &[
-        ("firing", "The active stage fires (subject to thrustEnable)"),
-        ("charging", "The ultracapacitor charges from bus power"),
-        ("fusing", "The capacitor discharges into the fuse wires until they melt"),
-        ("exhausted", "No stage is left"),
-    ],
+    len: StagingState::ALL.len(),
+    item: |i| {
+        let s = StagingState::ALL[i];
+        let d = match s {
+            StagingState::Firing => "The active stage fires (subject to thrustEnable)",
+            StagingState::Charging => "The ultracapacitor charges from bus power",
+            StagingState::Fusing => "The capacitor discharges into the fuse wires until they melt",
+            StagingState::Exhausted => "No stage is left",
+        };
+        (s.id(), d)
+    },
 };
 
 /// Every enumeration type, in `<TypeDefinitions>` order.
-pub static ENUM_TYPES: [&EnumType; 4] = [&POLICY, &WIRE_MATERIAL, &POINTING, &STAGING_STATE];
+pub static ENUM_TYPES: [&EnumType; 5] =
+    [&POLICY, &WIRE_MATERIAL, &WIRE_TOPOLOGY, &POINTING, &STAGING_STATE];
 
 /// How the code reads and writes a variable; every value travels as `f64` (integers, booleans
 /// as 0/1 and enumerations as their 1-based item value), converted at the C boundary.
@@ -175,7 +216,8 @@ pub enum Access {
     Output(fn(&Outputs) -> f64),
 }
 
-/// One row of the variable table.
+/// One row of the variable table, built with [`real`], [`integer`], [`boolean`] or
+/// [`enumeration`] and the builder methods below.
 #[derive(Clone, Copy)]
 pub struct Variable {
     /// Structured name (`stage.lifetime`).
@@ -192,9 +234,11 @@ pub struct Variable {
     pub unit: Option<&'static str>,
     /// Display unit of that unit (e.g. `h` for a lifetime in s).
     pub display_unit: Option<&'static str>,
-    /// Smallest accepted value (inclusive); checked on every set.
+    /// Smallest accepted value (inclusive): declared in modelDescription.xml and checked on every
+    /// set, the one rule for both. A quantity that must be > 0 declares the smallest positive
+    /// normal double ([`Variable::positive`]), as FMI has no exclusive bounds.
     pub min: Option<f64>,
-    /// Largest accepted value (inclusive); checked on every set.
+    /// Largest accepted value (inclusive); declared and checked likewise.
     pub max: Option<f64>,
     /// Typical magnitude (Real only).
     pub nominal: Option<f64>,
@@ -202,6 +246,119 @@ pub struct Variable {
     pub description: &'static str,
     /// Read/write path.
     pub access: Access,
+}
+
+/// A row of `kind` with no unit, range, description or access yet (an output reading 0 until
+/// [`Variable::output`] and friends set the access).
+const fn row(vr: u32, name: &'static str, kind: Kind) -> Variable {
+    Variable {
+        name,
+        vr,
+        kind,
+        causality: Causality::Output,
+        variability: Variability::Continuous,
+        unit: None,
+        display_unit: None,
+        min: None,
+        max: None,
+        nominal: None,
+        description: "",
+        access: Access::Output(|_| 0.0),
+    }
+}
+
+/// A Real row.
+pub const fn real(vr: u32, name: &'static str) -> Variable {
+    row(vr, name, Kind::Real)
+}
+
+/// An Integer row.
+pub const fn integer(vr: u32, name: &'static str) -> Variable {
+    row(vr, name, Kind::Integer)
+}
+
+/// A Boolean row.
+pub const fn boolean(vr: u32, name: &'static str) -> Variable {
+    row(vr, name, Kind::Boolean)
+}
+
+/// An Enumeration row of type `ty`, its range 1..=`ty.len`.
+pub const fn enumeration(vr: u32, name: &'static str, ty: &'static EnumType) -> Variable {
+    row(vr, name, Kind::Enumeration(ty)).min(1.0).max(ty.len as f64)
+}
+
+impl Variable {
+    /// Unit (a name from [`UNITS`]).
+    pub const fn unit(mut self, unit: &'static str) -> Self {
+        self.unit = Some(unit);
+        self
+    }
+    /// Display unit.
+    pub const fn display(mut self, unit: &'static str) -> Self {
+        self.display_unit = Some(unit);
+        self
+    }
+    /// Smallest accepted value (inclusive).
+    pub const fn min(mut self, min: f64) -> Self {
+        self.min = Some(min);
+        self
+    }
+    /// Largest accepted value (inclusive).
+    pub const fn max(mut self, max: f64) -> Self {
+        self.max = Some(max);
+        self
+    }
+    /// Strictly positive: min = the smallest positive normal double (FMI bounds are inclusive).
+    pub const fn positive(self) -> Self {
+        self.min(f64::MIN_POSITIVE)
+    }
+    /// Nominal value.
+    pub const fn nominal(mut self, nominal: f64) -> Self {
+        self.nominal = Some(nominal);
+        self
+    }
+    /// Description.
+    pub const fn describe(mut self, description: &'static str) -> Self {
+        self.description = description;
+        self
+    }
+    /// A fixed parameter read and written through `get` / `set` on [`Parameters`].
+    pub const fn param(
+        mut self,
+        get: fn(&Parameters) -> f64,
+        set: fn(&mut Parameters, f64),
+    ) -> Self {
+        self.causality = Causality::Parameter;
+        self.variability = Variability::Fixed;
+        self.access = Access::Param { get, set };
+        self
+    }
+    /// The calculated parameter `staging.fuseTime`.
+    pub const fn fuse_time(mut self) -> Self {
+        self.causality = Causality::CalculatedParameter;
+        self.variability = Variability::Fixed;
+        self.access = Access::FuseTime;
+        self
+    }
+    /// An input of `variability` read and written through `get` / `set` on [`Inputs`].
+    pub const fn input(
+        mut self,
+        variability: Variability,
+        get: fn(&Inputs) -> f64,
+        set: fn(&mut Inputs, f64),
+    ) -> Self {
+        self.causality = Causality::Input;
+        self.variability = variability;
+        self.access = Access::Input { get, set };
+        self
+    }
+    /// An output of `variability` read from [`Outputs`].
+    pub const fn output(mut self, variability: Variability, get: fn(&Outputs) -> f64) -> Self {
+        self.causality = Causality::Output;
+        self.variability = variability;
+        self.access = Access::Output(get);
+        self
+    }
 }
 
 /// A unit definition: name, SI base-unit exponents `(kg, m, s, A)`, display units
@@ -248,716 +405,327 @@ fn item<T: Copy>(all: &[T], v: f64) -> T {
     all[i]
 }
 
-macro_rules! real_param {
-    ($name:literal, $vr:literal, $unit:expr, $disp:expr, $min:expr, $max:expr, $nom:expr, $field:ident, $desc:literal) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            kind: Kind::Real,
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            unit: $unit,
-            display_unit: $disp,
-            min: $min,
-            max: $max,
-            nominal: $nom,
-            description: $desc,
-            access: Access::Param { get: |p| p.$field, set: |p, v| p.$field = v },
-        }
-    };
-}
-
-/// An enumeration parameter: values 1..=N index `$all` (the enumeration's items in order).
-macro_rules! enum_param {
-    ($name:literal, $vr:literal, $ty:expr, $all:expr, $field:ident, $desc:literal) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            kind: Kind::Enumeration($ty),
-            causality: Causality::Parameter,
-            variability: Variability::Fixed,
-            unit: None,
-            display_unit: None,
-            min: Some(1.0),
-            max: Some($all.len() as f64),
-            nominal: None,
-            description: $desc,
-            access: Access::Param {
-                get: |p| index_of(&$all, p.$field),
-                set: |p, v| p.$field = item(&$all, v),
-            },
-        }
-    };
-}
-
-macro_rules! output {
-    ($name:literal, $vr:literal, $kind:expr, $var:expr, $unit:expr, $disp:expr, $min:expr, $max:expr, $nom:expr, $get:expr, $desc:literal) => {
-        Variable {
-            name: $name,
-            vr: $vr,
-            kind: $kind,
-            causality: Causality::Output,
-            variability: $var,
-            unit: $unit,
-            display_unit: $disp,
-            min: $min,
-            max: $max,
-            nominal: $nom,
-            description: $desc,
-            access: Access::Output($get),
-        }
-    };
-}
-
 const C: Variability = Variability::Continuous;
 const D: Variability = Variability::Discrete;
 
 /// The variable table, in modelDescription.xml order (its 1-based position is the index that
-/// `<ModelStructure>` refers to).
-pub static VARIABLES: [Variable; 51] = [
+/// `<ModelStructure>` refers to). Value references: parameters 1.., inputs 100.., outputs 200..;
+/// new rows take new value references (the two staging rows added for issue 13 are 27 and 28).
+pub static VARIABLES: &[Variable] = &[
     // --- parameters -------------------------------------------------------------------------
-    real_param!(
-        "spacecraft.initialMass",
-        1,
-        Some("kg"),
-        None,
-        Some(0.0),
-        None,
-        Some(4.0),
-        initial_mass,
-        "Wet mass at t = 0 including the whole stack (must exceed stage.count x (dryMass + fuelMass))"
-    ),
-    Variable {
-        name: "stage.count",
-        vr: 2,
-        kind: Kind::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: Some(staging::model::MAX_STAGES as f64),
-        nominal: None,
-        description: "Number of stages in the stack",
-        access: Access::Param {
-            get: |p| f64::from(p.stage_count),
-            set: |p, v| p.stage_count = v as u32,
-        },
-    },
-    real_param!(
-        "stage.dryMass",
-        3,
-        Some("kg"),
-        None,
-        Some(0.0),
-        None,
-        Some(0.1),
-        stage_dry_mass,
-        "Dry mass of one stage, dropped at its ejection"
-    ),
-    real_param!(
-        "stage.fuelMass",
-        4,
-        Some("kg"),
-        None,
-        Some(0.0),
-        None,
-        Some(0.1),
-        stage_fuel_mass,
-        "Fuel loaded in one stage; unburnt fuel leaves with the stage"
-    ),
-    real_param!(
-        "stage.lifetime",
-        5,
-        Some("s"),
-        Some("h"),
-        Some(0.0),
-        None,
-        Some(1.8e6),
-        lifetime,
-        "Mean stage lifetime (operating time)"
-    ),
-    real_param!(
-        "stage.lifetimeSigma",
-        6,
-        Some("s"),
-        Some("h"),
-        Some(0.0),
-        None,
-        Some(1.8e5),
-        lifetime_sigma,
-        "Standard deviation of the stage lifetime (paper eq 13)"
-    ),
-    Variable {
-        name: "stage.lifetimeSeed",
-        vr: 7,
-        kind: Kind::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(0.0),
-        max: Some(i32::MAX as f64),
-        nominal: None,
-        description: "0 = every stage lives the mean lifetime; otherwise seed of normal lifetime draws (Monte Carlo through the FMU)",
-        access: Access::Param {
-            get: |p| p.lifetime_seed as f64,
-            set: |p, v| p.lifetime_seed = v as u64,
-        },
-    },
-    real_param!(
-        "thruster.thrust",
-        8,
-        Some("N"),
-        Some("mN"),
-        Some(0.0),
-        None,
-        Some(6.4e-4),
-        thrust,
-        "Thrust of the active stage at full throttle"
-    ),
-    real_param!(
-        "thruster.specificImpulse",
-        9,
-        Some("s"),
-        None,
-        Some(0.0),
-        None,
-        Some(1000.0),
-        specific_impulse,
-        "Specific impulse; exhaust velocity c = Isp g0 (paper eq 4)"
-    ),
-    real_param!(
-        "thruster.dutyCycle",
-        10,
-        None,
-        None,
-        Some(0.0),
-        Some(1.0),
-        None,
-        duty_cycle,
-        "Fraction of time the thruster fires, modelled as reduced continuous thrust (margins paper); must be > 0"
-    ),
-    real_param!(
-        "mission.deltaVTarget",
-        11,
-        Some("m/s"),
-        Some("km/s"),
-        Some(0.0),
-        None,
-        Some(2695.0),
-        delta_v_target,
-        "Mission Delta-V the success probability refers to"
-    ),
-    real_param!(
-        "mission.successSigmas",
-        12,
-        None,
-        None,
-        Some(0.0),
-        None,
-        None,
-        success_sigmas,
-        "k of the k-sigma worst case (paper eqs 16, 19)"
-    ),
-    enum_param!(
-        "staging.policy",
-        13,
-        &POLICY,
-        Policy::ALL,
-        policy,
-        "When the active stage is ejected"
-    ),
-    real_param!(
-        "staging.capacitance",
-        14,
-        Some("F"),
-        None,
-        Some(0.0),
-        None,
-        Some(4.0),
-        capacitance,
-        "Ultracapacitor capacitance"
-    ),
-    real_param!(
-        "staging.esr",
-        15,
-        Some("Ohm"),
-        Some("mOhm"),
-        Some(0.0),
-        None,
-        Some(0.2),
-        esr,
-        "Equivalent series resistance of the ultracapacitor"
-    ),
-    real_param!(
-        "staging.chargeVoltage",
-        16,
-        Some("V"),
-        None,
-        Some(0.0),
-        None,
-        Some(4.4),
-        charge_voltage,
-        "Voltage the capacitor is charged to before fusing"
-    ),
-    real_param!(
-        "staging.chargePower",
-        17,
-        Some("W"),
-        None,
-        Some(0.0),
-        None,
-        Some(0.05),
-        charge_power,
-        "Bus power drawn while charging"
-    ),
-    enum_param!(
-        "staging.wireMaterial",
-        18,
-        &WIRE_MATERIAL,
-        Material::ALL,
-        wire_material,
-        "Fuse-wire material"
-    ),
-    real_param!(
-        "staging.wireDiameter",
-        19,
-        Some("m"),
-        Some("mm"),
-        Some(0.0),
-        None,
-        Some(2.03e-4),
-        wire_diameter,
-        "Fuse-wire diameter"
-    ),
-    real_param!(
-        "staging.wireLength",
-        20,
-        Some("m"),
-        Some("mm"),
-        Some(0.0),
-        None,
-        Some(6.35e-3),
-        wire_length,
-        "Fuse-wire free length between the terminals"
-    ),
-    Variable {
-        name: "staging.wiresPerStage",
-        vr: 21,
-        kind: Kind::Integer,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: Some(1.0),
-        max: Some(64.0),
-        nominal: None,
-        description: "Fuse wires per stage (one per mechanism, in parallel)",
-        access: Access::Param {
-            get: |p| f64::from(p.wires_per_stage),
-            set: |p, v| p.wires_per_stage = v as u32,
-        },
-    },
-    Variable {
-        name: "orbit.enabled",
-        vr: 22,
-        kind: Kind::Boolean,
-        causality: Causality::Parameter,
-        variability: Variability::Fixed,
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        nominal: None,
-        description: "Integrate the embedded planar orbit (escape detection)",
-        access: Access::Param {
-            get: |p| b(p.orbit_enabled),
-            set: |p, v| p.orbit_enabled = v != 0.0,
-        },
-    },
-    real_param!(
-        "orbit.mu",
-        23,
-        Some("m3/s2"),
-        None,
-        Some(0.0),
-        None,
-        Some(3.986e14),
-        orbit_mu,
-        "Gravitational parameter of the central body"
-    ),
-    real_param!(
-        "orbit.initialRadius",
-        24,
-        Some("m"),
-        Some("km"),
-        Some(0.0),
-        None,
-        Some(4.2164e7),
-        orbit_initial_radius,
-        "Radius of the initial circular orbit"
-    ),
-    enum_param!(
-        "orbit.pointing",
-        25,
-        &POINTING,
-        Pointing::ALL,
-        orbit_pointing,
-        "Thrust direction of the embedded orbit"
-    ),
+    real(1, "spacecraft.initialMass")
+        .unit("kg")
+        .positive()
+        .nominal(4.0)
+        .describe("Wet mass at t = 0 including the whole stack (must exceed stage.count x (dryMass + fuelMass))")
+        .param(|p| p.initial_mass, |p, v| p.initial_mass = v),
+    integer(2, "stage.count")
+        .min(1.0)
+        .max(staging::model::MAX_STAGES as f64)
+        .describe("Number of stages in the stack")
+        .param(|p| f64::from(p.stage_count), |p, v| p.stage_count = v as u32),
+    real(3, "stage.dryMass")
+        .unit("kg")
+        .min(0.0)
+        .nominal(0.1)
+        .describe("Dry mass of one stage, dropped at its ejection")
+        .param(|p| p.stage_dry_mass, |p, v| p.stage_dry_mass = v),
+    real(4, "stage.fuelMass")
+        .unit("kg")
+        .min(0.0)
+        .nominal(0.1)
+        .describe("Fuel loaded in one stage; unburnt fuel leaves with the stage")
+        .param(|p| p.stage_fuel_mass, |p, v| p.stage_fuel_mass = v),
+    real(5, "stage.lifetime")
+        .unit("s")
+        .display("h")
+        .positive()
+        .nominal(1.8e6)
+        .describe("Mean stage lifetime (operating time)")
+        .param(|p| p.lifetime, |p, v| p.lifetime = v),
+    real(6, "stage.lifetimeSigma")
+        .unit("s")
+        .display("h")
+        .min(0.0)
+        .nominal(1.8e5)
+        .describe("Standard deviation of the stage lifetime (paper eq 13)")
+        .param(|p| p.lifetime_sigma, |p, v| p.lifetime_sigma = v),
+    integer(7, "stage.lifetimeSeed")
+        .min(0.0)
+        .max(i32::MAX as f64)
+        .describe("0 = every stage lives the mean lifetime; otherwise seed of normal lifetime draws (Monte Carlo through the FMU)")
+        .param(|p| p.lifetime_seed as f64, |p, v| p.lifetime_seed = v as u64),
+    real(8, "thruster.thrust")
+        .unit("N")
+        .display("mN")
+        .positive()
+        .nominal(6.4e-4)
+        .describe("Thrust of the active stage at full throttle")
+        .param(|p| p.thrust, |p, v| p.thrust = v),
+    real(9, "thruster.specificImpulse")
+        .unit("s")
+        .positive()
+        .nominal(1000.0)
+        .describe("Specific impulse; exhaust velocity c = Isp g0 (paper eq 4)")
+        .param(|p| p.specific_impulse, |p, v| p.specific_impulse = v),
+    real(10, "thruster.dutyCycle")
+        .positive()
+        .max(1.0)
+        .describe("Fraction of time the thruster fires, modelled as reduced continuous thrust (margins paper); > 0")
+        .param(|p| p.duty_cycle, |p, v| p.duty_cycle = v),
+    real(11, "mission.deltaVTarget")
+        .unit("m/s")
+        .display("km/s")
+        .positive()
+        .nominal(2695.0)
+        .describe("Mission Delta-V the success probability refers to")
+        .param(|p| p.delta_v_target, |p, v| p.delta_v_target = v),
+    real(12, "mission.successSigmas")
+        .min(0.0)
+        .describe("k of the k-sigma worst case (paper eqs 16, 19)")
+        .param(|p| p.success_sigmas, |p, v| p.success_sigmas = v),
+    enumeration(13, "staging.policy", &POLICY)
+        .describe("When the active stage is ejected")
+        .param(|p| index_of(&Policy::ALL, p.policy), |p, v| p.policy = item(&Policy::ALL, v)),
+    real(14, "staging.capacitance")
+        .unit("F")
+        .positive()
+        .nominal(4.0)
+        .describe("Ultracapacitor capacitance")
+        .param(|p| p.capacitance, |p, v| p.capacitance = v),
+    real(15, "staging.esr")
+        .unit("Ohm")
+        .display("mOhm")
+        .min(0.0)
+        .nominal(0.2)
+        .describe("Equivalent series resistance of the ultracapacitor")
+        .param(|p| p.esr, |p, v| p.esr = v),
+    real(16, "staging.chargeVoltage")
+        .unit("V")
+        .positive()
+        .nominal(4.4)
+        .describe("Voltage the capacitor is charged to before fusing")
+        .param(|p| p.charge_voltage, |p, v| p.charge_voltage = v),
+    real(17, "staging.chargePower")
+        .unit("W")
+        .positive()
+        .nominal(0.05)
+        .describe("Bus power drawn while charging")
+        .param(|p| p.charge_power, |p, v| p.charge_power = v),
+    enumeration(18, "staging.wireMaterial", &WIRE_MATERIAL)
+        .describe("Fuse-wire material")
+        .param(
+            |p| index_of(&Material::ALL, p.wire_material),
+            |p, v| p.wire_material = item(&Material::ALL, v),
+        ),
+    real(19, "staging.wireDiameter")
+        .unit("m")
+        .display("mm")
+        .positive()
+        .nominal(2.03e-4)
+        .describe("Fuse-wire diameter")
+        .param(|p| p.wire_diameter, |p, v| p.wire_diameter = v),
+    real(20, "staging.wireLength")
+        .unit("m")
+        .display("mm")
+        .positive()
+        .nominal(6.35e-3)
+        .describe("Fuse-wire free length between the terminals")
+        .param(|p| p.wire_length, |p, v| p.wire_length = v),
+    integer(21, "staging.wiresPerStage")
+        .min(1.0)
+        .max(64.0)
+        .describe("Fuse wires per stage (one per mechanism), connected as staging.wireTopology")
+        .param(|p| f64::from(p.wires_per_stage), |p, v| p.wires_per_stage = v as u32),
+    enumeration(27, "staging.wireTopology", &WIRE_TOPOLOGY)
+        .describe("How a stage's fuse wires are connected: parallel (each melts on its own) or series (the first melt opens the circuit)")
+        .param(
+            |p| index_of(&Topology::ALL, p.wire_topology),
+            |p, v| p.wire_topology = item(&Topology::ALL, v),
+        ),
+    real(28, "staging.harnessResistance")
+        .unit("Ohm")
+        .display("mOhm")
+        .min(0.0)
+        .nominal(0.01)
+        .describe("Lead and contact resistance in series with the fuse wires")
+        .param(|p| p.harness_resistance, |p, v| p.harness_resistance = v),
+    boolean(22, "orbit.enabled")
+        .describe("Integrate the embedded planar orbit (escape detection)")
+        .param(|p| b(p.orbit_enabled), |p, v| p.orbit_enabled = v != 0.0),
+    real(23, "orbit.mu")
+        .unit("m3/s2")
+        .positive()
+        .nominal(3.986e14)
+        .describe("Gravitational parameter of the central body")
+        .param(|p| p.orbit_mu, |p, v| p.orbit_mu = v),
+    real(24, "orbit.initialRadius")
+        .unit("m")
+        .display("km")
+        .positive()
+        .nominal(4.2164e7)
+        .describe("Radius of the initial circular orbit")
+        .param(|p| p.orbit_initial_radius, |p, v| p.orbit_initial_radius = v),
+    enumeration(25, "orbit.pointing", &POINTING)
+        .describe("Thrust direction of the embedded orbit")
+        .param(
+            |p| index_of(&Pointing::ALL, p.orbit_pointing),
+            |p, v| p.orbit_pointing = item(&Pointing::ALL, v),
+        ),
     // --- calculated parameter -------------------------------------------------------------------
-    Variable {
-        name: "staging.fuseTime",
-        vr: 26,
-        kind: Kind::Real,
-        causality: Causality::CalculatedParameter,
-        variability: Variability::Fixed,
-        unit: Some("s"),
-        display_unit: None,
-        min: Some(0.0),
-        max: None,
-        nominal: Some(0.1),
-        description: "Time the capacitor discharge takes to melt a stage's fuse wires (thermal-fuse)",
-        access: Access::FuseTime,
-    },
+    real(26, "staging.fuseTime")
+        .unit("s")
+        .min(0.0)
+        .nominal(0.1)
+        .describe("Time the capacitor discharge takes to melt a stage's fuse wires (thermal-fuse)")
+        .fuse_time(),
     // --- inputs ---------------------------------------------------------------------------------
-    Variable {
-        name: "throttle",
-        vr: 100,
-        kind: Kind::Real,
-        causality: Causality::Input,
-        variability: C,
-        unit: None,
-        display_unit: None,
-        min: Some(0.0),
-        max: Some(1.0),
-        nominal: None,
-        description: "Fraction of full thrust commanded (mass flow scales with it, Isp fixed)",
-        access: Access::Input { get: |i| i.throttle, set: |i, v| i.throttle = v },
-    },
-    Variable {
-        name: "thrustFactor",
-        vr: 101,
-        kind: Kind::Real,
-        causality: Causality::Input,
-        variability: C,
-        unit: None,
-        display_unit: None,
-        min: Some(0.0),
-        max: Some(1.0),
-        nominal: None,
-        description: "Degradation of the active stage: thrust zeta F (paper section V.A)",
-        access: Access::Input { get: |i| i.thrust_factor, set: |i, v| i.thrust_factor = v },
-    },
-    Variable {
-        name: "thrustEnable",
-        vr: 102,
-        kind: Kind::Boolean,
-        causality: Causality::Input,
-        variability: D,
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        nominal: None,
-        description: "false = missed-thrust period: no thrust, no lifetime consumed",
-        access: Access::Input {
-            get: |i| b(i.thrust_enable),
-            set: |i, v| i.thrust_enable = v != 0.0,
-        },
-    },
-    Variable {
-        name: "ejectCommand",
-        vr: 103,
-        kind: Kind::Boolean,
-        causality: Causality::Input,
-        variability: D,
-        unit: None,
-        display_unit: None,
-        min: None,
-        max: None,
-        nominal: None,
-        description: "A rising edge ejects the active stage (charging starts at once)",
-        access: Access::Input {
-            get: |i| b(i.eject_command),
-            set: |i, v| i.eject_command = v != 0.0,
-        },
-    },
+    real(100, "throttle")
+        .min(0.0)
+        .max(1.0)
+        .describe("Fraction of full thrust commanded (mass flow scales with it, Isp fixed)")
+        .input(C, |i| i.throttle, |i, v| i.throttle = v),
+    real(101, "thrustFactor")
+        .min(0.0)
+        .max(1.0)
+        .describe("Degradation of the active stage: thrust zeta F (paper section V.A)")
+        .input(C, |i| i.thrust_factor, |i, v| i.thrust_factor = v),
+    boolean(102, "thrustEnable")
+        .describe("false = missed-thrust period: no thrust, no lifetime consumed")
+        .input(D, |i| b(i.thrust_enable), |i, v| i.thrust_enable = v != 0.0),
+    boolean(103, "ejectCommand")
+        .describe("A rising edge ejects the active stage (charging starts at once)")
+        .input(D, |i| b(i.eject_command), |i, v| i.eject_command = v != 0.0),
     // --- outputs --------------------------------------------------------------------------------
-    output!(
-        "mass",
-        200,
-        Kind::Real,
-        C,
-        Some("kg"),
-        None,
-        Some(0.0),
-        None,
-        Some(4.0),
-        |o| o.mass,
-        "Spacecraft mass"
-    ),
-    output!(
-        "fuelMass",
-        201,
-        Kind::Real,
-        C,
-        Some("kg"),
-        None,
-        Some(0.0),
-        None,
-        Some(1.0),
-        |o| o.fuel_mass,
-        "Fuel left on board (active and unfired stages)"
-    ),
-    output!(
-        "thrust",
-        202,
-        Kind::Real,
-        C,
-        Some("N"),
-        Some("mN"),
-        Some(0.0),
-        None,
-        Some(6.4e-4),
-        |o| o.thrust,
-        "Current thrust magnitude"
-    ),
-    output!(
-        "massFlow",
-        203,
-        Kind::Real,
-        C,
-        Some("kg/s"),
-        None,
-        Some(0.0),
-        None,
-        Some(6.5e-8),
-        |o| o.mass_flow,
-        "Current fuel mass flow (positive = consumed)"
-    ),
-    output!(
-        "acceleration",
-        204,
-        Kind::Real,
-        C,
-        Some("m/s2"),
-        None,
-        Some(0.0),
-        None,
-        Some(1.6e-4),
-        |o| o.acceleration,
-        "Thrust / mass"
-    ),
-    output!(
-        "deltaV",
-        205,
-        Kind::Real,
-        C,
-        Some("m/s"),
-        Some("km/s"),
-        Some(0.0),
-        None,
-        Some(2695.0),
-        |o| o.delta_v,
-        "Delta-V achieved so far (rocket equation per arc)"
-    ),
-    output!(
-        "activeStage",
-        206,
-        Kind::Integer,
-        D,
-        None,
-        None,
-        Some(0.0),
-        None,
-        None,
-        |o| f64::from(o.active_stage),
-        "1-based index of the stage being fired or staged; 0 when exhausted"
-    ),
-    output!(
-        "stagesEjected",
-        207,
-        Kind::Integer,
-        D,
-        None,
-        None,
-        Some(0.0),
-        None,
-        None,
-        |o| f64::from(o.stages_ejected),
-        "Stages released so far"
-    ),
-    output!(
-        "stageFiringTime",
-        208,
-        Kind::Real,
-        C,
-        Some("s"),
-        Some("h"),
-        Some(0.0),
-        None,
-        Some(1.8e6),
-        |o| o.stage_firing_time,
-        "Operating time of the active stage so far (lifetime consumed)"
-    ),
-    output!(
-        "totalFiringTime",
-        209,
-        Kind::Real,
-        C,
-        Some("s"),
-        Some("h"),
-        Some(0.0),
-        None,
-        Some(1.4e7),
-        |o| o.total_firing_time,
-        "Operating time of all stages so far"
-    ),
-    output!(
-        "stagingState",
-        210,
-        Kind::Enumeration(&STAGING_STATE),
-        D,
-        None,
-        None,
-        Some(1.0),
-        Some(StagingState::ALL.len() as f64),
-        None,
-        |o| index_of(&StagingState::ALL, o.staging_state),
-        "Phase of the staging sequence"
-    ),
-    output!(
-        "capacitorVoltage",
-        211,
-        Kind::Real,
-        C,
-        Some("V"),
-        None,
-        Some(0.0),
-        None,
-        Some(4.4),
-        |o| o.capacitor_voltage,
-        "Ultracapacitor voltage"
-    ),
-    output!(
-        "deltaVCapacity",
-        212,
-        Kind::Real,
-        C,
-        Some("m/s"),
-        Some("km/s"),
-        Some(0.0),
-        None,
-        Some(2695.0),
-        |o| o.delta_v_capacity,
-        "Predicted further Delta-V of the remaining stages (rocket equation with mass drops)"
-    ),
-    output!(
-        "successProbability",
-        213,
-        Kind::Real,
-        C,
-        None,
-        None,
-        Some(0.0),
-        Some(1.0),
-        None,
-        |o| o.success_probability,
-        "Probability that mission.deltaVTarget is reached (paper eqs 14-16 on the remaining stages)"
-    ),
-    output!(
-        "holdTimeRequired",
-        214,
-        Kind::Real,
-        C,
-        Some("s"),
-        Some("h"),
-        Some(0.0),
-        None,
-        Some(1.8e6),
-        |o| o.hold_time_required,
-        "Hold-and-eject firing time still to go for the degraded stage (paper eq 22); 0 when no hold is active"
-    ),
-    output!(
-        "orbit.r",
-        215,
-        Kind::Real,
-        C,
-        Some("m"),
-        Some("km"),
-        None,
-        None,
-        Some(4.2164e7),
-        |o| o.orbit_r,
-        "Orbit radius (0 with the orbit off)"
-    ),
-    output!(
-        "orbit.theta",
-        216,
-        Kind::Real,
-        C,
-        Some("rad"),
-        Some("deg"),
-        None,
-        None,
-        None,
-        |o| o.orbit_theta,
-        "Polar angle"
-    ),
-    output!(
-        "orbit.vr",
-        217,
-        Kind::Real,
-        C,
-        Some("m/s"),
-        Some("km/s"),
-        None,
-        None,
-        Some(3.0e3),
-        |o| o.orbit_vr,
-        "Radial velocity"
-    ),
-    output!(
-        "orbit.vtheta",
-        218,
-        Kind::Real,
-        C,
-        Some("m/s"),
-        Some("km/s"),
-        None,
-        None,
-        Some(3.0e3),
-        |o| o.orbit_vtheta,
-        "Transverse velocity"
-    ),
-    output!(
-        "orbit.specificEnergy",
-        219,
-        Kind::Real,
-        C,
-        Some("J/kg"),
-        None,
-        None,
-        None,
-        Some(4.7e6),
-        |o| o.orbit_specific_energy,
-        "Specific orbital energy v^2/2 - mu/r (thesis eq 3.70)"
-    ),
-    output!(
-        "orbit.escaped",
-        220,
-        Kind::Boolean,
-        D,
-        None,
-        None,
-        None,
-        None,
-        None,
-        |o| b(o.orbit_escaped),
-        "The specific energy has reached zero"
-    ),
+    real(200, "mass").unit("kg").min(0.0).nominal(4.0).describe("Spacecraft mass").output(C, |o| o.mass),
+    real(201, "fuelMass")
+        .unit("kg")
+        .min(0.0)
+        .nominal(1.0)
+        .describe("Fuel left on board (active and unfired stages)")
+        .output(C, |o| o.fuel_mass),
+    real(202, "thrust")
+        .unit("N")
+        .display("mN")
+        .min(0.0)
+        .nominal(6.4e-4)
+        .describe("Current thrust magnitude")
+        .output(C, |o| o.thrust),
+    real(203, "massFlow")
+        .unit("kg/s")
+        .min(0.0)
+        .nominal(6.5e-8)
+        .describe("Current fuel mass flow (positive = consumed)")
+        .output(C, |o| o.mass_flow),
+    real(204, "acceleration")
+        .unit("m/s2")
+        .min(0.0)
+        .nominal(1.6e-4)
+        .describe("Thrust / mass")
+        .output(C, |o| o.acceleration),
+    real(205, "deltaV")
+        .unit("m/s")
+        .display("km/s")
+        .min(0.0)
+        .nominal(2695.0)
+        .describe("Delta-V achieved so far (rocket equation per arc)")
+        .output(C, |o| o.delta_v),
+    integer(206, "activeStage")
+        .min(0.0)
+        .describe("1-based index of the stage being fired or staged; 0 when exhausted")
+        .output(D, |o| f64::from(o.active_stage)),
+    integer(207, "stagesEjected")
+        .min(0.0)
+        .describe("Stages released so far")
+        .output(D, |o| f64::from(o.stages_ejected)),
+    real(208, "stageFiringTime")
+        .unit("s")
+        .display("h")
+        .min(0.0)
+        .nominal(1.8e6)
+        .describe("Operating time of the active stage so far (lifetime consumed)")
+        .output(C, |o| o.stage_firing_time),
+    real(209, "totalFiringTime")
+        .unit("s")
+        .display("h")
+        .min(0.0)
+        .nominal(1.4e7)
+        .describe("Operating time of all stages so far")
+        .output(C, |o| o.total_firing_time),
+    enumeration(210, "stagingState", &STAGING_STATE)
+        .describe("Phase of the staging sequence")
+        .output(D, |o| index_of(&StagingState::ALL, o.staging_state)),
+    real(211, "capacitorVoltage")
+        .unit("V")
+        .min(0.0)
+        .nominal(4.4)
+        .describe("Ultracapacitor voltage")
+        .output(C, |o| o.capacitor_voltage),
+    real(212, "deltaVCapacity")
+        .unit("m/s")
+        .display("km/s")
+        .min(0.0)
+        .nominal(2695.0)
+        .describe("Predicted further Delta-V of the remaining stages (rocket equation with mass drops)")
+        .output(C, |o| o.delta_v_capacity),
+    real(213, "successProbability")
+        .min(0.0)
+        .max(1.0)
+        .describe("Probability that mission.deltaVTarget is reached (paper eqs 14-16 on the remaining stages)")
+        .output(C, |o| o.success_probability),
+    real(214, "holdTimeRequired")
+        .unit("s")
+        .display("h")
+        .min(0.0)
+        .nominal(1.8e6)
+        .describe("Hold-and-eject firing time still to go for the degraded stage (paper eq 22); 0 when no hold is active")
+        .output(C, |o| o.hold_time_required),
+    real(215, "orbit.r")
+        .unit("m")
+        .display("km")
+        .nominal(4.2164e7)
+        .describe("Orbit radius (0 with the orbit off)")
+        .output(C, |o| o.orbit_r),
+    real(216, "orbit.theta")
+        .unit("rad")
+        .display("deg")
+        .describe("Polar angle")
+        .output(C, |o| o.orbit_theta),
+    real(217, "orbit.vr")
+        .unit("m/s")
+        .display("km/s")
+        .nominal(3.0e3)
+        .describe("Radial velocity")
+        .output(C, |o| o.orbit_vr),
+    real(218, "orbit.vtheta")
+        .unit("m/s")
+        .display("km/s")
+        .nominal(3.0e3)
+        .describe("Transverse velocity")
+        .output(C, |o| o.orbit_vtheta),
+    real(219, "orbit.specificEnergy")
+        .unit("J/kg")
+        .nominal(4.7e6)
+        .describe("Specific orbital energy v^2/2 - mu/r (thesis eq 3.70)")
+        .output(C, |o| o.orbit_specific_energy),
+    boolean(220, "orbit.escaped")
+        .describe("The specific energy has reached zero")
+        .output(D, |o| b(o.orbit_escaped)),
+];
+
+/// The parameters `staging.fuseTime` is computed from (the circuit `staging::model::Circuit`
+/// solves with thermal-fuse): its `<InitialUnknowns>` dependencies. A unit test checks that each
+/// of them moves the fuse time and that the other parameters do not.
+pub static FUSE_TIME_DEPENDS_ON: &[&str] = &[
+    "staging.capacitance",
+    "staging.esr",
+    "staging.chargeVoltage",
+    "staging.wireMaterial",
+    "staging.wireDiameter",
+    "staging.wireLength",
+    "staging.wiresPerStage",
+    "staging.wireTopology",
+    "staging.harnessResistance",
 ];
 
 /// The parameters an FMU instance starts with: the baseline of [`Parameters::baseline`] with the
@@ -968,8 +736,8 @@ pub fn default_parameters() -> Parameters {
 
 /// The row with value reference `vr`.
 pub fn find(vr: u32) -> Option<&'static Variable> {
-    // Value references are grouped (1.., 100.., 200..); a linear scan over 51 rows is a few ns and
-    // needs no lookup structure.
+    // Value references are grouped (1.., 100.., 200..); a linear scan over some 50 rows is a few
+    // ns and needs no lookup structure.
     VARIABLES.iter().find(|v| v.vr == vr)
 }
 

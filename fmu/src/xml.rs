@@ -32,7 +32,7 @@ pub fn start_value(var: &Variable) -> Option<f64> {
 /// The table in a canonical text form: everything an importer can see of the interface.
 fn canonical_table() -> String {
     let mut s = String::new();
-    for v in &VARIABLES {
+    for v in VARIABLES {
         let _ = write!(
             s,
             "{}|{}|{}|{}|{}|{:?}|{:?}|{:?}|{:?}|{:?};",
@@ -46,8 +46,7 @@ fn canonical_table() -> String {
             v.max,
             start_value(v),
             match v.kind {
-                Kind::Enumeration(e) =>
-                    Some((e.name, e.items.iter().map(|i| i.0).collect::<Vec<_>>())),
+                Kind::Enumeration(e) => Some((e.name, e.items().map(|i| i.0).collect::<Vec<_>>())),
                 _ => None,
             }
         );
@@ -133,7 +132,7 @@ pub fn model_description(experiment: DefaultExperiment) -> io::Result<String> {
                 ])
                 .write_empty()?;
             w.create_element("ModelVariables").write_inner_content(|w| {
-                for v in &VARIABLES {
+                for v in VARIABLES {
                     write_variable(w, v)?;
                 }
                 Ok(())
@@ -180,12 +179,12 @@ fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
                 .with_attributes([("name", t.name), ("description", t.description)])
                 .write_inner_content(|w| {
                     w.create_element("Enumeration").write_inner_content(|w| {
-                        for (i, (name, desc)) in t.items.iter().enumerate() {
+                        for (i, (name, desc)) in t.items().enumerate() {
                             w.create_element("Item")
                                 .with_attributes([
-                                    ("name", *name),
+                                    ("name", name),
                                     ("value", (i + 1).to_string().as_str()),
-                                    ("description", *desc),
+                                    ("description", desc),
                                 ])
                                 .write_empty()?;
                         }
@@ -269,30 +268,61 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     Ok(())
 }
 
-fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
-    let outputs: Vec<String> = VARIABLES
+/// The `<ModelStructure>` dependencies, from the table.
+///
+/// `<Outputs>`: every output with `dependencies=""`. In FMI 2.0 (section 2.2.8) an output's
+/// dependencies list the inputs (and continuous states, not exposed here) it depends on directly;
+/// an empty list means none. This Co-Simulation FMU has no direct feedthrough: an input set
+/// between steps acts from the next fmi2DoStep on, so at a communication point the outputs are a
+/// function of the internal state only.
+///
+/// `<InitialUnknowns>`: what each is computed from in initialization mode, among the knowns there
+/// (inputs and `initial="exact"` parameters): an output from every parameter and input (the
+/// first sample is the model built from all parameters, with the inputs applied at t = 0);
+/// `staging.fuseTime` from [`vars::FUSE_TIME_DEPENDS_ON`].
+pub fn structure_dependencies() -> (Vec<(usize, Vec<usize>)>, Vec<(usize, Vec<usize>)>) {
+    let knowns: Vec<usize> = VARIABLES
+        .iter()
+        .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))
+        .map(vars::index)
+        .collect();
+    let index_of = |name: &str| VARIABLES.iter().find(|v| v.name == name).map(vars::index);
+    let mut fuse: Vec<usize> =
+        vars::FUSE_TIME_DEPENDS_ON.iter().filter_map(|n| index_of(n)).collect();
+    fuse.sort_unstable();
+    let outputs = VARIABLES
         .iter()
         .filter(|v| v.causality == Causality::Output)
-        .map(|v| vars::index(v).to_string())
+        .map(|v| (vars::index(v), Vec::new()))
         .collect();
-    let initial: Vec<String> = VARIABLES
+    let initial = VARIABLES
         .iter()
-        .filter(|v| matches!(v.causality, Causality::Output | Causality::CalculatedParameter))
-        .map(|v| vars::index(v).to_string())
+        .filter_map(|v| match v.causality {
+            Causality::Output => Some((vars::index(v), knowns.clone())),
+            Causality::CalculatedParameter => Some((vars::index(v), fuse.clone())),
+            _ => None,
+        })
         .collect();
+    (outputs, initial)
+}
+
+fn write_structure(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
+    let (outputs, initial) = structure_dependencies();
+    let list = |deps: &[usize]| deps.iter().map(usize::to_string).collect::<Vec<_>>().join(" ");
     w.create_element("ModelStructure").write_inner_content(|w| {
-        w.create_element("Outputs").write_inner_content(|w| {
-            for i in &outputs {
-                w.create_element("Unknown").with_attribute(("index", i.as_str())).write_empty()?;
-            }
-            Ok(())
-        })?;
-        w.create_element("InitialUnknowns").write_inner_content(|w| {
-            for i in &initial {
-                w.create_element("Unknown").with_attribute(("index", i.as_str())).write_empty()?;
-            }
-            Ok(())
-        })?;
+        for (element, unknowns) in [("Outputs", &outputs), ("InitialUnknowns", &initial)] {
+            w.create_element(element).write_inner_content(|w| {
+                for (i, deps) in unknowns {
+                    w.create_element("Unknown")
+                        .with_attributes([
+                            ("index", i.to_string().as_str()),
+                            ("dependencies", list(deps).as_str()),
+                        ])
+                        .write_empty()?;
+                }
+                Ok(())
+            })?;
+        }
         Ok(())
     })?;
     Ok(())

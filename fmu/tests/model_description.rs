@@ -22,6 +22,38 @@ fn model_description_parses_back_and_matches_the_table() {
     let outputs = VARIABLES.iter().filter(|v| v.causality == Causality::Output).count();
     assert_eq!(md.model_structure.outputs.unknowns.len(), outputs);
     assert_eq!(md.model_structure.initial_unknowns.unknowns.len(), outputs + 1);
+    // Issue 15 item 5: dependencies declared. Outputs: none on inputs (no direct feedthrough),
+    // written as dependencies="" (fmi-schema reads "" and a missing attribute alike, so the text
+    // is checked too: a missing attribute would mean "depends on all inputs").
+    for u in &md.model_structure.outputs.unknowns {
+        assert!(u.dependencies.is_empty(), "output {} depends on {:?}", u.index, u.dependencies);
+        let element = format!("<Unknown index=\"{}\" dependencies=\"\"/>", u.index);
+        assert!(xml.contains(&element), "no {element} in modelDescription.xml");
+    }
+    // Initial unknowns: only knowns of initialization mode (inputs, initial="exact" parameters).
+    let row = |i: u32| &VARIABLES[i as usize - 1];
+    for u in &md.model_structure.initial_unknowns.unknowns {
+        assert!(!u.dependencies.is_empty(), "initial unknown {} has no dependencies", u.index);
+        assert!(u.dependencies.windows(2).all(|w| w[0] < w[1]), "not ascending: {u:?}");
+        for d in &u.dependencies {
+            assert!(
+                matches!(row(*d).causality, Causality::Parameter | Causality::Input),
+                "{} depends on {}, not a known",
+                row(u.index).name,
+                row(*d).name
+            );
+        }
+    }
+    let fuse = md
+        .model_structure
+        .initial_unknowns
+        .unknowns
+        .iter()
+        .find(|u| row(u.index).name == "staging.fuseTime")
+        .expect("staging.fuseTime is an initial unknown");
+    let names: Vec<&str> = fuse.dependencies.iter().map(|d| row(*d).name).collect();
+    assert!(names.contains(&"staging.wireTopology") && names.contains(&"staging.esr"), "{names:?}");
+    assert!(!names.contains(&"staging.chargePower"), "{names:?}");
     let cs = md.co_simulation.expect("CoSimulation element");
     assert_eq!(cs.model_identifier, fmu::xml::MODEL_IDENTIFIER);
     let ex = md.default_experiment.expect("DefaultExperiment");
@@ -29,6 +61,49 @@ fn model_description_parses_back_and_matches_the_table() {
     // VI: about 157 days of firing for 7.55 stages).
     let stop = ex.stop_time.expect("stopTime");
     assert!((100.0 * 86_400.0..200.0 * 86_400.0).contains(&stop), "stopTime {stop} s");
+}
+
+/// `staging.fuseTime`'s declared dependencies are exactly the parameters that move it: each one
+/// listed changes the fuse time when changed, every other parameter leaves it alone.
+#[test]
+fn fuse_time_depends_on_exactly_the_declared_parameters() {
+    use fmu::vars::{Access, FUSE_TIME_DEPENDS_ON, Kind};
+    let base = fmu::vars::default_parameters();
+    let fuse =
+        |p: &staging::model::Parameters| staging::model::Circuit::solve(p).map(|c| c.fuse_time);
+    let t0 = fuse(&base).expect("baseline fuses");
+    for v in VARIABLES {
+        let Access::Param { get, set } = v.access else { continue };
+        // A nearby valid value: another item, another count, or 10 % more.
+        let x = get(&base);
+        let changed = match v.kind {
+            Kind::Enumeration(_) | Kind::Integer => {
+                if v.max.is_some_and(|m| x + 1.0 <= m) {
+                    x + 1.0
+                } else {
+                    x - 1.0
+                }
+            }
+            Kind::Boolean => 1.0 - x,
+            Kind::Real => {
+                if x == 0.0 {
+                    0.01
+                } else {
+                    x * 1.1
+                }
+            }
+        };
+        let mut p = base;
+        set(&mut p, changed);
+        let moved = fuse(&p).map_or(true, |t| t != t0);
+        assert_eq!(
+            moved,
+            FUSE_TIME_DEPENDS_ON.contains(&v.name),
+            "{}: {x} -> {changed} {} the fuse time",
+            v.name,
+            if moved { "moves" } else { "does not move" }
+        );
+    }
 }
 
 #[test]
