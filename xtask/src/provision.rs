@@ -265,7 +265,7 @@ fn plain_path(p: &Path) -> Result<String> {
 }
 
 /// `dir` followed by the current value of the path-list variable `var`.
-fn prepend_path(var: &str, dir: &Path) -> std::ffi::OsString {
+pub fn prepend_path(var: &str, dir: &Path) -> std::ffi::OsString {
     let mut paths = vec![dir.to_path_buf()];
     if let Some(old) = std::env::var_os(var) {
         paths.extend(std::env::split_paths(&old));
