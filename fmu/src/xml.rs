@@ -268,7 +268,10 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
     Ok(())
 }
 
-/// The `<ModelStructure>` dependencies, from the table.
+/// One `<Unknown>`: its 1-based variable index and the indices it depends on (ascending).
+pub type Dependencies = (usize, Vec<usize>);
+
+/// The `<ModelStructure>` dependencies, from the table: `(outputs, initial unknowns)`.
 ///
 /// `<Outputs>`: every output with `dependencies=""`. In FMI 2.0 (section 2.2.8) an output's
 /// dependencies list the inputs (and continuous states, not exposed here) it depends on directly;
@@ -280,7 +283,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
 /// (inputs and `initial="exact"` parameters): an output from every parameter and input (the
 /// first sample is the model built from all parameters, with the inputs applied at t = 0);
 /// `staging.fuseTime` from [`vars::FUSE_TIME_DEPENDS_ON`].
-pub fn structure_dependencies() -> (Vec<(usize, Vec<usize>)>, Vec<(usize, Vec<usize>)>) {
+pub fn structure_dependencies() -> (Vec<Dependencies>, Vec<Dependencies>) {
     let knowns: Vec<usize> = VARIABLES
         .iter()
         .filter(|v| matches!(v.causality, Causality::Parameter | Causality::Input))

@@ -95,7 +95,7 @@ fn fuse_time_depends_on_exactly_the_declared_parameters() {
         };
         let mut p = base;
         set(&mut p, changed);
-        let moved = fuse(&p).map_or(true, |t| t != t0);
+        let moved = fuse(&p) != Ok(t0);
         assert_eq!(
             moved,
             FUSE_TIME_DEPENDS_ON.contains(&v.name),
