@@ -25,12 +25,11 @@ pub mod xml;
 
 use ffi::*;
 use instance::{Function, Instance, Op, Snapshot, ValueType};
-use std::cell::Cell;
 use std::collections::BTreeSet;
 use std::ffi::{CStr, c_int};
 use std::panic::{AssertUnwindSafe, catch_unwind};
 use std::sync::Mutex;
-use std::sync::atomic::{AtomicU64, Ordering};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// modelDescription.xml of the packaged FMU: the table, and as default experiment the baseline's
 /// GEO escape (stop time = the model's escape time rounded up to a whole day).
@@ -58,16 +57,11 @@ pub fn model_description_xml() -> Result<String, String> {
 /// nanoseconds; the lock is held for the lookup only, not during the call.
 static LIVE: Mutex<BTreeSet<usize>> = Mutex::new(BTreeSet::new());
 
-/// Number of fmi2FreeInstance calls that freed an instance, incremented under [`LIVE`]'s lock.
-static FREES: AtomicU64 = AtomicU64::new(0);
-
-thread_local! {
-    /// The handle this thread last found live, with the [`FREES`] count at that moment: while no
-    /// instance has been freed since, it is still live, and the check costs one load instead of
-    /// a lock (a master steps the same instance over and over; the lock would add a tenth to a
-    /// short step). The initial count `u64::MAX` never matches.
-    static LAST_LIVE: Cell<(usize, u64)> = const { Cell::new((0, u64::MAX)) };
-}
+/// The handle most recently found live, or 0: set under [`LIVE`]'s lock when a lookup finds a
+/// handle, cleared under it when that handle is freed. While it equals a handle, that handle is
+/// live, so the check a master pays on every call to the instance it steps is one atomic load
+/// instead of a lock and a set lookup (which added a tenth to a short fmi2DoStep).
+static LAST_LIVE: AtomicUsize = AtomicUsize::new(0);
 
 /// The live-instance registry, also after a panic elsewhere poisoned its lock (the set itself is
 /// never left half-updated: insert and remove are single operations).
@@ -78,14 +72,13 @@ fn live() -> std::sync::MutexGuard<'static, BTreeSet<usize>> {
 /// Whether `c` is a live instance handle (see [`LIVE`] and [`LAST_LIVE`]). Never reads `*c`.
 fn is_live(c: fmi2Component) -> bool {
     let c = c as usize;
-    if LAST_LIVE.with(Cell::get) == (c, FREES.load(Ordering::Acquire)) {
+    if c != 0 && LAST_LIVE.load(Ordering::Acquire) == c {
         return true;
     }
     let set = live();
     let ok = set.contains(&c);
     if ok {
-        // Read under the lock, where frees (which count under it) cannot move it.
-        LAST_LIVE.with(|l| l.set((c, FREES.load(Ordering::Acquire))));
+        LAST_LIVE.store(c, Ordering::Release);
     }
     ok
 }
@@ -275,7 +268,8 @@ pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
         if c.is_null() || !set.remove(&(c as usize)) {
             return;
         }
-        FREES.fetch_add(1, Ordering::Release);
+        // Under the lock, so no lookup can re-cache the handle between removal and clearing.
+        let _ = LAST_LIVE.compare_exchange(c as usize, 0, Ordering::AcqRel, Ordering::Relaxed);
     }
     let _ = catch_unwind(AssertUnwindSafe(|| {
         // SAFETY: `c` was in the registry (a live Box<Instance> from fmi2Instantiate) and has

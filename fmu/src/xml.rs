@@ -55,9 +55,15 @@ fn canonical_table() -> String {
 }
 
 /// The FMU's GUID: the name-based (SHA-1, version 5) UUID of the canonical variable table.
+/// Computed once per process (fmi2Instantiate compares against it, and formatting and hashing
+/// the table took most of an instantiation).
 pub fn guid() -> String {
-    let name = format!("{MODEL_IDENTIFIER}:{}", canonical_table());
-    format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, name.as_bytes()))
+    static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
+    GUID.get_or_init(|| {
+        let name = format!("{MODEL_IDENTIFIER}:{}", canonical_table());
+        format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, name.as_bytes()))
+    })
+    .clone()
 }
 
 /// The default experiment `(start, stop, step)` in s.
