@@ -2,11 +2,11 @@
 //! from them, read and written through the variable table, plus the explicit, versioned byte form
 //! of all of it (`fmi2SerializeFMUstate`).
 //!
-//! The byte form stores the parameters, the start time and the run-length-encoded sequence of
-//! `(inputs, step size)` the model was advanced with; deserializing rebuilds the model and replays
-//! that sequence, which reproduces the state bit for bit because the model is deterministic. The
-//! bytes end with the time and every output value reached, which the replay must match exactly,
-//! and an FNV-1a checksum, so truncated, altered or foreign bytes are rejected.
+//! The byte form stores the parameters, the start time, the inputs and the model's own state
+//! words (`Model::save_state`: its fields, versioned); deserializing rebuilds the model from the
+//! parameters and restores those words, in time independent of how long the model had run (no
+//! replay). The bytes end with the time and every output value, which the restored model must
+//! give bit for bit, and an FNV-1a checksum, so truncated, altered or foreign bytes are rejected.
 
 use crate::vars::{self, Access, Causality, Kind, VARIABLES, Variable};
 use staging::model::{Inputs, Model, Outputs, Parameters, StepReport};
@@ -27,15 +27,7 @@ pub enum SimError {
     Bytes(String),
 }
 
-/// One run of equal steps with equal inputs.
-#[derive(Clone, Copy, Debug, PartialEq)]
-struct Segment {
-    inputs: Inputs,
-    dt: f64,
-    count: u64,
-}
-
-/// Parameters, inputs, the model and its step history.
+/// Parameters, inputs and the model built from them.
 #[derive(Clone, Debug)]
 pub struct Sim {
     params: Parameters,
@@ -44,7 +36,8 @@ pub struct Sim {
     model: Option<Model>,
     /// FMU time of model time 0 (`fmi2SetupExperiment` startTime), s.
     start_time: f64,
-    history: Vec<Segment>,
+    /// Whether the model has been stepped (from [`Sim::initialize`] on): parameters are frozen.
+    stepped: bool,
     /// The model's outputs at its current time, computed on the first read after a step or a
     /// write (a master reads several outputs per step; the predictions in them are not free).
     outputs: Option<Outputs>,
@@ -58,8 +51,9 @@ impl Default for Sim {
 
 /// Magic bytes at the start of a serialized state.
 const MAGIC: &[u8; 8] = b"STGSFMU\0";
-/// Version of the byte layout; bump on any change.
-pub const FORMAT_VERSION: u32 = 1;
+/// Version of the byte layout; bump on any change. 2: the model's state words instead of the
+/// step history to replay.
+pub const FORMAT_VERSION: u32 = 2;
 
 impl Sim {
     /// Default parameters ([`vars::default_parameters`]) and inputs, no model yet, start time 0.
@@ -69,7 +63,7 @@ impl Sim {
             inputs: Inputs::default(),
             model: None,
             start_time: 0.0,
-            history: Vec::new(),
+            stepped: false,
             outputs: None,
         }
     }
@@ -90,7 +84,7 @@ impl Sim {
 
     /// Whether the model has been built and advanced (parameters are then frozen).
     pub fn started(&self) -> bool {
-        !self.history.is_empty()
+        self.stepped
     }
 
     /// Builds the model from the parameters if needed (validating them and their combination).
@@ -105,9 +99,8 @@ impl Sim {
         }
     }
 
-    /// Ends initialization: builds the model and applies the inputs set so far at the start time.
-    /// That is recorded as a zero-length step, so the history a deserialization replays applies
-    /// them too; afterwards the parameters are frozen ([`Sim::started`]).
+    /// Ends initialization: builds the model and applies the inputs set so far at the start time
+    /// (a zero-length step); afterwards the parameters are frozen ([`Sim::started`]).
     pub fn initialize(&mut self) -> Result<(), SimError> {
         self.ensure_model()?;
         self.step(0.0)?;
@@ -196,17 +189,15 @@ impl Sim {
             model.set_inputs(&inputs)?;
         }
         let report = model.step(model.time(), dt)?;
-        match self.history.last_mut() {
-            Some(s) if s.inputs == inputs && s.dt.to_bits() == dt.to_bits() => s.count += 1,
-            _ => self.history.push(Segment { inputs, dt, count: 1 }),
-        }
+        self.stepped = true;
         Ok(report)
     }
 
     /// The explicit byte form (see the module doc). `tag` is a byte the caller stores with it
     /// (the instance's state-machine state).
     pub fn to_bytes(&mut self, tag: u8) -> Result<Vec<u8>, SimError> {
-        let mut out = Vec::with_capacity(256 + 48 * self.history.len());
+        let words = self.model.as_ref().map(Model::save_state);
+        let mut out = Vec::with_capacity(1024 + 8 * words.as_ref().map_or(0, Vec::len));
         out.extend_from_slice(MAGIC);
         out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
         let guid = crate::xml::guid();
@@ -220,11 +211,15 @@ impl Sim {
             put(&mut out, self.get(v)?);
         }
         put_inputs(&mut out, &self.inputs);
-        out.extend_from_slice(&(self.history.len() as u32).to_le_bytes());
-        for s in &self.history {
-            put_inputs(&mut out, &s.inputs);
-            put(&mut out, s.dt);
-            out.extend_from_slice(&s.count.to_le_bytes());
+        out.push(u8::from(self.stepped));
+        match &words {
+            None => out.extend_from_slice(&u32::MAX.to_le_bytes()),
+            Some(w) => {
+                out.extend_from_slice(&(w.len() as u32).to_le_bytes());
+                for x in w {
+                    out.extend_from_slice(&x.to_le_bytes());
+                }
+            }
         }
         let check = self.fingerprint()?;
         out.extend_from_slice(&(check.len() as u32).to_le_bytes());
@@ -274,26 +269,28 @@ impl Sim {
             sim.set(v, x).map_err(|e| bad(&e.to_string()))?;
         }
         sim.inputs = r.inputs()?;
-        let segments = r.u32()? as usize;
-        // Each segment takes 48 bytes; refuse counts the remaining bytes cannot hold.
-        if segments > (r.bytes.len() - r.pos) / 48 {
-            return Err(bad("segment count exceeds the data"));
-        }
-        let live_inputs = sim.inputs;
-        let mut segs = Vec::with_capacity(segments);
-        for _ in 0..segments {
-            let inputs = r.inputs()?;
-            let dt = r.f64()?;
-            let count = u64::from_le_bytes(r.take(8)?.try_into().map_err(|_| bad("count"))?);
-            segs.push(Segment { inputs, dt, count });
-        }
-        for s in segs {
-            sim.inputs = s.inputs;
-            for _ in 0..s.count {
-                sim.step(s.dt).map_err(|e| bad(&format!("replay failed: {e}")))?;
+        sim.stepped = match r.take(1)?[0] {
+            0 => false,
+            1 => true,
+            _ => return Err(bad("bad stepped flag")),
+        };
+        let n = r.u32()?;
+        if n != u32::MAX {
+            let n = n as usize;
+            // Each word takes 8 bytes; refuse counts the remaining bytes cannot hold.
+            if n > (r.bytes.len() - r.pos) / 8 {
+                return Err(bad("model state length exceeds the data"));
             }
+            let words: Vec<u64> = (0..n)
+                .map(|_| r.take(8).map(|b| u64::from_le_bytes(b.try_into().unwrap_or([0; 8]))))
+                .collect::<Result<_, _>>()?;
+            sim.model = Some(
+                Model::from_state(&sim.params, &words)
+                    .map_err(|e| bad(&format!("model state: {e}")))?,
+            );
+        } else if sim.stepped {
+            return Err(bad("a stepped state without a model"));
         }
-        sim.inputs = live_inputs;
         let k = r.u32()? as usize;
         let mut want = Vec::with_capacity(k.min(1024));
         for _ in 0..k {
@@ -305,12 +302,12 @@ impl Sim {
         let got = sim.fingerprint()?;
         if got.len() != want.len() || got.iter().zip(&want).any(|(a, b)| a.to_bits() != b.to_bits())
         {
-            return Err(bad("replay does not reproduce the stored outputs"));
+            return Err(bad("the restored model does not give the stored outputs"));
         }
         Ok((sim, tag))
     }
 
-    /// Time and every output value (bitwise-compared after a replay); empty-model states give
+    /// Time and every output value (bitwise-compared after a restore); empty-model states give
     /// just the time.
     fn fingerprint(&mut self) -> Result<Vec<f64>, SimError> {
         let mut v = vec![self.time()];
@@ -477,5 +474,31 @@ mod tests {
         assert_eq!(sim.params().wire_topology, Topology::Series);
         sim.set(row("staging.harnessResistance"), 0.02).unwrap();
         assert_eq!(sim.params().harness_resistance, 0.02);
+    }
+
+    /// The byte form is the model's state, not its history: the same size after 10 and after
+    /// 4000 steps of changing size (a replayed history grew with every change), and it restores
+    /// to a simulation that continues bit for bit.
+    #[test]
+    fn serialized_state_does_not_grow_with_the_steps_taken() {
+        let run = |n: usize| {
+            let mut sim = Sim::new();
+            sim.initialize().unwrap();
+            for k in 0..n {
+                sim.step(if k % 2 == 0 { 600.0 } else { 900.0 }).unwrap();
+            }
+            sim
+        };
+        let mut short = run(10);
+        let mut long = run(4000);
+        let bytes = long.to_bytes(2).unwrap();
+        assert_eq!(short.to_bytes(2).unwrap().len(), bytes.len());
+        let (mut restored, tag) = Sim::from_bytes(&bytes).unwrap();
+        assert_eq!(tag, 2);
+        for _ in 0..100 {
+            long.step(3600.0).unwrap();
+            restored.step(3600.0).unwrap();
+        }
+        assert_eq!(long.fingerprint().unwrap(), restored.fingerprint().unwrap());
     }
 }

@@ -236,3 +236,31 @@ fn wire_topology_and_harness_resistance_drive_the_fuse_time() {
     let bad = Parameters { harness_resistance: -1.0, ..base };
     assert!(bad.validate().unwrap_err().to_string().contains("staging.harnessResistance"));
 }
+
+/// A saved state restored into a new model continues bit for bit (orbit on, across a staging
+/// event and a hold-and-eject decision), and foreign or truncated words are refused.
+#[test]
+fn saved_state_restores_bit_for_bit() {
+    let p =
+        Parameters { orbit_enabled: true, policy: Policy::HoldAndEject, ..Parameters::baseline() };
+    let mut a = Model::new(&p).unwrap();
+    let hour = 3600.0;
+    for _ in 0..480 {
+        let t = a.time();
+        a.step(t, hour).unwrap();
+    }
+    a.set_inputs(&Inputs { thrust_factor: 0.9, ..Inputs::default() }).unwrap();
+    let words = a.save_state();
+    let mut b = Model::from_state(&p, &words).unwrap();
+    assert_eq!(a.outputs(), b.outputs());
+    for _ in 0..48 {
+        let t = a.time();
+        a.step(t, hour).unwrap();
+        b.step(t, hour).unwrap();
+        assert_eq!(a.outputs(), b.outputs(), "diverged at t = {t} s");
+    }
+    assert!(a.outputs().stages_ejected >= 1, "the window must cross a staging");
+    assert!(matches!(Model::from_state(&p, &words[..words.len() - 1]), Err(ModelError::State(_))));
+    let no_orbit = Parameters { orbit_enabled: false, ..p };
+    assert!(Model::from_state(&no_orbit, &words).is_err(), "a state of another model accepted");
+}

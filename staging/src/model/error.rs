@@ -75,6 +75,10 @@ pub enum ModelError {
         /// Wires per stage.
         wires: u32,
     },
+    /// Saved state words ([`crate::model::Model::save_state`]) that are not a state of a model
+    /// with these parameters.
+    #[error("saved model state rejected: {0}")]
+    State(String),
     /// thermal-fuse rejected the circuit or the charge.
     #[error("staging circuit: {0}")]
     Fuse(#[from] thermal_fuse::FuseError),

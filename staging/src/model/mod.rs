@@ -47,6 +47,9 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
 use std::cell::Cell;
 
+/// Version of the [`Model::save_state`] word layout; bump on any change to it.
+pub const STATE_VERSION: u32 = 1;
+
 /// Most internal events one `step` may resolve (each stage gives at most four).
 const MAX_EVENTS_PER_STEP: u32 = 8 * MAX_STAGES + 16;
 
@@ -374,6 +377,127 @@ impl Model {
             o.orbit_escaped = orbit.escape_time().is_some_and(|te| te <= t);
         }
         o
+    }
+
+    /// The model's dynamic state as 64-bit words (f64 bits, counts, 0/1 flags): everything that
+    /// changes as it runs, not what [`Model::new`] derives from the parameters (circuit, drawn
+    /// lifetimes, exhaust velocity) nor caches. [`Model::from_state`] with the same parameters
+    /// gives back a model that continues bit for bit, in time independent of how long it ran.
+    /// The layout is versioned by [`STATE_VERSION`].
+    pub fn save_state(&self) -> Vec<u64> {
+        let mut w = Vec::with_capacity(64 + 2 * self.planned.len() + 300);
+        let reals = |w: &mut Vec<u64>, xs: &[f64]| w.extend(xs.iter().map(|x| x.to_bits()));
+        w.push(u64::from(STATE_VERSION));
+        w.push(self.planned.len() as u64);
+        reals(&mut w, &self.planned);
+        reals(&mut w, &self.fired);
+        let i = &self.inputs;
+        reals(&mut w, &[i.throttle, i.thrust_factor]);
+        w.extend([u64::from(i.thrust_enable), u64::from(i.eject_command)]);
+        w.push(self.t.to_bits());
+        w.push(StagingState::ALL.iter().position(|s| *s == self.state).unwrap_or(0) as u64);
+        w.extend([u64::from(self.stage), u64::from(self.ejected)]);
+        let s = &self.seg;
+        reals(
+            &mut w,
+            &[
+                s.t,
+                s.mass,
+                s.fuel,
+                s.fire,
+                s.total_fire,
+                s.delta_v,
+                s.thrust,
+                s.flow,
+                s.life_rate,
+                s.voltage,
+                self.phase_end,
+            ],
+        );
+        w.push(u64::from(self.hold_zeta.is_some()));
+        w.push(self.hold_zeta.unwrap_or(0.0).to_bits());
+        reals(&mut w, &self.orbit_now);
+        w.push(u64::from(self.escape_reported));
+        w.push(u64::from(self.orbit.is_some()));
+        if let Some(orbit) = &self.orbit {
+            orbit.save_words(&mut w);
+        }
+        w
+    }
+
+    /// The model with parameters `p` in the state [`Model::save_state`] wrote.
+    ///
+    /// # Errors
+    /// What [`Model::new`] returns for `p`; [`ModelError::State`] when the words are not a state
+    /// of this layout version for a model with these parameters (wrong length or version, a
+    /// flag or index out of range, inputs out of range).
+    pub fn from_state(p: &Parameters, words: &[u64]) -> Result<Model, ModelError> {
+        let mut m = Model::new(p)?;
+        m.restore(words).ok_or_else(|| {
+            ModelError::State(format!(
+                "{} words are not a version-{STATE_VERSION} state of a model with these parameters",
+                words.len()
+            ))
+        })?;
+        m.inputs.validate()?;
+        Ok(m)
+    }
+
+    fn restore(&mut self, words: &[u64]) -> Option<()> {
+        fn real(w: &mut std::slice::Iter<'_, u64>) -> Option<f64> {
+            w.next().map(|b| f64::from_bits(*b))
+        }
+        fn flag(w: &mut std::slice::Iter<'_, u64>) -> Option<bool> {
+            match w.next()? {
+                0 => Some(false),
+                1 => Some(true),
+                _ => None,
+            }
+        }
+        let w = &mut words.iter();
+        if *w.next()? != u64::from(STATE_VERSION) || *w.next()? != self.planned.len() as u64 {
+            return None;
+        }
+        for x in self.planned.iter_mut().chain(self.fired.iter_mut()) {
+            *x = real(w)?;
+        }
+        self.inputs = Inputs {
+            throttle: real(w)?,
+            thrust_factor: real(w)?,
+            thrust_enable: flag(w)?,
+            eject_command: flag(w)?,
+        };
+        self.t = real(w)?;
+        self.state = *StagingState::ALL.get(usize::try_from(*w.next()?).ok()?)?;
+        self.stage = u32::try_from(*w.next()?).ok()?;
+        self.ejected = u32::try_from(*w.next()?).ok()?;
+        let n = self.p.stage_count;
+        let exhausted = self.state == StagingState::Exhausted;
+        if self.ejected > n || (exhausted && self.stage != n) || (!exhausted && self.stage >= n) {
+            return None;
+        }
+        let mut seg = [0.0; 11];
+        for x in &mut seg {
+            *x = real(w)?;
+        }
+        let [t, mass, fuel, fire, total_fire, delta_v, thrust, flow, life_rate, voltage, end] = seg;
+        self.seg =
+            Segment { t, mass, fuel, fire, total_fire, delta_v, thrust, flow, life_rate, voltage };
+        self.phase_end = end;
+        let held = flag(w)?;
+        let zeta = real(w)?;
+        self.hold_zeta = held.then_some(zeta);
+        for x in &mut self.orbit_now {
+            *x = real(w)?;
+        }
+        self.escape_reported = flag(w)?;
+        match (flag(w)?, self.orbit.as_mut()) {
+            (true, Some(orbit)) => orbit.restore_words(w)?,
+            (false, None) => {}
+            _ => return None,
+        }
+        self.unfired_prediction.set(None);
+        w.next().is_none().then_some(())
     }
 
     /// Caches the orbit state at the model time.

@@ -102,4 +102,27 @@ impl Orbit {
     pub fn mu(&self) -> f64 {
         self.system.mu
     }
+
+    /// What changes as the orbit runs (thrust, escape time, the integrator) as words; the rest
+    /// comes from the parameters it was built with.
+    pub fn save_words(&self, out: &mut Vec<u64>) {
+        out.push(self.system.law.thrust.to_bits());
+        out.push(u64::from(self.escape_time.is_some()));
+        out.push(self.escape_time.unwrap_or(0.0).to_bits());
+        self.integ.save_words(out);
+    }
+
+    /// Restores what [`Orbit::save_words`] wrote into an orbit built from the same parameters;
+    /// `None` if the words are not such a state.
+    pub fn restore_words(&mut self, words: &mut std::slice::Iter<'_, u64>) -> Option<()> {
+        self.system.law.thrust = f64::from_bits(*words.next()?);
+        let escaped = *words.next()?;
+        let t = f64::from_bits(*words.next()?);
+        self.escape_time = match escaped {
+            0 => None,
+            1 => Some(t),
+            _ => return None,
+        };
+        self.integ.restore_words(words)
+    }
 }

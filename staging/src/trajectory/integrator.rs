@@ -186,6 +186,83 @@ impl<const N: usize> Dop853<N> {
         Ok(me)
     }
 
+    /// The integrator's whole state except the tolerances (fixed by its owner at construction) as
+    /// 64-bit words: f64 bits, counts, 0/1 flags. [`Dop853::restore_words`] makes it an exact
+    /// copy again, so a simulation's state can be saved without replaying its steps.
+    pub fn save_words(&self, out: &mut Vec<u64>) {
+        let reals = |out: &mut Vec<u64>, xs: &[f64]| out.extend(xs.iter().map(|x| x.to_bits()));
+        out.push(self.t.to_bits());
+        reals(out, &self.y);
+        reals(out, &self.f);
+        out.push(self.h.to_bits());
+        out.extend([
+            self.stats.rhs_evaluations,
+            self.stats.accepted_steps,
+            self.stats.rejected_steps,
+        ]);
+        out.push(u64::from(self.last_rejected));
+        match &self.last {
+            None => out.push(0),
+            Some(l) => {
+                out.push(1);
+                out.extend([l.t0.to_bits(), l.h.to_bits()]);
+                reals(out, &l.y0);
+                for row in l.k.iter().chain(l.cont.iter()) {
+                    reals(out, row);
+                }
+                out.push(u64::from(l.dense_ready));
+            }
+        }
+    }
+
+    /// Overwrites the state with what [`Dop853::save_words`] wrote, reading from `words`;
+    /// `None` (state unchanged or partly overwritten: discard it) if the words run out or a flag
+    /// is not 0/1.
+    pub fn restore_words(&mut self, words: &mut std::slice::Iter<'_, u64>) -> Option<()> {
+        fn real(w: &mut std::slice::Iter<'_, u64>) -> Option<f64> {
+            w.next().map(|b| f64::from_bits(*b))
+        }
+        fn reals<const M: usize>(w: &mut std::slice::Iter<'_, u64>) -> Option<[f64; M]> {
+            let mut a = [0.0; M];
+            for x in &mut a {
+                *x = real(w)?;
+            }
+            Some(a)
+        }
+        fn flag(w: &mut std::slice::Iter<'_, u64>) -> Option<bool> {
+            match w.next()? {
+                0 => Some(false),
+                1 => Some(true),
+                _ => None,
+            }
+        }
+        self.t = real(words)?;
+        self.y = reals(words)?;
+        self.f = reals(words)?;
+        self.h = real(words)?;
+        self.stats.rhs_evaluations = *words.next()?;
+        self.stats.accepted_steps = *words.next()?;
+        self.stats.rejected_steps = *words.next()?;
+        self.last_rejected = flag(words)?;
+        self.last = if flag(words)? {
+            let t0 = real(words)?;
+            let h = real(words)?;
+            let y0 = reals(words)?;
+            let mut k = [[0.0; N]; 16];
+            for row in &mut k {
+                *row = reals(words)?;
+            }
+            let mut cont = [[0.0; N]; 8];
+            for row in &mut cont {
+                *row = reals(words)?;
+            }
+            Some(LastStep { t0, h, y0, k, cont, dense_ready: flag(words)? })
+        } else {
+            None
+        };
+        Some(())
+    }
+
     /// Current time (s).
     pub fn t(&self) -> f64 {
         self.t
