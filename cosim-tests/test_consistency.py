@@ -58,3 +58,21 @@ def test_fmu_runs_the_design_stagesim_reviews(fmu_path, stagesim_bin, name):
     if sim["escape_time_s"] is not None:
         i = next(k for k, e in enumerate(res["orbit.escaped"]) if e)
         assert res["time"][i - 1] < sim["escape_time_s"] <= res["time"][i]
+
+
+def test_series_string_is_refused_by_stagesim_and_the_fmu(fmu_path, stagesim_bin):
+    """Two fuse wires in series cannot release a stage (the first melt opens the circuit): stagesim
+    says so and the FMU, given the same design, refuses to initialize rather than pretend."""
+    sets = ["staging.wire_topology=series"]
+    fuse = stagesim(stagesim_bin, sets, "fuse")
+    assert fuse["release"]["releases"] is False and "series" in fuse["release"]["why_not"]
+    out = subprocess.run([stagesim_bin, "--set", sets[0], "simulate"], capture_output=True, text=True)
+    assert out.returncode != 0 and "series" in out.stderr
+    design = stagesim(stagesim_bin, sets, "scenario", "--check")["design"]
+    assert design["release"]["wire_topology"] == "series"
+    # The FMU's start values for the same design (taken from the default's list, topology changed).
+    start = dict((k, v) for k, v in stagesim(stagesim_bin, [], "simulate", "--max-days", "1")["fmu_parameters"])
+    assert start["staging.wireTopology"] == 1  # thermal_fuse::Topology::ALL = [parallel, series]
+    start["staging.wireTopology"] = 2
+    with pytest.raises(Exception):
+        simulate_fmu(fmu_path, start_values=start, stop_time=3600.0, output_interval=600.0)
