@@ -117,7 +117,6 @@ fn same(case: &Case, what: &str, a: f64, b: f64) {
 /// Runs every command on `case` and compares the shared quantities.
 fn check_case(case: &Case) {
     {
-        let case = case;
         let design = run(case, &["scenario", "--check"]);
         let design = match design {
             Ok(d) => d["design"].clone(),
