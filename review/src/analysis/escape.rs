@@ -104,7 +104,7 @@ pub fn problem(d: &Design, o: &EscapeOptions) -> Result<EscapeProblem, DesignErr
         m0: d.spacecraft.initial_mass_kg,
         thrust: stack.thrust,
         exhaust_velocity: d.propulsion.exhaust_velocity_m_s,
-        pointing: o.law.unwrap_or_else(|| d.pointing_law()),
+        pointing: o.law.unwrap_or_else(|| d.pointing()),
         model: if o.constant_acceleration {
             PropulsionModel::ConstantAcceleration
         } else {
@@ -141,11 +141,7 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
         None
     };
     let a_p = problem.initial_acceleration();
-    let s = match problem.pointing {
-        PointingLaw::Angular => staging::analytic::Pointing::Angular,
-        PointingLaw::Velocity => staging::analytic::Pointing::Velocity,
-    }
-    .scale_factor();
+    let s = problem.pointing.scale_factor();
     let reference = ReferenceTrajectory::new(problem.mu, problem.r0, a_p)?;
     let reduction = |flow, staged: bool| {
         ReductionProblem {

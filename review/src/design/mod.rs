@@ -188,7 +188,7 @@ pub struct Orbit {
     /// Radius of the initial circular orbit, m.
     pub initial_radius_m: f64,
     /// Thrust pointing law.
-    pub pointing: sc::Pointing,
+    pub pointing: staging::trajectory::PointingLaw,
 }
 
 /// The limits the review judges against, SI (angles per second in deg/s, as specified).
@@ -220,7 +220,7 @@ pub struct Design {
     /// The mission target.
     pub mission: Mission,
     /// When a stage is released.
-    pub policy: sc::Policy,
+    pub policy: staging::model::Policy,
     /// The release circuit.
     pub release: Release,
     /// Ejection springs and routing switch.
@@ -346,7 +346,7 @@ impl Design {
                     dv,
                     Rule::Computed(format!(
                         "escape: paper eq 26 with a_p = F_avg / m0 and S = {scale} ({} pointing, paper Table 2)",
-                        design.pointing_name()
+                        design.pointing().id()
                     )),
                 )
             }
@@ -434,27 +434,9 @@ impl Design {
         }
     }
 
-    /// The pointing law as the analytical framework names it.
-    pub fn pointing(&self) -> analytic::Pointing {
-        match self.orbit.pointing {
-            sc::Pointing::Angular => analytic::Pointing::Angular,
-            sc::Pointing::Velocity => analytic::Pointing::Velocity,
-        }
-    }
-
-    /// The pointing law as the trajectory module names it.
-    pub fn pointing_law(&self) -> staging::trajectory::PointingLaw {
-        match self.orbit.pointing {
-            sc::Pointing::Angular => staging::trajectory::PointingLaw::Angular,
-            sc::Pointing::Velocity => staging::trajectory::PointingLaw::Velocity,
-        }
-    }
-
-    fn pointing_name(&self) -> &'static str {
-        match self.orbit.pointing {
-            sc::Pointing::Angular => "angular",
-            sc::Pointing::Velocity => "velocity",
-        }
+    /// The pointing law (the analytical framework's, the trajectory's and the model's one enum).
+    pub fn pointing(&self) -> staging::trajectory::PointingLaw {
+        self.orbit.pointing
     }
 
     /// The time-domain model's parameters (= the FMU's parameter table, same names in the field
@@ -462,7 +444,7 @@ impl Design {
     /// `F throttle` (the model's `throttle` input then starts at 1), mean lifetimes
     /// (`stage.lifetimeSeed` 0).
     pub fn model_parameters(&self) -> staging::model::Parameters {
-        use staging::model::{Parameters, Pointing, Policy};
+        use staging::model::Parameters;
         let r = &self.release;
         Parameters {
             initial_mass: self.spacecraft.initial_mass_kg,
@@ -477,12 +459,7 @@ impl Design {
             duty_cycle: self.propulsion.duty_cycle,
             delta_v_target: self.mission.delta_v_target_m_s,
             success_sigmas: self.mission.success_sigmas,
-            policy: match self.policy {
-                sc::Policy::FireToLifetime => Policy::FireToLifetime,
-                sc::Policy::ImmediateEject => Policy::ImmediateEject,
-                sc::Policy::HoldAndEject => Policy::HoldAndEject,
-                sc::Policy::BackloadedOptimum => Policy::BackloadedOptimum,
-            },
+            policy: self.policy,
             capacitance: r.capacitance_f,
             esr: r.esr_ohm,
             charge_voltage: r.charge_voltage_v,
@@ -496,10 +473,7 @@ impl Design {
             orbit_enabled: self.orbit.enabled,
             orbit_mu: self.orbit.mu_m3_s2,
             orbit_initial_radius: self.orbit.initial_radius_m,
-            orbit_pointing: match self.orbit.pointing {
-                sc::Pointing::Angular => Pointing::Angular,
-                sc::Pointing::Velocity => Pointing::Velocity,
-            },
+            orbit_pointing: self.orbit.pointing,
         }
     }
 

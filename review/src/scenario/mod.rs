@@ -121,8 +121,10 @@ pub enum Target {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Staging {
-    /// When a stage is released.
-    pub policy: Policy,
+    /// When a stage is released (`fire-to-lifetime`, `immediate-eject`, `hold-and-eject`,
+    /// `backloaded-optimum`; `staging::model::Policy`).
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub policy: staging::model::Policy,
     /// Ultracapacitor capacitance, F.
     pub capacitance_f: f64,
     /// Ultracapacitor equivalent series resistance, Ohm.
@@ -145,20 +147,6 @@ pub struct Staging {
     /// How one stage's wires are connected to the capacitor (`parallel`, `series`).
     #[serde(with = "As::<DisplayFromStr>")]
     pub wire_topology: thermal_fuse::Topology,
-}
-
-/// Staging policy (ARCHITECTURE.md, `staging::model`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "kebab-case")]
-pub enum Policy {
-    /// Fire every stage to its end of life.
-    FireToLifetime,
-    /// Eject a degraded stage at once (paper section V).
-    ImmediateEject,
-    /// Keep firing a degraded stage for the hold time t_n^+ (paper eqs 17-22).
-    HoldAndEject,
-    /// Optimal stage firing times, first stage shortened (thesis 3.77-3.89).
-    BackloadedOptimum,
 }
 
 /// Ejection springs between adjacent stages.
@@ -193,18 +181,9 @@ pub struct Orbit {
     pub mu_m3_s2: f64,
     /// Radius of the initial circular orbit, km.
     pub initial_radius_km: f64,
-    /// Thrust pointing law.
-    pub pointing: Pointing,
-}
-
-/// Thrust pointing law of the escape spiral (paper section VI).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
-pub enum Pointing {
-    /// Along the local horizontal (theta-hat).
-    Angular,
-    /// Along the velocity.
-    Velocity,
+    /// Thrust pointing law (`angular`, `velocity`; `staging::trajectory::PointingLaw`).
+    #[serde(with = "As::<DisplayFromStr>")]
+    pub pointing: staging::trajectory::PointingLaw,
 }
 
 /// Limits the design check compares against.

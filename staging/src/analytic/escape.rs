@@ -5,27 +5,9 @@ use super::error::{AnalyticError, positive};
 use super::stack::StageStack;
 use super::stages::{StagesRequired, stages_required_with_fuel};
 
-/// Thrust pointing law during the escape spiral (paper section VI).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
-#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
-pub enum Pointing {
-    /// Thrust along the velocity component perpendicular to the radius.
-    Angular,
-    /// Thrust along the velocity vector.
-    Velocity,
-}
-
-impl Pointing {
-    /// The converged scalar factor `S` for small `gamma` (paper Table 2: 0.7555 angular,
-    /// 0.8082 velocity), used in paper eqs 25-29.
-    pub fn scale_factor(self) -> f64 {
-        match self {
-            Pointing::Angular => 0.7555,
-            Pointing::Velocity => 0.8082,
-        }
-    }
-}
+/// Thrust pointing law during the escape spiral (paper section VI): the crate's one pointing
+/// enum, [`crate::trajectory::PointingLaw`], with its converged scalar factor `S`.
+pub use crate::trajectory::PointingLaw as Pointing;
 
 /// Wiesel's scalar factor `2^(1/4)` (paper eq 23), the analytic value that `S` replaces.
 pub const WIESEL_SCALE_FACTOR: f64 = 1.189_207_115_002_721;

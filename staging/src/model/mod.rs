@@ -142,7 +142,7 @@ impl Model {
                 p.orbit_initial_radius,
                 p.initial_mass,
                 c,
-                p.orbit_pointing.law(),
+                p.orbit_pointing,
                 0.0,
             )?)
         } else {

@@ -43,37 +43,80 @@ impl Policy {
             Policy::BackloadedOptimum => "backloadedOptimum",
         }
     }
-}
 
-/// Thrust direction of the embedded orbit (thesis section 3.1.1).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Pointing {
-    /// Thrust along theta-hat (a face kept towards Earth).
-    Angular,
-    /// Thrust along the velocity vector.
-    Velocity,
-}
-
-impl Pointing {
-    /// All pointing laws, in FMU enumeration order.
-    pub const ALL: [Pointing; 2] = [Pointing::Angular, Pointing::Velocity];
-
-    /// Identifier (`angular`, `velocity`).
-    pub fn id(self) -> &'static str {
+    /// The name scenario files and the command line use (`fire-to-lifetime`, `immediate-eject`,
+    /// `hold-and-eject`, `backloaded-optimum`).
+    pub fn name(self) -> &'static str {
         match self {
-            Pointing::Angular => "angular",
-            Pointing::Velocity => "velocity",
-        }
-    }
-
-    /// The trajectory module's pointing law.
-    pub fn law(self) -> crate::trajectory::PointingLaw {
-        match self {
-            Pointing::Angular => crate::trajectory::PointingLaw::Angular,
-            Pointing::Velocity => crate::trajectory::PointingLaw::Velocity,
+            Policy::FireToLifetime => "fire-to-lifetime",
+            Policy::ImmediateEject => "immediate-eject",
+            Policy::HoldAndEject => "hold-and-eject",
+            Policy::BackloadedOptimum => "backloaded-optimum",
         }
     }
 }
+
+#[cfg(feature = "serde")]
+impl serde::Serialize for Policy {
+    /// By [`Policy::name`], as scenario files write it.
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        s.serialize_str(self.name())
+    }
+}
+
+impl std::fmt::Display for Policy {
+    /// [`Policy::name`].
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// An unknown policy or pointing-law name, with the accepted ones.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown {what} `{given}`; accepted: {accepted}")]
+pub struct UnknownName {
+    /// What was being named.
+    pub what: &'static str,
+    /// The name given.
+    pub given: String,
+    /// The accepted names.
+    pub accepted: &'static str,
+}
+
+impl std::str::FromStr for Policy {
+    type Err = UnknownName;
+    /// Accepts [`Policy::name`] and the FMU item [`Policy::id`].
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Policy::ALL.into_iter().find(|p| p.name() == s || p.id() == s).ok_or_else(|| UnknownName {
+            what: "staging policy",
+            given: s.to_string(),
+            accepted: "fire-to-lifetime, immediate-eject, hold-and-eject, backloaded-optimum",
+        })
+    }
+}
+
+impl std::str::FromStr for Pointing {
+    type Err = UnknownName;
+    /// Accepts [`Pointing::id`] (`angular`, `velocity`).
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        Pointing::ALL.into_iter().find(|p| p.id() == s).ok_or_else(|| UnknownName {
+            what: "pointing law",
+            given: s.to_string(),
+            accepted: "angular, velocity",
+        })
+    }
+}
+
+impl std::fmt::Display for Pointing {
+    /// [`Pointing::id`].
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.id())
+    }
+}
+
+/// Thrust direction of the embedded orbit (thesis section 3.1.1): the crate's one pointing enum,
+/// [`crate::trajectory::PointingLaw`] (`orbit.pointing`, enumeration order [`Pointing::ALL`]).
+pub use crate::trajectory::PointingLaw as Pointing;
 
 /// Every parameter of DESIGN.md's FMU table except the calculated `staging.fuseTime` (which
 /// [`crate::model::Model::new`] computes with thermal-fuse and reports as

@@ -15,6 +15,23 @@ pub enum PointingLaw {
 }
 
 impl PointingLaw {
+    /// All pointing laws, in FMU enumeration order (`orbit.pointing`, 1-based there).
+    pub const ALL: [PointingLaw; 2] = [PointingLaw::Angular, PointingLaw::Velocity];
+
+    /// Identifier (`angular`, `velocity`), as scenario files and the FMU name it.
+    pub fn id(self) -> &'static str {
+        self.name()
+    }
+
+    /// The converged scalar factor `S` for small `gamma` (paper Table 2: 0.7555 angular,
+    /// 0.8082 velocity), used in paper eqs 25-29.
+    pub fn scale_factor(self) -> f64 {
+        match self {
+            Self::Angular => 0.7555,
+            Self::Velocity => 0.8082,
+        }
+    }
+
     /// Unit thrust direction `[radial, angular]` at state `y`.
     pub fn direction(self, y: &PolarState) -> [f64; 2] {
         match self {
