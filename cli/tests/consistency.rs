@@ -149,7 +149,7 @@ fn check_case(case: &Case) {
 
         // escape: the same average thrust, the design's stages.
         let esc = run(case, &["escape", "--staged"]).expect("escape");
-        same(case, "average thrust (escape)", num(&esc, "/thrust_n"), f_avg);
+        same(case, "average thrust (escape)", num(&esc, "/average_thrust_n"), f_avg);
         assert!(
             esc["staged"]["run"]["stages"].as_array().unwrap().len() as f64 <= n,
             "{}: escape flew more stages than the design has",

@@ -76,7 +76,7 @@ pub struct Escape {
     /// The pointing law flown.
     pub law: PointingLaw,
     /// Average thrust flown, N.
-    pub thrust_n: f64,
+    pub average_thrust_n: f64,
     /// `gamma = a_p / g(r0)` (paper eq 23).
     pub gamma: f64,
     /// Paper eq 25 escape time with the law's converged S, s.
@@ -167,7 +167,7 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
     Ok(Escape {
         options: *o,
         law: problem.pointing,
-        thrust_n: problem.thrust,
+        average_thrust_n: problem.thrust,
         gamma: problem.gamma(),
         eq25_escape_time_s: escape_time(problem.mu, problem.r0, a_p, s).ok(),
         eq26_delta_v_m_s: escape_delta_v(problem.mu, problem.r0, a_p, s).ok(),
