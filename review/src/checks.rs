@@ -118,19 +118,7 @@ impl Builder {
         unit: &'static str,
         src: &'static str,
     ) {
-        let verdict = if v >= lim { Verdict::Pass } else { Verdict::Fail };
-        let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        self.push(
-            id,
-            name,
-            verdict,
-            Some(v),
-            Some(lim),
-            unit,
-            format!("{}{u}", sig(v, 4)),
-            format!(">= {}{u}", sig(lim, 4)),
-            src,
-        );
+        self.compare(id, name, v, lim, unit, src, true);
     }
 
     /// PASS when `value <= limit`, else FAIL.
@@ -143,19 +131,32 @@ impl Builder {
         unit: &'static str,
         src: &'static str,
     ) {
-        let verdict = if v <= lim { Verdict::Pass } else { Verdict::Fail };
+        self.compare(id, name, v, lim, unit, src, false);
+    }
+
+    /// PASS when `v` is on the right side of `lim` (`>=` with `at_least`, else `<=`), else FAIL.
+    #[allow(clippy::too_many_arguments)]
+    fn compare(
+        &mut self,
+        id: &str,
+        name: &str,
+        v: f64,
+        lim: f64,
+        unit: &'static str,
+        src: &'static str,
+        at_least: bool,
+    ) {
+        let (meets, op) = if at_least { (v >= lim, ">=") } else { (v <= lim, "<=") };
         let u = if unit.is_empty() { String::new() } else { format!(" {unit}") };
-        self.push(
-            id,
-            name,
-            verdict,
-            Some(v),
-            Some(lim),
-            unit,
-            format!("{}{u}", sig(v, 4)),
-            format!("<= {}{u}", sig(lim, 4)),
-            src,
-        );
+        let verdict = if meets { Verdict::Pass } else { Verdict::Fail };
+        let (value, limit) = (format!("{}{u}", sig(v, 4)), format!("{op} {}{u}", sig(lim, 4)));
+        self.push(id, name, verdict, Some(v), Some(lim), unit, value, limit, src);
+    }
+
+    /// A margin of safety: PASS when `>= 0`, else FAIL; `text` describes it.
+    fn margin(&mut self, id: &str, name: &str, mos: f64, text: String, src: &'static str) {
+        let verdict = if mos >= 0.0 { Verdict::Pass } else { Verdict::Fail };
+        self.push(id, name, verdict, Some(mos), Some(0.0), "", text, "MoS >= 0".into(), src);
     }
 
     /// FAIL "not evaluated" with the analysis' error.
@@ -433,17 +434,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
         EN_SRC,
     );
     let m = f.check.load_margin;
-    b.push(
-        ids[2].0,
-        ids[2].1,
-        if m >= 0.0 { Verdict::Pass } else { Verdict::Fail },
-        Some(m),
-        Some(0.0),
-        "",
-        format!("margin of safety {}", sig(m, 3)),
-        ">= 0".into(),
-        HOLD_SRC,
-    );
+    b.margin(ids[2].0, ids[2].1, m, format!("margin of safety {}", sig(m, 3)), HOLD_SRC);
 }
 
 fn eject(d: &Design, s: &Sections, b: &mut Builder) {
@@ -615,15 +606,11 @@ fn modes(d: &Design, s: &Sections, b: &mut Builder) {
     let (load, hold) =
         worst.map_or((f64::NAN, f64::NAN), |i| (i.peak_tension_n, i.holding_strength_n));
     let mos = rv.min_margin_of_safety;
-    b.push(
+    b.margin(
         "random-vibration",
         "Fuse wires hold the random-vibration load (worst interface)",
-        if mos >= 0.0 { Verdict::Pass } else { Verdict::Fail },
-        Some(mos),
-        Some(0.0),
-        "",
+        mos,
         format!("MoS {} ({} N peak vs {} N held)", sig(mos, 3), sig(load, 4), sig(hold, 4)),
-        "MoS >= 0".into(),
         RV_SRC,
     );
 }
