@@ -81,6 +81,11 @@ pub struct Args {
     #[arg(long, value_enum, default_value_t = LqrModelArg::Exact, value_name = "MODEL")]
     lqr_model: LqrModelArg,
 
+    /// Also give the reference escape time (thesis eq 4.47) at this thrust reduction factor C
+    /// (repeatable; the thesis' 1, 0.8, 0.6978 and 0.4323 are always shown).
+    #[arg(long, value_name = "C")]
+    thrust_reduction: Vec<f64>,
+
     /// Integrator tolerance, relative and absolute on the SI state.
     #[arg(long, default_value_t = 1e-10, value_name = "TOL")]
     rtol: f64,
@@ -103,6 +108,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         constant_acceleration: args.constant_acceleration,
         staged: args.staged,
         rtol: args.rtol,
+        thrust_reductions: args.thrust_reduction.clone(),
     };
     let e = escape::escape(d, &o).context("escape analysis")?;
     if let Some(dir) = ctx.out_dir()? {
@@ -206,6 +212,19 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         }
     }
     r.print();
+    let mut t = Table::new(
+        "Reference escape time vs thrust reduction factor C (thesis eq 4.47, open loop)",
+        &["C", "escape time h", "thesis h", "why they differ"],
+    );
+    for a in &rf.at_thrust_reduction {
+        t.row([
+            sig(a.c, 4),
+            sig(a.escape_time_s / HOUR, 5),
+            a.published_h.map_or("-".into(), |h| sig(h, 5)),
+            a.note.unwrap_or("").to_string(),
+        ]);
+    }
+    t.print();
 }
 
 fn state_json(y: &PolarState) -> Value {

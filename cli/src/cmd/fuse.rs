@@ -54,6 +54,11 @@ pub struct Args {
     /// ~100 ms is reproduced with ~47).
     #[arg(long, value_name = "MOHM")]
     harness_mohm: Option<f64>,
+    /// The thesis vacuum test (section 2.4.1, Figs 2-13/2-14) instead of the design's circuit:
+    /// 4 F / 0.2 Ohm at 4.4 V into ONE SS304 wire 0.203 mm x 6.35 mm, with 47 mOhm of leads and
+    /// contacts (--harness-mohm to change), printed beside the published ~100 ms, 4 J, 4.2 V.
+    #[arg(long, conflicts_with_all = ["material", "diameter_mm", "length_mm", "wires", "topology", "esr_mohm", "capacitance_f", "voltage_v", "survey"])]
+    thesis_test: bool,
     /// Surroundings: vacuum | air.
     #[arg(long, default_value = "vacuum", value_name = "ENV")]
     environment: String,
@@ -88,6 +93,12 @@ pub struct Args {
 
 /// The stage's fusing circuit from the scenario, with the command-line overrides.
 fn design_from(args: &Args, d: &ReviewDesign) -> Result<Design> {
+    if args.thesis_test {
+        let mut t =
+            Design::thesis_vacuum_test(args.harness_mohm.map_or(THESIS_HARNESS_OHM, |m| m * 1e-3));
+        t.environment = args.environment.parse::<Environment>().context("--environment")?;
+        return Ok(t);
+    }
     let st = &d.release;
     let material = match &args.material {
         Some(m) => m.parse::<Material>().context("--material")?,
@@ -118,6 +129,28 @@ fn design_from(args: &Args, d: &ReviewDesign) -> Result<Design> {
     let design = Design::uniform(capacitor, harness, wire, wires, topology, environment);
     design.validate().context("fuse design")?;
     Ok(design)
+}
+
+/// Lead and contact resistance that reproduces the thesis vacuum test's ~100 ms (ARCHITECTURE.md,
+/// VALIDATION.md: the lumped model alone gives ~80 ms, 3.5 J, 4.195 V).
+const THESIS_HARNESS_OHM: f64 = 0.047;
+
+/// The published vacuum test beside ours, with why they differ (thesis section 2.4.1).
+fn print_thesis_comparison(f: &Fuse) {
+    let o = &f.check.outcome;
+    let mut t = Table::new(
+        "thesis vacuum test (section 2.4.1): published vs stagesim",
+        &["quantity", "published", "stagesim", "unit"],
+    );
+    t.row(["time to fuse", "~100", &ms(o.stage_release_time_s()), "ms"])
+        .row(["energy drawn from the capacitor", "~4", &sig(o.energy.drawn_j, 3), "J"])
+        .row(["final capacitor voltage", "4.2", &sig(o.final_capacitor_voltage_v, 4), "V"]);
+    t.print();
+    println!(
+        "why: the lumped model with no lead resistance fuses in ~80 ms drawing 3.5 J; ~47 mOhm of \
+         leads and contacts (the default here) gives ~100 ms, 3.9 J, 4.17 V. 4.4 -> 4.2 V on 4 F \
+         is only 3.44 J, so the published 4 J and 4.2 V cannot both hold exactly."
+    );
 }
 
 fn options_from(args: &Args) -> Result<SolverOptions> {
@@ -178,6 +211,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         return ctx.print_json(&f);
     }
     print_tables(&f, d.release.charge_power_w);
+    if args.thesis_test {
+        print_thesis_comparison(&f);
+    }
     Ok(())
 }
 
@@ -258,13 +294,22 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
     ]);
     t.row(["energy left in capacitor J".to_string(), sig(c.remaining_energy_j, 4), String::new()]);
     t.row([
+        "energy to fuse one wire J: thesis eq 2.2 / full melt".to_string(),
+        format!(
+            "{} / {}",
+            sig(f.wire_energy.sensible_eq_2_2_j, 4),
+            sig(f.wire_energy.full_melt_j, 4)
+        ),
+        "eq 2.2: sensible heat from 0 C, no latent heat".to_string(),
+    ]);
+    t.row([
         format!(
             "charge 0 -> {} V at {} W",
             sig(design.capacitor.initial_voltage_v, 3),
             charge_power_w
         ),
         format!("{} min", sig(charge.time_s / 60.0, 3)),
-        "ideal charger".to_string(),
+        "ideal charger (the thesis's ~19 min at 0.05 W implies ~68 % end to end)".to_string(),
     ]);
     t.print();
     if let Some(why) = &f.release.why_not {

@@ -20,7 +20,7 @@ use staging::trajectory::reference::{
 pub const MAX_ESCAPE_TIME_S: f64 = 30.0 * 365.25 * 86_400.0;
 
 /// How to fly.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct EscapeOptions {
     /// Pointing law (`None`: the design's).
     pub law: Option<PointingLaw>,
@@ -30,11 +30,20 @@ pub struct EscapeOptions {
     pub staged: bool,
     /// Integrator tolerance, relative and absolute on the SI state.
     pub rtol: f64,
+    /// Thrust reduction factors C at which to give the reference escape time (thesis eq 4.47),
+    /// beside the thesis' own (1, 0.8, 0.6978, 0.4323).
+    pub thrust_reductions: Vec<f64>,
 }
 
 impl Default for EscapeOptions {
     fn default() -> Self {
-        Self { law: None, constant_acceleration: false, staged: true, rtol: 1e-10 }
+        Self {
+            law: None,
+            constant_acceleration: false,
+            staged: true,
+            rtol: 1e-10,
+            thrust_reductions: Vec::new(),
+        }
     }
 }
 
@@ -55,6 +64,38 @@ impl Spiral {
     }
 }
 
+/// The reference escape time at one thrust reduction factor C (thesis eq 4.47 with `C a_p`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReferenceAtC {
+    /// The factor C.
+    pub c: f64,
+    /// Reference escape time at `C a_p`, s (open loop).
+    pub escape_time_s: f64,
+    /// What the thesis prints for this C on its baseline (0.64 mN, 4 kg, GEO), h; only for the
+    /// baseline's initial acceleration.
+    pub published_h: Option<f64>,
+    /// Why ours differs from the published value, when it does.
+    pub note: Option<&'static str>,
+}
+
+/// The thesis' reference escape times (section 4.2): C, published hours, why ours differs.
+const PUBLISHED_C: [(f64, f64, Option<&str>); 4] = [
+    (1.0, 4300.0, None),
+    (
+        0.8,
+        5537.0,
+        Some(
+            "5537 h (thesis 4.2.4) is the LQR-guided escape at C = 0.8, which leaves the reference just before escape; eq 4.47 is the reference alone",
+        ),
+    ),
+    (0.6978, 6291.0, None),
+    (
+        0.4323,
+        10_040.0,
+        Some("eq 4.47 at C = 0.4323 gives 10 401.7 h; the printed 10 040 h looks like a typo"),
+    ),
+];
+
 /// Reference escape times from the analytical reference (thesis eq 4.47).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Reference {
@@ -66,6 +107,8 @@ pub struct Reference {
     pub thrust_reduction_printed_eq_4_48: Option<ThrustReduction>,
     /// C for the design's fuel-limited stages, physical mass flow.
     pub thrust_reduction_staged_physical: Option<ThrustReduction>,
+    /// The reference escape time at the thesis' C values and any asked for.
+    pub at_thrust_reduction: Vec<ReferenceAtC>,
 }
 
 /// The escape analysis.
@@ -160,12 +203,38 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
         .solve()
         .ok()
     };
+    // The thesis' baseline: 0.64 mN on 4 kg from GEO (its reference times hold for that a_p).
+    let baseline = (a_p / (0.64e-3 / 4.0) - 1.0).abs() < 1e-9
+        && (problem.r0 / staging::constants::R_GEO - 1.0).abs() < 1e-9;
+    let mut cs: Vec<f64> = PUBLISHED_C.iter().map(|p| p.0).collect();
+    for &c in &o.thrust_reductions {
+        if !cs.contains(&c) {
+            cs.push(c);
+        }
+    }
+    let mut at_thrust_reduction = Vec::new();
+    for c in cs {
+        if !(c.is_finite() && c > 0.0 && c <= 1.0) {
+            return Err(DesignError::Option {
+                name: "thrust reduction factor C",
+                value: c.to_string(),
+                accepted: "0 < C <= 1".into(),
+            });
+        }
+        let published = PUBLISHED_C.iter().find(|p| p.0 == c).filter(|_| baseline);
+        at_thrust_reduction.push(ReferenceAtC {
+            c,
+            escape_time_s: ReferenceTrajectory::new(problem.mu, problem.r0, c * a_p)?.escape_time(),
+            published_h: published.map(|p| p.1),
+            note: published.and_then(|p| p.2),
+        });
+    }
     let ratio = match &staged {
         Some(st) if st.escaped && unstaged.escaped => Some(st.firing_time / unstaged.firing_time),
         _ => None,
     };
     Ok(Escape {
-        options: *o,
+        options: o.clone(),
         law: problem.pointing,
         average_thrust_n: problem.thrust,
         gamma: problem.gamma(),
@@ -186,6 +255,7 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
             thrust_reduction_physical: reduction(ReductionMassFlow::Magnitude, false),
             thrust_reduction_printed_eq_4_48: reduction(ReductionMassFlow::PrintedSum, false),
             thrust_reduction_staged_physical: reduction(ReductionMassFlow::Magnitude, true),
+            at_thrust_reduction,
         },
     })
 }

@@ -60,6 +60,20 @@ pub struct StageRelease {
     pub why_not: Option<String>,
 }
 
+/// The energy it takes to fuse one of the circuit's wires (thesis section 2.1.1).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct WireEnergy {
+    /// Thesis eq 2.2, `E_f = Gamma F l`: sensible heat from 0 C to the melting point with the
+    /// nominal specific heat, `F` the wire's holding load (UTS x area), J (1.151 J for SS304
+    /// 0.203 mm x 6.35 mm).
+    pub sensible_eq_2_2_j: f64,
+    /// A full melt from the ambient temperature: tabulated specific heat to the solidus plus the
+    /// latent heat, J (~1.8 J for the thesis wire): what the transient actually has to deliver.
+    pub full_melt_j: f64,
+    /// Holding load of the wire, N (thesis 2.1: ~16 N for SS304 0.203 mm).
+    pub holding_load_n: f64,
+}
+
 /// The fuse analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fuse {
@@ -75,6 +89,8 @@ pub struct Fuse {
     pub charge: ChargeResult,
     /// Release-skew Monte Carlo, if asked.
     pub skew: Option<SkewStudy>,
+    /// Energy to fuse the first wire: thesis eq 2.2 beside the full melt.
+    pub wire_energy: WireEnergy,
     /// The assumptions behind the numbers.
     pub assumptions: Vec<&'static str>,
 }
@@ -146,7 +162,25 @@ pub fn fuse(d: &Design, o: &FuseOptions) -> Result<Fuse, DesignError> {
         }
         _ => None,
     };
+    let w = circuit.wires[0];
+    let holding = thermal_fuse::survey::holding_load(w.material, w.diameter_m);
+    let wire_energy = WireEnergy {
+        sensible_eq_2_2_j: thermal_fuse::survey::sensible_fuse_energy(
+            w.material,
+            holding,
+            w.length_m,
+            thermal_fuse::survey::ZERO_CELSIUS_K,
+        ),
+        full_melt_j: thermal_fuse::survey::full_melt_energy(
+            w.material,
+            w.area_m2(),
+            w.length_m,
+            circuit.ambient_temperature_k,
+        ),
+        holding_load_n: holding,
+    };
     Ok(Fuse {
+        wire_energy,
         release: stage_release(&circuit, &check),
         circuit,
         options: o.clone(),

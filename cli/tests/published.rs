@@ -1,0 +1,63 @@
+//! Published results reachable from the command line (issue 17): each test runs `stagesim` and
+//! checks the published number within the tolerance of VALIDATION.md, or that the printed
+//! explanation is there where stagesim's value differs from the publication.
+
+use serde_json::Value;
+use std::process::Command;
+
+fn stagesim(args: &[&str]) -> (Value, String) {
+    let out =
+        Command::new(env!("CARGO_BIN_EXE_stagesim")).args(args).arg("--json").output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let text = Command::new(env!("CARGO_BIN_EXE_stagesim")).args(args).output().unwrap();
+    (
+        serde_json::from_slice(&out.stdout).unwrap(),
+        String::from_utf8_lossy(&text.stdout).to_string(),
+    )
+}
+
+fn rel(a: f64, b: f64) -> f64 {
+    (a - b).abs() / b.abs()
+}
+
+#[test]
+fn thesis_vacuum_test_is_one_wire_and_reproduces_100_ms() {
+    // VALIDATION.md: ~47 mOhm of lead/contact resistance gives ~100 ms, 3.9 J, 4.17 V (10 %).
+    let (j, text) = stagesim(&["fuse", "--thesis-test"]);
+    assert_eq!(j["circuit"]["wires"].as_array().unwrap().len(), 1);
+    let o = &j["check"]["outcome"];
+    let t = j["release"]["release_time_s"].as_f64().unwrap();
+    assert!(rel(t, 0.100) < 0.10, "{t}");
+    assert!(rel(o["energy"]["drawn_j"].as_f64().unwrap(), 3.9) < 0.10, "{o}");
+    assert!(rel(o["final_capacitor_voltage_v"].as_f64().unwrap(), 4.17) < 0.01, "{o}");
+    assert!(text.contains("published") && text.contains("only 3.44 J"), "{text}");
+}
+
+#[test]
+fn energy_to_fuse_the_scenario_wire_is_eq_2_2s_1_151_j() {
+    // VALIDATION.md: thesis eq 2.2, SS304 0.203 mm x 6.35 mm: 1.151 J (1 %); full melt ~1.8 J.
+    let (j, text) = stagesim(&["fuse"]);
+    let e = &j["wire_energy"];
+    assert!(rel(e["sensible_eq_2_2_j"].as_f64().unwrap(), 1.151) < 0.01, "{e}");
+    assert!(rel(e["full_melt_j"].as_f64().unwrap(), 1.8) < 0.05, "{e}");
+    assert!(text.contains("thesis eq 2.2"), "{text}");
+    // Charge time: ideal 13.0 min against the thesis' ~19 min, with the reason printed.
+    assert!(rel(j["charge"]["time_s"].as_f64().unwrap() / 60.0, 13.0) < 0.01);
+    assert!(text.contains("~68 %"), "{text}");
+}
+
+#[test]
+fn reference_escape_time_at_any_thrust_reduction_factor() {
+    // VALIDATION.md: thesis eq 4.47 at C = 1 / 0.6978 / 0.4323: 4300.4 / 6290.8 / 10 401.7 h
+    // (0.2 %); 10 040 h is printed (a typo); C = 0.8: 5445.9 h against the guided 5537 h.
+    let (j, text) = stagesim(&["escape", "--thrust-reduction", "0.5"]);
+    let rows = j["reference"]["at_thrust_reduction"].as_array().unwrap();
+    let at = |c: f64| rows.iter().find(|r| r["c"].as_f64() == Some(c)).unwrap();
+    for (c, h) in [(1.0, 4300.4), (0.6978, 6290.8), (0.4323, 10_401.7), (0.8, 5445.9)] {
+        let t = at(c)["escape_time_s"].as_f64().unwrap() / 3600.0;
+        assert!(rel(t, h) < 0.002, "C = {c}: {t} h");
+    }
+    assert_eq!(at(0.4323)["published_h"].as_f64(), Some(10_040.0));
+    assert!(at(0.5)["published_h"].is_null());
+    assert!(text.contains("looks like a typo") && text.contains("LQR-guided"), "{text}");
+}
