@@ -254,7 +254,7 @@ fn check_case(case: &Case) {
         }
 
         // modes: the design's stack and bus.
-        let modes = run(case, &["modes"]).expect("modes");
+        let modes = run(case, &["modes", "--ring-down"]).expect("modes");
         same(case, "stage count (modes)", num(&modes, "/inputs/stages"), n);
         same(case, "stage mass (modes)", num(&modes, "/inputs/stage_mass_kg"), wet);
         same(

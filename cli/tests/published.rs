@@ -61,3 +61,40 @@ fn reference_escape_time_at_any_thrust_reduction_factor() {
     assert!(at(0.5)["published_h"].is_null());
     assert!(text.contains("looks like a typo") && text.contains("LQR-guided"), "{text}");
 }
+
+#[test]
+fn mujoco_ring_down_matches_the_chain_within_1_percent() {
+    // VALIDATION.md: the stack's MuJoCo ring-down frequency matches the vibration crate within 1 %.
+    let (j, text) = stagesim(&["modes", "--ring-down"]);
+    let r = &j["ring_down"];
+    assert!(r["rel_diff"].as_f64().unwrap().abs() < 0.01, "{r}");
+    assert_eq!(r["vibration_hz"], j["first_mode_check"][0]["first_mode_hz"]);
+    assert!(text.contains("MuJoCo ring-down of the modal model"), "{text}");
+}
+
+#[test]
+fn hold_and_eject_342_h_and_the_chance_the_stage_lasts_it() {
+    // VALIDATION.md: 5 stages, 1250 m/s, 100 h then zeta 0.75: 342 h (1 h) with the no-fuel
+    // mass average (thesis eq 3.66); P(L >= 442 h) = 87.5 % where the thesis quotes 84 %.
+    let (j, text) = stagesim(&[
+        "--set",
+        "mission.target=delta-v",
+        "--set",
+        "mission.delta_v_m_s=1250",
+        "--set",
+        "stages.count=5",
+        "degrade",
+        "--after-h",
+        "100",
+        "--thrust-factor",
+        "0.75",
+        "--samples",
+        "20000",
+    ]);
+    let hold_h = j["decision"]["hold_time_s"].as_f64().unwrap() / 3600.0;
+    assert!((hold_h - 342.0).abs() < 1.0, "{hold_h}");
+    assert_eq!(j["hold_limited"], false);
+    let p = j["probability_stage_lasts_hold"].as_f64().unwrap();
+    assert!((p - 0.875).abs() < 0.002, "{p}");
+    assert!(text.contains("84 %") && text.contains("87.5 %"), "{text}");
+}

@@ -601,6 +601,36 @@ fn modes(d: &Design, s: &Sections, b: &mut Builder) {
             ),
         }
     }
+    const RD_SRC: &str = "MuJoCo ring-down of the modal MJCF vs the chain eigenproblem; tolerance 1 % (VALIDATION.md)";
+    match &m.ring_down {
+        Some(r) => b.push(
+            "ring-down",
+            "MuJoCo ring-down vs the chain's fixed-base first mode",
+            if r.agrees { Verdict::Pass } else { Verdict::Warn },
+            Some(r.rel_diff),
+            Some(crate::analysis::modes::RING_DOWN_TOLERANCE),
+            "",
+            format!(
+                "{} Hz vs {} Hz ({} %)",
+                sig(r.mujoco_hz, 5),
+                sig(r.vibration_hz, 5),
+                sig(r.rel_diff * 100.0, 2)
+            ),
+            "models agree within 1 %".into(),
+            RD_SRC,
+        ),
+        None => b.push(
+            "ring-down",
+            "MuJoCo ring-down vs the chain's fixed-base first mode",
+            Verdict::NotApplicable,
+            None,
+            None,
+            "",
+            "no fixed-base elastic mode to ring down".into(),
+            "models agree within 1 %".into(),
+            RD_SRC,
+        ),
+    }
     let rv = &m.random_vibration;
     let worst = rv.interfaces.get(rv.governing_stage);
     let (load, hold) =

@@ -161,7 +161,8 @@ pub const SECTIONS: [(&str, &str, &str); 8] = [
     (
         "modes",
         "Launch vibration",
-        "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD",
+        "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD; MuJoCo \
+         ring-down of the modal model as a cross-check",
     ),
 ];
 
@@ -203,7 +204,7 @@ impl Plan {
             eject: EjectOptions::default(),
             study: StudyOptions { runs: o.study_runs(), seed: o.seed, ..StudyOptions::default() },
             escape: EscapeOptions::default(),
-            modes: ModesOptions::default(),
+            modes: ModesOptions { ring_down: true, ..ModesOptions::default() },
         }
     }
 }

@@ -223,6 +223,10 @@ pub fn print_tables(r: &Degrade) {
         ])
         .row(["decision", regime_text(decision.regime), "", "paper section V.A"]);
     t.print();
+    println!(
+        "P(stage lasts the hold) = P(L >= t_n^- + hold) with L ~ N(mean, sigma): for the thesis' \
+         100 h + 342 h case (section 3.2.6) that is 87.5 %; the thesis' 84 % is P(L >= 450 h)."
+    );
 
     let mc = &r.monte_carlo;
     let mut m = Table::new(

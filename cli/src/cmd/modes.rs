@@ -71,6 +71,10 @@ pub struct Args {
     /// Factor of safety on the peak wire load in the margin (as `stagesim fuse`).
     #[arg(long, default_value_t = 1.25)]
     factor_of_safety: f64,
+    /// Cross-check the fixed-base first mode by ringing the design's modal MJCF down in MuJoCo
+    /// (VALIDATION.md: within 1 %); only for the design's own stack.
+    #[arg(long)]
+    ring_down: bool,
 }
 
 /// Reads a two-column PSD table (Hz, g^2/Hz).
@@ -138,6 +142,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         psd,
         sigma: args.sigma,
         factor_of_safety: args.factor_of_safety,
+        ring_down: args.ring_down,
     };
     let m = modes::modes(ctx.design()?, &o).context("modes analysis")?;
     if let Some(dir) = ctx.out_dir()? {
@@ -147,6 +152,20 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         return ctx.print_json(&m);
     }
     print_analysis(&m);
+    if let Some(r) = &m.ring_down {
+        println!(
+            "MuJoCo ring-down of the modal model: {} Hz vs the chain's {} Hz ({:+.3} %, {} within 1 %; {} zero crossings)",
+            sig(r.mujoco_hz, 5),
+            sig(r.vibration_hz, 5),
+            r.rel_diff * 100.0,
+            if r.agrees { "agree" } else { "do NOT agree" },
+            r.run.crossings
+        );
+    } else if args.ring_down {
+        println!(
+            "ring-down: not run (no fixed-base elastic mode, or a chain other than the design's own)"
+        );
+    }
     if let Some(dir) = &ctx.out {
         println!(
             "plots: {}/modes_fig_2_5.png, modes_shapes.png, modes_psd_response.png",

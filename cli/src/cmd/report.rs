@@ -104,7 +104,7 @@ fn commands(ctx: &Context, o: &ReviewOptions) -> [String; 8] {
         format!("{s} simulate --step-h 6"),
         format!("{s} eject"),
         format!("{s} study --runs {} --seed {seed} --release fuse", o.study_runs()),
-        format!("{s} modes"),
+        format!("{s} modes --ring-down"),
     ]
 }
 

@@ -53,6 +53,9 @@ pub struct ModesOptions {
     pub sigma: f64,
     /// Factor of safety on the wire strength.
     pub factor_of_safety: f64,
+    /// Cross-check the fixed-base first mode by a MuJoCo ring-down of the design's modal model
+    /// (only for the design's own stack: wet masses, its stage and wire counts).
+    pub ring_down: bool,
 }
 
 impl Default for ModesOptions {
@@ -70,6 +73,7 @@ impl Default for ModesOptions {
             psd: None,
             sigma: 3.0,
             factor_of_safety: 1.25,
+            ring_down: false,
         }
     }
 }
@@ -115,6 +119,26 @@ pub struct FirstMode {
     pub first_mode_with_casing_hz: Option<f64>,
 }
 
+/// The MuJoCo ring-down of the design's modal model against the chain's fixed-base first mode
+/// (two independent models of the same stack: a rigid-body simulation of small free vibration and
+/// the eigenproblem of thesis eq 2.3).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RingDownCheck {
+    /// First frequency measured from the MuJoCo response, Hz.
+    pub mujoco_hz: f64,
+    /// Fixed-base first mode of the chain, Hz.
+    pub vibration_hz: f64,
+    /// `mujoco / vibration - 1`.
+    pub rel_diff: f64,
+    /// Within [`RING_DOWN_TOLERANCE`].
+    pub agrees: bool,
+    /// The MuJoCo run.
+    pub run: mechanism::ringdown::RingDown,
+}
+
+/// Agreement asked of the ring-down and the chain (VALIDATION.md: 1 %).
+pub const RING_DOWN_TOLERANCE: f64 = 0.01;
+
 /// The modes analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct ModesAnalysis {
@@ -132,6 +156,8 @@ pub struct ModesAnalysis {
     pub fig_2_5_sweep: Sweep,
     /// Random-vibration wire loads and margins (fixed base).
     pub random_vibration: RandomCheck,
+    /// The MuJoCo ring-down cross-check, when asked.
+    pub ring_down: Option<RingDownCheck>,
     /// The chain at the chosen boundary (for mode-shape plots).
     #[serde(skip)]
     pub chain: Chain,
@@ -244,6 +270,12 @@ pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError>
         requirement_hz: inp.requirement_hz,
     })?;
     let random_vibration = random_vibration_check(&masses, &inp.interface, &inp.psd, inp.settings)?;
+    let own_stack =
+        !o.dry && o.stages.is_none() && o.mechanisms.is_none() && o.bus_mass_kg.is_none();
+    let ring_down = match first_mode_check.first().and_then(|c| c.first_mode_hz) {
+        Some(f) if o.ring_down && own_stack => Some(ring_down_check(d, &inp, f)?),
+        _ => None,
+    };
     Ok(ModesAnalysis {
         inputs: inp,
         assumptions: ASSUMPTIONS,
@@ -252,6 +284,35 @@ pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError>
         first_mode_check,
         fig_2_5_sweep,
         random_vibration,
+        ring_down,
         chain,
+    })
+}
+
+/// Rings the design's modal MJCF down in MuJoCo for about 20 periods of the chain's first mode.
+fn ring_down_check(
+    d: &Design,
+    inp: &ModesInputs,
+    vibration_hz: f64,
+) -> Result<RingDownCheck, DesignError> {
+    use mechanism::mjcf::{MODAL_TIMESTEP_S, modal_mjcf};
+    let stack = d.stack_design()?;
+    let k_wire = inp.wire.stiffness_n_per_m();
+    let xml = modal_mjcf(&stack, k_wire, MODAL_TIMESTEP_S)?;
+    let k_interface = k_wire * f64::from(inp.interface.mechanisms);
+    let run = mechanism::ringdown::ring_down(
+        &xml,
+        "the design's modal model",
+        k_interface,
+        1e-6,
+        20.0 / vibration_hz,
+    )?;
+    let rel_diff = run.first_frequency_hz / vibration_hz - 1.0;
+    Ok(RingDownCheck {
+        mujoco_hz: run.first_frequency_hz,
+        vibration_hz,
+        rel_diff,
+        agrees: rel_diff.abs() <= RING_DOWN_TOLERANCE,
+        run,
     })
 }
