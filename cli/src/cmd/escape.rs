@@ -50,6 +50,9 @@ pub enum LqrModelArg {
 }
 
 /// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
+///
+/// Angular and velocity pointing are modelled; free (optimal) pointing (thesis Fig 3-1) and the
+/// coast-arc Pareto front (thesis Figs 3-4..3-7) are not yet modelled.
 #[derive(Debug, clap::Args)]
 pub struct Args {
     /// Pointing law (default: the scenario's `orbit.pointing`).
@@ -212,6 +215,13 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         }
     }
     r.print();
+    if rf.thrust_reduction_staged_physical.is_some() {
+        println!(
+            "staged C: ours uses the physical mass flow |F|/c and drops each stage with its \
+             loaded fuel; the thesis prints 0.6978 for its staged baseline, which other mass-flow \
+             assumptions bracket (0.670..0.715, VALIDATION.md) but none reproduces."
+        );
+    }
     let mut t = Table::new(
         "Reference escape time vs thrust reduction factor C (thesis eq 4.47, open loop)",
         &["C", "escape time h", "thesis h", "why they differ"],
