@@ -98,3 +98,16 @@ fn hold_and_eject_342_h_and_the_chance_the_stage_lasts_it() {
     assert!((p - 0.875).abs() < 0.002, "{p}");
     assert!(text.contains("84 %") && text.contains("87.5 %"), "{text}");
 }
+
+#[test]
+fn lower_esr_fuses_faster_and_2_ohm_does_not_fuse() {
+    // VALIDATION.md: the thesis test circuit without leads: 0.1 Ohm ~46 ms, 0.5 Ohm ~250 ms,
+    // 2 Ohm does not fuse (10 %).
+    let t = |esr: &str| {
+        let (j, _) = stagesim(&["fuse", "--thesis-test", "--harness-mohm", "0", "--esr-mohm", esr]);
+        j["release"]["release_time_s"].as_f64()
+    };
+    assert!(rel(t("100").unwrap(), 0.046) < 0.10);
+    assert!(rel(t("500").unwrap(), 0.250) < 0.10);
+    assert_eq!(t("2000"), None);
+}

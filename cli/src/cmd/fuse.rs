@@ -56,8 +56,9 @@ pub struct Args {
     harness_mohm: Option<f64>,
     /// The thesis vacuum test (section 2.4.1, Figs 2-13/2-14) instead of the design's circuit:
     /// 4 F / 0.2 Ohm at 4.4 V into ONE SS304 wire 0.203 mm x 6.35 mm, with 47 mOhm of leads and
-    /// contacts (--harness-mohm to change), printed beside the published ~100 ms, 4 J, 4.2 V.
-    #[arg(long, conflicts_with_all = ["material", "diameter_mm", "length_mm", "wires", "topology", "esr_mohm", "capacitance_f", "voltage_v", "survey"])]
+    /// contacts, printed beside the published ~100 ms, 4 J, 4.2 V. The other flags change it
+    /// (e.g. `--esr-mohm 500` for the ESR sensitivity, `--harness-mohm 0` for the bare lumped model).
+    #[arg(long, conflicts_with = "survey")]
     thesis_test: bool,
     /// Surroundings: vacuum | air.
     #[arg(long, default_value = "vacuum", value_name = "ENV")]
@@ -93,39 +94,40 @@ pub struct Args {
 
 /// The stage's fusing circuit from the scenario, with the command-line overrides.
 fn design_from(args: &Args, d: &ReviewDesign) -> Result<Design> {
-    if args.thesis_test {
-        let mut t =
-            Design::thesis_vacuum_test(args.harness_mohm.map_or(THESIS_HARNESS_OHM, |m| m * 1e-3));
-        t.environment = args.environment.parse::<Environment>().context("--environment")?;
-        return Ok(t);
-    }
-    let st = &d.release;
+    // The base circuit: the design's, or the thesis vacuum test's; the flags change it.
+    let base = if args.thesis_test {
+        Design::thesis_vacuum_test(THESIS_HARNESS_OHM)
+    } else {
+        d.fuse_design()
+    };
+    let w0 = base.wires[0];
     let material = match &args.material {
         Some(m) => m.parse::<Material>().context("--material")?,
-        None => st.wire_material,
+        None => w0.material,
     };
     let topology = match &args.topology {
         Some(t) => t.parse::<Topology>().context("--topology")?,
-        None => st.wire_topology,
+        None => base.topology,
     };
     let environment = args.environment.parse::<Environment>().context("--environment")?;
-    let wires = args.wires.unwrap_or(st.wires_per_stage as usize);
+    let wires = args.wires.unwrap_or(base.wires.len());
     if wires == 0 || wires > 64 {
         bail!("--wires = {wires} is outside the accepted range 1..=64");
     }
+    let cap = base.capacitor;
     let capacitor = Capacitor {
-        capacitance_f: args.capacitance_f.unwrap_or(st.capacitance_f),
-        esr_ohm: args.esr_mohm.map_or(st.esr_ohm, |m| m * 1e-3),
-        initial_voltage_v: args.voltage_v.unwrap_or(st.charge_voltage_v),
+        capacitance_f: args.capacitance_f.unwrap_or(cap.capacitance_f),
+        esr_ohm: args.esr_mohm.map_or(cap.esr_ohm, |m| m * 1e-3),
+        initial_voltage_v: args.voltage_v.unwrap_or(cap.initial_voltage_v),
         leakage_resistance_ohm: None,
     };
     let wire = Wire {
         material,
-        diameter_m: args.diameter_mm.map_or(st.wire_diameter_m, |mm| mm * 1e-3),
-        length_m: args.length_mm.map_or(st.wire_length_m, |mm| mm * 1e-3),
+        diameter_m: args.diameter_mm.map_or(w0.diameter_m, |mm| mm * 1e-3),
+        length_m: args.length_mm.map_or(w0.length_m, |mm| mm * 1e-3),
         contact_resistance_ohm: 0.0,
     };
-    let harness = args.harness_mohm.map_or(st.harness_resistance_ohm, |m| m * 1e-3);
+    let harness = args.harness_mohm.map_or(base.harness_resistance_ohm, |m| m * 1e-3);
     let design = Design::uniform(capacitor, harness, wire, wires, topology, environment);
     design.validate().context("fuse design")?;
     Ok(design)
