@@ -39,7 +39,7 @@ def test_fmu_runs_the_design_stagesim_reviews(fmu_path, stagesim_bin, name):
     sets = CASES[name]
     sim = stagesim(stagesim_bin, sets, "simulate", "--step-h", "6")
     mission = stagesim(stagesim_bin, sets, "mission")["mission"]
-    start = dict((k, v) for k, v in sim["fmu_parameters"])
+    start = dict(sim["fmu_parameters"])
     stop = sim["last"]["time_s"]
     res = simulate_fmu(fmu_path, start_values=start, stop_time=stop, output_interval=STEP_S,
                        output=["successProbability", "deltaVCapacity", "thrust", "deltaV",
@@ -71,7 +71,7 @@ def test_series_string_is_refused_by_stagesim_and_the_fmu(fmu_path, stagesim_bin
     design = stagesim(stagesim_bin, sets, "scenario", "--check")["design"]
     assert design["release"]["wire_topology"] == "series"
     # The FMU's start values for the same design (taken from the default's list, topology changed).
-    start = dict((k, v) for k, v in stagesim(stagesim_bin, [], "simulate", "--max-days", "1")["fmu_parameters"])
+    start = dict(stagesim(stagesim_bin, [], "simulate", "--max-days", "1")["fmu_parameters"])
     assert start["staging.wireTopology"] == 1  # thermal_fuse::Topology::ALL = [parallel, series]
     start["staging.wireTopology"] = 2
     with pytest.raises(Exception):

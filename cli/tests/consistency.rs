@@ -202,12 +202,7 @@ fn check_case(case: &Case) {
                 num(sim, "/initial/delta_v_capacity_m_s"),
                 cap,
             );
-            let params: std::collections::HashMap<String, Value> = sim["fmu_parameters"]
-                .as_array()
-                .unwrap()
-                .iter()
-                .map(|p| (p[0].as_str().unwrap().to_string(), p[1].clone()))
-                .collect();
+            let params = sim["fmu_parameters"].as_object().unwrap();
             same(case, "stage.count (FMU parameters)", params["stage.count"].as_f64().unwrap(), n);
             same(
                 case,

@@ -115,3 +115,155 @@ fn bad_design_fails_where_it_should() {
     std::fs::remove_dir_all(&dir).unwrap();
     std::fs::remove_file(&path).unwrap();
 }
+
+#[test]
+fn fail_on_gates_the_exit_status() {
+    // The baseline fails checks (fixed-base first mode, random vibration): `--fail-on fail`
+    // exits 1 after writing the report; without it the exit status is 0.
+    let dir = std::env::temp_dir().join(format!("stagesim-report-failon-{}", std::process::id()));
+    let run = |extra: &[&str]| {
+        Command::new(env!("CARGO_BIN_EXE_stagesim"))
+            .arg("--out")
+            .arg(&dir)
+            .args(["report", "--quick"])
+            .args(extra)
+            .output()
+            .expect("stagesim runs")
+    };
+    assert!(run(&[]).status.success());
+    let gated = run(&["--fail-on", "fail"]);
+    assert_eq!(gated.status.code(), Some(1));
+    assert!(String::from_utf8_lossy(&gated.stderr).contains("check(s) FAIL (--fail-on fail)"));
+    assert!(dir.join("index.html").is_file(), "the report is written before the gate");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+/// Unit suffixes of the naming convention (ARCHITECTURE.md, "Conventions").
+const UNITS: &[&str] = &[
+    "_s",
+    "_h",
+    "_m",
+    "_mm",
+    "_km",
+    "_m_s",
+    "_m_s2",
+    "_kg",
+    "_n",
+    "_hz",
+    "_deg_s",
+    "_j",
+    "_v",
+    "_a",
+    "_ohm",
+    "_f",
+    "_w",
+    "_u",
+    "_m3",
+    "_m2",
+    "_k",
+    "_pa",
+    "_n_per_m",
+    "_kg_m2",
+    "_rad",
+    "_m3_s2",
+    "_j_per_kg",
+    "_kg_sqrt",
+    "_rad2_per_s2",
+    "_kg_minus_half",
+    "_g2_per_hz",
+    "_kg_s",
+    "_percent",
+];
+
+/// Names of dimensionless quantities (counts, ratios, probabilities, indices, settings).
+const DIMENSIONLESS: &[&str] = &[
+    "count",
+    "stages",
+    "stage",
+    "index",
+    "seed",
+    "samples",
+    "threads",
+    "runs",
+    "steps",
+    "bins",
+    "crossings",
+    "throttle",
+    "duty_cycle",
+    "probability",
+    "fraction",
+    "sigmas",
+    "sigma",
+    "margin",
+    "ratio",
+    "gamma",
+    "tau",
+    "lambda",
+    "c",
+    "rel",
+    "diff",
+    "factor",
+    "mechanisms",
+    "wires",
+    "cells",
+    "events",
+    "evaluations",
+    "level",
+    "share",
+    "revolutions",
+    "q",
+    "quality",
+    "multiple",
+    "safety",
+    "above",
+    "below",
+    "counts",
+    "modes",
+    "iterations",
+    "substeps",
+    "sum",
+    "error",
+    "stats",
+    "rtol",
+    // FMI variable names (`stage.dryMass`, ...): their units are declared in modelDescription.xml.
+    "fmu_parameters",
+];
+
+fn has_unit(key: &str) -> bool {
+    UNITS.iter().any(|u| key.ends_with(u))
+        || DIMENSIONLESS.iter().any(|d| key == *d || key.split('_').any(|w| w == *d))
+}
+
+/// Numeric leaves whose key and every ancestor key lack a unit suffix or a dimensionless name.
+fn unnamed(v: &Value, path: &str, named: bool, out: &mut Vec<String>) {
+    match v {
+        Value::Object(m) => {
+            for (k, x) in m {
+                unnamed(x, &format!("{path}/{k}"), named || has_unit(k), out);
+            }
+        }
+        Value::Array(a) => {
+            for x in a.iter().take(2) {
+                unnamed(x, &format!("{path}/[]"), named, out);
+            }
+        }
+        Value::Number(_) if !named => out.push(path.to_string()),
+        _ => {}
+    }
+}
+
+#[test]
+fn every_number_of_the_analyses_names_its_unit() {
+    let (json, dir) = report(None, "units");
+    let mut out = Vec::new();
+    unnamed(&json["review"]["sections"], "", false, &mut out);
+    out.sort();
+    out.dedup();
+    assert!(
+        out.is_empty(),
+        "{} numbers without a unit in their name:\n{}",
+        out.len(),
+        out.join("\n")
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}

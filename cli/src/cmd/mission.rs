@@ -219,9 +219,9 @@ pub fn print_tables(d: &Design, m: &Mission) {
         println!(
             "margins cost {} extra stage(s); table 5 (14 d, 85 %): power/duty {} %, propellant {} %, flight time {} %",
             i.extra_stages,
-            sig(100.0 * i.missed_thrust_power_or_duty, 2),
-            sig(100.0 * i.missed_thrust_propellant, 2),
-            sig(100.0 * i.missed_thrust_flight_time, 2)
+            sig(100.0 * i.missed_thrust_power_or_duty_fraction, 2),
+            sig(100.0 * i.missed_thrust_propellant_fraction, 2),
+            sig(100.0 * i.missed_thrust_flight_time_fraction, 2)
         );
     } else {
         println!("margins: the margined stack cannot reach the target Delta-V");

@@ -117,11 +117,11 @@ pub struct Margins {
     /// Propellant reserve as a fraction of the fuel.
     pub propellant_reserve_fraction: f64,
     /// Table 5 (14 d, 85 %): power or duty-cycle margin.
-    pub missed_thrust_power_or_duty: f64,
+    pub missed_thrust_power_or_duty_fraction: f64,
     /// Table 5: propellant margin.
-    pub missed_thrust_propellant: f64,
+    pub missed_thrust_propellant_fraction: f64,
     /// Table 5: flight-time margin.
-    pub missed_thrust_flight_time: f64,
+    pub missed_thrust_flight_time_fraction: f64,
     /// Paper eq 7 raw without / with margins.
     pub stages_raw: [f64; 2],
     /// Stages to build without / with margins.
@@ -227,9 +227,9 @@ pub fn mission(d: &Design) -> Result<Mission, DesignError> {
         duty_cycle: policy.duty_cycle,
         power_margin: policy.power_margin,
         propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
-        missed_thrust_power_or_duty: mt.power_or_duty_cycle.value(),
-        missed_thrust_propellant: mt.propellant,
-        missed_thrust_flight_time: mt.flight_time,
+        missed_thrust_power_or_duty_fraction: mt.power_or_duty_cycle.value(),
+        missed_thrust_propellant_fraction: mt.propellant,
+        missed_thrust_flight_time_fraction: mt.flight_time,
         stages_raw: [i.stages_nominal.raw, i.stages_with_margins.raw],
         stages: [i.stages_nominal.rounded, i.stages_with_margins.rounded],
         extra_stages: i.extra_stages,

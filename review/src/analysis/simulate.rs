@@ -238,11 +238,21 @@ pub struct Simulation {
     pub initial: Snapshot,
     /// Outputs at the end.
     pub last: Snapshot,
-    /// The FMU parameter start values that run the same design in the FMU (FMI names).
+    /// The FMU parameter start values that run the same design in the FMU, by FMI variable name
+    /// (units as modelDescription.xml declares them: SI).
+    #[serde(serialize_with = "as_map")]
     pub fmu_parameters: Vec<(&'static str, crate::design::FmuValue)>,
     /// Every communication point (for CSV and plots; not in the JSON).
     #[serde(skip)]
     pub samples: Vec<Snapshot>,
+}
+
+/// A list of (name, value) pairs as a JSON object, in list order.
+fn as_map<S: serde::Serializer>(
+    pairs: &[(&'static str, crate::design::FmuValue)],
+    s: S,
+) -> Result<S::Ok, S::Error> {
+    s.collect_map(pairs.iter().map(|(k, v)| (*k, v)))
 }
 
 fn apply(inputs: &mut Inputs, c: &InputChange) {
