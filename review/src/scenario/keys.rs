@@ -12,6 +12,7 @@ const UNIT_SUFFIXES: &[(&str, &str)] = &[
     ("_m3_s2", "m^3/s^2"),
     ("_deg_s", "deg/s"),
     ("_m_s", "m/s"),
+    ("_litres", "litres"),
     ("_mohm", "mOhm"),
     ("_ohm", "Ohm"),
     ("_days", "days"),
@@ -21,6 +22,13 @@ const UNIT_SUFFIXES: &[(&str, &str)] = &[
     ("_km", "km"),
     ("_hz", "Hz"),
     ("_ms", "ms"),
+    ("_cm", "cm"),
+    ("_um", "um"),
+    ("_us", "us"),
+    ("_kw", "kW"),
+    ("_mw", "mW"),
+    ("_deg", "deg"),
+    ("_rad", "rad"),
     ("_n", "N"),
     ("_g", "g"),
     ("_h", "h"),
@@ -61,7 +69,11 @@ fn unknown_key_hint(key: &str, known: &toml::Table) -> String {
             None => k.clone(),
         })
         .collect();
-    let listed: Vec<&str> = known.keys().map(String::as_str).collect();
+    let mut listed: Vec<&str> = known.keys().map(String::as_str).collect();
+    if known.contains_key("dry_mass_kg") {
+        listed.push("fuel_mass_kg");
+        listed.sort_unstable();
+    }
     if same_stem.is_empty() {
         format!("unknown key; accepted: {}", listed.join(", "))
     } else {
@@ -187,6 +199,7 @@ mod tests {
         assert_eq!(stem("thrust_n"), ("thrust", Some("N")));
         assert_eq!(stem("stiffness_n_per_m"), ("stiffness", Some("N/m")));
         assert_eq!(stem("count"), ("count", None));
+        assert_eq!(stem("height_cm"), ("height", Some("cm")));
     }
 
     #[test]

@@ -174,7 +174,10 @@ fn unknown_key_is_named() {
     let p = problems_of(&edited("volume_u = 3.0", "volume_u = 3.0\nvolume_litres = 3.0"));
     assert_eq!(p.len(), 1);
     assert!(p[0].starts_with("`spacecraft.volume_litres` = 3.0: unknown key"), "{}", p[0]);
-    assert!(p[0].contains("initial_mass_kg, volume_u"), "{}", p[0]);
+    assert!(p[0].contains("did you mean volume_u (U)?"), "{}", p[0]);
+    // A key with no known stem lists the accepted keys.
+    let p = problems_of(&edited("volume_u = 3.0", "volume_u = 3.0\nshape = \"cube\""));
+    assert!(p[0].contains("accepted: initial_mass_kg, volume_u"), "{}", p[0]);
 }
 
 #[test]
