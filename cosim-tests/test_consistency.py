@@ -9,15 +9,21 @@ the same 6 h communication step as `simulate`, so events agree to within one ste
 """
 
 import json
+import pathlib
 import subprocess
 
 import pytest
 from fmpy import simulate_fmu
 
 STEP_S = 6 * 3600.0
+ROOT = pathlib.Path(__file__).resolve().parent.parent
 
 CASES = {
     "default": [],
+    "3u-target": ["--scenario", str(ROOT / "scenarios/3u-target.toml")],
+    "1 stage": ["stages.count=1"],
+    "12 kg 6U, Isp 3000 s": ["spacecraft.initial_mass_kg=12", "spacecraft.volume_u=6",
+                             "thruster.specific_impulse_s=3000", "stages.count=auto"],
     "throttle 0.5": ["thruster.throttle=0.5", "stages.count=auto"],
     "duty cycle 0.5": ["thruster.duty_cycle=0.5"],
     "fuel 0.05 kg": ["stages.fuel_mass_kg=0.05"],
@@ -27,9 +33,12 @@ CASES = {
 
 
 def stagesim(binary, sets, *args):
+    """`stagesim <sets> --json <args>`; `sets` are `--set` overrides, or `--scenario FILE`."""
     cmd = [binary]
-    for s in sets:
-        cmd += ["--set", s]
+    rest = list(sets)
+    while rest:
+        s = rest.pop(0)
+        cmd += [s, rest.pop(0)] if s == "--scenario" else ["--set", s]
     out = subprocess.run(cmd + ["--json", *args], check=True, capture_output=True, text=True)
     return json.loads(out.stdout)
 
