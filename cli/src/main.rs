@@ -50,13 +50,14 @@ struct Cli {
 
 #[derive(Debug, Subcommand)]
 enum Command {
-    /// Print the default scenario, or check a scenario file.
+    /// Print the default scenario, or check a scenario and show the design it resolves to.
     Scenario(cmd::scenario::Args),
     /// Design review: run every analysis, judge it, write DIR/index.html and DIR/report.json.
     Report(cmd::report::Args),
     /// Run the time-domain model the FMU exports (staging sequence, orbit) at a communication step.
     Simulate(cmd::simulate::Args),
-    /// Design the stage stack for a Delta-V or escape: stages, mass, volume, time, success, margins.
+    /// What the design's stack delivers against the mission, and what the target needs: stages,
+    /// mass, volume, time, success, margins.
     Mission(cmd::mission::Args),
     /// Thesis Table 4.2: stages and payload for missions to near-Earth asteroids from GEO.
     Nea(cmd::nea::Args),
