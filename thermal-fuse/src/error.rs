@@ -46,6 +46,23 @@ pub enum FuseError {
         /// The accepted names.
         expected: &'static str,
     },
+    /// The transient needed more work than [`crate::transient::MAX_CELL_STEPS`] allows before
+    /// its time limit (a fine 1-D model over a long limit): refused instead of running for hours.
+    #[error(
+        "the fuse transient stopped after {steps} steps at t = {time_s} s of its {time_limit_s} s \
+         limit: more than the work limit of {cell_updates} cell updates; shorten the time limit \
+         or use fewer cells"
+    )]
+    WorkLimit {
+        /// Steps taken.
+        steps: usize,
+        /// The work limit, cell updates.
+        cell_updates: u64,
+        /// Simulated time reached, s.
+        time_s: f64,
+        /// The time limit asked, s.
+        time_limit_s: f64,
+    },
 }
 
 /// Checks that `value` is finite and strictly positive.

@@ -65,5 +65,6 @@ pub use materials::{Material, MaterialProps};
 pub use skew::{Percentiles, SkewSample, SkewStudy, Tolerances, skew_monte_carlo};
 pub use survey::{SurveyInputs, SurveyRow, fusing_metric, survey};
 pub use transient::{
-    EnergySplit, FuseOutcome, FuseStatus, SolverOptions, ThermalModel, Traces, WireOutcome, release,
+    ENERGY_STOP_FRACTION, EnergySplit, FuseEnd, FuseOutcome, FuseStatus, MAX_CELL_STEPS,
+    SolverOptions, ThermalModel, Traces, WireOutcome, release,
 };

@@ -1,6 +1,13 @@
 //! The fusing transient: capacitor discharge through ESR, harness and wires, coupled to each
-//! wire's enthalpy (lumped node or 1-D finite-volume line), until every wire has released or the
-//! time limit is reached (thesis sections 2.1.1 and 2.4.1, Figs 2-13/2-14).
+//! wire's enthalpy (lumped node or 1-D finite-volume line), until every wire has released, the
+//! circuit is open, the capacitor's remaining energy can no longer melt any wire, or the time
+//! limit is reached (thesis sections 2.1.1 and 2.4.1, Figs 2-13/2-14). [`FuseOutcome::ended`]
+//! says which.
+//!
+//! Bounded work: the run stops as soon as no wire can melt any more ([`FuseEnd::EnergyExhausted`],
+//! see [`ENERGY_STOP_FRACTION`]), so a small or drained capacitor ends in a few thousand steps
+//! instead of stepping its exhausted discharge to the time limit; a run that would still need
+//! more than [`MAX_CELL_STEPS`] cell updates is an error naming that limit, never a hang.
 //!
 //! Scheme (conservative by construction, so the energy books close to round-off):
 //! - resistances, conduction and surface losses are evaluated at the start of each step;
@@ -191,15 +198,67 @@ pub struct Traces {
     pub wire_peak_temperature_k: Vec<Vec<f64>>,
 }
 
+/// Stop when the capacitor's remaining energy `C V^2 / 2` is below this fraction of the least
+/// energy any unreleased wire still needs to melt one cross-section (`m_cell (h_liquid - h_max)`
+/// of its hottest cell). Below the full amount (fraction 1) no wire can melt any more: Joule heat
+/// is the only source that raises the hottest cell's enthalpy, and all of it comes out of the
+/// capacitor. The smaller fraction keeps the reported peak temperatures honest: what is left could
+/// raise the hottest cell by at most 0.1 % of its enthalpy gap to melting.
+pub const ENERGY_STOP_FRACTION: f64 = 1e-3;
+
+/// Most cell updates (steps x cells per wire x wires) one [`release`] may take before it is an
+/// error ([`FuseError::WorkLimit`]): a few seconds of work. The default lumped model needs a few
+/// hundred to a few thousand; a fine 1-D model over a long time limit can need more.
+pub const MAX_CELL_STEPS: u64 = 100_000_000;
+
+/// Why the transient ended.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+pub enum FuseEnd {
+    /// Every wire melted through.
+    AllReleased,
+    /// No current can flow any more (a series string opened at its first melt).
+    CircuitOpen,
+    /// The capacitor's remaining energy can no longer melt any unreleased wire
+    /// ([`ENERGY_STOP_FRACTION`]).
+    EnergyExhausted {
+        /// Energy left in the capacitor, `C V^2 / 2`, J.
+        remaining_j: f64,
+        /// The least energy an unreleased wire still needs to melt one cross-section, J.
+        needed_j: f64,
+    },
+    /// The time limit of [`SolverOptions::time_limit_s`] was reached.
+    TimeLimit,
+}
+
+impl FuseEnd {
+    /// Why the run ended, in words.
+    pub fn text(&self) -> String {
+        match self {
+            FuseEnd::AllReleased => "every wire released".into(),
+            FuseEnd::CircuitOpen => "the circuit opened (no current can flow)".into(),
+            FuseEnd::EnergyExhausted { remaining_j, needed_j } => format!(
+                "the capacitor's remaining energy ({remaining_j:.3e} J) cannot melt any wire any \
+                 more (the closest needs {needed_j:.3e} J)"
+            ),
+            FuseEnd::TimeLimit => "the time limit was reached".into(),
+        }
+    }
+}
+
 /// Result of [`release`].
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct FuseOutcome {
     /// Overall status.
     pub status: FuseStatus,
+    /// Why the run ended (released, open circuit, energy exhausted, time limit).
+    pub ended: FuseEnd,
     /// Per wire, in the order of [`Design::wires`].
     pub wires: Vec<WireOutcome>,
-    /// Time at which the run ended (last release, open circuit or time limit), s.
+    /// Time at which the run ended (last release, open circuit, exhausted energy or time
+    /// limit; [`FuseOutcome::ended`] says which), s.
     pub end_time_s: f64,
     /// Voltage of the ideal capacitance at the end (= terminal voltage once the circuit is
     /// open: the recovered voltage of thesis Fig 2-14), V.
@@ -352,6 +411,8 @@ pub fn release(design: &Design, options: &SolverOptions) -> Result<FuseOutcome, 
     let mut peak_current: f64 = 0.0;
     let mut min_terminal = v;
     let mut branch_r = vec![0.0; n];
+    let cell_updates_per_step = (cells * n) as u64;
+    let ended;
 
     loop {
         // Network at the start of the step: branch resistances (INFINITY = open).
@@ -399,8 +460,39 @@ pub fn release(design: &Design, options: &SolverOptions) -> Result<FuseOutcome, 
         }
 
         let all_released = wires.iter().all(|w| w.released.is_some());
-        if !closed || all_released || time >= options.time_limit_s {
+        if all_released {
+            ended = FuseEnd::AllReleased;
             break;
+        }
+        if !closed {
+            ended = FuseEnd::CircuitOpen;
+            break;
+        }
+        if time >= options.time_limit_s {
+            ended = FuseEnd::TimeLimit;
+            break;
+        }
+        // No wire can melt any more: stop instead of stepping the drained discharge.
+        let remaining_j = 0.5 * c_f * v * v;
+        let needed_j = wires
+            .iter()
+            .filter(|w| w.released.is_none())
+            .map(|w| {
+                let h_max = w.h.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+                w.cell_mass * (w.h_liquid - h_max).max(0.0)
+            })
+            .fold(f64::INFINITY, f64::min);
+        if remaining_j < ENERGY_STOP_FRACTION * needed_j {
+            ended = FuseEnd::EnergyExhausted { remaining_j, needed_j };
+            break;
+        }
+        if (steps as u64).saturating_mul(cell_updates_per_step) > MAX_CELL_STEPS {
+            return Err(FuseError::WorkLimit {
+                steps,
+                cell_updates: MAX_CELL_STEPS,
+                time_s: time,
+                time_limit_s: options.time_limit_s,
+            });
         }
 
         // Non-Joule heat flows at the start of the step, and the step limit they imply.
@@ -533,9 +625,6 @@ pub fn release(design: &Design, options: &SolverOptions) -> Result<FuseOutcome, 
                 w.profile = w.profile_now();
             }
         }
-        if steps > 50_000_000 {
-            break;
-        }
     }
 
     for w in wires.iter() {
@@ -561,6 +650,7 @@ pub fn release(design: &Design, options: &SolverOptions) -> Result<FuseOutcome, 
     };
     Ok(FuseOutcome {
         status,
+        ended,
         wires: outcomes,
         end_time_s: time,
         final_capacitor_voltage_v: v,

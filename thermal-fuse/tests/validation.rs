@@ -386,3 +386,48 @@ fn one_d_steady_state_matches_the_uniform_source_parabola() {
     assert!((pr[0].1 - pr[20].1).abs() < 1e-9 && pr[0].1 < mid.1);
     assert!(o.energy.terminals_j > 0.5 * o.energy.wire_joule_j);
 }
+
+#[test]
+fn a_capacitor_too_small_to_melt_a_wire_stops_at_once() {
+    // 1 uF at 4.4 V holds 9.7 uJ; a full melt of the thesis wire needs 1.80 J. Before the energy
+    // stop the drained discharge was stepped at 0.4 ns to the 5 s limit (50 million steps, ~1 min).
+    let mut d = Design::thesis_vacuum_test(0.0);
+    d.capacitor.capacitance_f = 1e-6;
+    let started = std::time::Instant::now();
+    let o = release(&d, &SolverOptions::default()).unwrap();
+    assert!(started.elapsed().as_secs_f64() < 0.5, "{:?}", started.elapsed());
+    assert_eq!(o.status, FuseStatus::NotFused);
+    let thermal_fuse::FuseEnd::EnergyExhausted { remaining_j, needed_j } = o.ended else {
+        panic!("ended by {:?}", o.ended)
+    };
+    assert!(remaining_j < 1e-5 && needed_j > 1.7, "{remaining_j} {needed_j}");
+    assert!(o.ended.text().contains("cannot melt any wire"), "{}", o.ended.text());
+}
+
+#[test]
+fn a_draining_capacitor_stops_when_no_wire_can_melt() {
+    // 50 mF at 4.4 V: 0.48 J, a quarter of what one wire needs. The run follows the discharge
+    // until the rest could not melt a wire, far short of the 5 s limit, and the books close.
+    let mut d = Design::thesis_vacuum_test(0.0);
+    d.capacitor.capacitance_f = 0.05;
+    let o = run(&d, &SolverOptions::default());
+    assert_eq!(o.status, FuseStatus::NotFused);
+    assert!(matches!(o.ended, thermal_fuse::FuseEnd::EnergyExhausted { .. }), "{:?}", o.ended);
+    assert!(o.end_time_s < 1.0 && o.steps < 20_000, "{} s, {} steps", o.end_time_s, o.steps);
+    // What was left could not have heated the wire noticeably: the drawn energy is the whole.
+    assert!(o.energy.drawn_j > 0.99 * 0.5 * 0.05 * 4.4 * 4.4, "{:?}", o.energy);
+    // A design that fuses is not cut short.
+    let f = run(&Design::thesis_vacuum_test(0.0), &SolverOptions::default());
+    assert_eq!(f.ended, thermal_fuse::FuseEnd::AllReleased);
+}
+
+#[test]
+fn a_transient_past_the_work_limit_is_an_error_naming_it() {
+    // A 100 F capacitor behind 2 Ohm does not drain within 1000 s, and the 2000-cell model's
+    // conduction limit asks sub-microsecond steps: billions of cell updates.
+    let mut d = with_esr(2.0, 0.0);
+    d.capacitor.capacitance_f = 100.0;
+    let o = SolverOptions { time_limit_s: 1000.0, ..SolverOptions::finite_volume(2000) };
+    let e = release(&d, &o).unwrap_err().to_string();
+    assert!(e.contains("work limit") && e.contains("cell updates"), "{e}");
+}

@@ -139,7 +139,7 @@ fn status_text(s: FuseStatus) -> &'static str {
     match s {
         FuseStatus::AllReleased => "all wires released",
         FuseStatus::PartiallyReleased => "partially released (string opened)",
-        FuseStatus::NotFused => "does not fuse within the time limit",
+        FuseStatus::NotFused => "does not fuse",
     }
 }
 
@@ -216,6 +216,10 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
     let e = &o.energy;
     let mut t = Table::new("outcome and energy split (J)", &["quantity", "value"]);
     t.row(["status".to_string(), status_text(o.status).to_string()]);
+    t.row([
+        "run ended".to_string(),
+        format!("after {} ms: {}", sig(o.end_time_s * 1e3, 4), o.ended.text()),
+    ]);
     t.row(["stage release time ms".to_string(), ms(o.stage_release_time_s())]);
     t.row(["release skew ms".to_string(), ms(o.release_skew_s())]);
     t.row(["peak current A".to_string(), sig(o.peak_current_a, 4)]);

@@ -108,9 +108,11 @@ pub fn stage_release(circuit: &thermal_fuse::Design, check: &DesignCheck) -> Sta
             releases: false,
             release_time_s: None,
             why_not: Some(format!(
-                "{} of {n} wires melt within {} s (peak temperature {:.0} K)",
+                "{} of {n} wires melt; the transient ended after {} s: {} (peak temperature \
+                 {:.0} K)",
                 check.outcome.wires.iter().filter(|w| w.release_time_s.is_some()).count(),
                 check.outcome.end_time_s,
+                check.outcome.ended.text(),
                 check.outcome.peak_temperature_k()
             )),
         },
