@@ -13,6 +13,17 @@ pub const EARTH_RADIUS_M: f64 = 6_378_137.0;
 /// line; below it the planar two-body model without drag means nothing).
 pub const EARTH_MIN_ORBIT_RADIUS_M: f64 = EARTH_RADIUS_M + 100e3;
 
+/// Shortest period of the initial circular orbit accepted, s (one hour). The lowest orbit around
+/// a body of mean density rho has the period `sqrt(3 pi / (G rho))`: 1.4 h for the Earth, the
+/// densest planet, so a shorter period lies inside any planet; and each simulated day of such
+/// an orbit costs the integrators millions of steps.
+pub const MIN_ORBIT_PERIOD_S: f64 = 3600.0;
+
+/// Largest lifetime spread accepted, as a fraction of the mean lifetime: the normal lifetime
+/// model (paper section IV.B) puts `Phi(-mean / sigma)` of the stages at a negative lifetime,
+/// 0.13 % at a third; beyond that the model, and every probability built on it, is meaningless.
+pub const MAX_LIFETIME_SIGMA_FRACTION: f64 = 1.0 / 3.0;
+
 /// Checks the resolved design; every problem found is reported at once.
 pub(super) fn check(d: &Design) -> Result<(), DesignError> {
     let mut problems = Vec::new();
@@ -27,6 +38,35 @@ pub(super) fn check(d: &Design) -> Result<(), DesignError> {
                  orbit is inside the Earth or its atmosphere",
                 EARTH_MIN_ORBIT_RADIUS_M / 1e3,
                 EARTH_RADIUS_M / 1e3
+            ),
+        });
+    }
+    let period =
+        std::f64::consts::TAU * (d.orbit.initial_radius_m.powi(3) / d.orbit.mu_m3_s2).sqrt();
+    if period < MIN_ORBIT_PERIOD_S
+        && !(earth && problems.iter().any(|p| p.key.starts_with("orbit")))
+    {
+        problems.push(Problem {
+            key: "orbit.initial_radius_km".into(),
+            value: format!("{}", d.orbit.initial_radius_m / 1e3),
+            accepted: format!(
+                "a circular orbit of period at least {MIN_ORBIT_PERIOD_S} s (1 h) with \
+                 orbit.mu_m3_s2 = {}; this one takes {period:.4} s: a period below an hour lies \
+                 inside any planet (1.4 h at the surface of the Earth, the densest planet)",
+                d.orbit.mu_m3_s2
+            ),
+        });
+    }
+    let (mean_h, sigma_h) = (d.stack.lifetime_s / 3600.0, d.stack.lifetime_sigma_s / 3600.0);
+    if sigma_h > MAX_LIFETIME_SIGMA_FRACTION * mean_h {
+        problems.push(Problem {
+            key: "stages.lifetime_sigma_h".into(),
+            value: format!("{sigma_h}"),
+            accepted: format!(
+                "at most a third of stages.lifetime_h = {mean_h} h ({:.4} h): the normal \
+                 lifetime model needs sigma well below the mean, so that negative lifetimes are \
+                 negligible (0.13 % at a third)",
+                MAX_LIFETIME_SIGMA_FRACTION * mean_h
             ),
         });
     }

@@ -112,3 +112,40 @@ fn an_orbit_inside_the_earth_is_refused() {
     let o = ["orbit.initial_radius_km=6878".parse().unwrap()];
     assert!(Design::resolve(&Scenario::parse("", &o).unwrap()).is_ok());
 }
+
+#[test]
+fn a_lifetime_spread_beyond_a_third_of_the_mean_is_refused() {
+    let o = ["stages.lifetime_sigma_h=5000".parse().unwrap()];
+    let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+    assert!(
+        e.contains(
+            "`stages.lifetime_sigma_h` = 5000: at most a third of stages.lifetime_h = 500 h"
+        ) && e.contains("negative lifetimes are negligible"),
+        "{e}"
+    );
+    // A third is the edge, and is a design.
+    let o = ["stages.lifetime_sigma_h=166".parse().unwrap()];
+    assert!(Design::resolve(&Scenario::parse("", &o).unwrap()).is_ok());
+}
+
+#[test]
+fn an_orbit_faster_than_an_hour_is_refused_around_any_body() {
+    // Not Earth's mu, so the Earth radius rule does not apply: a 1 km orbit around a 1e14
+    // m^3/s^2 body goes round in 0.6 ms (the time-domain model would need ~1e11 steps a day).
+    let o = ["orbit.mu_m3_s2=1e14".parse().unwrap(), "orbit.initial_radius_km=1".parse().unwrap()];
+    let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+    assert!(
+        e.contains("`orbit.initial_radius_km` = 1: a circular orbit of period at least 3600 s"),
+        "{e}"
+    );
+    // The Moon's low orbit (~2 h) is a design.
+    let o = [
+        "orbit.mu_m3_s2=4.9048695e12".parse().unwrap(),
+        "orbit.initial_radius_km=1837".parse().unwrap(),
+    ];
+    assert!(Design::resolve(&Scenario::parse("", &o).unwrap()).is_ok());
+    // Inside the Earth only the Earth rule speaks (one problem, not two).
+    let o = ["orbit.initial_radius_km=0.5".parse().unwrap()];
+    let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
+    assert!(e.starts_with("1 problem(s)"), "{e}");
+}
