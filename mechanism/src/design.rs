@@ -250,7 +250,8 @@ impl StackDesign {
 }
 
 impl InterfaceSpec {
-    /// Interface with `mechanisms` wires (2: at (+-40, 0) mm; 4: also (0, +-40) mm), `springs`
+    /// Interface with `mechanisms` wires, any count, evenly on a 40 mm radius circle starting on
+    /// +x (1: at (40, 0) mm; 2: at (+-40, 0) mm; 3: 120 deg apart; 4: also (0, +-40) mm), `springs`
     /// springs (4: at (+-35, +-35) mm; otherwise evenly on a 35 mm radius circle), 1 mm stand-off,
     /// the switch at (0, 30) mm.
     pub fn default_with(

@@ -162,7 +162,10 @@ pub fn print_tables(d: &Design, m: &Mission) {
                 m.success.sigmas,
                 sig(100.0 * m.success.cutoff_probability, 4)
             ),
-            sig(m.success.cutoff_delta_v_m_s, 5),
+            m.success.cutoff_delta_v_m_s.map_or_else(
+                || "none: the normal model reaches below 0 m/s".to_string(),
+                |c| sig(c, 5),
+            ),
             "m/s".into(),
         ]);
     if let Some(ts) = &m.stage_timing {

@@ -31,9 +31,12 @@ pub struct Success {
     pub probability: f64,
     /// Lifetime-spread sigmas the design must cover (paper eq 16).
     pub sigmas: f64,
-    /// Delta-V reached with probability `Phi(sigmas)`: mean - sigmas x sigma, m/s (may be below
-    /// zero only when the lifetime model is meaningless; reported as computed).
-    pub cutoff_delta_v_m_s: f64,
+    /// Delta-V reached with probability `Phi(sigmas)`: mean - sigmas x sigma, m/s; `None` when
+    /// that is below zero (the normal model then puts more than `1 - Phi(sigmas)` of the
+    /// outcomes at a negative Delta-V, which no stack delivers: there is no such cutoff). The
+    /// design resolution keeps sigma_L at most a third of the mean lifetime, but fuel-limited
+    /// stages or many sigmas can still get there.
+    pub cutoff_delta_v_m_s: Option<f64>,
     /// `Phi(sigmas)`.
     pub cutoff_probability: f64,
     /// Paper eqs 14-15 (eq 5 mass average with fuel): mean, m/s.
@@ -69,7 +72,8 @@ pub fn success(d: &Design) -> Result<Success, DesignError> {
         delta_v_target_m_s: target,
         probability: predictions::success_probability(target, 0.0, &pred),
         sigmas,
-        cutoff_delta_v_m_s: pred.delta_v_capacity - sigmas * pred.delta_v_sigma,
+        cutoff_delta_v_m_s: Some(pred.delta_v_capacity - sigmas * pred.delta_v_sigma)
+            .filter(|c| *c >= 0.0),
         cutoff_probability: analytic::normal_cdf(sigmas),
         eq14_mean_m_s: eq.mean,
         eq15_sigma_m_s: eq.std_dev,

@@ -72,7 +72,8 @@ pub struct Stages {
     pub fuel_mass_kg: Option<f64>,
     /// Mean firing lifetime of one stage, h.
     pub lifetime_h: f64,
-    /// Standard deviation of the lifetime, h.
+    /// Standard deviation of the lifetime, h; at most a third of `lifetime_h` (the normal
+    /// lifetime model, checked in the design resolution).
     pub lifetime_sigma_h: f64,
     /// Side of the square stage footprint, mm.
     pub base_side_mm: f64,
@@ -140,7 +141,11 @@ pub struct Staging {
     pub wire_diameter_mm: f64,
     /// Free wire length between the terminals, mm.
     pub wire_length_mm: f64,
-    /// Fuse-wire mechanisms per stage interface.
+    /// Fuse-wire mechanisms per stage interface, 1 to 16. Every analysis takes any count: the
+    /// fuse circuit has that many wires, the vibration chain `N A E / L` per interface, the
+    /// ejection model places them evenly on a 40 mm radius circle
+    /// ([`mechanism::InterfaceSpec::default_with`]). The thesis builds 2 or 4 (Fig 2-5), and the
+    /// Fig 2-5 sweep of `modes` always shows those two.
     pub mechanisms_per_stage: u32,
     /// How one stage's wires are connected to the capacitor (`parallel`, `series`).
     #[serde(with = "As::<DisplayFromStr>")]
