@@ -116,7 +116,15 @@ pub fn print_tables(d: &Design, m: &Mission) {
             &sig(m.needs.stages_no_fuel_eq3_36_raw, 4),
             "",
         ])
-        .row(["fuel per stage", &sig(m.sizing.fuel_per_stage_kg, 4), "kg"])
+        .row([
+            format!("{} stages (paper eq 7) fit", m.needs.fits_eq7.stages),
+            fit_text(&m.needs.fits_eq7),
+            String::new(),
+        ]);
+    if let Some(f) = &m.needs.fits_exact {
+        t.row([format!("{} stages (exact) fit", f.stages), fit_text(f), String::new()]);
+    }
+    t.row(["fuel per stage", &sig(m.sizing.fuel_per_stage_kg, 4), "kg"])
         .row([
             format!("stage height ({})", d.stack.height_rule.text()),
             sig(m.sizing.stage_height_m * 1e3, 4),
@@ -180,6 +188,9 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ]);
     }
     t.print();
+    if let Some(line) = eq7_versus_exact(m) {
+        println!("{line}");
+    }
 
     if let Some(i) = &m.margins {
         let mut t = Table::new(
@@ -229,6 +240,42 @@ pub fn print_tables(d: &Design, m: &Mission) {
     } else {
         println!("margins: the margined stack cannot reach the target Delta-V");
     }
+}
+
+/// "payload X kg, Y U left" of a stack fit.
+fn left_text(f: &mission::StackFit) -> String {
+    match (f.payload_mass_kg, f.payload_volume_u) {
+        (Some(m), Some(v)) => format!("payload {} kg, {} U left", sig(m, 4), sig(v, 4)),
+        _ => "no sizing".to_string(),
+    }
+}
+
+/// "yes (payload ...)" or "NO: why (payload ...)".
+fn fit_text(f: &mission::StackFit) -> String {
+    if f.fits {
+        format!("yes ({})", left_text(f))
+    } else {
+        format!("NO: {} ({})", f.why_not.as_deref().unwrap_or("does not fit"), left_text(f))
+    }
+}
+
+/// The line that offers the fitting design when paper eq 7's rounded-up count does not fit the
+/// spacecraft but the exact count does.
+pub fn eq7_versus_exact(m: &Mission) -> Option<String> {
+    let (e7, ex) = (&m.needs.fits_eq7, m.needs.fits_exact.as_ref()?);
+    if e7.fits || !ex.fits || e7.stages == ex.stages {
+        return None;
+    }
+    Some(format!(
+        "paper eq 7 asks {} stages, which do not fit ({}; {}); the exact count {} fits ({}): \
+         --set stages.count={} (or \"auto\")",
+        e7.stages,
+        e7.why_not.as_deref().unwrap_or("does not fit"),
+        left_text(e7),
+        ex.stages,
+        left_text(ex),
+        ex.stages
+    ))
 }
 
 /// Paper Figs 3-8 and 10, thesis Figs 3-16, 3-22 and 3-23 as PNG files.

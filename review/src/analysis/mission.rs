@@ -41,6 +41,65 @@ pub struct Needs {
     pub stages_no_fuel_eq3_36_raw: f64,
     /// Thesis eq 3.36 rounded up.
     pub stages_no_fuel_eq3_36: u32,
+    /// Whether `stages_eq7` stages of this stage design fit the spacecraft (mass and volume,
+    /// thesis eqs 3.39-3.47 with the design's stage height).
+    pub fits_eq7: StackFit,
+    /// Whether `stages_exact` stages fit; `None` when no count reaches the target. Paper eq 7
+    /// rounds up a count that can exceed the exact one (a LEO escape: 16 vs 14), so the paper's
+    /// rule can say "does not fit" where the exact count fits.
+    pub fits_exact: Option<StackFit>,
+}
+
+/// A stage count of this stage design on this spacecraft: what it leaves for the payload.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StackFit {
+    /// Stages.
+    pub stages: u32,
+    /// Payload mass left, kg (negative: does not fit; `None` when the stack is heavier than the
+    /// spacecraft, so no sizing exists).
+    pub payload_mass_kg: Option<f64>,
+    /// Payload volume left, U (negative: does not fit).
+    pub payload_volume_u: Option<f64>,
+    /// Payload mass and volume both non-negative.
+    pub fits: bool,
+    /// Why not, in words (`None` when it fits).
+    pub why_not: Option<String>,
+}
+
+/// Sizes `n` stages of `d`'s stage design (thesis eqs 3.39-3.47, the design's stage height).
+fn stack_fit(d: &Design, n: u32) -> StackFit {
+    let hw = StageHardware::ieps();
+    match sizing::size_stack_with_height(
+        &d.stage_stack_with(n),
+        &hw,
+        &d.envelope(),
+        d.stack.stage_height_m,
+    ) {
+        Ok(sz) => {
+            let (m, v) = (sz.payload_mass_kg, sz.payload_volume_u());
+            let mut why = Vec::new();
+            if m < 0.0 {
+                why.push(format!("the stack is {:.3} kg over the spacecraft mass", -m));
+            }
+            if v < 0.0 {
+                why.push(format!("the stack is {:.3} U over the spacecraft volume", -v));
+            }
+            StackFit {
+                stages: n,
+                payload_mass_kg: Some(m),
+                payload_volume_u: Some(v),
+                fits: sz.fits(),
+                why_not: (!why.is_empty()).then(|| why.join(", ")),
+            }
+        }
+        Err(e) => StackFit {
+            stages: n,
+            payload_mass_kg: None,
+            payload_volume_u: None,
+            fits: false,
+            why_not: Some(e.to_string()),
+        },
+    }
 }
 
 /// Mass and volume of the design's stack (thesis eqs 3.39-3.47) with its resolved stage height.
@@ -260,6 +319,8 @@ pub fn mission(d: &Design) -> Result<Mission, DesignError> {
             stages_exact: n_exact,
             stages_no_fuel_eq3_36_raw: n_nofuel.raw,
             stages_no_fuel_eq3_36: n_nofuel.rounded,
+            fits_eq7: stack_fit(d, n_eq7.rounded),
+            fits_exact: n_exact.map(|n| stack_fit(d, n)),
         },
         sizing: Sizing {
             stages: sz.stages,
