@@ -16,6 +16,10 @@ pub const ORBIT_RTOL: f64 = 1e-11;
 pub const ORBIT_ATOL: f64 = 1e-8;
 /// Escape times are located to this width, s.
 pub const ESCAPE_TIME_TOL: f64 = 1e-6;
+/// Most integrator steps one [`Orbit::cover`] may take (one communication step of the model):
+/// past it the step is an error naming the limit ([`TrajectoryError::TooManySteps`]), never a
+/// hang. A circular orbit of period P costs about 100 steps per revolution at these tolerances.
+pub const MAX_COVER_STEPS: u64 = 10_000_000;
 
 /// Embedded orbit state.
 #[derive(Clone, Debug)]
@@ -57,8 +61,19 @@ impl Orbit {
 
     /// Steps until the integrator has covered `t` (s), never passing `limit` (the next known
     /// discontinuity, s; may be infinite). Locates escape in every step.
+    ///
+    /// # Errors
+    /// [`TrajectoryError::TooManySteps`] after [`MAX_COVER_STEPS`] steps; the integrator's own.
     pub fn cover(&mut self, t: f64, limit: f64) -> Result<(), TrajectoryError> {
+        let mut steps = 0u64;
         while self.integ.t() < t {
+            steps += 1;
+            if steps > MAX_COVER_STEPS {
+                return Err(TrajectoryError::TooManySteps {
+                    t: self.integ.t(),
+                    steps: MAX_COVER_STEPS,
+                });
+            }
             let g0 = specific_energy(self.system.mu, self.integ.y());
             let lim = if limit.is_finite() { limit } else { f64::MAX };
             self.integ.step(&self.system, lim)?;
