@@ -11,7 +11,7 @@ use review::analysis::escape::{self, Escape, EscapeOptions, Spiral};
 use serde_json::{Value, json};
 use staging::trajectory::dynamics::{MOON_ORBIT_RADIUS, PolarState, THETA, VR, VTHETA};
 use staging::trajectory::escape::{
-    EscapeProblem, EscapeResult, Staging, propagate_escape_observed,
+    EscapeProblem, EscapeResult, Staging, propagate_escape, propagate_escape_observed,
 };
 use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
 use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
@@ -266,6 +266,9 @@ pub fn write_design_outputs(dir: &Path, d: &review::Design, o: &EscapeOptions) -
     write_outputs(dir, &problem, o.staged.then(|| escape::staging(d)), &reference)
 }
 
+/// Most rows of `trajectory.csv` (and points of each plot).
+pub const MAX_TRAJECTORY_ROWS: usize = 100_000;
+
 /// Trajectory CSV and PNG plots for `--out`: spiral with the Moon's orbit (thesis Fig 3-2), r(t)
 /// against the analytical reference (A.12), thrust components.
 fn write_outputs(
@@ -274,16 +277,42 @@ fn write_outputs(
     staging: Option<Staging>,
     reference: &ReferenceTrajectory,
 ) -> Result<()> {
-    // Re-run with a step limit of 1/90 of the initial period so the plotted spiral is smooth.
+    // Re-run with a step limit of 1/90 of the initial period so the plotted spiral is smooth,
+    // but no finer than the run's span / MAX_TRAJECTORY_ROWS: a slow spiral from LEO makes
+    // hundreds of thousands of revolutions (the finer limit wrote 1.8 GB of CSV in 28 s).
     let period = std::f64::consts::TAU * (problem.r0.powi(3) / problem.mu).sqrt();
     let mut p = *problem;
     p.staging = staging;
-    p.tolerances = p.tolerances.with_max_step(period / 90.0)?;
+    let span = propagate_escape(&p)?.time;
+    p.tolerances =
+        p.tolerances.with_max_step((period / 90.0).max(span / MAX_TRAJECTORY_ROWS as f64))?;
     let mut samples: Vec<(f64, PolarState, u32)> = Vec::new();
-    let mut push = |t: f64, y: &PolarState, stage: u32| samples.push((t, *y, stage));
+    let mut stride = 1usize;
+    let mut seen = 0usize;
+    let mut last = None;
+    // Every `stride`-th step; the stride doubles (and every other kept row goes) whenever the
+    // rows would pass the limit, so the CSV and the plots stay bounded whatever the step count.
+    let mut push = |t: f64, y: &PolarState, stage: u32| {
+        if seen % stride == 0 {
+            samples.push((t, *y, stage));
+            if samples.len() > MAX_TRAJECTORY_ROWS {
+                let mut k = 0;
+                samples.retain(|_| {
+                    k += 1;
+                    k % 2 == 1
+                });
+                stride *= 2;
+            }
+            last = None;
+        } else {
+            last = Some((t, *y, stage));
+        }
+        seen += 1;
+    };
     let y0 = dynamics::circular_state(p.mu, p.r0, p.m0);
     push(0.0, &y0, 1);
     propagate_escape_observed(&p, &mut push)?;
+    samples.extend(last);
 
     let mut csv = String::from(
         "t_s,stage,r_m,theta_rad,v_r_m_s,v_theta_m_s,mass_kg,x_m,y_m,specific_energy_j_kg,f_r_n,f_theta_n,r_reference_m\n",
