@@ -178,6 +178,16 @@ impl StackDesign {
                 expected: ">= 1 fuse-wire mechanism".into(),
             });
         }
+        if it.springs.is_empty() {
+            // The ejection model and the MJCF hang each stage's push on its springs' tendons.
+            return Err(MechanismError::Parameter {
+                name: "interface.springs (count)".into(),
+                value: 0.0,
+                expected: ">= 1 ejection spring: without springs nothing pushes a released stage \
+                           away"
+                    .into(),
+            });
+        }
         let half = self.min_half_base_m();
         let in_base = |name: String, p: [f64; 2]| -> Result<(), MechanismError> {
             check_range(&format!("{name}.x"), p[0], -half, half)?;
