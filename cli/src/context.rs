@@ -92,12 +92,26 @@ impl Context {
         }
     }
 
-    /// Prints `value` as pretty JSON (for `--json`).
+    /// Prints `value` as pretty JSON (for `--json`). JSON has no NaN or infinity (serde_json
+    /// writes them as `null`); with the environment variable `STAGESIM_STRICT_JSON` set, a
+    /// non-finite number is an error naming its path instead (the property test sets it).
     pub fn print_json(&self, value: &impl serde::Serialize) -> Result<()> {
+        if std::env::var_os(STRICT_JSON).is_some()
+            && let Some(n) = crate::finite::first_non_finite(value)
+        {
+            anyhow::bail!(
+                "non-finite number in the JSON output: {} = {} ({STRICT_JSON} is set)",
+                n.path,
+                n.value
+            );
+        }
         println!("{}", serde_json::to_string_pretty(value).context("serialising the JSON output")?);
         Ok(())
     }
 }
+
+/// Environment variable that makes `--json` refuse non-finite numbers ([`Context::print_json`]).
+pub const STRICT_JSON: &str = "STAGESIM_STRICT_JSON";
 
 /// Reads and validates a scenario file (`None`: the default text) with the overrides, naming the
 /// file in every error.

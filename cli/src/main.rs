@@ -7,6 +7,7 @@
 
 mod cmd;
 mod context;
+mod finite;
 mod plot;
 mod progress;
 mod report;
