@@ -293,7 +293,7 @@ fn write_outputs(
     // Every `stride`-th step; the stride doubles (and every other kept row goes) whenever the
     // rows would pass the limit, so the CSV and the plots stay bounded whatever the step count.
     let mut push = |t: f64, y: &PolarState, stage: u32| {
-        if seen % stride == 0 {
+        if seen.is_multiple_of(stride) {
             samples.push((t, *y, stage));
             if samples.len() > MAX_TRAJECTORY_ROWS {
                 let mut k = 0;
