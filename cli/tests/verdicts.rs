@@ -1,0 +1,408 @@
+//! Issue 14, "verdicts a reviewer can sign": each item seen on the shipped binary, as a regression
+//! test on the `stagesim` binary (`--set` overrides, `--json`, exit status and stderr).
+
+use serde_json::Value;
+use std::path::{Path, PathBuf};
+use std::process::{Command, Output};
+use std::time::Instant;
+
+/// Runs `stagesim ARGS` (with `--set` overrides among them).
+fn run(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_stagesim")).args(args).output().expect("stagesim runs")
+}
+
+/// `--set` pairs for each override.
+fn with_sets<'a>(sets: &[&'a str], args: &[&'a str]) -> Vec<&'a str> {
+    let mut v = Vec::new();
+    for s in sets {
+        v.extend(["--set", s]);
+    }
+    v.extend_from_slice(args);
+    v
+}
+
+/// Runs and parses the JSON on stdout; the command must succeed.
+fn json(sets: &[&str], args: &[&str]) -> Value {
+    let mut a = with_sets(sets, args);
+    a.push("--json");
+    let out = run(&a);
+    assert!(
+        out.status.success(),
+        "stagesim {a:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    serde_json::from_slice(&out.stdout).expect("JSON on stdout")
+}
+
+/// Runs; the command must fail with a clear error, returned.
+fn error(sets: &[&str], args: &[&str]) -> String {
+    let a = with_sets(sets, args);
+    let out = run(&a);
+    let err = String::from_utf8_lossy(&out.stderr).to_string();
+    assert!(
+        !out.status.success(),
+        "stagesim {a:?} succeeded:\n{}",
+        String::from_utf8_lossy(&out.stdout)
+    );
+    assert!(err.starts_with("stagesim: error:"), "unclear error: {err}");
+    assert!(!err.contains("panicked"), "{err}");
+    err
+}
+
+/// Runs; the command must succeed; its stdout (the table).
+fn table(sets: &[&str], args: &[&str]) -> String {
+    let a = with_sets(sets, args);
+    let out = run(&a);
+    assert!(
+        out.status.success(),
+        "stagesim {a:?} failed:\n{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).to_string()
+}
+
+/// A fresh temporary folder.
+fn temp(name: &str) -> PathBuf {
+    let d = std::env::temp_dir().join(format!("stagesim-verdicts-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    d
+}
+
+/// `report --quick --out dir` with `args` before it; the report must be written. Its report.json.
+fn report(dir: &Path, args: &[&str]) -> Value {
+    let mut a: Vec<&str> = args.to_vec();
+    let d = dir.to_str().unwrap();
+    a.extend(["--out", d, "report", "--quick"]);
+    let out = run(&a);
+    assert!(out.status.success(), "report failed:\n{}", String::from_utf8_lossy(&out.stderr));
+    serde_json::from_slice(&std::fs::read(dir.join("report.json")).unwrap()).unwrap()
+}
+
+/// The checks of `id` in a report.json.
+fn check<'a>(r: &'a Value, id: &str) -> &'a Value {
+    r["review"]["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .find(|c| c["id"] == id)
+        .unwrap_or_else(|| panic!("no check {id}"))
+}
+
+fn f(v: &Value) -> f64 {
+    v.as_f64().unwrap_or_else(|| panic!("not a number: {v}"))
+}
+
+const H: f64 = 3600.0;
+
+// ---- degraded stage ----
+
+const DEGRADE: [&str; 7] =
+    ["degrade", "--after-h", "100", "--thrust-factor", "0.75", "--samples", "20000"];
+
+#[test]
+fn degrade_flies_the_hold_the_stage_can_deliver() {
+    // Eq 22 asks ~1508 h; the stage has 400 h left. The Monte Carlo once flew all 1508 h
+    // (P = 99.9 %); held to end of life the same model gives about 0.5 %.
+    let r = json(&[], &DEGRADE);
+    assert!((f(&r["decision"]["hold_time"]) / H - 1508.0).abs() < 5.0, "{}", r["decision"]);
+    assert_eq!(f(&r["max_hold_s"]), 400.0 * H);
+    assert_eq!(f(&r["hold_flown_s"]), 400.0 * H);
+    assert_eq!(r["hold_limited"], true);
+    let p = f(&r["monte_carlo"]["hold"]["success_probability"]);
+    assert!(p > 0.001 && p < 0.02, "hold-and-eject success {p}");
+    // The longest hold allowed changes what is flown, and so the result.
+    let mut a = DEGRADE.to_vec();
+    a.extend(["--max-hold-h", "10"]);
+    let short = json(&[], &a);
+    assert_eq!(f(&short["hold_flown_s"]), 10.0 * H);
+    let mut a = DEGRADE.to_vec();
+    a.extend(["--max-hold-h", "400"]);
+    let long = json(&[], &a);
+    assert_eq!(f(&long["hold_flown_s"]), 400.0 * H);
+    let mean = |v: &Value| f(&v["monte_carlo"]["hold"]["summary"]["mean"]);
+    assert!(mean(&long) > mean(&short) + 50.0, "{} vs {}", mean(&long), mean(&short));
+}
+
+#[test]
+fn degrade_never_holds_a_negative_time() {
+    // A 500 m/s target: eq 22 goes far negative (-3573 h was printed); nothing to hold.
+    let mut a = DEGRADE.to_vec();
+    a.extend(["--target", "500"]);
+    let r = json(&[], &a);
+    assert!(f(&r["hold_flown_s"]) >= 0.0, "{}", r["hold_flown_s"]);
+    let t = table(&[], &a);
+    for row in ["hold time t_n^+ asked", "hold flown (Monte Carlo)"] {
+        let line = t.lines().find(|l| l.contains(row)).unwrap();
+        assert!(!line.contains('-'), "{line}");
+    }
+}
+
+#[test]
+fn degrade_refuses_a_drop_past_the_stage_life_and_the_last_stage() {
+    let mut a = DEGRADE.to_vec();
+    a[2] = "600";
+    let e = error(&[], &a);
+    assert!(e.contains("time before the drop (h) = 600") && e.contains("500 h"), "{e}");
+    // A 50 h lifetime degraded "after 100 h" was accepted.
+    let e = error(&["stages.lifetime_h=50", "stages.lifetime_sigma_h=5"], &DEGRADE);
+    assert!(e.contains("time before the drop (h) = 100") && e.contains("50 h"), "{e}");
+    // One stage: nothing after it to decide for (it gave 2695 m/s with std 0).
+    let mut a = DEGRADE.to_vec();
+    a.extend(["--stages", "1"]);
+    let e = error(&[], &a);
+    assert!(e.contains("a stage before the last"), "{e}");
+}
+
+// ---- fuse ----
+
+#[test]
+fn a_series_string_does_not_release_the_stage() {
+    let r = json(&["staging.wire_topology=series"], &["fuse"]);
+    assert_eq!(r["release"]["releases"], false);
+    let why = r["release"]["why_not"].as_str().unwrap();
+    assert!(why.contains("series string of 2 wires"), "{why}");
+    let dir = temp("series");
+    let rep = report(&dir, &["--set", "staging.wire_topology=series"]);
+    assert_eq!(check(&rep, "release")["verdict"], "FAIL");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_tiny_capacitor_says_does_not_fuse_at_once() {
+    // 1 uF took 58 s to say "does not fuse".
+    let started = Instant::now();
+    let r = json(&["staging.capacitance_f=1e-6"], &["fuse"]);
+    let s = started.elapsed().as_secs_f64();
+    assert!(s < 2.0, "fuse took {s} s");
+    assert_eq!(r["release"]["releases"], false);
+    assert_eq!(r["check"]["outcome"]["status"], "not-fused");
+    let ended = &r["check"]["outcome"]["ended"]["energy-exhausted"];
+    assert!(f(&ended["remaining_j"]) < f(&ended["needed_j"]), "{ended}");
+    let why = r["release"]["why_not"].as_str().unwrap();
+    assert!(why.contains("cannot melt any wire"), "{why}");
+}
+
+// ---- report ----
+
+#[test]
+fn a_quick_report_says_so_and_resolves_no_statistical_check() {
+    let dir = temp("quick");
+    let r = report(&dir, &[]);
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.contains("Quick run"), "the page does not say it is a quick run");
+    for id in ["tip-off-p99", "clearance-p01", "recontact"] {
+        let c = check(&r, id);
+        let v = c["verdict"].as_str().unwrap();
+        let text = c["value_text"].as_str().unwrap();
+        assert!(v == "WARN" || v == "FAIL", "{id}: {v} on 16 runs");
+        if v == "WARN" {
+            assert!(text.contains("not resolved"), "{id}: {text}");
+        }
+        assert!(text.contains("quick run"), "{id}: {text}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn one_stage_has_no_free_free_mode_to_judge() {
+    let dir = temp("onestage");
+    let r = report(&dir, &["--set", "stages.count=1"]);
+    let c = check(&r, "first-mode-free");
+    assert_eq!(c["verdict"], "N/A", "{c}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_report_shows_only_this_runs_figures() {
+    let dir = temp("stale");
+    report(&dir, &[]);
+    let planted = dir.join("mission").join("old.png");
+    std::fs::write(&planted, b"an earlier design's figure").unwrap();
+    let r = report(&dir, &["--set", "stages.count=2"]);
+    assert!(!planted.exists(), "an earlier figure survived the second report");
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(!html.contains("old.png"));
+    for (key, s) in r["sections"].as_object().unwrap() {
+        for fig in s["figures"].as_array().unwrap() {
+            assert!(dir.join(fig.as_str().unwrap()).is_file(), "{key}: {fig} missing");
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn the_reproduce_lines_name_the_scenario_file_and_the_overrides() {
+    let dir = temp("reproduce");
+    std::fs::create_dir_all(&dir).unwrap();
+    let file = dir.join("my.toml");
+    std::fs::write(&file, "[stages]\ncount = 6\n").unwrap();
+    let out = dir.join("rev");
+    let r = report(&out, &["--scenario", file.to_str().unwrap(), "--set", "thruster.throttle=0.9"]);
+    let want = format!("--scenario {}", file.display());
+    for (key, s) in r["sections"].as_object().unwrap() {
+        let cmd = s["command"].as_str().unwrap();
+        assert!(cmd.contains(&want), "{key}: {cmd}");
+        assert!(cmd.contains("--set thruster.throttle=0.9"), "{key}: {cmd}");
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---- outputs that said something false ----
+
+#[test]
+fn a_staged_escape_that_does_not_escape_has_no_escape_time() {
+    let r = json(&["stages.count=2"], &["escape", "--staged"]);
+    assert_eq!(r["staged"]["escaped"], false);
+    assert!(r["staged"]["escape_time_s"].is_null(), "{}", r["staged"]["escape_time_s"]);
+    assert_eq!(r["unstaged"]["escaped"], true);
+    assert!(r["unstaged"]["escape_time_s"].is_f64());
+}
+
+#[test]
+fn simulate_says_the_time_limit_ended_the_run() {
+    let r = json(&[], &["simulate", "--max-days", "10"]);
+    assert_eq!(r["ending"], "time-limit");
+    let t = table(&[], &["simulate", "--max-days", "10"]);
+    assert!(t.lines().next().unwrap().contains("ended by time limit reached"), "{t}");
+}
+
+#[test]
+fn mission_labels_no_rocket_equation_sum_as_time_propagated() {
+    let t = table(&[], &["mission"]);
+    assert!(!t.contains("time-propagated"), "{t}");
+    assert!(t.contains("firing time staged, exact rocket equation per stage"));
+}
+
+#[test]
+fn a_paper_figure_that_does_not_apply_is_skipped_with_a_note() {
+    // Five stages of 5 mN stages weigh more than the spacecraft: paper Fig 8 cannot be drawn.
+    let sets = ["thruster.thrust_mn=5", "stages.count=2"];
+    let dir = temp("fig8");
+    let d = dir.to_str().unwrap();
+    let out = run(&with_sets(&sets, &["--out", d, "mission"]));
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert!(out.status.success(), "mission --out failed: {err}");
+    assert!(err.contains("note: paper Fig 8") && err.contains("skipped"), "{err}");
+    assert!(!dir.join("paper_fig8_delta_v_density.png").exists());
+    assert!(dir.join("paper_fig5_stages_required.png").is_file());
+    let rep = report(&dir.join("report"), &["--set", sets[0], "--set", sets[1]]);
+    let notes = rep["figure_notes"].as_array().unwrap();
+    assert!(notes.iter().any(|n| n.as_str().unwrap().contains("paper Fig 8")), "{notes:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+// ---- inputs refused or bounded ----
+
+#[test]
+fn a_lifetime_spread_like_the_mean_is_refused_and_no_cutoff_goes_negative() {
+    let e = error(&["stages.lifetime_sigma_h=5000"], &["mission"]);
+    assert!(
+        e.contains("`stages.lifetime_sigma_h` = 5000")
+            && e.contains("a third of stages.lifetime_h"),
+        "{e}"
+    );
+    // At the edge, with 6 sigmas and two stages, mean - 6 sigma is below zero: no cutoff.
+    let sets = ["stages.lifetime_sigma_h=166", "mission.success_sigmas=6", "stages.count=2"];
+    let r = json(&sets, &["mission"]);
+    assert!(r["mission"]["success"]["cutoff_delta_v_m_s"].is_null(), "{}", r["mission"]["success"]);
+    let t = table(&sets, &["mission"]);
+    let row = t.lines().find(|l| l.contains("Delta-V reached at 6 sigma")).unwrap();
+    assert!(row.contains("none") && !row.contains(" -"), "{row}");
+    // The default keeps its cutoff.
+    let r = json(&[], &["mission"]);
+    assert!(f(&r["mission"]["success"]["cutoff_delta_v_m_s"]) > 0.0);
+}
+
+#[test]
+fn three_mechanisms_run_through_every_analysis() {
+    let sets = ["staging.mechanisms_per_stage=3"];
+    let fuse = json(&sets, &["fuse"]);
+    assert_eq!(fuse["circuit"]["wires"].as_array().unwrap().len(), 3);
+    assert_eq!(fuse["release"]["releases"], true);
+    let eject = json(&sets, &["eject", "--no-cross-check"]);
+    assert_eq!(eject["release"]["times_s"].as_array().unwrap().len(), 3);
+    assert!(f(&eject["ejections"][0]["result"]["separation_velocity_m_s"]) > 0.0);
+    let modes = json(&sets, &["modes"]);
+    assert_eq!(modes["inputs"]["interface"]["mechanisms"], 3);
+    // 3 wires are stiffer than the default 2: k = N A E / L.
+    let two = json(&[], &["modes"]);
+    let first = |m: &Value| f(&m["first_mode_check"][0]["first_mode_hz"]);
+    assert!(first(&modes) > first(&two));
+    json(&sets, &["study", "--runs", "4"]);
+    // The scenario says what is supported.
+    let text = table(&[], &["scenario", "--print-default"]);
+    let line = text.lines().find(|l| l.starts_with("mechanisms_per_stage")).unwrap();
+    assert!(line.contains("1 to 16") && !line.contains("2 or 4 (thesis"), "{line}");
+}
+
+#[test]
+fn mission_offers_the_exact_count_when_eq7_does_not_fit() {
+    // LEO escape from 500 km on 3.2 U: ceil(eq 7) = 16 stages are 0.3 U too tall, 14 fit.
+    let sets = ["orbit.initial_radius_km=6878", "spacecraft.volume_u=3.2"];
+    let r = json(&sets, &["mission"]);
+    let n = &r["mission"]["needs"];
+    assert_eq!((n["stages_eq7"].as_u64(), n["stages_exact"].as_u64()), (Some(16), Some(14)));
+    assert_eq!(n["fits_eq7"]["fits"], false);
+    assert_eq!(n["fits_exact"]["fits"], true);
+    assert!(f(&n["fits_eq7"]["payload_volume_u"]) < 0.0);
+    let t = table(&sets, &["mission"]);
+    assert!(
+        t.contains("paper eq 7 asks 16 stages, which do not fit")
+            && t.contains("the exact count 14 fits")
+            && t.contains("--set stages.count=14"),
+        "{t}"
+    );
+    // The offered design is one: "auto" sizes the same 14.
+    let auto = json(&[sets[0], sets[1], "stages.count=\"auto\""], &["mission"]);
+    assert_eq!(auto["mission"]["achieves"]["stages"], 14);
+    assert_eq!(auto["mission"]["sizing"]["fits"], true);
+}
+
+#[test]
+fn work_limits_are_clear_errors_not_hangs() {
+    let started = Instant::now();
+    // An orbit around a dense body faster than an hour (not Earth's mu: the radius rule is
+    // Earth's) would cost ~1e11 integrator steps a day.
+    let e = error(&["orbit.mu_m3_s2=1e14", "orbit.initial_radius_km=1"], &["simulate"]);
+    assert!(e.contains("period at least 3600 s"), "{e}");
+    // A fine 1-D fuse model over a long limit on a capacitor that never drains.
+    let e = error(
+        &["staging.esr_ohm=2", "staging.capacitance_f=100"],
+        &["fuse", "--model", "1d", "--cells", "2000", "--time-limit-s", "1000"],
+    );
+    assert!(e.contains("work limit of 100000000 cell updates"), "{e}");
+    // Too many communication steps.
+    let e = error(&[], &["simulate", "--step-h", "0.0001", "--max-days", "1000"]);
+    assert!(e.contains("at most 5000000 steps per run"), "{e}");
+    let s = started.elapsed().as_secs_f64();
+    assert!(s < 60.0, "the refusals took {s} s");
+}
+
+#[test]
+fn a_slow_spiral_writes_a_bounded_trajectory() {
+    // From 500 km at a 0.2 duty cycle the spiral makes ~9000 revolutions; the plot step of 1/90
+    // of the period wrote ~810 000 rows (a slower design: 1.8 GB in 28 s). Now at most 100 000.
+    let dir = temp("spiral");
+    let d = dir.to_str().unwrap();
+    let sets = ["orbit.initial_radius_km=6878", "thruster.duty_cycle=0.2"];
+    let started = Instant::now();
+    table(&sets, &["--out", d, "escape"]);
+    assert!(started.elapsed().as_secs_f64() < 20.0, "{:?}", started.elapsed());
+    let csv = std::fs::read_to_string(dir.join("trajectory.csv")).unwrap();
+    let rows = csv.lines().count() - 1;
+    assert!((10_000..=100_001).contains(&rows), "{rows} rows");
+    // The last row is the end of the run (escape: specific energy >= 0).
+    let last: Vec<&str> = csv.lines().last().unwrap().split(',').collect();
+    assert!(last[9].parse::<f64>().unwrap() >= -1e-6, "{last:?}");
+    assert!(dir.join("escape_spiral.png").is_file());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn an_interface_without_springs_cannot_be_ejected_and_says_why() {
+    // It failed with "missing tendon named `spring_1_a`".
+    let e = error(&["springs.per_interface=0"], &["eject", "--no-cross-check"]);
+    assert!(e.contains("nothing pushes a released stage away"), "{e}");
+    // The analyses that need no springs still run.
+    json(&["springs.per_interface=0"], &["modes"]);
+}
