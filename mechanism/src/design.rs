@@ -178,6 +178,16 @@ impl StackDesign {
                 expected: ">= 1 fuse-wire mechanism".into(),
             });
         }
+        if it.springs.is_empty() {
+            // The ejection model and the MJCF hang each stage's push on its springs' tendons.
+            return Err(MechanismError::Parameter {
+                name: "interface.springs (count)".into(),
+                value: 0.0,
+                expected: ">= 1 ejection spring: without springs nothing pushes a released stage \
+                           away"
+                    .into(),
+            });
+        }
         let half = self.min_half_base_m();
         let in_base = |name: String, p: [f64; 2]| -> Result<(), MechanismError> {
             check_range(&format!("{name}.x"), p[0], -half, half)?;
@@ -250,7 +260,8 @@ impl StackDesign {
 }
 
 impl InterfaceSpec {
-    /// Interface with `mechanisms` wires (2: at (+-40, 0) mm; 4: also (0, +-40) mm), `springs`
+    /// Interface with `mechanisms` wires, any count, evenly on a 40 mm radius circle starting on
+    /// +x (1: at (40, 0) mm; 2: at (+-40, 0) mm; 3: 120 deg apart; 4: also (0, +-40) mm), `springs`
     /// springs (4: at (+-35, +-35) mm; otherwise evenly on a 35 mm radius circle), 1 mm stand-off,
     /// the switch at (0, 30) mm.
     pub fn default_with(
