@@ -104,7 +104,7 @@ fn degrade_flies_the_hold_the_stage_can_deliver() {
     // Eq 22 asks ~1508 h; the stage has 400 h left. The Monte Carlo once flew all 1508 h
     // (P = 99.9 %); held to end of life the same model gives about 0.5 %.
     let r = json(&[], &DEGRADE);
-    assert!((f(&r["decision"]["hold_time"]) / H - 1508.0).abs() < 5.0, "{}", r["decision"]);
+    assert!((f(&r["decision"]["hold_time_s"]) / H - 1508.0).abs() < 5.0, "{}", r["decision"]);
     assert_eq!(f(&r["max_hold_s"]), 400.0 * H);
     assert_eq!(f(&r["hold_flown_s"]), 400.0 * H);
     assert_eq!(r["hold_limited"], true);
@@ -119,7 +119,7 @@ fn degrade_flies_the_hold_the_stage_can_deliver() {
     a.extend(["--max-hold-h", "400"]);
     let long = json(&[], &a);
     assert_eq!(f(&long["hold_flown_s"]), 400.0 * H);
-    let mean = |v: &Value| f(&v["monte_carlo"]["hold"]["summary"]["mean"]);
+    let mean = |v: &Value| f(&v["monte_carlo"]["hold"]["summary"]["mean_m_s"]);
     assert!(mean(&long) > mean(&short) + 50.0, "{} vs {}", mean(&long), mean(&short));
 }
 
