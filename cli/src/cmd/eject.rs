@@ -128,7 +128,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         print_tables(&e, args.mjcf.is_some());
     }
     if let Some(dir) = ctx.out_dir()? {
-        write_plots(dir, &e)?;
+        write_plots(dir, &e, d.requirements.min_clearance_m)?;
     }
     Ok(())
 }
@@ -226,7 +226,12 @@ pub fn print_tables(e: &Eject, from_file: bool) {
 }
 
 /// `eject_side_view.png` and `eject_clearance.png` of the first ejection.
-pub fn write_plots(dir: &std::path::Path, e: &Eject) -> Result<()> {
+///
+/// The clearance is drawn on log axes (time after the first wire releases, clearance from
+/// 0.01 mm): the near-contact phase, where the minimum clearance the check judges lies, takes
+/// most of the figure instead of a pixel row at the bottom of a 0-2000 mm axis. The minimum
+/// reached and `min_clearance_m` (the requirement) are drawn as reference lines.
+pub fn write_plots(dir: &std::path::Path, e: &Eject, min_clearance_m: f64) -> Result<()> {
     let results = rows(e);
     {
         let (k, r, _) = &results[0];
@@ -238,11 +243,27 @@ pub fn write_plots(dir: &std::path::Path, e: &Eject) -> Result<()> {
             .line("stage CoM", &side)
             .line("bus CoM", &bus)
             .save(&dir.join("eject_side_view.png"))?;
-        let clr: Vec<(f64, f64)> =
-            r.trajectory.iter().map(|p| (p.t_s, p.clearance_m * 1e3)).collect();
-        Chart::new(format!("Clearance, stage_{k} to the stack"), "time (s)", "clearance (mm)")
-            .line("parry3d distance", &clr)
-            .save(&dir.join("eject_clearance.png"))?;
+        let clr: Vec<(f64, f64)> = r
+            .trajectory
+            .iter()
+            .map(|p| (p.t_s - r.release_window_s[0], p.clearance_m))
+            .filter(|(t, _)| *t > 0.0)
+            .map(|(t, c)| (t * 1e3, (c * 1e3).max(1e-2)))
+            .collect();
+        Chart::new(
+            format!("Clearance, stage_{k} to the stack (log axes: the near-contact phase)"),
+            "time after the first wire releases (ms, log)",
+            "clearance (mm, log; contact shown at 0.01 mm)",
+        )
+        .log_x()
+        .log_y()
+        .line("parry3d distance", &clr)
+        .hline(
+            (r.min_clearance_m * 1e3).max(1e-2),
+            format!("minimum reached {} mm", sig(r.min_clearance_m * 1e3, 3)),
+        )
+        .hline(min_clearance_m * 1e3, format!("requirement {} mm", sig(min_clearance_m * 1e3, 3)))
+        .save(&dir.join("eject_clearance.png"))?;
     }
     Ok(())
 }

@@ -4,7 +4,7 @@
 //! factor (thesis A.12-A.15, 4.46-4.51) are reported alongside.
 
 use crate::Context;
-use crate::plot::Chart;
+use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::escape::{self, Escape, EscapeOptions, Spiral};
@@ -19,6 +19,8 @@ use staging::trajectory::{PointingLaw, dynamics};
 use std::fmt::Write as _;
 use std::path::Path;
 
+/// Earth's mean radius, km (drawn to scale in the spiral).
+const EARTH_RADIUS_KM: f64 = 6371.0;
 const HOUR: f64 = 3600.0;
 
 /// Thrust pointing law on the command line.
@@ -328,11 +330,22 @@ fn write_outputs(
         .collect();
     let reach = xy.iter().map(|(x, y)| x.abs().max(y.abs())).fold(0.0, f64::max);
     let extent = (MOON_ORBIT_RADIUS / 1e3).max(reach) * 1.05;
+    // Earth to scale (a filled disc, a few pixels across at the Moon's distance), equal axis
+    // scales so both orbits are drawn round.
+    let earth: Vec<(f64, f64)> = (0..=72)
+        .map(|i| {
+            let a = f64::from(i * 5).to_radians();
+            (EARTH_RADIUS_KM * a.cos(), EARTH_RADIUS_KM * a.sin())
+        })
+        .collect();
     Chart::new("Escape spiral (thesis Fig 3-2)", "x (km)", "y (km)")
         .line("spacecraft", &xy)
         .dashed("Moon's orbit", &moon)
+        .series("Earth (disc to scale, marker at the centre)", &earth, Kind::Filled)
+        .companion_points(&[(0.0, 0.0)])
         .x_range(-extent, extent)
         .y_range(-extent, extent)
+        .equal_aspect()
         .save(&dir.join("escape_spiral.png"))?;
     Chart::new("Orbit radius", "time (h)", "r (km)")
         .line("propagated", &rt)

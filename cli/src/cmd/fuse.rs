@@ -419,11 +419,15 @@ pub fn write_plots(
         profile_outcome = thermal_fuse::release(design, &opt).context("1-D profile")?;
         &profile_outcome
     };
-    let mut ch = Chart::new(
-        "temperature along the wire at release (1-D)",
-        "position (mm)",
-        "temperature (K)",
-    );
+    // The title says which model drew the profile, and that it is not the table's when the
+    // table used the lumped model (a lumped wire has no profile).
+    let title = if std::ptr::eq(po, o) {
+        "temperature along the wire at release (1-D finite-volume run)".to_string()
+    } else {
+        "temperature along the wire at release (1-D re-run, 50 cells; table: lumped model)"
+            .to_string()
+    };
+    let mut ch = Chart::new(title, "position (mm)", "temperature (K)");
     for (k, w) in po.wires.iter().enumerate().take(4) {
         let pts: Vec<(f64, f64)> = w.profile.iter().map(|(x, t)| (x * 1e3, *t)).collect();
         ch = ch.line(format!("wire {}", k + 1), &pts);

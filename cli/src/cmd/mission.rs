@@ -300,6 +300,7 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
         })
         .collect();
     fig4.line("no fuel depletion (eq 3 vs eq 1)", &nofuel)
+        .integer_x()
         .save(&dir.join("paper_fig4_delta_v_error.png"))?;
 
     // Paper Fig 5: stages required vs Delta-V, ceil(eq 7) and the numerical count.
@@ -318,6 +319,7 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
     Chart::new("Paper Fig 5: stages required", "mission Delta-V (m/s)", "stages required")
         .line("analytic, ceil(eq 7)", &analytic_n)
         .dashed("numerical (exact)", &numeric_n)
+        .integer_y()
         .save(&dir.join("paper_fig5_stages_required.png"))?;
 
     // Paper Fig 6: thrust / lifetime trade-off at 2.5 km/s, eq 8 and exact boundaries.
@@ -330,7 +332,9 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
         "normalised thrust F / F0",
     )
     .x_range(1.0, 2.0)
-    .y_range(1.0, 4.0);
+    .note("lines: eq 8; markers: exact boundary");
+    // Every N the thrust range 0..4.5 F0 holds is shown (the y axis fits them, so no curve sits
+    // flat on a clipped axis); one colour per N, the exact markers in their line's colour.
     for n in 1..=8u32 {
         let Ok(fl) = analytic::stage_impulse_required(stack, dv6, f64::from(n)) else { continue };
         let ana: Vec<(f64, f64)> = (0..=40)
@@ -348,10 +352,10 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
             .filter(|p| p.1 <= 4.5)
             .collect();
         if !ana.is_empty() {
-            fig6 = fig6.line(format!("N = {n}, eq 8"), &ana);
-        }
-        if !num.is_empty() {
-            fig6 = fig6.series(format!("N = {n}, exact"), &num, Kind::Points);
+            fig6 = fig6.line(format!("N = {n}"), &ana);
+            if !num.is_empty() {
+                fig6 = fig6.companion_points(&num);
+            }
         }
     }
     fig6.save(&dir.join("paper_fig6_thrust_lifetime_tradeoff.png"))?;
@@ -429,6 +433,7 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
         "stages N",
         "mass (kg) / volume (U)",
     )
+    .integer_x()
     .line("propulsion mass (kg)", &mass)
     .line("propulsion volume (U)", &vol)
     .hline(stack.initial_mass, "spacecraft mass (kg)")
@@ -461,7 +466,8 @@ pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result
         "stage",
         "firing time / lifetime (-)",
     )
-    .y_range(0.0, 1.1);
+    .y_range(0.0, 1.1)
+    .integer_x();
     for dv in [2000.0, delta_v] {
         if let Some(ts) = timing_at(dv) {
             let pts: Vec<(f64, f64)> = ts
@@ -516,14 +522,25 @@ fn fig8(dir: &Path, stack: &StageStack, mc_samples: u64, seed: u64) -> Result<()
         .collect();
     Chart::new(
         format!(
-            "Paper Fig 8: Delta-V density, 5 stages, sigma_L {} h",
+            "Paper Fig 8: Delta-V density of 5 stages (the paper's case; design: {}), sigma_L {} h",
+            stack.stages,
             sig(stack.lifetime_sigma / HOUR, 3)
         ),
         "Delta-V (m/s)",
         "probability density (1/(m/s))",
     )
-    .series(format!("Monte Carlo, {mc_samples} samples, seed {seed}"), &bars, Kind::Bars)
-    .line("analytic (eqs 14-15)", &pdf)
+    .series(
+        format!("Monte Carlo, exact rocket eq., fuel burned ({mc_samples} samples, seed {seed})"),
+        &bars,
+        Kind::Bars,
+    )
+    .line("normal approximation, eqs 14-15 (mass-averaged)", &pdf)
+    .note("they differ: eqs 14-15 linearise the rocket equation")
+    .note(format!(
+        "about mass-averaged stages (mean {} vs MC {} m/s)",
+        sig(d.mean, 5),
+        sig(mc.summary.mean, 5)
+    ))
     .save(&dir.join("paper_fig8_delta_v_density.png"))?;
 
     Ok(())
@@ -531,8 +548,11 @@ fn fig8(dir: &Path, stack: &StageStack, mc_samples: u64, seed: u64) -> Result<()
 
 /// Smallest thrust (N) for which `n` exact stages of lifetime `lifetime` (s), each loaded with
 /// `F L / c`, reach `delta_v` (bisection on the exact count; paper Fig 6's numerical boundary).
+/// The upper bracket starts at 20 F0 and shrinks until the stack is lighter than the spacecraft
+/// (a heavier stack is no design, and the exact Delta-V refuses it): without that, every N whose
+/// 20 F0 stack is too heavy had no exact boundary at all.
 fn min_thrust_for_stages(stack: &StageStack, delta_v: f64, n: u32, lifetime: f64) -> Option<f64> {
-    let reaches = |f: f64| {
+    let delta_v_at = |f: f64| {
         let st = StageStack::sized(
             stack.initial_mass,
             n,
@@ -542,9 +562,13 @@ fn min_thrust_for_stages(stack: &StageStack, delta_v: f64, n: u32, lifetime: f64
             lifetime,
             stack.lifetime_sigma,
         );
-        exact::delta_v(&st, FuelModel::Burned).is_ok_and(|dv| dv >= delta_v)
+        exact::delta_v(&st, FuelModel::Burned)
     };
+    let reaches = |f: f64| delta_v_at(f).is_ok_and(|dv| dv >= delta_v);
     let (mut lo, mut hi) = (stack.thrust * 1e-3, stack.thrust * 20.0);
+    while delta_v_at(hi).is_err() && hi > lo {
+        hi *= 0.9;
+    }
     if !reaches(hi) {
         return None;
     }

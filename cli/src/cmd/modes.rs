@@ -395,7 +395,8 @@ fn plot_sweep(sweep: &Sweep, requirement_hz: f64, path: &Path) -> Result<()> {
         "First mode vs number of stages (thesis Fig 2-5)",
         "number of stages",
         "first mode (Hz)",
-    );
+    )
+    .integer_x();
     for s in sweep.series() {
         let pts: Vec<(f64, f64)> = sweep
             .cases
@@ -428,7 +429,8 @@ fn plot_shapes(chain: &Chain, modes: &Modes, path: &Path) -> Result<()> {
             "position in stack (0 = base, i = stage i)"
         },
         "axial displacement (normalised to max 1)",
-    );
+    )
+    .integer_x();
     let first_pos = if matches!(chain.boundary(), Boundary::FreeFree) { 1.0 } else { 0.0 };
     for j in modes.rigid_body_modes..modes.len().min(modes.rigid_body_modes + 4) {
         let shape = modes.shape(j);

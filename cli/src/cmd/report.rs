@@ -159,7 +159,7 @@ fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
         draw("simulate", &|p| cmd::simulate::write_outputs(p, x).map(|()| vec![]));
     }
     if let Some(x) = s.eject.ok() {
-        draw("eject", &|p| cmd::eject::write_plots(p, x).map(|()| vec![]));
+        draw("eject", &|p| cmd::eject::write_plots(p, x, d.requirements.min_clearance_m).map(|()| vec![]));
     }
     if let Some(x) = s.study.ok() {
         draw("study", &|p| cmd::study::write_outputs(p, d, x).map(|()| vec![]));
