@@ -129,6 +129,18 @@ pub fn print_table(st: &Study) {
     row(&mut t, "release skew (ms)", &r.skew_s, 1e3);
     row(&mut t, "stage release time (ms)", &r.release_time_s, 1e3);
     t.print();
+    let drivers = tip_off_drivers(st);
+    if !drivers.is_empty() {
+        let mut d = Table::new(
+            "What drives tip-off: Spearman rank correlation of each sampled input with the \
+             tip-off rate (|rho| near 1: that input orders the runs; near 0: it does not)",
+            &["sampled input", "rho", "|rho| rank"],
+        );
+        for (i, (name, rho)) in drivers.iter().enumerate() {
+            d.row([name.clone(), format!("{rho:+.3}"), (i + 1).to_string()]);
+        }
+        d.print();
+    }
     println!(
         "re-contact probability: {} ({} of {})",
         sig(r.recontact_probability, 3),
@@ -137,7 +149,83 @@ pub fn print_table(st: &Study) {
     );
 }
 
+/// Ranks of `v` (1-based, ties share their mean rank).
+fn ranks(v: &[f64]) -> Vec<f64> {
+    let mut idx: Vec<usize> = (0..v.len()).collect();
+    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
+    let mut r = vec![0.0; v.len()];
+    let mut i = 0;
+    while i < idx.len() {
+        let mut j = i;
+        while j + 1 < idx.len() && v[idx[j + 1]] == v[idx[i]] {
+            j += 1;
+        }
+        let mean = (i + j) as f64 / 2.0 + 1.0;
+        for &k in &idx[i..=j] {
+            r[k] = mean;
+        }
+        i = j + 1;
+    }
+    r
+}
+
+/// Spearman's rank correlation of `a` and `b`; `None` when either is constant (an input the
+/// study did not sample, e.g. contact resistances with a zero tolerance).
+fn spearman(a: &[f64], b: &[f64]) -> Option<f64> {
+    let (ra, rb) = (ranks(a), ranks(b));
+    let n = ra.len() as f64;
+    let (ma, mb) = (ra.iter().sum::<f64>() / n, rb.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in ra.iter().zip(&rb) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma).powi(2);
+        sbb += (y - mb).powi(2);
+    }
+    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
+}
+
+/// Every sampled input of the study's runs with its Spearman rank correlation with the tip-off
+/// rate, largest |rho| first: what drives tip-off in this study. The inputs are those each run
+/// records (`mechanism::study::StudyRun`): release skew, each wire's release time, diameter and
+/// contact resistance, the CG offset and the mean spring rate (the mechanism crate records the
+/// mean of the sampled spring rates, not each spring's rate, nor the sampled free lengths).
+pub fn tip_off_drivers(st: &Study) -> Vec<(String, f64)> {
+    let runs = &st.result.runs;
+    if runs.len() < 3 {
+        return vec![];
+    }
+    let tip: Vec<f64> = runs.iter().map(|x| x.tip_off_deg_s).collect();
+    let mut inputs: Vec<(String, Vec<f64>)> = vec![
+        ("release skew".into(), runs.iter().map(|x| x.skew_s).collect()),
+        ("CG offset x".into(), runs.iter().map(|x| x.cg_offset_m[0]).collect()),
+        ("CG offset y".into(), runs.iter().map(|x| x.cg_offset_m[1]).collect()),
+        (
+            "|CG offset|".into(),
+            runs.iter().map(|x| x.cg_offset_m[0].hypot(x.cg_offset_m[1])).collect(),
+        ),
+        ("mean spring rate".into(), runs.iter().map(|x| x.mean_stiffness_n_per_m).collect()),
+    ];
+    let per_wire = |name: &str, f: fn(&mechanism::study::StudyRun) -> &Vec<f64>| {
+        let n = runs.iter().map(|x| f(x).len()).min().unwrap_or(0);
+        (0..n)
+            .map(|w| (format!("wire {} {name}", w + 1), runs.iter().map(|x| f(x)[w]).collect()))
+            .collect::<Vec<(String, Vec<f64>)>>()
+    };
+    inputs.extend(per_wire("release time", |x| &x.release_times_s));
+    inputs.extend(per_wire("diameter", |x| &x.wire_diameters_m));
+    inputs.extend(per_wire("contact resistance", |x| &x.contact_resistances_ohm));
+    let mut out: Vec<(String, f64)> =
+        inputs.into_iter().filter_map(|(n, v)| spearman(&v, &tip).map(|r| (n, r))).collect();
+    out.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
+    out
+}
+
 /// `study_runs.csv`, `study_summary.json` and the PNG figures.
+///
+/// `study_runs.csv` has one row per run with every input the run records (the mean sampled
+/// spring rate: the mechanism crate does not expose each spring's rate or free length) and its
+/// outputs; `study_summary.json` adds `tip_off_drivers`, the rank correlations of
+/// [`tip_off_drivers`].
 pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> Result<()> {
     let r = &st.result;
     let mut csv = String::from(
@@ -169,6 +257,10 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         "separation_velocity_m_s": r.separation_velocity_m_s, "tip_off_deg_s": r.tip_off_deg_s,
         "min_clearance_m": r.min_clearance_m, "recontact_probability": r.recontact_probability,
         "release_skew_s": r.skew_s, "release_time_s": r.release_time_s, "timestep_s": r.timestep_s,
+        "tip_off_drivers": tip_off_drivers(st).iter()
+            .map(|(n, rho)| serde_json::json!({"input": n, "spearman_rho": rho}))
+            .collect::<Vec<_>>(),
+        "not_recorded": "each spring's sampled rate and free length (the runs record the mean rate)",
     });
     std::fs::write(dir.join("study_summary.json"), serde_json::to_string_pretty(&summary)?)
         .context("writing study_summary.json")?;
@@ -177,8 +269,13 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         .histogram("runs", &v, 30)
         .save(&dir.join("study_separation_hist.png"))?;
     let w: Vec<f64> = r.runs.iter().map(|x| x.tip_off_deg_s).collect();
-    Chart::new("Tip-off rate", "tip-off rate (deg/s)", "runs")
+    Chart::new(format!("Tip-off rate, {} runs", r.runs.len()), "tip-off rate (deg/s)", "runs")
         .histogram("runs", &w, 30)
+        .vline(r.tip_off_deg_s.p99, format!("p99 {} deg/s", sig(r.tip_off_deg_s.p99, 3)))
+        .vline(
+            d.requirements.tip_off_deg_s,
+            format!("requirement {} deg/s", sig(d.requirements.tip_off_deg_s, 3)),
+        )
         .save(&dir.join("study_tip_off_hist.png"))?;
     let sc: Vec<(f64, f64)> = r.runs.iter().map(|x| (x.skew_s * 1e3, x.tip_off_deg_s)).collect();
     Chart::new("Tip-off vs release skew", "skew (ms)", "tip-off rate (deg/s)")
@@ -216,4 +313,26 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         .line("stage CoM", &side)
         .save(&dir.join("study_side_view.png"))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn ranks_average_ties() {
+        assert_eq!(ranks(&[3.0, 1.0, 3.0, 2.0]), [3.5, 1.0, 3.5, 2.0]);
+    }
+
+    #[test]
+    fn spearman_sees_monotone_order_and_no_order() {
+        let a = [1.0, 2.0, 3.0, 4.0, 5.0];
+        let cubes: Vec<f64> = a.iter().map(|x: &f64| x.powi(3)).collect();
+        assert!((spearman(&a, &cubes).unwrap() - 1.0).abs() < 1e-12);
+        let rev: Vec<f64> = a.iter().map(|x| -x).collect();
+        assert!((spearman(&a, &rev).unwrap() + 1.0).abs() < 1e-12);
+        assert!(spearman(&a, &[2.0; 5]).is_none());
+        let v = [1.0, 5.0, 2.0, 4.0, 3.0];
+        assert!(spearman(&a, &v).unwrap().abs() < 0.5);
+    }
 }
