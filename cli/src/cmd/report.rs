@@ -159,7 +159,9 @@ fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
         draw("simulate", &|p| cmd::simulate::write_outputs(p, x).map(|()| vec![]));
     }
     if let Some(x) = s.eject.ok() {
-        draw("eject", &|p| cmd::eject::write_plots(p, x, d.requirements.min_clearance_m).map(|()| vec![]));
+        draw("eject", &|p| {
+            cmd::eject::write_plots(p, x, d.requirements.min_clearance_m).map(|()| vec![])
+        });
     }
     if let Some(x) = s.study.ok() {
         draw("study", &|p| cmd::study::write_outputs(p, d, x).map(|()| vec![]));
@@ -168,6 +170,29 @@ fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
         draw("modes", &|p| cmd::modes::write_plots(p, x).map(|()| vec![]));
     }
     notes
+}
+
+/// Today's date in UTC, `YYYY-MM-DD`, for the page header (days since the epoch to the civil
+/// date, H. Hinnant's algorithm; no date crate needed for one line of text).
+fn today_utc() -> String {
+    let secs = std::time::SystemTime::now()
+        .duration_since(std::time::UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
+    civil_date(i64::try_from(secs / 86_400).unwrap_or(0))
+}
+
+/// The proleptic Gregorian date of `days` since 1970-01-01.
+fn civil_date(days: i64) -> String {
+    let z = days + 719_468;
+    let era = z.div_euclid(146_097);
+    let doe = z.rem_euclid(146_097);
+    let yoe = (doe - doe / 1460 + doe / 36_524 - doe / 146_096) / 365;
+    let doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
+    let mp = (5 * doy + 2) / 153;
+    let d = doy - (153 * mp + 2) / 5 + 1;
+    let m = if mp < 10 { mp + 3 } else { mp - 9 };
+    let y = yoe + era * 400 + i64::from(m <= 2);
+    format!("{y:04}-{m:02}-{d:02}")
 }
 
 fn to_value<T: serde::Serialize>(o: &Outcome<T>) -> Result<Value, String> {
@@ -243,7 +268,21 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     std::fs::write(&json_path, serde_json::to_string_pretty(&doc)?)
         .with_context(|| format!("writing {}", json_path.display()))?;
     let html_path = dir.join("index.html");
-    let html = report::html(&review, &scenario_text, &sections, runtime);
+    let header = report::Header {
+        scenario: match &ctx.scenario_path {
+            Some(p) => p.display().to_string(),
+            None => "embedded default (scenarios/3u-minimum.toml)".to_string(),
+        } + &if ctx.overrides.is_empty() {
+            String::new()
+        } else {
+            format!(
+                " with {}",
+                ctx.overrides.iter().map(|o| format!("--set {o}")).collect::<Vec<_>>().join(" ")
+            )
+        },
+        date: today_utc(),
+    };
+    let html = report::html(&review, &header, &scenario_text, &sections, runtime);
     std::fs::write(&html_path, html).with_context(|| format!("writing {}", html_path.display()))?;
 
     let checks = &review.checks;
@@ -278,5 +317,17 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             bail!("{fails} check(s) FAIL and {warns} WARN (--fail-on warn)")
         }
         _ => Ok(()),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::civil_date;
+
+    #[test]
+    fn civil_dates() {
+        assert_eq!(civil_date(0), "1970-01-01");
+        assert_eq!(civil_date(11_016), "2000-02-29");
+        assert_eq!(civil_date(19_723), "2024-01-01");
     }
 }

@@ -1,30 +1,61 @@
 //! The report page: one self-contained HTML file (no scripts, no network), figures as PNG files
 //! beside it.
+//!
+//! What makes it read like a design review: a header naming scenario, stagesim version and date
+//! (on screen and at the top of the printed document); a paragraph saying whether the design is
+//! the shipped baseline and why its FAILs are expected; the checks; per section the key numbers
+//! ([`super::numbers`], curated from the typed results, human names and units) and each figure
+//! at its natural width with a caption saying what it shows and what to look for
+//! ([`super::captions`]). Print CSS makes a paginated document: no table row split across
+//! pages, figures kept with their captions, headings kept with what follows.
 
+use super::captions::{CAPTIONS, caption};
+use super::numbers::key_numbers;
 use crate::cmd::report::Section;
 use crate::table::sig;
+use review::Design;
 use review::checks::Verdict;
 use review::report::Review;
 use review::scenario::Target;
-use serde_json::Value;
 use std::fmt::Write as _;
 
-/// Scalars shown per section, at most; everything is in report.json.
-const MAX_NUMBERS: usize = 40;
+/// The README's description of the demo repeats this sentence word for word (a test checks it).
+pub const BASELINE_NOTE: &str = "The embedded default is the published minimum-performance \
+    baseline (paper Table 1, thesis sections 1.1.1 and 2.1), reviewed as published: it is \
+    expected to fail the checks it fails, and those findings are real properties of that design \
+    (the limits come from the scenario's requirements and the standards named in the source \
+    column), not errors of the review.";
+
+/// What the page is a review of, for its header.
+#[derive(Debug, Clone)]
+pub struct Header {
+    /// The scenario file, or the embedded default.
+    pub scenario: String,
+    /// Date of the run, `YYYY-MM-DD` (UTC).
+    pub date: String,
+}
 
 /// Renders the whole page.
-pub fn html(review: &Review, scenario_text: &str, sections: &[Section], runtime_s: f64) -> String {
+pub fn html(
+    review: &Review,
+    header: &Header,
+    scenario_text: &str,
+    sections: &[Section],
+    runtime_s: f64,
+) -> String {
     let d = &review.design;
     let checks = &review.checks;
     let seed = review.options.seed;
     let mut h = String::new();
     let fails = checks.iter().filter(|c| c.verdict == Verdict::Fail).count();
     let warns = checks.iter().filter(|c| c.verdict == Verdict::Warn).count();
+    let quick = review.options.quick;
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
-         <title>stagesim design review</title><style>{CSS}</style></head><body>\n\
-         <h1>stagesim design review</h1>\n<p class=\"lead\">{} stages of {} mN / {} s / {} h \
+         <title>stagesim design review: {scn}</title><style>{CSS}</style></head><body>\n\
+         <header class=\"head\"><b>stagesim design review</b> · scenario: {scn} · stagesim \
+         {ver} · {date} · seed {seed}{q}</header>\n<h1>stagesim design review</h1>\n<p class=\"lead\">{} stages of {} mN / {} s / {} h \
          thrusters on a {} kg spacecraft; mission: {}. <b>{} checks: {} FAIL, {} WARN.</b>{}</p>\n",
         d.stack.count,
         sig(d.propulsion.full_thrust_n * 1e3, 3),
@@ -42,16 +73,24 @@ pub fn html(review: &Review, scenario_text: &str, sections: &[Section], runtime_
         checks.len(),
         fails,
         warns,
-        if review.options.quick {
+        if quick {
             " <span class=\"warn\">Quick run: small Monte Carlo sizes; statistical checks say \
              whether their sample resolves the limit.</span>"
         } else {
             ""
-        }
+        },
+        scn = esc(&header.scenario),
+        ver = env!("CARGO_PKG_VERSION"),
+        date = esc(&header.date),
+        q = if quick { " · QUICK RUN (small Monte Carlo sizes)" } else { "" },
     );
+    baseline(&mut h, review);
 
-    h.push_str("<h2 id=\"checks\">Design checks</h2>\n<table class=\"checks\"><tr><th>verdict</th>\
-                <th>check</th><th>value</th><th>limit</th><th>source of the limit / method</th></tr>\n");
+    h.push_str(
+        "<h2 id=\"checks\">Design checks</h2>\n<table class=\"checks\"><thead><tr><th>verdict</th>\
+         <th>check</th><th>value</th><th>limit</th><th>source of the limit / method</th></tr>\
+         </thead>\n",
+    );
     for c in checks {
         let _ = writeln!(
             h,
@@ -78,7 +117,7 @@ pub fn html(review: &Review, scenario_text: &str, sections: &[Section], runtime_
     h.push_str("<a href=\"#scenario\">Scenario and reproduction</a></nav>\n");
 
     for s in sections {
-        section(&mut h, s);
+        section(&mut h, s, review);
     }
 
     let _ = write!(
@@ -96,11 +135,44 @@ pub fn html(review: &Review, scenario_text: &str, sections: &[Section], runtime_
     h
 }
 
-fn section(h: &mut String, s: &Section) {
+/// The paragraph on the shipped baseline: for the embedded default's design, that its FAILs are
+/// expected and real, naming them; for any other design, that the verdicts are about it.
+fn baseline(h: &mut String, review: &Review) {
+    if review.design != Design::default_design() {
+        h.push_str(
+            "<p class=\"baseline\">This design differs from the embedded default (the published \
+             baseline): every verdict below is about this design.</p>\n",
+        );
+        return;
+    }
+    let failed: Vec<String> = review
+        .checks
+        .iter()
+        .filter(|c| c.verdict == Verdict::Fail)
+        .map(|c| format!("<i>{}</i>", esc(&c.name)))
+        .collect();
+    let which = if failed.is_empty() {
+        "On this run it fails none.".to_string()
+    } else {
+        format!(
+            "On this run it fails {}: {}. Clearing them takes a change of design (wires, springs, \
+             stack), not of the limits.",
+            failed.len(),
+            failed.join("; ")
+        )
+    };
+    let _ = writeln!(
+        h,
+        "<p class=\"baseline\"><b>The shipped baseline.</b> {} {which}</p>",
+        esc(BASELINE_NOTE)
+    );
+}
+
+fn section(h: &mut String, s: &Section, review: &Review) {
     let _ = write!(
         h,
-        "<h2 id=\"{}\">{}</h2>\n<p class=\"src\">Rests on: {}.</p>\n<p class=\"cmd\">Reproduce: \
-         <code>{}</code> ({:.1} s)</p>\n",
+        "<section><h2 id=\"{}\">{}</h2>\n<p class=\"src\">Rests on: {}.</p>\n<p class=\"cmd\">\
+         Reproduce: <code>{}</code> ({:.1} s)</p>\n",
         s.key,
         esc(s.title),
         esc(s.sources),
@@ -111,51 +183,40 @@ fn section(h: &mut String, s: &Section) {
         Err(e) => {
             let _ = writeln!(h, "<p class=\"fail\">This analysis did not run: {}</p>", esc(e));
         }
-        Ok(v) => {
-            let mut rows = Vec::new();
-            scalars(v, "", &mut rows);
-            h.push_str("<details open><summary>Key numbers</summary><table class=\"nums\">\n");
-            for (k, val) in rows.iter().take(MAX_NUMBERS) {
-                let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", esc(k), esc(val));
+        Ok(_) => {
+            h.push_str(
+                "<h3>Key numbers</h3>\n<table class=\"nums\"><thead><tr><th>quantity</th>\
+                 <th>value</th></tr></thead>\n",
+            );
+            for n in key_numbers(s.key, &review.sections) {
+                let _ = writeln!(h, "<tr><td>{}</td><td>{}</td></tr>", esc(&n.name), esc(&n.value));
             }
-            if rows.len() > MAX_NUMBERS {
-                let _ = writeln!(
-                    h,
-                    "<tr><td colspan=\"2\">… {} more in report.json</td></tr>",
-                    rows.len() - MAX_NUMBERS
-                );
-            }
-            h.push_str("</table></details>\n");
-        }
-    }
-    if !s.figures.is_empty() {
-        h.push_str("<div class=\"figs\">\n");
-        for f in &s.figures {
-            let p = f.display().to_string();
             let _ = writeln!(
                 h,
-                "<figure><a href=\"{0}\"><img src=\"{0}\" alt=\"{0}\"></a><figcaption>{0}</figcaption></figure>",
-                esc(&p)
+                "</table>\n<p class=\"more\">Every number of this section, in SI units under its \
+                 field name, is in <a href=\"report.json\">report.json</a> \
+                 (<code>review.sections.{}</code>).</p>",
+                s.key
             );
         }
-        h.push_str("</div>\n");
     }
-}
-
-/// Flattens scalar leaves (numbers, strings, booleans) up to two levels deep, skipping arrays.
-fn scalars(v: &Value, prefix: &str, out: &mut Vec<(String, String)>) {
-    let Value::Object(map) = v else { return };
-    let depth = prefix.matches('.').count() + usize::from(!prefix.is_empty());
-    for (k, x) in map {
-        let key = if prefix.is_empty() { k.clone() } else { format!("{prefix}.{k}") };
-        match x {
-            Value::Number(n) => out.push((key, n.as_f64().map(|f| sig(f, 5)).unwrap_or_default())),
-            Value::Bool(b) => out.push((key, b.to_string())),
-            Value::String(s) => out.push((key, s.clone())),
-            Value::Object(_) if depth < 2 => scalars(x, &key, out),
-            _ => {}
-        }
+    // Figures in the order of the caption table (the papers' figure order, then the rest), not
+    // alphabetical (which puts Fig 10 before Fig 3).
+    let mut figures: Vec<String> = s.figures.iter().map(|f| f.display().to_string()).collect();
+    figures.sort_by_key(|p| {
+        let name = p.rsplit(['/', '\\']).next().unwrap_or(p);
+        CAPTIONS.iter().position(|(f, _)| *f == name).unwrap_or(usize::MAX)
+    });
+    for p in &figures {
+        let _ = writeln!(
+            h,
+            "<figure><a href=\"{0}\" title=\"open at full size\"><img src=\"{0}\" alt=\"{1}\">\
+             </a><figcaption>{1} <span class=\"file\">{0}</span></figcaption></figure>",
+            esc(p),
+            esc(&caption(p))
+        );
     }
+    h.push_str("</section>\n");
 }
 
 /// Escapes text for HTML.
@@ -173,14 +234,27 @@ fn esc(s: &str) -> String {
     o
 }
 
-const CSS: &str = "body{font-family:sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}\
-h1{margin-bottom:.2em}h2{border-bottom:1px solid #ccc;margin-top:2em}.lead{font-size:1.1em}\
+/// Screen and print styles. Figures show at their natural width (1000 px, scaled down only to
+/// the content width), one per row, so their 15 px axis text stays legible. Print: A4 pages, no
+/// table row split across pages (`tr { break-inside: avoid }`), a figure kept with its caption
+/// (`figure { break-inside: avoid }`), headings kept with what follows, table headers repeated.
+const CSS: &str = "body{font-family:sans-serif;max-width:1040px;margin:1em auto;padding:0 1em;color:#222;line-height:1.4}\
+h1{margin:.3em 0 .2em}h2{border-bottom:1px solid #ccc;margin-top:2em}h3{margin:1em 0 .3em;font-size:1.05em}\
+.lead{font-size:1.1em}.head{font-size:.85em;color:#444;border-bottom:1px solid #ddd;padding:.3em 0}\
+.baseline{background:#f4f4fb;border-left:4px solid #99c;padding:.5em .8em}\
 table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ddd;padding:3px 8px;text-align:left;vertical-align:top}\
 th{background:#f3f3f3}.pass{background:#d9f2d9;font-weight:bold}.warn{background:#fff2c2;font-weight:bold}\
-.fail{background:#f8d0d0;font-weight:bold}.na{background:#eee;font-weight:bold}.src,.cmd{color:#555}.nums td:first-child{font-family:monospace}\
-.figs{display:flex;flex-wrap:wrap;gap:10px}figure{margin:0;width:520px}figure img{width:100%;border:1px solid #ddd}\
-figcaption{font-size:.8em;color:#666}pre{background:#f7f7f7;padding:1em;overflow:auto;font-size:.85em}\
-nav{margin:1em 0;line-height:1.8}code{background:#f3f3f3;padding:0 3px}";
+.fail{background:#f8d0d0;font-weight:bold}.na{background:#eee;font-weight:bold}.src,.cmd,.more{color:#555}\
+.nums td:last-child{font-variant-numeric:tabular-nums}\
+figure{margin:1.2em 0;max-width:1000px}figure img{width:100%;height:auto;border:1px solid #ddd}\
+figcaption{font-size:.95em;color:#333;margin-top:.3em}.file{color:#888;font-size:.85em}\
+pre{background:#f7f7f7;padding:1em;overflow:auto;font-size:.85em}\
+nav{margin:1em 0;line-height:1.8}code{background:#f3f3f3;padding:0 3px}\
+@page{size:A4;margin:14mm 12mm}\
+@media print{body{max-width:none;margin:0;padding:0;font-size:10pt}nav{display:none}\
+tr{break-inside:avoid}thead{display:table-header-group}figure{break-inside:avoid}\
+h2,h3{break-after:avoid}figure img{width:100%;max-width:170mm}\
+a{color:inherit;text-decoration:none}pre{white-space:pre-wrap}.head{font-size:9pt}}";
 
 #[cfg(test)]
 mod tests {
@@ -192,17 +266,9 @@ mod tests {
     }
 
     #[test]
-    fn flattens_two_levels_of_scalars() {
-        let v = serde_json::json!({"a": 1.5, "b": {"c": true, "d": {"e": "x", "f": {"g": 1}}}, "h": [1, 2]});
-        let mut rows = vec![];
-        scalars(&v, "", &mut rows);
-        assert_eq!(
-            rows,
-            [
-                ("a".into(), "1.5000".into()),
-                ("b.c".into(), "true".into()),
-                ("b.d.e".into(), "x".into())
-            ]
-        );
+    fn print_css_keeps_rows_and_figures_whole() {
+        for rule in ["tr{break-inside:avoid}", "figure{break-inside:avoid}", "@page{"] {
+            assert!(CSS.contains(rule), "{rule} missing");
+        }
     }
 }

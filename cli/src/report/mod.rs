@@ -1,9 +1,11 @@
 //! The renderings of the design review (`review::report`): the HTML page, the figures of each
 //! section (the same plot functions the subcommands use) and the terminal summary.
 
+mod captions;
 mod html;
+mod numbers;
 
-pub use html::html;
+pub use html::{Header, html};
 
 use crate::table::Table;
 use review::checks::Check;
