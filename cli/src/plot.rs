@@ -159,8 +159,8 @@ struct Entry {
 /// Where the legend goes.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Place {
-    /// A corner of the plot: (right, top).
-    Corner(bool, bool),
+    /// Inside the plot: (column, row), 0 = left / bottom, 1 = centre, 2 = right / top.
+    Inside(u8, u8),
     /// Outside, right of the plot.
     Right,
 }
@@ -541,8 +541,8 @@ impl Chart {
         (52 + (chars as f64 * 7.2) as i32, 10 + LEGEND_ROW * entries.len() as i32)
     }
 
-    /// The emptiest corner for a legend of `size` pixels on a plot of `plot` pixels, or outside
-    /// when every corner would cover data.
+    /// Where a legend of `size` pixels on a plot of `plot` pixels covers no data: a corner, the
+    /// middle of an edge or the centre, else outside on the right.
     fn place(&self, x: &Axis, y: &Axis, plot: (i32, i32), size: (i32, i32)) -> Place {
         let fx = |v: f64| {
             if x.log {
@@ -600,17 +600,15 @@ impl Chart {
         if w > 0.6 || h > 0.7 {
             return Place::Right;
         }
-        let mut best = None;
-        for (right, top) in [(true, true), (false, true), (true, false), (false, false)] {
-            let (x0, x1) = if right { (1.0 - w, 1.0) } else { (0.0, w) };
-            let (y0, y1) = if top { (1.0 - h, 1.0) } else { (0.0, h) };
-            let hits =
-                pts.iter().filter(|(a, b)| *a >= x0 && *a <= x1 && *b >= y0 && *b <= y1).count();
-            if hits == 0 {
-                return Place::Corner(right, top);
-            }
-            if best.is_none_or(|(n, _)| hits < n) {
-                best = Some((hits, Place::Corner(right, top)));
+        // Corners first, then the middles of the edges, then the centre.
+        const CANDIDATES: [(u8, u8); 9] =
+            [(2, 2), (0, 2), (2, 0), (0, 0), (1, 2), (1, 0), (2, 1), (0, 1), (1, 1)];
+        for (col, row) in CANDIDATES {
+            let x0 = f64::from(col) * (1.0 - w) / 2.0;
+            let y0 = f64::from(row) * (1.0 - h) / 2.0;
+            let (x1, y1) = (x0 + w, y0 + h);
+            if !pts.iter().any(|(a, b)| *a >= x0 && *a <= x1 && *b >= y0 && *b <= y1) {
+                return Place::Inside(col, row);
             }
         }
         Place::Right
@@ -630,7 +628,7 @@ impl Chart {
         let probe_x = Axis::new(x0, x1, self.log_x, self.int_x);
         let probe_y = Axis::new(y0, y1, self.log_y, self.int_y);
         let place = if entries.is_empty() {
-            Place::Corner(true, true)
+            Place::Inside(2, 2)
         } else {
             self.place(&probe_x, &probe_y, plot_px(self.size.0), lsize)
         };
@@ -732,13 +730,15 @@ impl Chart {
         if !entries.is_empty() {
             let (target, origin) = match place {
                 Place::Right => (&legend_area, (MARGIN as i32, MARGIN as i32 + 10)),
-                Place::Corner(right, top) => {
+                Place::Inside(col, row) => {
                     // The plotting area's pixel range is absolute; the legend is drawn on the
-                    // plot area, whose origin is its own base pixel.
+                    // plot area, whose origin is its own base pixel. Pixel y grows downwards.
                     let (px, py) = plot_area.get_base_pixel();
                     let (rx, ry) = chart.plotting_area().get_pixel_range();
-                    let x = if right { rx.end - lsize.0 - 10 } else { rx.start + 10 };
-                    let y = if top { ry.start + 10 } else { ry.end - lsize.1 - 10 };
+                    let free_x = (rx.end - rx.start - lsize.0 - 20).max(0);
+                    let free_y = (ry.end - ry.start - lsize.1 - 20).max(0);
+                    let x = rx.start + 10 + i32::from(col) * free_x / 2;
+                    let y = ry.end - lsize.1 - 10 - i32::from(row) * free_y / 2;
                     (&plot_area, (x - px, y - py))
                 }
             };
@@ -915,10 +915,15 @@ mod tests {
         let (entries, _) = c.entries();
         let x = Axis::new(0.0, 100.0, false, false);
         let place = c.place(&x, &x, (900, 500), Chart::legend_size(&entries));
-        assert!(
-            matches!(place, Place::Corner(false, true) | Place::Corner(true, false)),
-            "{place:?}"
-        );
+        // A band across the top and data in both lower corners leave the bottom centre.
+        let band: Vec<(f64, f64)> = (0..=100).map(|i| (f64::from(i), 95.0)).collect();
+        let h = Chart::new("t", "x", "y")
+            .line("band", &band)
+            .line("left", &[(0.0, 5.0), (15.0, 5.0)])
+            .line("right", &[(85.0, 5.0), (100.0, 5.0)]);
+        let (he, _) = h.entries();
+        assert_eq!(h.place(&x, &x, (900, 500), Chart::legend_size(&he)), Place::Inside(1, 0));
+        assert!(matches!(place, Place::Inside(0, 2) | Place::Inside(2, 0)), "{place:?}");
     }
 
     #[test]

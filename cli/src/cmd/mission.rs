@@ -522,7 +522,7 @@ fn fig8(dir: &Path, stack: &StageStack, mc_samples: u64, seed: u64) -> Result<()
         .collect();
     Chart::new(
         format!(
-            "Paper Fig 8: Delta-V density of 5 stages (the paper's case; design: {}), sigma_L {} h",
+            "Paper Fig 8: Delta-V density of 5 stages (the paper's case; this design has {}), sigma_L {} h",
             stack.stages,
             sig(stack.lifetime_sigma / HOUR, 3)
         ),

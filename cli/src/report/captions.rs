@@ -86,7 +86,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fuse_profile.png",
-        "Temperature along each wire at the moment of release, from the 1-D finite-volume model. The hot spot sits mid-wire, furthest from the clamped ends; the title says whether the table's release time came from the lumped model instead.",
+        "Temperature along each wire at the moment of release, from the 1-D finite-volume model. The melt zone sits mid-wire, furthest from the clamped ends that conduct heat away; the title says whether the table's release time came from the lumped model instead.",
     ),
     (
         "fuse_esr_sweep.png",
