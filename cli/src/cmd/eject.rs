@@ -119,6 +119,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         cross_check: !args.no_cross_check && args.mjcf.is_none(),
     };
     let e = match &args.mjcf {
+        None if o.stages.len() > 1 => eject_stages(d, &o, ctx.json)?,
         None => eject::eject(d, &o).context("ejection analysis")?,
         Some(path) => eject_file(d, &o, path)?,
     };
@@ -131,6 +132,25 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         write_plots(dir, &e, d.requirements.min_clearance_m)?;
     }
     Ok(())
+}
+
+/// `--all-stages`: the analysis one stage at a time, with a progress bar on a terminal (60
+/// stages take tens of seconds). The same result as one call with every stage: stage k's model
+/// holds only stage k and the bus with stages k+1.., and each call sets the same options.
+fn eject_stages(d: &Design, o: &EjectOptions, json: bool) -> Result<Eject> {
+    let bar = crate::progress::bar(o.stages.len() as u64, "ejection", "stages", json);
+    let mut all: Option<Eject> = None;
+    for (i, &k) in o.stages.iter().enumerate() {
+        let one = EjectOptions { stages: vec![k], ..o.clone() };
+        let e = eject::eject(d, &one).with_context(|| format!("ejection of stage {k}"))?;
+        match &mut all {
+            None => all = Some(Eject { options: o.clone(), ..e }),
+            Some(a) => a.ejections.extend(e.ejections),
+        }
+        bar.set_position(i as u64 + 1);
+    }
+    bar.finish_and_clear();
+    all.context("no stage to eject")
 }
 
 /// An edited MJCF file ejected in MuJoCo (no rapier: that model is built from the design).
