@@ -79,6 +79,10 @@ enum Command {
 fn main() -> std::process::ExitCode {
     restore_default_sigpipe();
     let cli = Cli::parse();
+    if let Some(dir) = &cli.out {
+        // A CSV beside every table the command prints.
+        table::csv_into(dir);
+    }
     let result = Context::new(cli.scenario.as_deref(), &cli.set, cli.json, cli.out.clone())
         .and_then(|ctx| match &cli.command {
             Command::Scenario(args) => cmd::scenario::run(args, &ctx),

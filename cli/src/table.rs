@@ -1,6 +1,42 @@
-//! Plain-text tables for the terminal: a title, aligned columns, numbers right-aligned.
+//! Plain-text tables for the terminal: a title, aligned columns, numbers right-aligned; with
+//! `--out DIR`, every printed table is also written as `DIR/<title>.csv` (see [`csv_into`]).
 
 use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+/// The folder printed tables are also written to as CSV (`--out DIR`), set once by `main`.
+static CSV_DIR: OnceLock<PathBuf> = OnceLock::new();
+/// CSV file names written so far by this process (a second table of the same title gets `_2`).
+static CSV_NAMES: Mutex<Vec<String>> = Mutex::new(Vec::new());
+
+/// From now on, [`Table::print`] also writes each table as CSV into `dir`: a CSV beside every
+/// table a command prints, named after the table's title up to its first ':', '(', ',' or '=' (the part
+/// that names it, not the run's numbers), e.g. `separation_study.csv`.
+pub fn csv_into(dir: &Path) {
+    let _ = CSV_DIR.set(dir.to_path_buf());
+}
+
+/// The file stem of a table titled `title`: its naming part, lowercase words joined by `_`.
+fn csv_stem(title: &str) -> String {
+    let naming = title.split([':', '(', ',', '=']).next().unwrap_or(title);
+    let words: Vec<String> = naming
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .take(8)
+        .map(str::to_ascii_lowercase)
+        .collect();
+    if words.is_empty() { "table".into() } else { words.join("_") }
+}
+
+/// One CSV field, quoted when it holds a comma, a quote or a line break.
+fn csv_field(s: &str) -> String {
+    if s.contains([',', '"', '\n', '\r']) {
+        format!("\"{}\"", s.replace('"', "\"\""))
+    } else {
+        s.to_string()
+    }
+}
 
 /// A table being built row by row.
 #[derive(Debug, Clone, Default)]
@@ -68,9 +104,38 @@ impl Table {
         out
     }
 
-    /// Prints the table to standard output, followed by a blank line.
+    /// The table as CSV: the header row, then the rows; the title is the file's name, not a row.
+    pub fn to_csv(&self) -> String {
+        let mut out = String::new();
+        for r in [&self.header].into_iter().chain(&self.rows) {
+            let cells: Vec<String> = r.iter().map(|c| csv_field(c)).collect();
+            let _ = writeln!(out, "{}", cells.join(","));
+        }
+        out
+    }
+
+    /// Prints the table to standard output, followed by a blank line; with [`csv_into`] set,
+    /// also writes it as CSV (a file that cannot be written is a note on stderr, not an error:
+    /// the table on the terminal is the command's answer).
     pub fn print(&self) {
         println!("{}", self.render());
+        if let Some(dir) = CSV_DIR.get() {
+            let stem = csv_stem(&self.title);
+            let name = match CSV_NAMES.lock() {
+                Ok(mut used) => {
+                    let n = used.iter().filter(|u| **u == stem).count();
+                    used.push(stem.clone());
+                    if n == 0 { format!("{stem}.csv") } else { format!("{stem}_{}.csv", n + 1) }
+                }
+                Err(_) => format!("{stem}.csv"),
+            };
+            let path = dir.join(name);
+            if let Err(e) =
+                std::fs::create_dir_all(dir).and_then(|()| std::fs::write(&path, self.to_csv()))
+            {
+                eprintln!("stagesim: note: table not written to {}: {e}", path.display());
+            }
+        }
     }
 }
 
@@ -98,6 +163,18 @@ pub fn sig(v: f64, sig: usize) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn csv_names_and_fields() {
+        assert_eq!(csv_stem("Separation study: 1000 runs, seed 1"), "separation_study");
+        assert_eq!(
+            csv_stem("Spring ejection in MuJoCo (timestep 0.0001 s)"),
+            "spring_ejection_in_mujoco"
+        );
+        let mut t = Table::new("t", &["a", "b"]);
+        t.row(["1, 2", "say \"hi\""]);
+        assert_eq!(t.to_csv(), "a,b\n\"1, 2\",\"say \"\"hi\"\"\"\n");
+    }
 
     #[test]
     fn significant_digits() {
