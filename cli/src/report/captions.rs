@@ -66,7 +66,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "escape_lqr_transfers.png",
-        "LQR-guided MEO-to-GEO and LEO-to-GEO transfers at ten times the thrust, with their references (thesis Figs 4-6, 4-12). Each radius should settle on GEO without overshoot.",
+        "LQR-guided MEO-to-GEO and LEO-to-GEO transfers at ten times the thrust, with their references (thesis Figs 4-6, 4-12). Each radius should follow its reference and settle on GEO.",
     ),
     (
         "degrade_fig9.png",
