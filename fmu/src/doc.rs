@@ -70,6 +70,17 @@ restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>V
         );
     }
     h.push_str("</table>\n<h2>Enumerations</h2>\n");
+    h.push_str(
+        "<p>Importers without FMI 2.0 Enumeration support (libcosim, for one, warns and ignores \
+         them) leave these variables at their start values: the staging policy \
+         (<code>fireToLifetime</code>), the wire material (<code>ss304</code>), the wire topology \
+         (<code>parallel</code>) and the pointing law (<code>angular</code>) stay at the defaults \
+         below, and the <code>stagingState</code> output cannot be read there (its phases still \
+         show in <code>capacitorVoltage</code>, <code>thrust</code> and \
+         <code>stagesEjected</code>). In such a tool these four parameters cannot be changed; \
+         run another policy, material, topology or pointing law in an importer with Enumeration \
+         support (fmpy, OMSimulator, Simulink, Dymola).</p>\n",
+    );
     for e in ENUM_TYPES {
         let _ = writeln!(h, "<h3>{}</h3>\n<p>{}</p>\n<ol>", esc(e.name), esc(e.description));
         for (name, desc) in e.items() {
