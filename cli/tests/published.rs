@@ -111,3 +111,20 @@ fn lower_esr_fuses_faster_and_2_ohm_does_not_fuse() {
     assert!(rel(t("500").unwrap(), 0.250) < 0.10);
     assert_eq!(t("2000"), None);
 }
+
+#[test]
+fn paper_fig8_distribution_numbers_are_printed() {
+    // VALIDATION.md: 5 stages, sigma_L 50 h, eqs 14-15 vs a Monte Carlo with each stage burning
+    // the fuel of its actual firing time (1e6 samples): mean -0.8 % (0.1 pp), std -9 % (1 pp).
+    let (j, text) = stagesim(&["mission", "--mc-samples", "1000000"]);
+    let f8 = &j["mission"]["paper_fig8_five_stages"];
+    assert_eq!(f8["stages"], 5);
+    assert_eq!(f8["fuel_model"], "burned");
+    let mean = 100.0 * f8["eq14_mean_error_fraction"].as_f64().unwrap();
+    let std = 100.0 * f8["eq15_sigma_error_fraction"].as_f64().unwrap();
+    assert!((mean + 0.8).abs() < 0.1, "mean error {mean} %");
+    assert!((std + 9.0).abs() < 1.0, "std error {std} %");
+    // The design's own stack: the Monte Carlo with its loaded fuel, beside the one definition.
+    assert_eq!(j["mission"]["distribution"]["fuel_model"], "loaded");
+    assert!(text.contains("paper Fig 8, 5 stages, burned fuel"), "{text}");
+}

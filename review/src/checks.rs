@@ -259,12 +259,32 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
             MG_SRC,
         ),
     }
-    b.at_least(
+    // The one definition (the FMU's prediction) judges; the Monte Carlo of the loaded stack (a
+    // stage that outlives its tank stops) is shown beside it, and a disagreement is WARN.
+    let (p, mc, lim) = (
+        m.success.probability,
+        m.distribution.monte_carlo_probability,
+        d.requirements.success_probability,
+    );
+    let verdict = match (p >= lim, mc >= lim) {
+        (true, true) => Verdict::Pass,
+        (false, _) => Verdict::Fail,
+        (true, false) => Verdict::Warn,
+    };
+    let note = if verdict == Verdict::Warn {
+        "; the normal approximation passes, the loaded-fuel Monte Carlo does not"
+    } else {
+        ""
+    };
+    b.push(
         names[2].0,
         names[2].1,
-        m.success.probability,
-        d.requirements.success_probability,
+        verdict,
+        Some(p),
+        Some(lim),
         "",
+        format!("{} (Monte Carlo, loaded fuel: {}{note})", sig(p, 4), sig(mc, 4)),
+        format!(">= {}", sig(lim, 4)),
         SP_SRC,
     );
     b.at_most(

@@ -6,7 +6,7 @@ use crate::analysis::degrade::{self, Degrade, DegradeOptions};
 use crate::analysis::eject::{self, Eject, EjectOptions};
 use crate::analysis::escape::{self, Escape, EscapeOptions};
 use crate::analysis::fuse::{self, Fuse, FuseOptions, SkewOptions};
-use crate::analysis::mission::{self, Mission};
+use crate::analysis::mission::{self, Mission, MissionOptions};
 use crate::analysis::modes::{self, ModesAnalysis, ModesOptions};
 use crate::analysis::simulate::{self, SimulateOptions, Simulation};
 use crate::analysis::study::{self, Study, StudyOptions};
@@ -168,6 +168,8 @@ pub const SECTIONS: [(&str, &str, &str); 8] = [
 
 /// Options of each analysis as the review runs it (also what the "reproduce" lines show).
 pub struct Plan {
+    /// Mission, with its Delta-V Monte Carlo.
+    pub mission: MissionOptions,
     /// Degraded stage 1, paper Fig 9 case.
     pub degrade: DegradeOptions,
     /// Fuse with the skew Monte Carlo.
@@ -188,6 +190,7 @@ impl Plan {
     /// The review's options for every analysis.
     pub fn new(o: &ReviewOptions) -> Self {
         Plan {
+            mission: MissionOptions { mc_samples: 200_000, seed: o.seed },
             degrade: DegradeOptions::paper_fig9(o.degrade_samples(), o.seed),
             fuse: FuseOptions {
                 skew: Some(SkewOptions {
@@ -240,7 +243,7 @@ pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
             out
         }};
     }
-    let mission = section!("mission", mission::mission(d));
+    let mission = section!("mission", mission::mission(d, &plan.mission));
     let escape = section!("escape", escape::escape(d, &plan.escape));
     let degrade = section!("degrade", degrade::degrade(d, &plan.degrade, None));
     let fuse = section!("fuse", fuse::fuse(d, &plan.fuse));

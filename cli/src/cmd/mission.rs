@@ -35,7 +35,8 @@ pub struct Args {
     #[arg(long)]
     escape: bool,
 
-    /// Monte Carlo samples for paper Fig 8 under `--out`.
+    /// Monte Carlo samples of the Delta-V distribution (the paper Fig 8 numbers in the table and
+    /// the figure under `--out`).
     #[arg(long, default_value_t = 200_000, value_name = "N")]
     mc_samples: u64,
 
@@ -65,7 +66,8 @@ fn design_for(args: &Args, ctx: &Context) -> Result<Design> {
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = design_for(args, ctx)?;
-    let m = mission::mission(&d).context("mission analysis")?;
+    let o = mission::MissionOptions { mc_samples: args.mc_samples, seed: args.seed };
+    let m = mission::mission(&d, &o).context("mission analysis")?;
     let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
         notes = write_plots(dir, &d, args.mc_samples, args.seed)?;
@@ -175,6 +177,37 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ),
             "m/s".into(),
         ]);
+    let dist = |t: &mut Table, label: String, x: &mission::Distribution| {
+        t.row([
+            format!("{label}: mean, eqs 14-15 / Monte Carlo"),
+            format!(
+                "{} / {} ({:+.2} %)",
+                sig(x.eq14_mean_m_s, 5),
+                sig(x.monte_carlo_mean_m_s, 5),
+                100.0 * x.eq14_mean_error_fraction
+            ),
+            "m/s".into(),
+        ])
+        .row([
+            format!("{label}: sigma, eq 15 / Monte Carlo"),
+            format!(
+                "{} / {} ({:+.1} %)",
+                sig(x.eq15_sigma_m_s, 4),
+                sig(x.monte_carlo_sigma_m_s, 4),
+                100.0 * x.eq15_sigma_error_fraction
+            ),
+            "m/s".into(),
+        ]);
+    };
+    dist(&mut t, format!("Delta-V of the {} stages", m.distribution.stages), &m.distribution);
+    t.row([
+        "  Monte Carlo P(Delta-V >= target), loaded fuel".to_string(),
+        sig(100.0 * m.distribution.monte_carlo_probability, 5),
+        "%".into(),
+    ]);
+    if let Some(f8) = &m.paper_fig8_five_stages {
+        dist(&mut t, "paper Fig 8, 5 stages, burned fuel".to_string(), f8);
+    }
     if let Some(ts) = &m.stage_timing {
         t.row(["backloaded timing: lambda_N (thesis eq 3.87)", &sig(ts.lambda_n, 4), ""]).row([
             "backloaded timing: saving available / max",

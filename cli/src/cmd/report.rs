@@ -94,7 +94,7 @@ fn commands(ctx: &Context, o: &ReviewOptions) -> [String; 8] {
     let s = format!("stagesim{}", ctx.scenario_args());
     let seed = o.seed;
     [
-        format!("{s} mission"),
+        format!("{s} mission --seed {seed}"),
         format!("{s} escape --staged"),
         format!(
             "{s} degrade --stage 1 --after-h 100 --thrust-factor 0.75 --samples {} --seed {seed}",

@@ -199,6 +199,76 @@ pub struct Margins {
     pub elapsed_time_s: [f64; 2],
 }
 
+/// The Delta-V distribution of a stack from the lifetime spread: paper eqs 14-15 against a Monte
+/// Carlo of normal stage lifetimes (paper Fig 8).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Distribution {
+    /// Stages of the stack.
+    pub stages: u32,
+    /// Monte Carlo samples.
+    pub samples: u64,
+    /// Monte Carlo seed.
+    pub seed: u64,
+    /// The Monte Carlo's fuel model: `loaded` (each stage carries its design fuel and stops when
+    /// it is empty: the design's physics) or `burned` (each stage carries what its own random
+    /// lifetime burns: the paper's Fig 8 model).
+    pub fuel_model: FuelModel,
+    /// Paper eq 14 mean (eq 5 mass average with fuel), m/s.
+    pub eq14_mean_m_s: f64,
+    /// Paper eq 15 standard deviation, m/s.
+    pub eq15_sigma_m_s: f64,
+    /// Monte Carlo mean, m/s.
+    pub monte_carlo_mean_m_s: f64,
+    /// Monte Carlo standard deviation, m/s.
+    pub monte_carlo_sigma_m_s: f64,
+    /// Monte Carlo `P(Delta-V >= mission target)`.
+    pub monte_carlo_probability: f64,
+    /// `eq14 / Monte Carlo - 1` (the paper: -0.8 % for 5 stages of its baseline).
+    pub eq14_mean_error_fraction: f64,
+    /// `eq15 / Monte Carlo - 1` (the paper: -9 %).
+    pub eq15_sigma_error_fraction: f64,
+}
+
+/// Monte Carlo sizes of the mission analysis.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MissionOptions {
+    /// Samples of each Delta-V Monte Carlo.
+    pub mc_samples: u64,
+    /// Their seed.
+    pub seed: u64,
+}
+
+impl Default for MissionOptions {
+    fn default() -> Self {
+        Self { mc_samples: 200_000, seed: 1 }
+    }
+}
+
+/// Paper eqs 14-15 and the Monte Carlo with `fuel` on `stack`.
+fn distribution(
+    stack: &staging::analytic::StageStack,
+    target: f64,
+    fuel: FuelModel,
+    o: &MissionOptions,
+) -> Result<Distribution, DesignError> {
+    let eq = analytic::delta_v_distribution(stack, MassAverage::WithFuel)?;
+    let cfg = staging::montecarlo::MonteCarloConfig::new(o.mc_samples, o.seed);
+    let mc = staging::montecarlo::delta_v_distribution(stack, fuel, target, &cfg, None)?;
+    Ok(Distribution {
+        stages: stack.stages,
+        samples: o.mc_samples,
+        seed: o.seed,
+        fuel_model: fuel,
+        eq14_mean_m_s: eq.mean,
+        eq15_sigma_m_s: eq.std_dev,
+        monte_carlo_mean_m_s: mc.summary.mean,
+        monte_carlo_sigma_m_s: mc.summary.std_dev,
+        monte_carlo_probability: mc.success_probability,
+        eq14_mean_error_fraction: eq.mean / mc.summary.mean - 1.0,
+        eq15_sigma_error_fraction: eq.std_dev / mc.summary.std_dev - 1.0,
+    })
+}
+
 /// The mission analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Mission {
@@ -218,6 +288,12 @@ pub struct Mission {
     pub firing_time: FiringTime,
     /// Probability of reaching the target (the one definition, [`super::success`]).
     pub success: Success,
+    /// The design's Delta-V distribution: paper eqs 14-15 against the Monte Carlo with its loaded
+    /// fuel (a stage that outlives its tank stops), so `monte_carlo_probability` is the success
+    /// probability of the design's physics beside the one definition of [`Mission::success`].
+    pub distribution: Distribution,
+    /// The paper's Fig 8 case: five stages of this design (`None` when five do not fit).
+    pub paper_fig8_five_stages: Option<Distribution>,
     /// Backloaded stage timing; `None` when no no-fuel stack reaches the target.
     pub stage_timing: Option<StageTiming>,
     /// Margins; `None` when the margined stack cannot reach the target.
@@ -242,7 +318,7 @@ const ASSUMPTIONS: [&str; 8] = [
 ///
 /// # Errors
 /// When a closed form rejects the design (e.g. a stage count past what the spacecraft carries).
-pub fn mission(d: &Design) -> Result<Mission, DesignError> {
+pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let stack = d.stage_stack();
     let dv = d.mission.delta_v_target_m_s;
     let cap = exact::delta_v(&stack, FuelModel::Loaded)?;
@@ -344,6 +420,8 @@ pub fn mission(d: &Design) -> Result<Mission, DesignError> {
             tau_exact,
         },
         success: success::success(d)?,
+        distribution: distribution(&stack, dv, FuelModel::Loaded, o)?,
+        paper_fig8_five_stages: distribution(&stack.with_stages(5), dv, FuelModel::Burned, o).ok(),
         stage_timing,
         margins,
         assumptions: ASSUMPTIONS.to_vec(),
