@@ -1,4 +1,4 @@
-//! The FMU's variable table (DESIGN.md "FMU variables"): one row per variable with its value
+//! The FMU's variable table (ARCHITECTURE.md "FMU variables"): one row per variable with its value
 //! reference, type, causality, variability, unit, range, description and how the code reads and
 //! writes it. The C functions and modelDescription.xml both come from [`VARIABLES`], so the
 //! interface the importer reads is the interface the code implements.

@@ -1,8 +1,8 @@
-//! Inputs, outputs and the staging state of the model (DESIGN.md "FMU variables").
+//! Inputs, outputs and the staging state of the model (ARCHITECTURE.md "FMU variables").
 
 use super::error::ModelError;
 
-/// Phase of the staging sequence (DESIGN.md: firing -> charging -> fusing -> release -> firing).
+/// Phase of the staging sequence (ARCHITECTURE.md: firing -> charging -> fusing -> release -> firing).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum StagingState {
     /// The active stage is (or may be, subject to `thrustEnable`) firing.
@@ -67,7 +67,7 @@ impl Inputs {
     }
 }
 
-/// Every output of DESIGN.md's table at the model's current time. SI units.
+/// Every output of ARCHITECTURE.md's table at the model's current time. SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs {
     /// `mass`: spacecraft mass, kg.

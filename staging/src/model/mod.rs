@@ -1,4 +1,4 @@
-//! The time-domain staged-propulsion model the FMU exports (DESIGN.md `model`, issue 8).
+//! The time-domain staged-propulsion model the FMU exports (ARCHITECTURE.md `model`, issue 8).
 //!
 //! Sequence: the active stage fires -> it ends (end of life, fuel exhausted, an `ejectCommand`
 //! rising edge, or a policy decision) -> the ultracapacitor charges from bus power -> it

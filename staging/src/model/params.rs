@@ -1,4 +1,4 @@
-//! Parameters of the time-domain model: the FMU's parameter table (DESIGN.md "FMU variables"),
+//! Parameters of the time-domain model: the FMU's parameter table (ARCHITECTURE.md "FMU variables"),
 //! in SI units, with their accepted ranges.
 
 use thermal_fuse::{Material, Topology};
@@ -118,7 +118,7 @@ impl std::fmt::Display for Pointing {
 /// [`crate::trajectory::PointingLaw`] (`orbit.pointing`, enumeration order [`Pointing::ALL`]).
 pub use crate::trajectory::PointingLaw as Pointing;
 
-/// Every parameter of DESIGN.md's FMU table except the calculated `staging.fuseTime` (which
+/// Every parameter of ARCHITECTURE.md's FMU table except the calculated `staging.fuseTime` (which
 /// [`crate::model::Model::new`] computes with thermal-fuse and reports as
 /// [`crate::model::Model::fuse_time`]). SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -197,7 +197,7 @@ fn check(name: &'static str, value: f64, ok: bool, range: &'static str) -> Resul
 }
 
 impl Parameters {
-    /// The default scenario (DESIGN.md, paper Table 1): 4 kg, 8 stages of 0.1 kg dry mass with
+    /// The default scenario (ARCHITECTURE.md, paper Table 1): 4 kg, 8 stages of 0.1 kg dry mass with
     /// `F L / c` = 0.1175 kg of fuel, 0.64 mN, 1000 s, 500 h (sigma 50 h, mean lifetimes),
     /// fire to lifetime, target = GEO escape Delta-V (paper eq 27 with angular pointing:
     /// 2695 m/s), 3 sigma; 4 F / 0.2 Ohm capacitor charged to 4.4 V at 0.05 W (thesis Fig 2-13);
