@@ -128,3 +128,36 @@ fn paper_fig8_distribution_numbers_are_printed() {
     assert_eq!(j["mission"]["distribution"]["fuel_model"], "loaded");
     assert!(text.contains("paper Fig 8, 5 stages, burned fuel"), "{text}");
 }
+
+#[test]
+fn where_the_equations_differ_from_the_papers_the_reason_is_printed() {
+    // VALIDATION.md: the 8 -> 9 transition, no fuel: eq 7 (eq 3) 2524.9 m/s, exact 2535.0 m/s,
+    // 10.0 m/s apart (0.5 m/s) against the paper's 9 m/s.
+    let (j, text) = stagesim(&["mission"]);
+    let x = &j["mission"]["transition_no_fuel"];
+    assert_eq!(x["stages"], 8);
+    assert!((x["eq3_m_s"].as_f64().unwrap() - 2524.9).abs() < 0.5, "{x}");
+    assert!((x["eq1_m_s"].as_f64().unwrap() - 2535.0).abs() < 0.5, "{x}");
+    assert!(text.contains("the paper quotes 9 m/s for 8 -> 9"), "{text}");
+    // tau with fuel at 3 km/s: eq 11 +2.1 % (0.1 pp) off the time-propagated ratio, not ~1 %.
+    let (j, text) = stagesim(&[
+        "--set",
+        "mission.target=delta-v",
+        "--set",
+        "mission.delta_v_m_s=3000",
+        "mission",
+    ]);
+    let ft = &j["mission"]["firing_time"];
+    let err = 100.0 * (ft["tau_eq11"].as_f64().unwrap() / ft["tau_exact"].as_f64().unwrap() - 1.0);
+    assert!((err - 2.1).abs() < 0.1, "{err}");
+    assert!(text.contains("the paper's ~1 % (section IV) holds near"), "{text}");
+    // Thesis Table 3.2 target mass: 1.11 kg from the equations against the printed 1.3 kg.
+    let target = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/3u-target.toml");
+    let (j, text) = stagesim(&["--scenario", target, "mission"]);
+    let m = j["mission"]["sizing"]["system_mass_kg"].as_f64().unwrap();
+    assert!(rel(m, 1.11) < 0.005, "{m}");
+    assert!(text.contains("thesis Table 3.2 prints 1.3 kg"), "{text}");
+    // The material survey: the tin metric and the BeCu ranking.
+    let (_, text) = stagesim(&["fuse", "--survey"]);
+    assert!(text.contains("gives ~26") && text.contains("BeCu's resistance is lower"), "{text}");
+}

@@ -427,6 +427,25 @@ fn run_survey(ctx: &Context) -> Result<()> {
     println!(
         "thesis: SS304 Gamma ~11, pure tin 1.3 (real pure tin, UTS ~15 MPa, gives ~26); 'fuses' = available > full-melt energy, before losses"
     );
+    if let Some(ss) = rows.iter().find(|r| r.material == Material::Ss304) {
+        let better: Vec<&str> = rows
+            .iter()
+            .filter(|r| r.fusing_metric < ss.fusing_metric && r.resistance_ohm > ss.resistance_ohm)
+            .map(|r| r.material.name())
+            .collect();
+        let becu = rows.iter().find(|r| r.material == Material::BeCuC17200);
+        println!(
+            "thesis 2.1.1 names BeCu as the only material with a lower fusing energy and a higher \
+             resistance than SS304; with these handbook data {} meet both{}",
+            if better.is_empty() { "none".to_string() } else { better.join(", ") },
+            becu.map_or(String::new(), |b| format!(
+                ", and BeCu's resistance is {} ({} vs {} mOhm)",
+                if b.resistance_ohm > ss.resistance_ohm { "higher" } else { "lower" },
+                sig(b.resistance_ohm * 1e3, 3),
+                sig(ss.resistance_ohm * 1e3, 3)
+            ))
+        );
+    }
     Ok(())
 }
 

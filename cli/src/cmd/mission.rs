@@ -221,6 +221,36 @@ pub fn print_tables(d: &Design, m: &Mission) {
     }
     t.print();
     println!("mission Delta-V: {target}");
+    if let Some(tau) = m.firing_time.tau_exact {
+        println!(
+            "tau: eq 11 is {:+.1} % off the exact ratio here; the paper's ~1 % (section IV) holds near \
+             1970 m/s with Isp 1000 s, or with Isp 2500 s (at 3 km/s, Isp 1000 s it is +2.1 %)",
+            100.0 * (m.firing_time.tau_eq11 / tau - 1.0)
+        );
+    }
+    if let Some(x) = &m.transition_no_fuel {
+        println!(
+            "{} -> {} stages (fuel neglected) at {} m/s by paper eq 3, {} m/s exact (eq 1): {} m/s \
+             apart; the paper quotes 9 m/s for 8 -> 9, its equations give 10.0 m/s",
+            x.stages,
+            x.stages + 1,
+            sig(x.eq3_m_s, 5),
+            sig(x.eq1_m_s, 5),
+            sig(x.eq1_m_s - x.eq3_m_s, 3)
+        );
+    }
+    let p = &d.propulsion;
+    let target_perf = (p.full_thrust_n - 2.56e-3).abs() < 1e-12
+        && p.specific_impulse_s == 2500.0
+        && (d.stack.lifetime_s - 1000.0 * HOUR).abs() < 1e-6;
+    if target_perf {
+        println!(
+            "thesis Table 3.2 prints 1.3 kg for the target-performance stack; thesis eqs 3.39-3.42 \
+             give {} kg with this {} kg stage dry mass (1.31 kg needs 0.2 kg)",
+            sig(m.sizing.system_mass_kg, 3),
+            d.stack.dry_mass_kg
+        );
+    }
     if let Some(line) = eq7_versus_exact(m) {
         println!("{line}");
     }

@@ -229,6 +229,19 @@ pub struct Distribution {
     pub eq15_sigma_error_fraction: f64,
 }
 
+/// Where the stage count steps from N to N + 1 as the target grows, fuel neglected: the Delta-V
+/// N stages give by paper eq 3 (the mass-averaged closed form behind eq 7 / thesis eq 3.36) and by
+/// the exact sum of paper eq 1 (paper section III: "9 m/s apart" for 8 -> 9 on its baseline).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Transition {
+    /// N.
+    pub stages: u32,
+    /// Paper eq 3, m/s.
+    pub eq3_m_s: f64,
+    /// Paper eq 1 (exact without fuel), m/s.
+    pub eq1_m_s: f64,
+}
+
 /// Monte Carlo sizes of the mission analysis.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct MissionOptions {
@@ -292,6 +305,8 @@ pub struct Mission {
     /// fuel (a stage that outlives its tank stops), so `monte_carlo_probability` is the success
     /// probability of the design's physics beside the one definition of [`Mission::success`].
     pub distribution: Distribution,
+    /// The N -> N + 1 stage-count transition of the design's N, fuel neglected.
+    pub transition_no_fuel: Option<Transition>,
     /// The paper's Fig 8 case: five stages of this design (`None` when five do not fit).
     pub paper_fig8_five_stages: Option<Distribution>,
     /// Backloaded stage timing; `None` when no no-fuel stack reaches the target.
@@ -422,6 +437,15 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         success: success::success(d)?,
         distribution: distribution(&stack, dv, FuelModel::Loaded, o)?,
         paper_fig8_five_stages: distribution(&stack.with_stages(5), dv, FuelModel::Burned, o).ok(),
+        transition_no_fuel: match (
+            analytic::delta_v_no_fuel(&stack),
+            analytic::delta_v_sum_no_fuel(&stack),
+        ) {
+            (Ok(eq3), Ok(eq1)) => {
+                Some(Transition { stages: stack.stages, eq3_m_s: eq3, eq1_m_s: eq1 })
+            }
+            _ => None,
+        },
         stage_timing,
         margins,
         assumptions: ASSUMPTIONS.to_vec(),
