@@ -161,3 +161,27 @@ fn where_the_equations_differ_from_the_papers_the_reason_is_printed() {
     let (_, text) = stagesim(&["fuse", "--survey"]);
     assert!(text.contains("gives ~26") && text.contains("BeCu's resistance is lower"), "{text}");
 }
+
+#[test]
+fn any_margins_table_5_column_and_either_end_of_table_11() {
+    // Margins tables 5, 6, 8, 11: the default is 14 d / 85 % and table 11's low end (duty-cycle
+    // margin 10 %, propellant 4 + 4 + 1.5 = 9.5 % inside the 9-13 % range); the high end is
+    // 14 % (table 6: 5 + 4 + 5), and table 5's 28 d / 85 % column asks 18 % missed-thrust
+    // propellant.
+    let sum = |v: &Value| {
+        v.as_array().unwrap().iter().map(|x| x["fraction"].as_f64().unwrap()).sum::<f64>()
+    };
+    let (j, _) = stagesim(&["mission"]);
+    let m = &j["mission"]["margins"];
+    assert!((sum(&m["duty_cycle_items"]) - 0.10).abs() < 1e-12, "{m}");
+    assert!((sum(&m["power_items"]) - 0.10).abs() < 1e-12, "{m}");
+    assert!((sum(&m["propellant_items"]) - 0.095).abs() < 1e-12, "{m}");
+    assert!((m["duty_cycle"].as_f64().unwrap() - 0.90).abs() < 1e-12);
+    let (j, text) = stagesim(&["mission", "--margins", "high", "--outage-days", "28"]);
+    let m = &j["mission"]["margins"];
+    assert_eq!(m["options"]["end"], "high");
+    assert_eq!(m["options"]["outage"], "days28");
+    assert!((sum(&m["duty_cycle_items"]) - 0.14).abs() < 1e-12, "{m}");
+    assert!((m["propellant_items"][0]["fraction"].as_f64().unwrap() - 0.18).abs() < 1e-12, "{m}");
+    assert!(text.contains("margin sub-elements") && text.contains("above the range"), "{text}");
+}

@@ -190,7 +190,7 @@ impl Plan {
     /// The review's options for every analysis.
     pub fn new(o: &ReviewOptions) -> Self {
         Plan {
-            mission: MissionOptions { mc_samples: 200_000, seed: o.seed },
+            mission: MissionOptions { seed: o.seed, ..MissionOptions::default() },
             degrade: DegradeOptions::paper_fig9(o.degrade_samples(), o.seed),
             fuse: FuseOptions {
                 skew: Some(SkewOptions {

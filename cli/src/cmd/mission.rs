@@ -10,6 +10,7 @@ use crate::Context;
 use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
+use clap::builder::TypedValueParser as _;
 use review::Design;
 use review::analysis::mission::{self, Mission};
 use review::scenario::Target;
@@ -40,9 +41,30 @@ pub struct Args {
     #[arg(long, default_value_t = 200_000, value_name = "N")]
     mc_samples: u64,
 
+    /// Margins table 5 column: the longest missed-thrust outage covered, days (7, 14 or 28).
+    #[arg(long, default_value_t = 14, value_name = "DAYS", value_parser = clap::builder::PossibleValuesParser::new(["7", "14", "28"]).map(|s| s.parse::<u32>().unwrap_or(14)))]
+    outage_days: u32,
+
+    /// Margins table 5 column: where in the timeline the outage may fall, % (85 or 100).
+    #[arg(long, default_value_t = 85, value_name = "PCT", value_parser = clap::builder::PossibleValuesParser::new(["85", "100"]).map(|s| s.parse::<u32>().unwrap_or(85)))]
+    coverage_pct: u32,
+
+    /// End of margins table 11's duty-cycle range (10-14 %): low | high.
+    #[arg(long, value_enum, default_value_t = EndArg::Low)]
+    margins: EndArg,
+
     /// Seed of the Monte Carlo for paper Fig 8.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+}
+
+/// End of a margins table 11 range on the command line.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum EndArg {
+    /// Low end (duty-cycle margin 10 %).
+    Low,
+    /// High end (duty-cycle margin 14 %).
+    High,
 }
 
 /// The design under review, with `--delta-v`/`--escape` applied as scenario overrides.
@@ -66,7 +88,27 @@ fn design_for(args: &Args, ctx: &Context) -> Result<Design> {
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = design_for(args, ctx)?;
-    let o = mission::MissionOptions { mc_samples: args.mc_samples, seed: args.seed };
+    use staging::margins::{Coverage, Outage};
+    let o = mission::MissionOptions {
+        mc_samples: args.mc_samples,
+        seed: args.seed,
+        margins: mission::MarginOptions {
+            outage: match args.outage_days {
+                7 => Outage::Days7,
+                28 => Outage::Days28,
+                _ => Outage::Days14,
+            },
+            coverage: if args.coverage_pct == 100 {
+                Coverage::Full100
+            } else {
+                Coverage::Partial85
+            },
+            end: match args.margins {
+                EndArg::Low => mission::TableEnd::Low,
+                EndArg::High => mission::TableEnd::High,
+            },
+        },
+    };
     let m = mission::mission(&d, &o).context("mission analysis")?;
     let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
@@ -256,8 +298,20 @@ pub fn print_tables(d: &Design, m: &Mission) {
     }
 
     if let Some(i) = &m.margins {
+        let mo = &i.options;
         let mut t = Table::new(
-            "margins (margins table 11 low end; table 5: 14 d outage, 85 % coverage)",
+            format!(
+                "margins (table 11 {} end; table 5: {} d outage, {} % coverage)",
+                match mo.end {
+                    mission::TableEnd::Low => "low",
+                    mission::TableEnd::High => "high",
+                },
+                mo.outage.days(),
+                match mo.coverage {
+                    staging::margins::Coverage::Partial85 => 85,
+                    staging::margins::Coverage::Full100 => 100,
+                }
+            ),
             &["quantity", "nominal", "with margins", "unit"],
         );
         t.row(["stages, eq 7 raw", &sig(i.stages_raw[0], 4), &sig(i.stages_raw[1], 4), ""])
@@ -294,11 +348,40 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ]);
         t.print();
         println!(
-            "margins cost {} extra stage(s); table 5 (14 d, 85 %): power/duty {} %, propellant {} %, flight time {} %",
+            "margins cost {} extra stage(s); table 5 ({} d): power/duty {} %, propellant {} %, flight time {} %",
             i.extra_stages,
+            mo.outage.days(),
             sig(100.0 * i.missed_thrust_power_or_duty_fraction, 2),
             sig(100.0 * i.missed_thrust_propellant_fraction, 2),
             sig(100.0 * i.missed_thrust_flight_time_fraction, 2)
+        );
+        let mut t = Table::new("margin sub-elements", &["budget", "item", "%"]);
+        let total = |v: &[mission::MarginItem]| v.iter().map(|x| x.fraction).sum::<f64>();
+        for (budget, list) in [
+            ("duty cycle", &i.duty_cycle_items),
+            ("EP power", &i.power_items),
+            ("propellant", &i.propellant_items),
+        ] {
+            for x in list.iter() {
+                t.row([budget.to_string(), x.name.clone(), sig(100.0 * x.fraction, 3)]);
+            }
+            t.row([budget.to_string(), "total".to_string(), sig(100.0 * total(list), 3)]);
+        }
+        t.print();
+        let p = total(&i.propellant_items);
+        let [lo, hi] = i.table_11_propellant_range_fraction;
+        println!(
+            "propellant margin {} % against table 11's recommended {}-{} %: {}",
+            sig(100.0 * p, 3),
+            sig(100.0 * lo, 2),
+            sig(100.0 * hi, 2),
+            if p < lo {
+                "below the range"
+            } else if p > hi {
+                "above the range"
+            } else {
+                "inside the range"
+            }
         );
     } else {
         println!("margins: the margined stack cannot reach the target Delta-V");

@@ -166,9 +166,58 @@ pub struct StageTiming {
     pub available_saving_s: f64,
 }
 
-/// What the recommended margins cost (margins table 11 low end; table 5, 14 d outage, 85 %).
+/// Which end of a margins table 11 range.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum TableEnd {
+    /// The low end (duty-cycle margin 10 %).
+    Low,
+    /// The high end (duty-cycle margin 14 %).
+    High,
+}
+
+/// Which margins to apply: a margins table 5 column (missed-thrust outage and coverage) and an
+/// end of table 11's duty-cycle range (table 6's items at that end).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct MarginOptions {
+    /// Longest missed-thrust outage covered (table 5 columns: 7, 14, 28 days).
+    pub outage: Outage,
+    /// Where in the timeline it may fall (table 5: 85 % or all of it).
+    pub coverage: Coverage,
+    /// End of table 11's duty-cycle margin range (10-14 %).
+    pub end: TableEnd,
+}
+
+impl Default for MarginOptions {
+    /// The margins paper's recommended minimum: 14 days at 85 % coverage, table 11's low end.
+    fn default() -> Self {
+        Self { outage: Outage::Days14, coverage: Coverage::Partial85, end: TableEnd::Low }
+    }
+}
+
+/// One sub-element of a margin budget, a fraction.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct MarginItem {
+    /// What it is for, and its table.
+    pub name: String,
+    /// Its allocation.
+    pub fraction: f64,
+}
+
+/// What the recommended margins cost (margins tables 5, 6, 8 and 11).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Margins {
+    /// The table 5 column and table 11 end applied.
+    pub options: MarginOptions,
+    /// Table 6's duty-cycle items at that end (they sum to the duty-cycle margin).
+    pub duty_cycle_items: Vec<MarginItem>,
+    /// Table 8's EP power items (they sum to the power margin).
+    pub power_items: Vec<MarginItem>,
+    /// The propellant items: table 5's missed thrust, thruster performance, residuals.
+    pub propellant_items: Vec<MarginItem>,
+    /// Table 11's recommended propellant range, low and high, against which the items' sum is
+    /// shown.
+    pub table_11_propellant_range_fraction: [f64; 2],
     /// Duty-cycle margin of table 11.
     pub duty_cycle: f64,
     /// EP power margin of table 11, held as thrust margin.
@@ -249,11 +298,13 @@ pub struct MissionOptions {
     pub mc_samples: u64,
     /// Their seed.
     pub seed: u64,
+    /// The margins to apply.
+    pub margins: MarginOptions,
 }
 
 impl Default for MissionOptions {
     fn default() -> Self {
-        Self { mc_samples: 200_000, seed: 1 }
+        Self { mc_samples: 200_000, seed: 1, margins: MarginOptions::default() }
     }
 }
 
@@ -326,7 +377,7 @@ const ASSUMPTIONS: [&str; 8] = [
     "escape Delta-V: paper eq 26 with the stack's initial acceleration F_avg / m0 and the pointing law's converged S (paper Table 2)",
     "firing time: staged N_raw L (eq 10), un-staged eq 9, exact = rocket equation per stage fired in turn until the target",
     "stage timing: fuel neglected (thesis eq 3.78), smallest feasible no-fuel stack",
-    "margins: table 11 low end (duty cycle 90 %, EP power 10 % as thrust margin, propellant 9.5 % carried and dropped unburnt); table 5 column 14 d / 85 %",
+    "margins: table 11's duty-cycle margin at the chosen end (table 6 items), EP power 10 % as thrust margin (table 8 items), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt",
 ];
 
 /// Runs the mission analysis of the design's stack.
@@ -371,9 +422,51 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         available_saving_s: t.available_saving_s,
     });
 
-    let policy = MarginPolicy::recommended();
-    let mt = margins::missed_thrust_margins(Outage::Days14, Coverage::Partial85);
+    let mo = o.margins;
+    let mt = margins::missed_thrust_margins(mo.outage, mo.coverage);
+    let pick = |r: margins::FractionRange| match mo.end {
+        TableEnd::Low => r.low,
+        TableEnd::High => r.high,
+    };
+    let mut policy = MarginPolicy::recommended();
+    policy.duty_cycle = 1.0 - pick(margins::RECOMMENDED_MARGINS.duty_cycle_margin);
+    policy.propellant.missed_thrust = mt.propellant;
+    let items = |list: &[margins::BudgetItem], table: &str| -> Vec<MarginItem> {
+        list.iter()
+            .map(|i| MarginItem {
+                name: format!("{} (table {table})", i.name),
+                fraction: pick(i.allocation),
+            })
+            .collect()
+    };
+    let pb = &policy.propellant;
+    let propellant_items = vec![
+        MarginItem {
+            name: format!(
+                "missed thrust, {} d outage, {} coverage (table 5)",
+                mo.outage.days(),
+                match mo.coverage {
+                    Coverage::Partial85 => "85 %",
+                    Coverage::Full100 => "100 %",
+                }
+            ),
+            fraction: pb.missed_thrust,
+        },
+        MarginItem {
+            name: "thruster performance (section III.E.1)".into(),
+            fraction: pb.thruster_performance,
+        },
+        MarginItem { name: "residuals (section III.E)".into(), fraction: pb.residuals },
+    ];
+    let (duty_cycle_items, power_items) =
+        (items(&margins::DUTY_CYCLE_ITEMS, "6"), items(&margins::POWER_ITEMS, "8"));
+    let range = margins::RECOMMENDED_MARGINS.propellant;
     let margins = margins::margin_impact(&stack, &policy, &hw, &env, dv).ok().map(|i| Margins {
+        options: mo,
+        duty_cycle_items,
+        power_items,
+        propellant_items,
+        table_11_propellant_range_fraction: [range.low, range.high],
         duty_cycle: policy.duty_cycle,
         power_margin: policy.power_margin,
         propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
