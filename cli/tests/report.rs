@@ -5,21 +5,10 @@ use serde_json::Value;
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
+mod support;
+
 fn report(scenario: Option<&Path>, name: &str) -> (Value, PathBuf) {
-    let dir = std::env::temp_dir().join(format!("stagesim-report-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_stagesim"));
-    if let Some(s) = scenario {
-        cmd.arg("--scenario").arg(s);
-    }
-    let out =
-        cmd.arg("--out").arg(&dir).args(["report", "--quick"]).output().expect("stagesim runs");
-    assert!(
-        out.status.success(),
-        "stagesim report failed: {}\n{}",
-        out.status,
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let dir = support::quick_report(scenario, name);
     let json: Value = serde_json::from_slice(
         &std::fs::read(dir.join("report.json")).expect("report.json written"),
     )

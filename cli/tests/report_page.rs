@@ -5,18 +5,11 @@
 //! say whether the design is the shipped baseline (with the README repeating that sentence).
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod support;
 
 fn render(scenario: Option<&Path>, name: &str) -> (String, PathBuf) {
-    let dir = std::env::temp_dir().join(format!("stagesim-page-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&dir);
-    let mut cmd = Command::new(env!("CARGO_BIN_EXE_stagesim"));
-    if let Some(s) = scenario {
-        cmd.arg("--scenario").arg(s);
-    }
-    let out =
-        cmd.arg("--out").arg(&dir).args(["report", "--quick"]).output().expect("stagesim runs");
-    assert!(out.status.success(), "report failed: {}", String::from_utf8_lossy(&out.stderr));
+    let dir = support::quick_report(scenario, &format!("page-{name}"));
     (std::fs::read_to_string(dir.join("index.html")).expect("index.html"), dir)
 }
 

@@ -159,6 +159,27 @@ impl Builder {
         self.push(id, name, verdict, Some(mos), Some(0.0), "", text, "MoS >= 0".into(), src);
     }
 
+    /// The analysis' result, or `None` after marking every one of its checks (`id`, `name`,
+    /// source) FAIL "not evaluated".
+    fn ran<'a, T>(
+        &mut self,
+        o: &'a Outcome<T>,
+        rows: &[(&str, &str, &'static str)],
+    ) -> Option<&'a T> {
+        let r = o.ok();
+        if r.is_none() {
+            self.not_run(o, rows);
+        }
+        r
+    }
+
+    /// Marks every check of `rows` FAIL "not evaluated" with the analysis' error.
+    fn not_run<T>(&mut self, o: &Outcome<T>, rows: &[(&str, &str, &'static str)]) {
+        for &(id, name, src) in rows {
+            self.not_evaluated(id, name, o, src);
+        }
+    }
+
     /// FAIL "not evaluated" with the analysis' error.
     fn not_evaluated<T>(&mut self, id: &str, name: &str, o: &Outcome<T>, src: &'static str) {
         let why = o.error().unwrap_or("number missing from the analysis");
@@ -213,12 +234,7 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         ("stack-volume", "Stack volume vs spacecraft form factor", VOL_SRC),
         ("stack-mass", "Stack wet mass vs spacecraft mass", MASS_SRC),
     ];
-    let Some(m) = s.mission.ok() else {
-        for (id, name, src) in names {
-            b.not_evaluated(id, name, &s.mission, src);
-        }
-        return;
-    };
+    let Some(m) = b.ran(&s.mission, &names) else { return };
     let a = &m.achieves;
     let need = m.needs.stages_exact.map_or("unreachable".into(), |n| format!("{n} needed"));
     b.push(
@@ -403,12 +419,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
         ("fuse-energy", "Fuse energy margin (available to wires / needed)", EN_SRC),
         ("wire-load", "Wires hold the static spring and handling load", HOLD_SRC),
     ];
-    let Some(f) = s.fuse.ok() else {
-        for (id, name, src) in ids {
-            b.not_evaluated(id, name, &s.fuse, src);
-        }
-        return;
-    };
+    let Some(f) = b.ran(&s.fuse, &ids) else { return };
     let limit = "every wire melts within the time limit".to_string();
     match (&f.release.release_time_s, &f.release.why_not) {
         (Some(t), _) => b.push(
@@ -466,9 +477,7 @@ fn eject(d: &Design, s: &Sections, b: &mut Builder) {
         ("cross-check", "MuJoCo-rapier cross-check of the nominal ejection", XC_SRC),
     ];
     let Some(e) = s.eject.ok().and_then(|e| e.ejections.first()) else {
-        for (id, name, src) in ids {
-            b.not_evaluated(id, name, &s.eject, src);
-        }
+        b.not_run(&s.eject, &ids);
         return;
     };
     b.at_least(
@@ -508,16 +517,11 @@ fn eject(d: &Design, s: &Sections, b: &mut Builder) {
 fn study(d: &Design, s: &Sections, o: &ReviewOptions, b: &mut Builder) {
     const SRC: &str = "Monte Carlo separation study (MuJoCo); limit from the scenario";
     let ids = [
-        ("tip-off-p99", "Tip-off rate of the ejected stage, 99th percentile"),
-        ("clearance-p01", "Minimum stage-bus clearance, 1st percentile"),
-        ("recontact", "Re-contact probability"),
+        ("tip-off-p99", "Tip-off rate of the ejected stage, 99th percentile", SRC),
+        ("clearance-p01", "Minimum stage-bus clearance, 1st percentile", SRC),
+        ("recontact", "Re-contact probability", SRC),
     ];
-    let Some(st) = s.study.ok() else {
-        for (id, name) in ids {
-            b.not_evaluated(id, name, &s.study, SRC);
-        }
-        return;
-    };
+    let Some(st) = b.ran(&s.study, &ids) else { return };
     let r = &st.result;
     let n = r.runs.len();
     let quick = if o.quick { ", quick run" } else { "" };
@@ -586,16 +590,11 @@ fn modes(d: &Design, s: &Sections, b: &mut Builder) {
     const SRC: &str = "thesis eq 2.3 chain, Fig 2-5; requirement from the scenario";
     const RV_SRC: &str =
         "Miles' equation (3 sigma) and modal superposition on the GEVS qualification PSD";
-    let Some(m): Option<&ModesAnalysis> = s.modes.ok() else {
-        b.not_evaluated("first-mode", "First natural frequency", &s.modes, SRC);
-        b.not_evaluated(
-            "random-vibration",
-            "Fuse wires hold the random-vibration load (worst interface)",
-            &s.modes,
-            RV_SRC,
-        );
-        return;
-    };
+    let rows = [
+        ("first-mode", "First natural frequency", SRC),
+        ("random-vibration", "Fuse wires hold the random-vibration load (worst interface)", RV_SRC),
+    ];
+    let Some(m): Option<&ModesAnalysis> = b.ran(&s.modes, &rows) else { return };
     for c in &m.first_mode_check {
         let (id, label) = match c.boundary {
             Boundary::FixedBase => ("first-mode-fixed", "fixed"),
