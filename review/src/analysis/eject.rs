@@ -10,7 +10,7 @@ use mechanism::mjcf::EJECTION_TIMESTEP_S;
 use mechanism::rapier::{self, CrossCheck, RapierEjection, RapierResult, RapierSolver};
 use mechanism::{EjectionModel, EjectionResult, EjectionSettings};
 use serde::Serialize;
-use thermal_fuse::{FuseStatus, SolverOptions, Topology};
+use thermal_fuse::{FuseStatus, SolverOptions};
 
 /// Where the wires' release times come from.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -29,14 +29,11 @@ pub struct ReleaseTimes {
 pub fn release_times(d: &Design) -> Result<ReleaseTimes, DesignError> {
     let circuit = d.fuse_design();
     let wires = circuit.wires.len();
-    if circuit.topology == Topology::Series && wires > 1 {
+    if let Some(why) = super::fuse::series_string(&circuit) {
         return Err(DesignError::Invalid(vec![crate::scenario::Problem {
             key: "staging.wire_topology".into(),
             value: "\"series\"".into(),
-            accepted: format!(
-                "\"parallel\" for {wires} wires: in series the first wire to melt opens the \
-                 circuit and the others never melt, so the stage is never released"
-            ),
+            accepted: format!("\"parallel\": {why}"),
         }]));
     }
     let out = thermal_fuse::release(&circuit, &SolverOptions::default())?;

@@ -103,20 +103,26 @@ const ASSUMPTIONS: [&str; 5] = [
     "design check: wires share the stage load equally; available energy = full discharge through the room-temperature divider",
 ];
 
+/// Why a circuit can never release a stage whatever its transient shows: a series string of two
+/// or more wires (the first melt opens the circuit; identical wires melt together only in the
+/// ideal nominal case). `None` for a circuit that can.
+pub fn series_string(circuit: &thermal_fuse::Design) -> Option<String> {
+    let n = circuit.wires.len();
+    (circuit.topology == Topology::Series && n > 1).then(|| {
+        format!(
+            "a series string of {n} wires cannot release the stage: the first wire to melt opens \
+             the circuit and the others never melt (identical wires melt together only in the \
+             ideal nominal case; any scatter leaves {} wire(s) holding)",
+            n - 1
+        )
+    })
+}
+
 /// Whether the circuit releases the stage (module docs of [`StageRelease`]).
 pub fn stage_release(circuit: &thermal_fuse::Design, check: &DesignCheck) -> StageRelease {
     let n = circuit.wires.len();
-    if circuit.topology == Topology::Series && n > 1 {
-        return StageRelease {
-            releases: false,
-            release_time_s: None,
-            why_not: Some(format!(
-                "a series string of {n} wires cannot release the stage: the first wire to melt \
-                 opens the circuit and the others never melt (identical wires melt together only \
-                 in the ideal nominal case; any scatter leaves {} wire(s) holding)",
-                n - 1
-            )),
-        };
+    if let Some(why) = series_string(circuit) {
+        return StageRelease { releases: false, release_time_s: None, why_not: Some(why) };
     }
     match check.release_time_s {
         Some(t) => StageRelease { releases: true, release_time_s: Some(t), why_not: None },
