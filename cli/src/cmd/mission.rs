@@ -134,15 +134,18 @@ pub fn print_tables(d: &Design, m: &Mission) {
     let needs_exact = m.needs.stages_exact.map_or("unreachable".to_string(), |n| n.to_string());
     let mut t = Table::new(
         format!(
-            "stagesim mission: the design has {} stages, the target needs {} (exact) / {} (paper eq 7)",
-            a.stages, needs_exact, m.needs.stages_eq7
+            "stagesim mission: the design has {} stage{}, the target needs {} (exact) / {} (paper eq 7)",
+            a.stages,
+            if a.stages == 1 { "" } else { "s" },
+            needs_exact,
+            m.needs.stages_eq7
         ),
         &["quantity", "value", "unit"],
     );
     t.row(["mission Delta-V", &sig(m.delta_v_target_m_s, 5), "m/s"])
         .row(["average thrust F x throttle x duty", &sig(m.average_thrust_n * 1e3, 4), "mN"])
         .row([
-            format!("Delta-V capability of the {} stages, exact", a.stages),
+            format!("Delta-V capability of the design's {} stage(s), exact", a.stages),
             sig(a.delta_v_capability_m_s, 5),
             "m/s".into(),
         ])
