@@ -33,6 +33,7 @@ pub use firing_time::{
 pub use hold_eject::{Degradation, HoldDecision, HoldRegime, hold_and_eject};
 pub use stack::{G0, HOUR, MassAverage, StageStack};
 pub use stages::{
-    StagesRequired, lifetime_required, stage_impulse_required, stages_required,
-    stages_required_no_fuel, stages_required_with_fuel, thrust_required,
+    StagesRequired, lifetime_required, stage_impulse_required, stage_impulse_required_for,
+    stage_impulse_required_no_fuel, stages_required, stages_required_no_fuel,
+    stages_required_with_fuel, thrust_required,
 };

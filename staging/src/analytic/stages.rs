@@ -96,6 +96,44 @@ pub fn stage_impulse_required(
     Ok(delta_v / n * m / (1.0 + 0.5 * delta_v / stack.exhaust_velocity()))
 }
 
+/// Impulse each of `n` stages must give for a Delta-V with fuel neglected:
+/// `F L = dV / n * (m0 - (n-1) m_s / 2)`, N s (thesis eq 3.36 solved for `F L`; the
+/// `c -> infinity` limit of paper eq 8, behind thesis Fig 3-13).
+///
+/// Uses `stack.initial_mass` and `stack.stage_dry_mass` only.
+pub fn stage_impulse_required_no_fuel(
+    stack: &StageStack,
+    delta_v: f64,
+    n: f64,
+) -> Result<f64, AnalyticError> {
+    stack.validate()?;
+    positive("delta_v (m/s)", delta_v)?;
+    positive("n (stages)", n)?;
+    let m = stack.initial_mass - 0.5 * (n - 1.0) * stack.stage_dry_mass;
+    if m <= 0.0 {
+        return Err(AnalyticError::MassExhausted {
+            what: "dry-mass average",
+            mass_kg: m,
+            stages: n,
+        });
+    }
+    Ok(delta_v / n * m)
+}
+
+/// Impulse each of `n` stages must give for either mass average (the no-fuel limit or paper
+/// eq 8), N s.
+pub fn stage_impulse_required_for(
+    stack: &StageStack,
+    delta_v: f64,
+    n: f64,
+    model: MassAverage,
+) -> Result<f64, AnalyticError> {
+    match model {
+        MassAverage::NoFuel => stage_impulse_required_no_fuel(stack, delta_v, n),
+        MassAverage::WithFuel => stage_impulse_required(stack, delta_v, n),
+    }
+}
+
 /// Thrust needed for a given stage lifetime (s): `F = eq 8 / L`, N (thesis eq 3.37; with a fixed
 /// stage count `F L` is constant, thesis eq 3.38).
 pub fn thrust_required(
