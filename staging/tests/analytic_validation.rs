@@ -194,3 +194,24 @@ fn geo_escape_baseline() {
     let back = analytic::scale_factor_from_escape_time(MU_EARTH, R_GEO, a, t).unwrap();
     assert!((back - sf).abs() < 1e-12);
 }
+
+#[test]
+fn no_fuel_stage_impulse_inverts_eq3_and_is_eq8s_unlimited_isp_limit() {
+    // Thesis eq 3.36 solved for F L: N stages of that impulse give exactly the target by eq 3
+    // (the mass-averaged no-fuel Delta-V), and eq 8 tends to it as c grows.
+    let base = StageStack::baseline();
+    for n in [1u32, 4, 8] {
+        let fl = analytic::stage_impulse_required_no_fuel(&base, 2500.0, f64::from(n)).unwrap();
+        let mut st = base.with_stages(n);
+        st.thrust = fl / st.lifetime;
+        let dv = analytic::delta_v_no_fuel(&st).unwrap();
+        assert!((dv / 2500.0 - 1.0).abs() < 1e-12, "N = {n}: {dv}");
+        let mut fast = base;
+        fast.specific_impulse = 1e12;
+        let eq8 = analytic::stage_impulse_required(&fast, 2500.0, f64::from(n)).unwrap();
+        assert!((eq8 / fl - 1.0).abs() < 1e-9);
+        let pick =
+            analytic::stage_impulse_required_for(&base, 2500.0, f64::from(n), MassAverage::NoFuel);
+        assert_eq!(pick.unwrap(), fl);
+    }
+}
