@@ -7,6 +7,7 @@
 
 mod cmd;
 mod context;
+mod figures;
 mod finite;
 mod plot;
 mod progress;
@@ -60,6 +61,9 @@ enum Command {
     /// What the design's stack delivers against the mission, and what the target needs: stages,
     /// mass, volume, time, success, margins.
     Mission(cmd::mission::Args),
+    /// The table behind a figure of the papers (paper Figs 3-8, 10; thesis Figs 3-8..3-23), as
+    /// text, CSV and PNG; `--no-fuel` for the fuel-neglected twins.
+    Figure(cmd::figure::Args),
     /// Thesis Table 4.2: stages and payload for missions to near-Earth asteroids from GEO.
     Nea(cmd::nea::Args),
     /// Fuse-wire release: capacitor + ESR + wire transient, design check, material survey.
@@ -91,6 +95,7 @@ fn main() -> std::process::ExitCode {
             Command::Report(args) => cmd::report::run(args, &ctx),
             Command::Simulate(args) => cmd::simulate::run(args, &ctx),
             Command::Mission(args) => cmd::mission::run(args, &ctx),
+            Command::Figure(args) => cmd::figure::run(args, &ctx),
             Command::Nea(args) => cmd::nea::run(args, &ctx),
             Command::Fuse(args) => cmd::fuse::run(args, &ctx),
             Command::Degrade(args) => cmd::degrade::run(args, &ctx),

@@ -4,20 +4,18 @@
 //! the exact rocket equation), stack mass and volume (thesis eqs 3.39-3.47), payload left, firing
 //! time staged / un-staged (eqs 9-11 and time propagation), success probability (eqs 14-16), the
 //! backloaded stage-timing saving (thesis 3.77-3.89) and what the recommended margins (margins
-//! table 11) cost. `--out DIR` writes paper Figs 3-8 and 10 and thesis Figs 3-16, 3-22, 3-23.
+//! table 11) cost; `--no-fuel` adds the sources' fuel-neglected model beside it. `--out DIR` writes
+//! paper Figs 3-8 and 10 and thesis Figs 3-16, 3-22, 3-23 as PNG and CSV (the tables `stagesim
+//! figure` prints).
 
 use crate::Context;
-use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use clap::builder::TypedValueParser as _;
 use review::Design;
+use review::analysis::figures;
 use review::analysis::mission::{self, Mission};
 use review::scenario::Target;
-use staging::analytic::{self, MassAverage, StageStack};
-use staging::exact::{self, FuelModel};
-use staging::sizing::{self, StageHardware};
-use staging::timing::{self, TimingProblem};
 use std::path::Path;
 
 const HOUR: f64 = 3600.0;
@@ -56,6 +54,13 @@ pub struct Args {
     /// Seed of the Monte Carlo for paper Fig 8.
     #[arg(long, default_value_t = 1)]
     seed: u64,
+
+    /// Also analyse the stack in the sources' fuel-neglected model (fuel mass depletion ignored,
+    /// as if c were unlimited: paper eqs 1-3, thesis eqs 3.36, 3.48-3.51, eqs 14-16 with eq 2),
+    /// printed beside the fuel-accounted numbers; with `--out`, thesis Figs 3-8, 3-11, 3-13, 3-17
+    /// and 3-19 too.
+    #[arg(long)]
+    no_fuel: bool,
 }
 
 /// End of a margins table 11 range on the command line.
@@ -108,20 +113,147 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
                 EndArg::High => mission::TableEnd::High,
             },
         },
+        fuel_neglected: args.no_fuel,
     };
     let m = mission::mission(&d, &o).context("mission analysis")?;
     let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
-        notes = write_plots(dir, &d, args.mc_samples, args.seed)?;
+        notes = write_plots(dir, &d, &MISSION_FIGURES, args.mc_samples, args.seed)?;
+        if args.no_fuel {
+            notes.extend(write_plots(dir, &d, &NO_FUEL_FIGURES, args.mc_samples, args.seed)?);
+        }
     }
     if ctx.json {
         return ctx.print_json(&serde_json::json!({ "mission": m, "figures_skipped": notes }));
     }
     print_tables(&d, &m);
+    if let Some(nf) = &m.fuel_neglected {
+        print_fuel_neglected(&m, nf);
+    }
     for n in &notes {
         eprintln!("stagesim: note: {n}");
     }
     Ok(())
+}
+
+/// The fuel-neglected model beside the fuel-accounted numbers (`--no-fuel`).
+fn print_fuel_neglected(m: &Mission, nf: &mission::FuelNeglected) {
+    let (a, f) = (&m.achieves, &m.firing_time);
+    let opt = |x: Option<f64>, scale: f64, digits: usize| {
+        x.map_or("unreachable".to_string(), |v| sig(v / scale, digits))
+    };
+    let count = |x: Option<u32>| x.map_or("unreachable".to_string(), |n| n.to_string());
+    let mut t = Table::new(
+        format!(
+            "Fuel neglected (the sources' c -> infinity model) against fuel accounted, the design's {} stage(s)",
+            a.stages
+        ),
+        &[
+            "quantity",
+            "fuel accounted",
+            "fuel neglected",
+            "unit",
+            "equations (accounted / neglected)",
+        ],
+    );
+    let nd = &nf.distribution;
+    let md = &m.distribution;
+    t.row([
+        "Delta-V capability, exact".to_string(),
+        sig(a.delta_v_capability_m_s, 5),
+        sig(nf.delta_v_capability_eq1_m_s, 5),
+        "m/s".into(),
+        "rocket equation / paper eq 1".into(),
+    ])
+    .row([
+        "Delta-V capability, closed form".to_string(),
+        sig(a.delta_v_capability_eq6_m_s, 5),
+        sig(nf.delta_v_capability_eq3_m_s, 5),
+        "m/s".into(),
+        "paper eq 6 / eq 3".into(),
+    ])
+    .row([
+        "stages needed, closed form raw".to_string(),
+        sig(m.needs.stages_eq7_raw, 4),
+        sig(m.needs.stages_no_fuel_eq3_36_raw, 4),
+        String::new(),
+        "paper eq 7 / thesis eq 3.36".into(),
+    ])
+    .row([
+        "stages needed, exact".to_string(),
+        count(m.needs.stages_exact),
+        count(nf.stages_exact),
+        String::new(),
+        "numerical count".into(),
+    ])
+    .row([
+        "firing time staged, N_raw L".to_string(),
+        sig(f.staged_eq10_s / DAY, 4),
+        sig(nf.staged_eq3_50_s / DAY, 4),
+        "days".into(),
+        "paper eq 10 / thesis eq 3.50".into(),
+    ])
+    .row([
+        "firing time staged, exact".to_string(),
+        opt(f.staged_exact_s, DAY, 4),
+        opt(nf.staged_exact_s, DAY, 4),
+        "days".into(),
+        "stages fired in turn".into(),
+    ])
+    .row([
+        "firing time un-staged".to_string(),
+        sig(f.unstaged_eq9_s / DAY, 4),
+        sig(nf.unstaged_eq3_48_s / DAY, 4),
+        "days".into(),
+        "paper eq 9 / thesis eq 3.48".into(),
+    ])
+    .row([
+        "ratio tau, closed form".to_string(),
+        sig(f.tau_eq11, 4),
+        sig(nf.tau_eq3_51, 4),
+        String::new(),
+        "paper eq 11 / thesis eq 3.51".into(),
+    ])
+    .row([
+        "ratio tau, exact".to_string(),
+        opt(f.tau_exact, 1.0, 4),
+        opt(nf.tau_exact, 1.0, 4),
+        String::new(),
+        "time-propagated".into(),
+    ])
+    .row([
+        "Delta-V mean, eqs 14-15 / Monte Carlo".to_string(),
+        format!("{} / {}", sig(md.eq14_mean_m_s, 5), sig(md.monte_carlo_mean_m_s, 5)),
+        format!("{} / {}", sig(nd.eq14_mean_m_s, 5), sig(nd.monte_carlo_mean_m_s, 5)),
+        "m/s".into(),
+        "eq 5 / eq 2 mass average".into(),
+    ])
+    .row([
+        "Delta-V sigma, eq 15 / Monte Carlo".to_string(),
+        format!("{} / {}", sig(md.eq15_sigma_m_s, 4), sig(md.monte_carlo_sigma_m_s, 4)),
+        format!("{} / {}", sig(nd.eq15_sigma_m_s, 4), sig(nd.monte_carlo_sigma_m_s, 4)),
+        "m/s".into(),
+        "eq 5 / eq 2 mass average".into(),
+    ])
+    .row([
+        "P(Delta-V >= target), eqs 14-16".to_string(),
+        sig(100.0 * m.success.eq16_probability, 5),
+        sig(100.0 * nf.eq16_probability, 5),
+        "%".into(),
+        "eq 5 / eq 2 mass average".into(),
+    ])
+    .row([
+        "P(Delta-V >= target), Monte Carlo".to_string(),
+        sig(100.0 * md.monte_carlo_probability, 5),
+        sig(100.0 * nd.monte_carlo_probability, 5),
+        "%".into(),
+        "loaded fuel / eq 1".into(),
+    ]);
+    t.print();
+    println!(
+        "fuel neglected: what the papers' closed forms start from (paper section II); the design is judged with fuel accounted"
+    );
+    println!();
 }
 
 /// The readable rendering of [`Mission`].
@@ -427,353 +559,42 @@ pub fn eq7_versus_exact(m: &Mission) -> Option<String> {
     ))
 }
 
-/// Paper Figs 3-8 and 10, thesis Figs 3-16, 3-22 and 3-23 as PNG files.
-#[allow(clippy::too_many_arguments)]
-pub fn write_plots(dir: &Path, d: &Design, mc_samples: u64, seed: u64) -> Result<Vec<String>> {
-    let stack = &d.stage_stack();
-    let hw = &StageHardware::ieps();
-    let env = &d.envelope();
-    let delta_v = d.mission.delta_v_target_m_s;
+/// The figures of the mission analysis: paper Figs 3-8 and 10, thesis Figs 3-16, 3-22 and 3-23.
+pub const MISSION_FIGURES: [&str; 10] = [
+    "paper-fig3",
+    "paper-fig4",
+    "paper-fig5",
+    "paper-fig6",
+    "paper-fig7",
+    "paper-fig8",
+    "paper-fig10",
+    "thesis-fig3-16",
+    "thesis-fig3-22",
+    "thesis-fig3-23",
+];
+
+/// The fuel-neglected twins `--no-fuel` adds: thesis Figs 3-8, 3-11, 3-13, 3-17 and 3-19.
+pub const NO_FUEL_FIGURES: [&str; 5] =
+    ["thesis-fig3-8", "thesis-fig3-11", "thesis-fig3-13", "thesis-fig3-17", "thesis-fig3-19"];
+
+/// Writes `names`' figures as PNG and CSV (`stagesim figure NAME --out DIR` writes the same
+/// files); a figure the design cannot give (five stages that do not fit, for paper Fig 8) is a
+/// note, not an error.
+pub fn write_plots(
+    dir: &Path,
+    d: &Design,
+    names: &[&str],
+    mc_samples: u64,
+    seed: u64,
+) -> Result<Vec<String>> {
+    let o = figures::FigureOptions { mc_samples, seed };
     let mut notes = Vec::new();
-    // Paper Fig 3: Delta-V vs wet mass, 1..9 stages, and a single stage of unlimited life.
-    let c = stack.exhaust_velocity();
-    let mut staged = Vec::new();
-    for n in 1..=9 {
-        let st = stack.with_stages(n);
-        let wet = f64::from(n) * (st.fuel_per_stage + st.stage_dry_mass);
-        // Stacks heavier than the spacecraft are not designs; the figure stops there.
-        let Ok(dv) = exact::delta_v(&st, FuelModel::Loaded) else { break };
-        staged.push((wet, dv));
-    }
-    let single: Vec<(f64, f64)> = (0..=100)
-        .map(|k| {
-            let fuel = 2.5 * f64::from(k) / 100.0;
-            (
-                stack.stage_dry_mass + fuel,
-                c * (stack.initial_mass / (stack.initial_mass - fuel)).ln(),
-            )
-        })
-        .collect();
-    Chart::new(
-        "Paper Fig 3: Delta-V vs propulsion wet mass",
-        "propulsion wet mass (kg)",
-        "Delta-V (m/s)",
-    )
-    .points("stage-based, 1..9 stages (exact)", &staged)
-    .dashed("single stage, unlimited lifetime", &single)
-    .hline(delta_v, "mission Delta-V")
-    .save(&dir.join("paper_fig3_delta_v_vs_wet_mass.png"))?;
-
-    // Paper Fig 4: eq 6 error vs exact, N = 1..10, Isp 1000 s, 2500 s, and no fuel (eq 3 vs eq 1).
-    let mut fig4 = Chart::new(
-        "Paper Fig 4: error of the Delta-V approximation",
-        "stages N",
-        "error vs exact (%)",
-    );
-    for isp in [stack.specific_impulse, 2500.0] {
-        let base = StageStack::sized(
-            stack.initial_mass,
-            1,
-            stack.stage_dry_mass,
-            stack.thrust,
-            isp,
-            stack.lifetime,
-            stack.lifetime_sigma,
-        );
-        let pts: Vec<(f64, f64)> = (1..=10)
-            .filter_map(|n| {
-                let st = base.with_stages(n);
-                let a = analytic::delta_v_with_fuel(&st).ok()?;
-                let e = exact::delta_v(&st, FuelModel::Burned).ok()?;
-                Some((f64::from(n), 100.0 * (a - e) / e))
-            })
-            .collect();
-        fig4 = fig4.line(format!("Isp {isp} s (eq 6)"), &pts);
-    }
-    let nofuel: Vec<(f64, f64)> = (1..=10)
-        .filter_map(|n| {
-            let st = stack.with_stages(n);
-            let a = analytic::delta_v_no_fuel(&st).ok()?;
-            let e = analytic::delta_v_sum_no_fuel(&st).ok()?;
-            Some((f64::from(n), 100.0 * (a - e) / e))
-        })
-        .collect();
-    fig4.line("no fuel depletion (eq 3 vs eq 1)", &nofuel)
-        .integer_x()
-        .save(&dir.join("paper_fig4_delta_v_error.png"))?;
-
-    // Paper Fig 5: stages required vs Delta-V, ceil(eq 7) and the numerical count.
-    let mut analytic_n = Vec::new();
-    let mut numeric_n = Vec::new();
-    for k in 1..=400 {
-        let dv = 10.0 * f64::from(k);
-        if let (Ok(a), Ok(e)) = (
-            analytic::stages_required_with_fuel(stack, dv),
-            exact::stages_required(stack, dv, FuelModel::Burned),
-        ) {
-            analytic_n.push((dv, f64::from(a.rounded)));
-            numeric_n.push((dv, f64::from(e)));
+    for name in names {
+        let e = figures::lookup(name).with_context(|| format!("no figure named {name}"))?;
+        match figures::table(d, e, &o) {
+            Ok(t) => crate::figures::write(dir, &t, d)?,
+            Err(err) => notes.push(format!("{} ({}) skipped: {err:#}", e.label(), e.name)),
         }
     }
-    Chart::new("Paper Fig 5: stages required", "mission Delta-V (m/s)", "stages required")
-        .line("analytic, ceil(eq 7)", &analytic_n)
-        .dashed("numerical (exact)", &numeric_n)
-        .integer_y()
-        .save(&dir.join("paper_fig5_stages_required.png"))?;
-
-    // Paper Fig 6: thrust / lifetime trade-off at 2.5 km/s, eq 8 and exact boundaries.
-    let dv6 = 2500.0;
-    let f0 = stack.thrust;
-    let l0 = stack.lifetime;
-    let mut fig6 = Chart::new(
-        "Paper Fig 6: thrust-lifetime trade-off, 2.5 km/s",
-        "normalised lifetime L / L0",
-        "normalised thrust F / F0",
-    )
-    .x_range(1.0, 2.0)
-    .note("lines: eq 8; markers: exact boundary");
-    // Every N the thrust range 0..4.5 F0 holds is shown (the y axis fits them, so no curve sits
-    // flat on a clipped axis); one colour per N, the exact markers in their line's colour.
-    for n in 1..=8u32 {
-        let Ok(fl) = analytic::stage_impulse_required(stack, dv6, f64::from(n)) else { continue };
-        let ana: Vec<(f64, f64)> = (0..=40)
-            .map(|k| {
-                let x = 1.0 + f64::from(k) / 40.0;
-                (x, fl / (f0 * l0 * x))
-            })
-            .filter(|p| p.1 <= 4.5)
-            .collect();
-        let num: Vec<(f64, f64)> = (0..=10)
-            .filter_map(|k| {
-                let x = 1.0 + f64::from(k) / 10.0;
-                min_thrust_for_stages(stack, dv6, n, l0 * x).map(|f| (x, f / f0))
-            })
-            .filter(|p| p.1 <= 4.5)
-            .collect();
-        if !ana.is_empty() {
-            fig6 = fig6.line(format!("N = {n}"), &ana);
-            if !num.is_empty() {
-                fig6 = fig6.companion_points(&num);
-            }
-        }
-    }
-    fig6.save(&dir.join("paper_fig6_thrust_lifetime_tradeoff.png"))?;
-
-    // Paper Fig 7: firing-time ratio staged / un-staged, eq 11 and time-propagated.
-    let mut ana7 = Vec::new();
-    let mut num7 = Vec::new();
-    for k in 1..=60 {
-        let dv = 50.0 * f64::from(k);
-        if let (Ok(tau), Ok(f), Ok(tu)) = (
-            analytic::firing_time_ratio_with_fuel(stack, dv),
-            exact::firing_time_to_delta_v(stack, dv, FuelModel::Burned),
-            analytic::unstaged_time_with_fuel(stack, dv),
-        ) {
-            ana7.push((dv, tau));
-            num7.push((dv, f.total_time / tu));
-        }
-    }
-    Chart::new(
-        "Paper Fig 7: firing-time ratio staged / un-staged",
-        "mission Delta-V (m/s)",
-        "ratio tau (-)",
-    )
-    .line("analytic (eq 11)", &ana7)
-    .dashed("numerical (time-propagated)", &num7)
-    .save(&dir.join("paper_fig7_firing_time_ratio.png"))?;
-
-    // Paper Fig 8: Delta-V density of 5 stages, eqs 14-15 vs Monte Carlo (burned fuel). The
-    // paper's case: skipped with a note when 5 such stages do not fit on this spacecraft.
-    match fig8(dir, stack, mc_samples, seed) {
-        Ok(()) => {}
-        Err(e) => notes.push(format!("paper Fig 8 (5 stages of this design) skipped: {e:#}")),
-    }
-
-    // Paper Fig 10: probability of success vs lifetime sigma for the design's stack.
-    let p10: Vec<(f64, f64)> = (0..=40)
-        .filter_map(|k| {
-            let sigma_h = 2.5 * f64::from(k);
-            let mut st = *stack;
-            st.lifetime_sigma = sigma_h * HOUR / d.propulsion.duty_cycle;
-            analytic::success_probability(&st, MassAverage::WithFuel, delta_v)
-                .ok()
-                .map(|p| (sigma_h, 100.0 * p))
-        })
-        .collect();
-    Chart::new(
-        format!(
-            "Paper Fig 10: probability of success, {} stages, {} m/s",
-            stack.stages,
-            sig(delta_v, 4)
-        ),
-        "stage lifetime standard deviation (h)",
-        "probability of success (%)",
-    )
-    .line("analytic (eqs 14-16)", &p10)
-    .save(&dir.join("paper_fig10_success_probability.png"))?;
-
-    // Thesis Fig 3-16: stack mass and volume vs stages.
-    let mut mass = Vec::new();
-    let mut vol = Vec::new();
-    for n in 1..=stack.stages.max(10) {
-        let Ok(sz) =
-            sizing::size_stack_with_height(&stack.with_stages(n), hw, env, d.stack.stage_height_m)
-        else {
-            break;
-        };
-        mass.push((f64::from(n), sz.system_mass_kg));
-        vol.push((f64::from(n), sz.system_volume_u()));
-    }
-    Chart::new(
-        format!(
-            "Thesis Fig 3-16: stack mass and volume ({} U spacecraft)",
-            sig(d.spacecraft.volume_u, 3)
-        ),
-        "stages N",
-        "mass (kg) / volume (U)",
-    )
-    .integer_x()
-    .line("propulsion mass (kg)", &mass)
-    .line("propulsion volume (U)", &vol)
-    .hline(stack.initial_mass, "spacecraft mass (kg)")
-    .hline(env.volume_m3 / sizing::CUBESAT_UNIT_M3, "spacecraft volume (U)")
-    .save(&dir.join("thesis_fig3_16_mass_volume.png"))?;
-
-    // Thesis Figs 3-22 and 3-23: optimal firing-time distribution at 2 km/s and savings vs Delta-V.
-    let timing_at = |dv: f64| -> Option<timing::TimingSavings> {
-        let nf = analytic::stages_required_no_fuel(stack, dv).ok()?.rounded as usize;
-        let nmin = timing::minimum_stages_no_fuel(
-            stack.initial_mass,
-            stack.stage_dry_mass,
-            stack.thrust,
-            stack.lifetime,
-            dv,
-            200,
-        )?;
-        timing::savings(&TimingProblem {
-            initial_mass_kg: stack.initial_mass,
-            stage_dry_mass_kg: stack.stage_dry_mass,
-            thrust_n: stack.thrust,
-            lifetime_s: stack.lifetime,
-            stages: nf.max(nmin),
-            delta_v_m_s: dv,
-        })
-        .ok()
-    };
-    let mut fig22 = Chart::new(
-        "Thesis Fig 3-22: optimal firing time of each stage",
-        "stage",
-        "firing time / lifetime (-)",
-    )
-    .y_range(0.0, 1.1)
-    .integer_x();
-    for dv in [2000.0, delta_v] {
-        if let Some(ts) = timing_at(dv) {
-            let pts: Vec<(f64, f64)> = ts
-                .optimal
-                .firing_times_s
-                .iter()
-                .enumerate()
-                .map(|(i, t)| ((i + 1) as f64, t / stack.lifetime))
-                .collect();
-            fig22 = fig22.series(format!("{} m/s", sig(dv, 4)), &pts, Kind::Points);
-        }
-    }
-    fig22.save(&dir.join("thesis_fig3_22_optimal_firing_times.png"))?;
-    let sav: Vec<(f64, f64)> = (1..=400)
-        .filter_map(|k| {
-            let dv = 10.0 * f64::from(k);
-            timing_at(dv).map(|ts| (dv, ts.available_saving_s / HOUR))
-        })
-        .collect();
-    Chart::new(
-        "Thesis Fig 3-23: firing-time saving of the optimal distribution",
-        "mission Delta-V (m/s)",
-        "firing-time saving (h)",
-    )
-    .line("standard minus optimal (N from thesis eq 3.36)", &sav)
-    .save(&dir.join("thesis_fig3_23_timing_savings.png"))?;
     Ok(notes)
-}
-
-/// Paper Fig 8 on five stages of this design.
-fn fig8(dir: &Path, stack: &StageStack, mc_samples: u64, seed: u64) -> Result<()> {
-    let five = stack.with_stages(5);
-    let d = analytic::delta_v_distribution(&five, MassAverage::WithFuel)?;
-    let cfg = staging::montecarlo::MonteCarloConfig::new(mc_samples, seed);
-    let mc =
-        staging::montecarlo::delta_v_distribution(&five, FuelModel::Burned, d.mean, &cfg, None)?;
-    let w = mc.histogram.bin_width();
-    let bars: Vec<(f64, f64)> = mc
-        .histogram
-        .density()
-        .iter()
-        .enumerate()
-        .map(|(i, &p)| (mc.histogram.lower + i as f64 * w, p))
-        .collect();
-    let (lo, hi) = (d.mean - 5.0 * d.std_dev, d.mean + 5.0 * d.std_dev);
-    let pdf: Vec<(f64, f64)> = (0..=200)
-        .map(|k| {
-            let x = lo + (hi - lo) * f64::from(k) / 200.0;
-            let z = (x - d.mean) / d.std_dev;
-            (x, (-0.5 * z * z).exp() / (d.std_dev * (2.0 * std::f64::consts::PI).sqrt()))
-        })
-        .collect();
-    Chart::new(
-        format!(
-            "Paper Fig 8: Delta-V density of 5 stages (the paper's case; this design has {}), sigma_L {} h",
-            stack.stages,
-            sig(stack.lifetime_sigma / HOUR, 3)
-        ),
-        "Delta-V (m/s)",
-        "probability density (1/(m/s))",
-    )
-    .series(
-        format!("Monte Carlo, exact rocket eq., fuel burned ({mc_samples} samples, seed {seed})"),
-        &bars,
-        Kind::Bars,
-    )
-    .line("normal approximation, eqs 14-15 (mass-averaged)", &pdf)
-    .note("they differ: eqs 14-15 linearise the rocket equation")
-    .note(format!(
-        "about mass-averaged stages (mean {} vs MC {} m/s)",
-        sig(d.mean, 5),
-        sig(mc.summary.mean, 5)
-    ))
-    .save(&dir.join("paper_fig8_delta_v_density.png"))?;
-
-    Ok(())
-}
-
-/// Smallest thrust (N) for which `n` exact stages of lifetime `lifetime` (s), each loaded with
-/// `F L / c`, reach `delta_v` (bisection on the exact count; paper Fig 6's numerical boundary).
-/// The upper bracket starts at 20 F0 and shrinks until the stack is lighter than the spacecraft
-/// (a heavier stack is no design, and the exact Delta-V refuses it): without that, every N whose
-/// 20 F0 stack is too heavy had no exact boundary at all.
-fn min_thrust_for_stages(stack: &StageStack, delta_v: f64, n: u32, lifetime: f64) -> Option<f64> {
-    let delta_v_at = |f: f64| {
-        let st = StageStack::sized(
-            stack.initial_mass,
-            n,
-            stack.stage_dry_mass,
-            f,
-            stack.specific_impulse,
-            lifetime,
-            stack.lifetime_sigma,
-        );
-        exact::delta_v(&st, FuelModel::Burned)
-    };
-    let reaches = |f: f64| delta_v_at(f).is_ok_and(|dv| dv >= delta_v);
-    let (mut lo, mut hi) = (stack.thrust * 1e-3, stack.thrust * 20.0);
-    while delta_v_at(hi).is_err() && hi > lo {
-        hi *= 0.9;
-    }
-    if !reaches(hi) {
-        return None;
-    }
-    for _ in 0..60 {
-        let mid = 0.5 * (lo + hi);
-        if reaches(mid) { hi = mid } else { lo = mid }
-    }
-    Some(hi)
 }

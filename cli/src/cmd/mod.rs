@@ -3,6 +3,7 @@
 pub mod degrade;
 pub mod eject;
 pub mod escape;
+pub mod figure;
 pub mod fuse;
 pub mod mission;
 pub mod mjcf;

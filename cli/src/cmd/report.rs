@@ -141,7 +141,9 @@ fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
         }
     };
     if s.mission.ok().is_some() {
-        draw("mission", &|p| cmd::mission::write_plots(p, d, 200_000, r.options.seed));
+        draw("mission", &|p| {
+            cmd::mission::write_plots(p, d, &cmd::mission::MISSION_FIGURES, 200_000, r.options.seed)
+        });
     }
     if s.escape.ok().is_some() {
         draw("escape", &|p| cmd::escape::write_design_outputs(p, d, &plan.escape).map(|()| vec![]));

@@ -14,7 +14,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "paper_fig5_stages_required.png",
-        "Stages required against mission Delta-V: ceil(eq 7) and the exact numerical count. Where the two steps part, the closed form asks for a different stage count than the exact model.",
+        "Stages required against mission Delta-V: ceil(eq 7) and the exact numerical count, each stepping where N stages run out of Delta-V. Where the two steps part, the closed form asks for one stage more than the exact model; it never asks for fewer.",
     ),
     (
         "paper_fig6_thrust_lifetime_tradeoff.png",
@@ -30,7 +30,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "paper_fig10_success_probability.png",
-        "Probability of reaching the mission Delta-V with this design's stack against the standard deviation of the stage lifetime (eqs 14-16). Read the probability at this design's sigma; a steep curve means the verdict hangs on the lifetime scatter.",
+        "Probability of reaching the mission Delta-V with this design's stack against the standard deviation of the stage lifetime: paper eqs 14-16 (line), a Monte Carlo with burned fuel (markers) and the one success definition the checks use (dashed). Read the probability at this design's sigma (vertical line); a steep curve means the verdict hangs on the lifetime scatter.",
     ),
     (
         "thesis_fig3_16_mass_volume.png",

@@ -258,11 +258,13 @@ pub struct Distribution {
     pub samples: u64,
     /// Monte Carlo seed.
     pub seed: u64,
+    /// The mass average of eqs 14-15: `with-fuel` (paper eq 5) or `no-fuel` (paper eq 2).
+    pub mass_average: MassAverage,
     /// The Monte Carlo's fuel model: `loaded` (each stage carries its design fuel and stops when
     /// it is empty: the design's physics) or `burned` (each stage carries what its own random
     /// lifetime burns: the paper's Fig 8 model).
     pub fuel_model: FuelModel,
-    /// Paper eq 14 mean (eq 5 mass average with fuel), m/s.
+    /// Paper eq 14 mean with that mass average, m/s.
     pub eq14_mean_m_s: f64,
     /// Paper eq 15 standard deviation, m/s.
     pub eq15_sigma_m_s: f64,
@@ -300,28 +302,104 @@ pub struct MissionOptions {
     pub seed: u64,
     /// The margins to apply.
     pub margins: MarginOptions,
+    /// Also analyse the stack in the sources' fuel-neglected model ([`FuelNeglected`]).
+    pub fuel_neglected: bool,
 }
 
 impl Default for MissionOptions {
     fn default() -> Self {
-        Self { mc_samples: 200_000, seed: 1, margins: MarginOptions::default() }
+        Self {
+            mc_samples: 200_000,
+            seed: 1,
+            margins: MarginOptions::default(),
+            fuel_neglected: false,
+        }
     }
 }
 
-/// Paper eqs 14-15 and the Monte Carlo with `fuel` on `stack`.
-fn distribution(
+/// The design's stack in the sources' fuel-neglected model: each stage keeps its mass until it is
+/// dropped, as if the exhaust velocity were unlimited (paper eqs 1-3, thesis eqs 3.36 and
+/// 3.48-3.51, paper eqs 14-16 with the eq 2 mass average). The papers derive every closed form
+/// this way first; beside the fuel-accounted numbers it shows what fuel depletion costs. The
+/// stage counts of this model are in [`Needs`] and [`Mission::transition_no_fuel`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct FuelNeglected {
+    /// Delta-V of the design's stages, the exact sum of paper eq 1, m/s.
+    pub delta_v_capability_eq1_m_s: f64,
+    /// The same by paper eq 3 (thesis eq 3.26), m/s.
+    pub delta_v_capability_eq3_m_s: f64,
+    /// Whether eq 1 reaches the mission Delta-V.
+    pub reaches_target: bool,
+    /// Stages needed, exact (eq 1 summed until the target); `None` when unreachable.
+    pub stages_exact: Option<u32>,
+    /// Staged firing time `N_raw L` with thesis eq 3.36 (thesis eq 3.50), s.
+    pub staged_eq3_50_s: f64,
+    /// Staged firing time, stages fired in turn until the target (exact), s.
+    pub staged_exact_s: Option<f64>,
+    /// Un-staged firing time `dV m0 / F` (thesis eq 3.48, exact), s.
+    pub unstaged_eq3_48_s: f64,
+    /// Ratio staged / un-staged, thesis eq 3.51.
+    pub tau_eq3_51: f64,
+    /// Ratio staged / un-staged, exact.
+    pub tau_exact: Option<f64>,
+    /// Paper eqs 14-15 with the eq 2 mass average against a Monte Carlo of eq 1 (thesis Fig
+    /// 3-19 on the design's stack).
+    pub distribution: Distribution,
+    /// Paper eq 16 with those eqs 14-15: `P(Delta-V >= target)`.
+    pub eq16_probability: f64,
+}
+
+/// The fuel-neglected analysis of `stack` against `dv`.
+fn fuel_neglected(
+    stack: &staging::analytic::StageStack,
+    dv: f64,
+    o: &MissionOptions,
+) -> Result<FuelNeglected, DesignError> {
+    let eq1 = analytic::delta_v_sum_no_fuel(stack)?;
+    let staged = exact::firing_time_to_delta_v(stack, dv, FuelModel::Neglected).ok();
+    let unstaged = analytic::unstaged_time_no_fuel(stack, dv)?;
+    Ok(FuelNeglected {
+        delta_v_capability_eq1_m_s: eq1,
+        delta_v_capability_eq3_m_s: analytic::delta_v_no_fuel(stack)?,
+        reaches_target: eq1 >= dv,
+        stages_exact: exact::stages_required(stack, dv, FuelModel::Neglected).ok(),
+        staged_eq3_50_s: analytic::staged_time_no_fuel(stack, dv)?,
+        staged_exact_s: staged.as_ref().map(|f| f.total_time),
+        unstaged_eq3_48_s: unstaged,
+        tau_eq3_51: analytic::firing_time_ratio_no_fuel(stack, dv)?,
+        tau_exact: staged.map(|f| f.total_time / unstaged),
+        distribution: distribution(
+            stack,
+            dv,
+            MassAverage::NoFuel,
+            FuelModel::Neglected,
+            o,
+            MISSION_BINS,
+        )?
+        .0,
+        eq16_probability: analytic::success_probability(stack, MassAverage::NoFuel, dv)?,
+    })
+}
+
+/// Paper eqs 14-15 with `average` and the Monte Carlo with `fuel` on `stack`, and the Monte
+/// Carlo's histogram in `bins` bins (paper Fig 8 draws it; the statistics do not depend on it).
+pub(crate) fn distribution(
     stack: &staging::analytic::StageStack,
     target: f64,
+    average: MassAverage,
     fuel: FuelModel,
     o: &MissionOptions,
-) -> Result<Distribution, DesignError> {
-    let eq = analytic::delta_v_distribution(stack, MassAverage::WithFuel)?;
-    let cfg = staging::montecarlo::MonteCarloConfig::new(o.mc_samples, o.seed);
+    bins: usize,
+) -> Result<(Distribution, staging::montecarlo::Histogram), DesignError> {
+    let eq = analytic::delta_v_distribution(stack, average)?;
+    let mut cfg = staging::montecarlo::MonteCarloConfig::new(o.mc_samples, o.seed);
+    cfg.bins = bins;
     let mc = staging::montecarlo::delta_v_distribution(stack, fuel, target, &cfg, None)?;
-    Ok(Distribution {
+    let d = Distribution {
         stages: stack.stages,
         samples: o.mc_samples,
         seed: o.seed,
+        mass_average: average,
         fuel_model: fuel,
         eq14_mean_m_s: eq.mean,
         eq15_sigma_m_s: eq.std_dev,
@@ -330,8 +408,12 @@ fn distribution(
         monte_carlo_probability: mc.success_probability,
         eq14_mean_error_fraction: eq.mean / mc.summary.mean - 1.0,
         eq15_sigma_error_fraction: eq.std_dev / mc.summary.std_dev - 1.0,
-    })
+    };
+    Ok((d, mc.histogram))
 }
+
+/// Histogram bins of the mission's Monte Carlo runs (their statistics do not depend on it).
+const MISSION_BINS: usize = 200;
 
 /// The mission analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -364,6 +446,8 @@ pub struct Mission {
     pub stage_timing: Option<StageTiming>,
     /// Margins; `None` when the margined stack cannot reach the target.
     pub margins: Option<Margins>,
+    /// The stack in the fuel-neglected model, when asked for (`None` otherwise).
+    pub fuel_neglected: Option<FuelNeglected>,
     /// The assumptions behind the numbers.
     pub assumptions: Vec<&'static str>,
 }
@@ -380,6 +464,31 @@ const ASSUMPTIONS: [&str; 8] = [
     "margins: table 11's duty-cycle margin at the chosen end (table 6 items), EP power 10 % as thrust margin (table 8 items), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt",
 ];
 
+/// The backloaded stage timing (thesis eqs 3.77-3.89, fuel neglected) of the smallest no-fuel
+/// stack of `stack`'s stage that reaches `delta_v` (the exact count of paper eq 1); `None` when
+/// none does.
+pub fn stage_timing(stack: &staging::analytic::StageStack, delta_v: f64) -> Option<StageTiming> {
+    let n = exact::stages_required(stack, delta_v, FuelModel::Neglected).ok()?.max(1);
+    let t = timing::savings(&TimingProblem {
+        initial_mass_kg: stack.initial_mass,
+        stage_dry_mass_kg: stack.stage_dry_mass,
+        thrust_n: stack.thrust,
+        lifetime_s: stack.lifetime,
+        stages: n as usize,
+        delta_v_m_s: delta_v,
+    })
+    .ok()?;
+    Some(StageTiming {
+        stages: n,
+        lambda_n: t.lambda_n,
+        standard_total_s: t.standard.total_s,
+        optimal_total_s: t.optimal.total_s,
+        optimal_firing_times_s: t.optimal.firing_times_s,
+        max_saving_s: t.max_saving_s,
+        available_saving_s: t.available_saving_s,
+    })
+}
+
 /// Runs the mission analysis of the design's stack.
 ///
 /// # Errors
@@ -392,7 +501,6 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let n_eq7 = analytic::stages_required_with_fuel(&stack, dv)?;
     let n_nofuel = analytic::stages_required_no_fuel(&stack, dv)?;
     let n_exact = exact::stages_required(&stack, dv, FuelModel::Loaded).ok();
-    let n_exact_nofuel = exact::stages_required(&stack, dv, FuelModel::Neglected).ok();
 
     let hw = StageHardware::ieps();
     let env = d.envelope();
@@ -402,25 +510,7 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let firing = exact::firing_time_to_delta_v(&stack, dv, FuelModel::Burned).ok();
     let tau_exact = firing.as_ref().map(|f| f.total_time / t_unstaged);
 
-    let n_timing = n_exact_nofuel.unwrap_or(n_eq7.rounded).max(1);
-    let stage_timing = timing::savings(&TimingProblem {
-        initial_mass_kg: stack.initial_mass,
-        stage_dry_mass_kg: stack.stage_dry_mass,
-        thrust_n: stack.thrust,
-        lifetime_s: stack.lifetime,
-        stages: n_timing as usize,
-        delta_v_m_s: dv,
-    })
-    .ok()
-    .map(|t| StageTiming {
-        stages: n_timing,
-        lambda_n: t.lambda_n,
-        standard_total_s: t.standard.total_s,
-        optimal_total_s: t.optimal.total_s,
-        optimal_firing_times_s: t.optimal.firing_times_s.clone(),
-        max_saving_s: t.max_saving_s,
-        available_saving_s: t.available_saving_s,
-    });
+    let stage_timing = stage_timing(&stack, dv);
 
     let mo = o.margins;
     let mt = margins::missed_thrust_margins(mo.outage, mo.coverage);
@@ -528,8 +618,25 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             tau_exact,
         },
         success: success::success(d)?,
-        distribution: distribution(&stack, dv, FuelModel::Loaded, o)?,
-        paper_fig8_five_stages: distribution(&stack.with_stages(5), dv, FuelModel::Burned, o).ok(),
+        distribution: distribution(
+            &stack,
+            dv,
+            MassAverage::WithFuel,
+            FuelModel::Loaded,
+            o,
+            MISSION_BINS,
+        )?
+        .0,
+        paper_fig8_five_stages: distribution(
+            &stack.with_stages(5),
+            dv,
+            MassAverage::WithFuel,
+            FuelModel::Burned,
+            o,
+            MISSION_BINS,
+        )
+        .ok()
+        .map(|x| x.0),
         transition_no_fuel: match (
             analytic::delta_v_no_fuel(&stack),
             analytic::delta_v_sum_no_fuel(&stack),
@@ -541,6 +648,7 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         },
         stage_timing,
         margins,
+        fuel_neglected: if o.fuel_neglected { Some(fuel_neglected(&stack, dv, o)?) } else { None },
         assumptions: ASSUMPTIONS.to_vec(),
     })
 }

@@ -5,6 +5,7 @@
 pub mod degrade;
 pub mod eject;
 pub mod escape;
+pub mod figures;
 pub mod fuse;
 pub mod mission;
 pub mod modes;
