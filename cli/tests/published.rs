@@ -185,3 +185,16 @@ fn any_margins_table_5_column_and_either_end_of_table_11() {
     assert!((m["propellant_items"][0]["fraction"].as_f64().unwrap() - 0.18).abs() < 1e-12, "{m}");
     assert!(text.contains("margin sub-elements") && text.contains("above the range"), "{text}");
 }
+
+#[test]
+fn staged_thrust_reduction_variants_bracket_and_the_full_thrust_flow_gives_0_6978() {
+    // VALIDATION.md: the thesis' staged C 0.6978 is the full-thrust mass flow F / c (0.6959,
+    // 0.5 %); the physical |F| / c gives 0.5255, eq 4.48 as printed 0.5414.
+    let (j, text) = stagesim(&["escape"]);
+    let r = &j["reference"];
+    let c = |k: &str| r[k]["c"].as_f64().unwrap();
+    assert!(rel(c("thrust_reduction_staged_full_thrust_flow"), 0.6978) < 5e-3, "{r}");
+    assert!(rel(c("thrust_reduction_staged_physical"), 0.5255) < 1e-3, "{r}");
+    assert!(rel(c("thrust_reduction_staged_printed_eq_4_48"), 0.5414) < 1e-3, "{r}");
+    assert!(text.contains("closest reading: full-thrust F/c gives 0.6959"), "{text}");
+}

@@ -136,7 +136,8 @@ fn unstaged_thrust_reduction_factor_both_mass_flow_variants() {
     }
 }
 
-/// Staged C (thesis: 0.6978, not reproduced by the obvious variants, VALIDATION.md): with 8
+/// Staged C with the physical and the printed mass flow (the thesis' 0.6978 is the full-thrust
+/// flow's, next test; VALIDATION.md): with 8
 /// fuel-limited stages (F L / c each, dry mass 0.1 kg dropped when empty) the factor is larger than
 /// unstaged; the value is reported, not pinned to the thesis.
 #[test]
@@ -158,4 +159,19 @@ fn staged_thrust_reduction_factor() {
         assert!(staged.c > unstaged.c);
         assert!(staged.stages_dropped >= 1 && staged.stages_dropped < 8);
     }
+}
+
+/// VALIDATION.md: the thesis' staged C = 0.6978 is reproduced (0.6959, 0.5 %) when the stages
+/// draw the full-thrust mass flow F / c whatever thrust the reference uses: a stage loaded with
+/// F L / c then empties at its nominal lifetime L, so staging runs on the stage clock.
+#[test]
+fn staged_thrust_reduction_factor_with_full_thrust_flow_is_the_thesis_0_6978() {
+    let fuel = F * 500.0 * HOUR / (1000.0 * G0);
+    let mut p = baseline(ReductionMassFlow::FullThrust);
+    p.staging = Some(ReductionStaging { stages: 8, dry_mass: 0.1, fuel_mass: fuel });
+    let staged = p.solve().unwrap();
+    assert!((staged.c / 0.6978 - 1.0).abs() < 5e-3, "{}", staged.c);
+    // Each stage empties at L: the stages dropped by escape are the whole lifetimes elapsed.
+    let lifetimes = (staged.escape_time / (500.0 * HOUR)).floor() as u32;
+    assert_eq!(staged.stages_dropped, lifetimes.min(7), "{staged:?}");
 }

@@ -210,6 +210,8 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         ("C unstaged, physical mass flow |F|/c", &rf.thrust_reduction_physical),
         ("C unstaged, eq 4.48 as printed (F_r+F_theta)/c", &rf.thrust_reduction_printed_eq_4_48),
         ("C staged (fuel-limited stages), physical", &rf.thrust_reduction_staged_physical),
+        ("C staged, eq 4.48 as printed", &rf.thrust_reduction_staged_printed_eq_4_48),
+        ("C staged, full-thrust mass flow F/c", &rf.thrust_reduction_staged_full_thrust_flow),
     ] {
         if let Some(c) = c {
             r.row([name, &sig(c.c, 4), ""]);
@@ -217,12 +219,40 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         }
     }
     r.print();
-    if rf.thrust_reduction_staged_physical.is_some() {
+    let variants: Vec<(&str, f64)> = [
+        ("physical |F|/c", &rf.thrust_reduction_staged_physical),
+        ("eq 4.48 as printed", &rf.thrust_reduction_staged_printed_eq_4_48),
+        ("full-thrust F/c", &rf.thrust_reduction_staged_full_thrust_flow),
+    ]
+    .into_iter()
+    .filter_map(|(n, c)| c.as_ref().map(|c| (n, c.c)))
+    .collect();
+    // The thesis' numbers are for its baseline (the rows that carry a published value).
+    let thesis_baseline = rf.at_thrust_reduction.iter().any(|a| a.published_h.is_some());
+    if let (Some(&(_, ours)), true) = (variants.first(), thesis_baseline) {
+        const THESIS_STAGED_C: f64 = 0.6978;
         println!(
-            "staged C: ours uses the physical mass flow |F|/c and drops each stage with its \
-             loaded fuel; the thesis prints 0.6978 for its staged baseline, which other mass-flow \
-             assumptions bracket (0.670..0.715, VALIDATION.md) but none reproduces."
+            "staged C: ours ({}) uses the physical mass flow |F|/c and drops a stage when its \
+             loaded fuel is gone; the thesis prints {THESIS_STAGED_C} for its staged baseline.",
+            sig(ours, 4)
         );
+        if let Some(&(name, c)) = variants
+            .iter()
+            .min_by(|a, b| (a.1 - THESIS_STAGED_C).abs().total_cmp(&(b.1 - THESIS_STAGED_C).abs()))
+        {
+            let off = 100.0 * (c / THESIS_STAGED_C - 1.0);
+            println!(
+                "  closest reading: {name} gives {} ({off:+.2} %){}",
+                sig(c, 4),
+                if name.starts_with("full-thrust") {
+                    "; with the full-thrust flow a stage loaded with F L / c empties at its \
+                     nominal lifetime, so the thesis' value matches staging on the stage clock \
+                     whatever thrust the reference uses"
+                } else {
+                    ""
+                }
+            );
+        }
     }
     let mut t = Table::new(
         "Reference escape time vs thrust reduction factor C (thesis eq 4.47, open loop)",

@@ -107,6 +107,10 @@ pub struct Reference {
     pub thrust_reduction_printed_eq_4_48: Option<ThrustReduction>,
     /// C for the design's fuel-limited stages, physical mass flow.
     pub thrust_reduction_staged_physical: Option<ThrustReduction>,
+    /// The same stages with eq 4.48 as printed (a variant bracketing the thesis' 0.6978).
+    pub thrust_reduction_staged_printed_eq_4_48: Option<ThrustReduction>,
+    /// The same stages drawing the full-thrust mass flow `F / c` throughout (the other bracket).
+    pub thrust_reduction_staged_full_thrust_flow: Option<ThrustReduction>,
     /// The reference escape time at the thesis' C values and any asked for.
     pub at_thrust_reduction: Vec<ReferenceAtC>,
 }
@@ -255,6 +259,11 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
             thrust_reduction_physical: reduction(ReductionMassFlow::Magnitude, false),
             thrust_reduction_printed_eq_4_48: reduction(ReductionMassFlow::PrintedSum, false),
             thrust_reduction_staged_physical: reduction(ReductionMassFlow::Magnitude, true),
+            thrust_reduction_staged_printed_eq_4_48: reduction(ReductionMassFlow::PrintedSum, true),
+            thrust_reduction_staged_full_thrust_flow: reduction(
+                ReductionMassFlow::FullThrust,
+                true,
+            ),
             at_thrust_reduction,
         },
     })

@@ -179,6 +179,9 @@ pub enum ReductionMassFlow {
     Magnitude,
     /// `m' = -(F_r + F_theta) / c`, eq 4.48 as printed.
     PrintedSum,
+    /// `m' = -F / c`: the thrusters draw the full-thrust mass flow however much of the thrust
+    /// the reference uses (a bracketing variant for the staged C of thesis 4.2.4).
+    FullThrust,
 }
 
 /// Staging during the reduced reference: stages fuel-limited to `F L / c` each (at reduced thrust a
@@ -244,16 +247,18 @@ struct ReferenceMass {
     reference: ReferenceTrajectory,
     c: f64,
     flow: ReductionMassFlow,
+    /// Full thrust `F` (N), for [`ReductionMassFlow::FullThrust`].
+    thrust: f64,
 }
 
 impl OdeSystem<1> for ReferenceMass {
     fn rhs(&self, t: f64, y: &[f64; 1], d: &mut [f64; 1]) {
         let a = self.reference.feedforward_acceleration(t);
-        let g = match self.flow {
-            ReductionMassFlow::Magnitude => a[0].hypot(a[1]),
-            ReductionMassFlow::PrintedSum => a[0] + a[1],
+        d[0] = match self.flow {
+            ReductionMassFlow::Magnitude => -y[0] * a[0].hypot(a[1]) / self.c,
+            ReductionMassFlow::PrintedSum => -y[0] * (a[0] + a[1]) / self.c,
+            ReductionMassFlow::FullThrust => -self.thrust / self.c,
         };
-        d[0] = -y[0] * g / self.c;
     }
 }
 
@@ -263,7 +268,12 @@ impl ReductionProblem {
     fn final_mass(&self, c: f64) -> Result<(f64, f64, u32, f64), TrajectoryError> {
         let reference = ReferenceTrajectory::new(self.mu, self.r0, c * self.thrust / self.m0)?;
         let t_esc = reference.escape_time();
-        let sys = ReferenceMass { reference, c: self.exhaust_velocity, flow: self.mass_flow };
+        let sys = ReferenceMass {
+            reference,
+            c: self.exhaust_velocity,
+            flow: self.mass_flow,
+            thrust: self.thrust,
+        };
         let tol = Tolerances::new(1e-12, 1e-14)?.with_event_time_tol(1e-3)?;
         let mut integ = Dop853::new(&sys, 0.0, [self.m0], tol)?;
         let Some(st) = self.staging else {
