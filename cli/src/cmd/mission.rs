@@ -158,97 +158,103 @@ fn print_fuel_neglected(m: &Mission, nf: &mission::FuelNeglected) {
     );
     let nd = &nf.distribution;
     let md = &m.distribution;
-    t.row([
-        "Delta-V capability, exact".to_string(),
-        sig(a.delta_v_capability_m_s, 5),
-        sig(nf.delta_v_capability_eq1_m_s, 5),
-        "m/s".into(),
-        "rocket equation / paper eq 1".into(),
-    ])
-    .row([
-        "Delta-V capability, closed form".to_string(),
-        sig(a.delta_v_capability_eq6_m_s, 5),
-        sig(nf.delta_v_capability_eq3_m_s, 5),
-        "m/s".into(),
-        "paper eq 6 / eq 3".into(),
-    ])
-    .row([
-        "stages needed, closed form raw".to_string(),
-        sig(m.needs.stages_eq7_raw, 4),
-        sig(m.needs.stages_no_fuel_eq3_36_raw, 4),
-        String::new(),
-        "paper eq 7 / thesis eq 3.36".into(),
-    ])
-    .row([
-        "stages needed, exact".to_string(),
-        count(m.needs.stages_exact),
-        count(nf.stages_exact),
-        String::new(),
-        "numerical count".into(),
-    ])
-    .row([
-        "firing time staged, N_raw L".to_string(),
-        sig(f.staged_eq10_s / DAY, 4),
-        sig(nf.staged_eq3_50_s / DAY, 4),
-        "days".into(),
-        "paper eq 10 / thesis eq 3.50".into(),
-    ])
-    .row([
-        "firing time staged, exact".to_string(),
-        opt(f.staged_exact_s, DAY, 4),
-        opt(nf.staged_exact_s, DAY, 4),
-        "days".into(),
-        "stages fired in turn".into(),
-    ])
-    .row([
-        "firing time un-staged".to_string(),
-        sig(f.unstaged_eq9_s / DAY, 4),
-        sig(nf.unstaged_eq3_48_s / DAY, 4),
-        "days".into(),
-        "paper eq 9 / thesis eq 3.48".into(),
-    ])
-    .row([
-        "ratio tau, closed form".to_string(),
-        sig(f.tau_eq11, 4),
-        sig(nf.tau_eq3_51, 4),
-        String::new(),
-        "paper eq 11 / thesis eq 3.51".into(),
-    ])
-    .row([
-        "ratio tau, exact".to_string(),
-        opt(f.tau_exact, 1.0, 4),
-        opt(nf.tau_exact, 1.0, 4),
-        String::new(),
-        "time-propagated".into(),
-    ])
-    .row([
-        "Delta-V mean, eqs 14-15 / Monte Carlo".to_string(),
-        format!("{} / {}", sig(md.eq14_mean_m_s, 5), sig(md.monte_carlo_mean_m_s, 5)),
-        format!("{} / {}", sig(nd.eq14_mean_m_s, 5), sig(nd.monte_carlo_mean_m_s, 5)),
-        "m/s".into(),
-        "eq 5 / eq 2 mass average".into(),
-    ])
-    .row([
-        "Delta-V sigma, eq 15 / Monte Carlo".to_string(),
-        format!("{} / {}", sig(md.eq15_sigma_m_s, 4), sig(md.monte_carlo_sigma_m_s, 4)),
-        format!("{} / {}", sig(nd.eq15_sigma_m_s, 4), sig(nd.monte_carlo_sigma_m_s, 4)),
-        "m/s".into(),
-        "eq 5 / eq 2 mass average".into(),
-    ])
-    .row([
-        "P(Delta-V >= target), eqs 14-16".to_string(),
-        sig(100.0 * m.success.eq16_probability, 5),
-        sig(100.0 * nf.eq16_probability, 5),
-        "%".into(),
-        "eq 5 / eq 2 mass average".into(),
-    ])
-    .row([
-        "P(Delta-V >= target), Monte Carlo".to_string(),
-        sig(100.0 * md.monte_carlo_probability, 5),
-        sig(100.0 * nd.monte_carlo_probability, 5),
-        "%".into(),
-        "loaded fuel / eq 1".into(),
-    ]);
+    // quantity, fuel accounted, fuel neglected, unit, equations (accounted / neglected)
+    let rows: [(&str, String, String, &str, &str); 13] = [
+        (
+            "Delta-V capability, exact",
+            sig(a.delta_v_capability_m_s, 5),
+            sig(nf.delta_v_capability_eq1_m_s, 5),
+            "m/s",
+            "rocket equation / paper eq 1",
+        ),
+        (
+            "Delta-V capability, closed form",
+            sig(a.delta_v_capability_eq6_m_s, 5),
+            sig(nf.delta_v_capability_eq3_m_s, 5),
+            "m/s",
+            "paper eq 6 / eq 3",
+        ),
+        (
+            "stages needed, closed form raw",
+            sig(m.needs.stages_eq7_raw, 4),
+            sig(m.needs.stages_no_fuel_eq3_36_raw, 4),
+            "",
+            "paper eq 7 / thesis eq 3.36",
+        ),
+        (
+            "stages needed, exact",
+            count(m.needs.stages_exact),
+            count(nf.stages_exact),
+            "",
+            "numerical count",
+        ),
+        (
+            "firing time staged, N_raw L",
+            sig(f.staged_eq10_s / DAY, 4),
+            sig(nf.staged_eq3_50_s / DAY, 4),
+            "days",
+            "paper eq 10 / thesis eq 3.50",
+        ),
+        (
+            "firing time staged, exact",
+            opt(f.staged_exact_s, DAY, 4),
+            opt(nf.staged_exact_s, DAY, 4),
+            "days",
+            "stages fired in turn",
+        ),
+        (
+            "firing time un-staged",
+            sig(f.unstaged_eq9_s / DAY, 4),
+            sig(nf.unstaged_eq3_48_s / DAY, 4),
+            "days",
+            "paper eq 9 / thesis eq 3.48",
+        ),
+        (
+            "ratio tau, closed form",
+            sig(f.tau_eq11, 4),
+            sig(nf.tau_eq3_51, 4),
+            "",
+            "paper eq 11 / thesis eq 3.51",
+        ),
+        (
+            "ratio tau, exact",
+            opt(f.tau_exact, 1.0, 4),
+            opt(nf.tau_exact, 1.0, 4),
+            "",
+            "time-propagated",
+        ),
+        (
+            "Delta-V mean, eqs 14-15 / Monte Carlo",
+            format!("{} / {}", sig(md.eq14_mean_m_s, 5), sig(md.monte_carlo_mean_m_s, 5)),
+            format!("{} / {}", sig(nd.eq14_mean_m_s, 5), sig(nd.monte_carlo_mean_m_s, 5)),
+            "m/s",
+            "eq 5 / eq 2 mass average",
+        ),
+        (
+            "Delta-V sigma, eq 15 / Monte Carlo",
+            format!("{} / {}", sig(md.eq15_sigma_m_s, 4), sig(md.monte_carlo_sigma_m_s, 4)),
+            format!("{} / {}", sig(nd.eq15_sigma_m_s, 4), sig(nd.monte_carlo_sigma_m_s, 4)),
+            "m/s",
+            "eq 5 / eq 2 mass average",
+        ),
+        (
+            "P(Delta-V >= target), eqs 14-16",
+            sig(100.0 * m.success.eq16_probability, 5),
+            sig(100.0 * nf.eq16_probability, 5),
+            "%",
+            "eq 5 / eq 2 mass average",
+        ),
+        (
+            "P(Delta-V >= target), Monte Carlo",
+            sig(100.0 * md.monte_carlo_probability, 5),
+            sig(100.0 * nd.monte_carlo_probability, 5),
+            "%",
+            "loaded fuel / eq 1",
+        ),
+    ];
+    for (q, with, without, unit, eqs) in rows {
+        t.row([q.to_string(), with, without, unit.to_string(), eqs.to_string()]);
+    }
     t.print();
     println!(
         "fuel neglected: what the papers' closed forms start from (paper section II); the design is judged with fuel accounted"

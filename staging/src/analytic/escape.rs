@@ -1,8 +1,9 @@
 //! Escape from a circular orbit with constant low thrust: escape time, Delta-V, stages, impulse
 //! and firing-time ratio with the scalar factor `S` (paper eqs 23-29, thesis eqs 3.73-3.76).
 
+use super::delta_v::mass_average;
 use super::error::{AnalyticError, positive};
-use super::stack::StageStack;
+use super::stack::{MassAverage, StageStack};
 use super::stages::{StagesRequired, stages_required_with_fuel};
 
 /// Thrust pointing law during the escape spiral (paper section VI): the crate's one pointing
@@ -99,14 +100,7 @@ pub fn escape_stage_impulse(
 ) -> Result<f64, AnalyticError> {
     positive("n (stages)", n)?;
     let dv = stack_escape_delta_v(stack, mu, r0, s)?;
-    let m = stack.initial_mass - 0.5 * (n - 1.0) * stack.stage_dry_mass;
-    if m <= 0.0 {
-        return Err(AnalyticError::MassExhausted {
-            what: "dry-mass average",
-            mass_kg: m,
-            stages: n,
-        });
-    }
+    let m = mass_average(stack, n, MassAverage::NoFuel)?;
     Ok(m / (n * (1.0 / dv + 0.5 / stack.exhaust_velocity())))
 }
 

@@ -1,6 +1,7 @@
 //! Stages required for a mission and the per-stage impulse (thrust x lifetime) it needs
 //! (paper eqs 7-8, thesis eqs 3.35-3.38).
 
+use super::delta_v::mass_average;
 use super::error::{AnalyticError, positive};
 use super::stack::{MassAverage, StageStack};
 
@@ -82,17 +83,9 @@ pub fn stage_impulse_required(
     delta_v: f64,
     n: f64,
 ) -> Result<f64, AnalyticError> {
-    stack.validate()?;
     positive("delta_v (m/s)", delta_v)?;
     positive("n (stages)", n)?;
-    let m = stack.initial_mass - 0.5 * (n - 1.0) * stack.stage_dry_mass;
-    if m <= 0.0 {
-        return Err(AnalyticError::MassExhausted {
-            what: "dry-mass average",
-            mass_kg: m,
-            stages: n,
-        });
-    }
+    let m = mass_average(stack, n, MassAverage::NoFuel)?;
     Ok(delta_v / n * m / (1.0 + 0.5 * delta_v / stack.exhaust_velocity()))
 }
 
@@ -106,17 +99,9 @@ pub fn stage_impulse_required_no_fuel(
     delta_v: f64,
     n: f64,
 ) -> Result<f64, AnalyticError> {
-    stack.validate()?;
     positive("delta_v (m/s)", delta_v)?;
     positive("n (stages)", n)?;
-    let m = stack.initial_mass - 0.5 * (n - 1.0) * stack.stage_dry_mass;
-    if m <= 0.0 {
-        return Err(AnalyticError::MassExhausted {
-            what: "dry-mass average",
-            mass_kg: m,
-            stages: n,
-        });
-    }
+    let m = mass_average(stack, n, MassAverage::NoFuel)?;
     Ok(delta_v / n * m)
 }
 
