@@ -558,7 +558,8 @@ impl Design {
     /// rest of the form factor's height (volume / footprint).
     ///
     /// # Errors
-    /// [`DesignError::Invalid`] (`stages.height_mm`) when the stages fill the whole envelope.
+    /// [`DesignError::Invalid`] (`stages.height_mm`) when the stages fill the whole envelope,
+    /// (`springs.per_interface`) when the interfaces have no springs.
     pub fn stack_design(&self) -> Result<StackDesign, DesignError> {
         let n = self.stack.count as usize;
         let side = self.stack.base_side_m;
@@ -580,6 +581,17 @@ impl Design {
             }]));
         }
         let sp = &self.springs;
+        if sp.per_interface == 0 {
+            // The stack model hangs each stage's push on its springs: name the scenario's key, not
+            // the mechanism crate's.
+            return Err(DesignError::Invalid(vec![Problem {
+                key: "springs.per_interface".into(),
+                value: "0".into(),
+                accepted: "1..16 for the ejection, the separation study and the MJCF: without \
+                           springs nothing pushes a released stage away"
+                    .into(),
+            }]));
+        }
         let d = StackDesign {
             bus: BoxBody::uniform(self.stack.bus_mass_kg, [side, side, bus_h]),
             stages: vec![BoxBody::uniform(self.stack.stage_wet_mass_kg, [side, side, h]); n],

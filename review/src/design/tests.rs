@@ -149,3 +149,11 @@ fn an_orbit_faster_than_an_hour_is_refused_around_any_body() {
     let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
     assert!(e.starts_with("1 problem(s)"), "{e}");
 }
+
+#[test]
+fn a_stack_without_springs_names_the_scenario_key() {
+    // Zero springs resolve (the mission and the modes need none) but no stack model exists.
+    let d = design(&["springs.per_interface=0"]);
+    let e = d.stack_design().unwrap_err().to_string();
+    assert!(e.contains("`springs.per_interface` = 0: 1..16 for the ejection"), "{e}");
+}
