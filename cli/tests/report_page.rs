@@ -130,6 +130,16 @@ fn check_page(html: &str, dir: &Path) {
         assert!(print.contains(rule), "print CSS lacks {rule}");
     }
     assert!(css.contains("@page{"), "no @page rule");
+    // Every printed page says which review it is and which page.
+    assert!(css.contains("@top-left{content:\"stagesim design review"), "no running header");
+    assert!(css.contains("counter(pages)"), "no page numbers");
+
+    // The numbers behind a figure, where its command wrote them, are linked and there.
+    let data = between(html, "<a class=\"file\" href=\"", "\"");
+    assert!(data.iter().any(|d| d.ends_with("mission/paper_fig4_delta_v_error.csv")), "{data:?}");
+    for d in &data {
+        assert!(dir.join(d).is_file(), "data file {d} missing");
+    }
 }
 
 #[test]

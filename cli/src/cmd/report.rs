@@ -9,7 +9,7 @@
 
 use crate::Context;
 use crate::cmd;
-use crate::report::{self, figures_in};
+use crate::report::{self, files_in};
 use anyhow::{Context as _, Result, bail};
 use review::checks::Verdict;
 use review::report::{Observer, Outcome, Plan, Review, ReviewOptions, SECTIONS};
@@ -61,6 +61,9 @@ pub struct Section {
     pub result: Result<Value, String>,
     /// PNG files it wrote, relative to the report folder.
     pub figures: Vec<PathBuf>,
+    /// CSV files it wrote (the data of a figure of the same name), relative to the report
+    /// folder.
+    pub data: Vec<PathBuf>,
 }
 
 /// Progress on standard error.
@@ -249,7 +252,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             command: cmds[i].clone(),
             seconds: seconds.get(i).copied().unwrap_or(f64::NAN),
             result,
-            figures: figures_in(&dir.join(key)),
+            figures: files_in(&dir.join(key), "png"),
+            data: files_in(&dir.join(key), "csv"),
         })
         .collect();
     let runtime = started.elapsed().as_secs_f64();
@@ -262,7 +266,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         "figure_notes": notes,
         "sections": sections.iter().map(|s| (s.key.to_string(), json!({
             "title": s.title, "sources": s.sources, "command": s.command, "seconds": s.seconds,
-            "figures": s.figures, "error": s.result.as_ref().err(),
+            "figures": s.figures, "data": s.data, "error": s.result.as_ref().err(),
         }))).collect::<serde_json::Map<_, _>>(),
         "review": review,
     });

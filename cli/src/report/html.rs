@@ -53,7 +53,8 @@ pub fn html(
     let _ = write!(
         h,
         "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">\
-         <title>stagesim design review: {scn}</title><style>{CSS}</style></head><body>\n\
+         <title>stagesim design review: {scn}</title><style>{CSS}</style><style>{running}</style>\
+         </head><body>\n\
          <header class=\"head\"><b>stagesim design review</b> · scenario: {scn} · stagesim \
          {ver} · {date} · seed {seed}{q}</header>\n<h1>stagesim design review</h1>\n<p class=\"lead\">{} stages of {} mN / {} s / {} h \
          thrusters on a {} kg spacecraft; mission: {}. <b>{} checks: {} FAIL, {} WARN.</b>{}</p>\n",
@@ -83,6 +84,7 @@ pub fn html(
         ver = env!("CARGO_PKG_VERSION"),
         date = esc(&header.date),
         q = if quick { " · QUICK RUN (small Monte Carlo sizes)" } else { "" },
+        running = running_header(header, seed, quick, fails, warns),
     );
     baseline(&mut h, review);
 
@@ -208,15 +210,56 @@ fn section(h: &mut String, s: &Section, review: &Review) {
         CAPTIONS.iter().position(|(f, _)| *f == name).unwrap_or(usize::MAX)
     });
     for p in &figures {
+        // The figure's numbers, where its command wrote them beside it (`x.png` and `x.csv`).
+        let csv = p.strip_suffix(".png").map(|stem| format!("{stem}.csv"));
+        let data = match csv {
+            Some(c) if s.data.iter().any(|d| d.display().to_string() == c) => {
+                format!(" <a class=\"file\" href=\"{0}\">data: {0}</a>", esc(&c))
+            }
+            _ => String::new(),
+        };
         let _ = writeln!(
             h,
             "<figure><a href=\"{0}\" title=\"open at full size\"><img src=\"{0}\" alt=\"{1}\">\
-             </a><figcaption>{1} <span class=\"file\">{0}</span></figcaption></figure>",
+             </a><figcaption>{1} <span class=\"file\">{0}</span>{data}</figcaption></figure>",
             esc(p),
             esc(&caption(p))
         );
     }
     h.push_str("</section>\n");
+}
+
+/// The printed page's running header and footer (CSS page-margin boxes): what the review is of
+/// and its verdict count on every page, and "page N of M", so a loose printed page still says
+/// which review it belongs to.
+fn running_header(header: &Header, seed: u64, quick: bool, fails: usize, warns: usize) -> String {
+    let title = format!(
+        "stagesim design review · {} · {} · seed {seed}{} · {fails} FAIL, {warns} WARN",
+        header.scenario,
+        header.date,
+        if quick { " · QUICK RUN" } else { "" }
+    );
+    format!(
+        "@page{{@top-left{{content:\"{}\";font:8pt sans-serif;color:#666}}\
+         @bottom-right{{content:\"page \" counter(page) \" of \" counter(pages);font:8pt sans-serif;color:#666}}}}",
+        css_string(&title)
+    )
+}
+
+/// `s` as the inside of a CSS string: quotes and backslashes escaped, `<` written as a CSS
+/// escape (so no `</style>` can close the block), line breaks as spaces.
+fn css_string(s: &str) -> String {
+    let mut o = String::with_capacity(s.len());
+    for c in s.chars() {
+        match c {
+            '\\' => o.push_str("\\\\"),
+            '"' => o.push_str("\\\""),
+            '<' => o.push_str("\\3c "),
+            '\n' | '\r' => o.push(' '),
+            _ => o.push(c),
+        }
+    }
+    o
 }
 
 /// Escapes text for HTML.
@@ -263,6 +306,15 @@ mod tests {
     #[test]
     fn escapes_markup() {
         assert_eq!(esc("a<b & \"c\">"), "a&lt;b &amp; &quot;c&quot;&gt;");
+    }
+
+    #[test]
+    fn a_scenario_name_cannot_break_the_running_header() {
+        let h =
+            Header { scenario: "my \"odd\" </style> \\ name".into(), date: "2026-12-15".into() };
+        let css = running_header(&h, 1, false, 2, 3);
+        assert!(!css.contains("</style>") && css.contains("\\3c /style>"), "{css}");
+        assert!(css.contains("my \\\"odd\\\"") && css.contains("2 FAIL, 3 WARN"), "{css}");
     }
 
     #[test]

@@ -11,8 +11,9 @@ use crate::table::Table;
 use review::checks::Check;
 use std::path::{Path, PathBuf};
 
-/// PNG files below `dir`, as paths relative to its parent (the report folder), sorted.
-pub fn figures_in(dir: &Path) -> Vec<PathBuf> {
+/// Files with extension `ext` (`png`, `csv`) below `dir`, as paths relative to its parent (the
+/// report folder), sorted.
+pub fn files_in(dir: &Path, ext: &str) -> Vec<PathBuf> {
     let Some(parent) = dir.parent() else { return vec![] };
     let mut found = Vec::new();
     let mut stack = vec![dir.to_path_buf()];
@@ -22,7 +23,7 @@ pub fn figures_in(dir: &Path) -> Vec<PathBuf> {
             let p = e.path();
             if p.is_dir() {
                 stack.push(p);
-            } else if p.extension().is_some_and(|x| x == "png")
+            } else if p.extension().is_some_and(|x| x == ext)
                 && let Ok(rel) = p.strip_prefix(parent)
             {
                 found.push(rel.to_path_buf());
