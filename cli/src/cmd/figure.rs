@@ -25,7 +25,7 @@ pub struct Args {
     #[arg(long)]
     no_fuel: bool,
 
-    /// Monte Carlo samples of paper Fig 8 / thesis Fig 3-19.
+    /// Monte Carlo samples of paper Figs 8 and 10 and thesis Fig 3-19.
     #[arg(long, default_value_t = 200_000, value_name = "N")]
     mc_samples: u64,
 
