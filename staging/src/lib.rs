@@ -9,6 +9,7 @@
 //!
 //! Everything takes and returns plain values in SI units; there is no I/O here.
 pub mod analytic;
+pub mod check;
 pub mod constants;
 pub mod exact;
 pub mod margins;

@@ -20,7 +20,7 @@ use crate::sizing::{Envelope, SizingError, StageHardware, size_stack};
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MarginsError {
     /// A margin or schedule parameter is outside its accepted range.
-    #[error("{name} = {value} is outside the accepted range {range}")]
+    #[error("{name} = {value} is out of range: expected {range}")]
     InvalidParameter {
         /// Parameter name, with unit.
         name: &'static str,

@@ -5,6 +5,7 @@
 //! Stage count: the closed form of paper eq. 7 / thesis eq. 3.35 rounded up (from
 //! [`crate::analytic`]); the exact count from [`crate::exact`] is reported beside it.
 
+use crate::check::{OutOfRange, non_negative, positive};
 use thiserror::Error;
 
 use crate::analytic::{self, AnalyticError, HOUR, Pointing, StageStack, StagesRequired};
@@ -18,7 +19,7 @@ pub const CUBESAT_UNIT_M3: f64 = 1e-3;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SizingError {
     /// A hardware or spacecraft parameter is outside its accepted range.
-    #[error("{name} = {value} is outside the accepted range {range}")]
+    #[error("{name} = {value} is out of range: expected {range}")]
     InvalidParameter {
         /// Parameter name, with unit.
         name: &'static str,
@@ -351,18 +352,8 @@ pub fn firing_time_days(design: &MissionDesign) -> f64 {
     design.firing_time_s / (24.0 * HOUR)
 }
 
-fn positive(name: &'static str, value: f64) -> Result<(), SizingError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(SizingError::InvalidParameter { name, value, range: "> 0 and finite" })
-    }
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<(), SizingError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(SizingError::InvalidParameter { name, value, range: ">= 0 and finite" })
+impl From<OutOfRange> for SizingError {
+    fn from(e: OutOfRange) -> Self {
+        SizingError::InvalidParameter { name: e.name, value: e.value, range: e.expected }
     }
 }

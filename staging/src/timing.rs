@@ -12,6 +12,7 @@
 //! the closed form is checked against, the conventional "fire each stage to end of life" schedule,
 //! and the savings the optimum gives (thesis Figs 3-22 and 3-23).
 
+use crate::check::{OutOfRange, non_negative, positive};
 use thiserror::Error;
 
 /// Largest stack the exhaustive corner enumeration accepts (it visits `N 2^(N-1)` corners).
@@ -21,7 +22,7 @@ pub const MAX_ENUMERATED_STAGES: usize = 20;
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TimingError {
     /// A parameter is outside its accepted range.
-    #[error("{name} = {value} is outside the accepted range {range}")]
+    #[error("{name} = {value} is out of range: expected {range}")]
     InvalidParameter {
         /// Parameter name.
         name: &'static str,
@@ -162,19 +163,9 @@ impl TimingProblem {
     }
 }
 
-fn positive(name: &'static str, value: f64) -> Result<(), TimingError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(TimingError::InvalidParameter { name, value, range: "> 0 and finite" })
-    }
-}
-
-fn non_negative(name: &'static str, value: f64) -> Result<(), TimingError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(())
-    } else {
-        Err(TimingError::InvalidParameter { name, value, range: ">= 0 and finite" })
+impl From<OutOfRange> for TimingError {
+    fn from(e: OutOfRange) -> Self {
+        TimingError::InvalidParameter { name: e.name, value: e.value, range: e.expected }
     }
 }
 

@@ -55,29 +55,10 @@ pub enum AnalyticError {
     },
 }
 
-/// Checks that `value` is finite and strictly positive.
-pub(crate) fn positive(name: &'static str, value: f64) -> Result<f64, AnalyticError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(value)
-    } else {
-        Err(AnalyticError::OutOfRange { name, value, expected: "a finite value > 0" })
-    }
-}
+pub(crate) use crate::check::{finite, non_negative, positive};
 
-/// Checks that `value` is finite and not negative.
-pub(crate) fn non_negative(name: &'static str, value: f64) -> Result<f64, AnalyticError> {
-    if value.is_finite() && value >= 0.0 {
-        Ok(value)
-    } else {
-        Err(AnalyticError::OutOfRange { name, value, expected: "a finite value >= 0" })
-    }
-}
-
-/// Checks that `value` is finite (any sign).
-pub(crate) fn finite(name: &'static str, value: f64) -> Result<f64, AnalyticError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(AnalyticError::OutOfRange { name, value, expected: "a finite value" })
+impl From<crate::check::OutOfRange> for AnalyticError {
+    fn from(e: crate::check::OutOfRange) -> Self {
+        AnalyticError::OutOfRange { name: e.name, value: e.value, expected: e.expected }
     }
 }

@@ -4,7 +4,7 @@
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrajectoryError {
     /// A parameter is outside its accepted range.
-    #[error("invalid {name} = {value}: accepted range {range}")]
+    #[error("{name} = {value} is out of range: expected {range}")]
     InvalidParameter {
         /// Field or parameter name.
         name: &'static str,
@@ -41,6 +41,12 @@ pub enum TrajectoryError {
         /// What failed.
         reason: &'static str,
     },
+}
+
+impl From<crate::check::OutOfRange> for TrajectoryError {
+    fn from(e: crate::check::OutOfRange) -> Self {
+        Self::InvalidParameter { name: e.name, value: e.value, range: e.expected }
+    }
 }
 
 impl TrajectoryError {

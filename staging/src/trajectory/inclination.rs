@@ -94,9 +94,7 @@ pub fn compare_inclination(
     samples: usize,
 ) -> Result<Vec<InclinationSample>, TrajectoryError> {
     for (name, v) in [("mu", thrust.mu), ("a_p", thrust.a_p), ("r0", r0), ("t_end", t_end)] {
-        if !(v.is_finite() && v > 0.0) {
-            return Err(TrajectoryError::invalid(name, v, "(0, inf)"));
-        }
+        crate::check::positive(name, v)?;
     }
     if !thrust.a_n.is_finite() {
         return Err(TrajectoryError::invalid("a_n", thrust.a_n, "finite"));

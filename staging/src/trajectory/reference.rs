@@ -34,9 +34,7 @@ impl ReferenceTrajectory {
     /// [`TrajectoryError::InvalidParameter`] unless `mu`, `r0`, `a_p` are positive and finite.
     pub fn new(mu: f64, r0: f64, a_p: f64) -> Result<Self, TrajectoryError> {
         for (name, v) in [("mu", mu), ("r0", r0), ("a_p", a_p)] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(TrajectoryError::invalid(name, v, "(0, inf)"));
-            }
+            crate::check::positive(name, v)?;
         }
         Ok(Self { mu, r0, theta0: 0.0, a_p })
     }
@@ -333,9 +331,7 @@ impl ReductionProblem {
             ("thrust", self.thrust),
             ("exhaust_velocity", self.exhaust_velocity),
         ] {
-            if !(v.is_finite() && v > 0.0) {
-                return Err(TrajectoryError::invalid(name, v, "(0, inf)"));
-            }
+            crate::check::positive(name, v)?;
         }
         let (m_hi, r_hi) = self.margin(1.0)?;
         if m_hi <= 0.0 {
