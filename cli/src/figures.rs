@@ -42,12 +42,26 @@ pub fn text_table(t: &FigureTable) -> Table {
     }
     let head: Vec<String> = (0..ncol).map(|k| header(t, k)).collect();
     let refs: Vec<&str> = head.iter().map(String::as_str).collect();
-    let mut out = Table::new(t.title.clone(), &refs);
-    for r in &t.rows {
-        out.row(r.iter().map(|v| cell(*v)));
+    // A long table (a propagation sampled every few hours) is shown every k-th row on the
+    // terminal, the last row always; the CSV and the JSON hold every row.
+    let n = t.rows.len();
+    let stride = n.div_ceil(MAX_PRINTED_ROWS).max(1);
+    let title = if stride > 1 {
+        format!("{} (1 row in {stride} of {n}; --out DIR writes all)", t.title)
+    } else {
+        t.title.clone()
+    };
+    let mut out = Table::new(title, &refs);
+    for (i, r) in t.rows.iter().enumerate() {
+        if i % stride == 0 || i + 1 == n {
+            out.row(r.iter().map(|v| cell(*v)));
+        }
     }
     out
 }
+
+/// Rows a figure table shows on the terminal before it thins them.
+const MAX_PRINTED_ROWS: usize = 60;
 
 /// The CSV: one header row `name (unit)`, then every row at full precision.
 pub fn csv(t: &FigureTable) -> String {
@@ -167,5 +181,17 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
         Figure::TimingSavings => Chart::new(&t.title, x, "firing time (h)")
             .line(name(2), &t.points(2))
             .dashed(name(3), &t.points(3)),
+        Figure::ReferenceTransfer => Chart::new(&t.title, x, "radius (km)")
+            .line(name(1), &t.points(1))
+            .dashed(name(2), &t.points(2)),
+        Figure::ReferenceTransferError | Figure::ReferenceEscapeError => {
+            // Errors span decades (v_r starts near 100 %): a log axis, positive cells only.
+            let mut c = Chart::new(&t.title, x, "error or ratio (%)").log_y();
+            for k in curves {
+                let pts: Vec<_> = t.points(k).into_iter().filter(|p| p.1 > 0.0).collect();
+                c = c.line(name(k), &pts);
+            }
+            c
+        }
     }
 }

@@ -339,3 +339,28 @@ fn a_bad_figure_name_or_a_figure_without_a_no_fuel_form_is_refused() {
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success() && text.contains("thesis-fig3-19"), "{text}");
 }
+
+#[test]
+fn thesis_fig4_2_and_4_4_reference_trajectory_error() {
+    // Thesis Fig 4-2: from 20 000 km to GEO the reference's r, theta and v_theta stay below
+    // 0.5 % of a propagation; Fig 4-4: to escape, the error turns from decaying oscillations to
+    // fast growth once thrust is ~10 % of local gravity (VALIDATION.md: r 1-20 % there).
+    let t = figure("thesis-fig4-2", &[]);
+    for k in ["radius r", "angle theta", "angular velocity v_theta"] {
+        let worst = column(&t, k).iter().map(|p| p.1).fold(0.0, f64::max);
+        assert!(worst < 0.5 && worst > 0.0, "{k}: {worst} %");
+    }
+    let t = figure("thesis-fig4-4", &[]);
+    let r = column(&t, "radius r");
+    let ratio = column(&t, "propulsive / local gravitational acceleration");
+    let knee = r.iter().zip(&ratio).find(|(_, g)| g.1 >= 10.0).map(|(e, _)| e.1).unwrap();
+    assert!((1.0..20.0).contains(&knee), "{knee} %");
+    let early =
+        r.iter().zip(&ratio).filter(|(_, g)| g.1 < 1.0).map(|(e, _)| e.1).fold(0.0, f64::max);
+    assert!(early < 0.1, "{early} %");
+    // The printed table thins the 1679 rows; the JSON and the CSV keep every one.
+    assert!(t["rows"].as_array().unwrap().len() > 1000);
+    let out = run(&["figure", "thesis-fig4-4"]);
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("--out DIR writes all") && text.lines().count() < 80, "{text}");
+}

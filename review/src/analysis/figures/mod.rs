@@ -1,6 +1,7 @@
 //! The tables behind the sources' figures, computed on the design's stage: paper Figs 3-8 and
 //! 10, their fuel-neglected twins in the thesis (Figs 3-8, 3-11, 3-13, 3-17, 3-19), thesis
-//! Figs 3-9, 3-16, 3-22 and 3-23.
+//! Figs 3-9, 3-16, 3-22 and 3-23, and the analytical reference trajectory of thesis Figs 4-1, 4-2
+//! and 4-4.
 //!
 //! A figure is one [`FigureTable`]: its first column is the x axis, every other column one curve.
 //! The terminal table, the CSV, the JSON and the PNG are renderings of that table, so a curve has
@@ -8,6 +9,7 @@
 //! [`CATALOG`].
 
 mod delta_v;
+mod reference;
 mod sizing;
 mod spread;
 mod timing;
@@ -50,6 +52,12 @@ pub enum Figure {
     OptimalFiringTimes,
     /// Firing-time saving of the optimal distribution against Delta-V (thesis Fig 3-23).
     TimingSavings,
+    /// The analytical reference trajectory against a propagation, MEO to GEO (thesis Fig 4-1).
+    ReferenceTransfer,
+    /// The reference's error in the four in-plane states, MEO to GEO (thesis Fig 4-2).
+    ReferenceTransferError,
+    /// The same to escape, with the thrust-to-gravity ratio (thesis Fig 4-4).
+    ReferenceEscapeError,
 }
 
 /// Whether fuel mass depletion is accounted for (paper eqs 4-11, 14-15 with eq 5) or neglected
@@ -108,7 +116,7 @@ impl Entry {
 }
 
 /// Every figure the tables reproduce, in the sources' order.
-pub const CATALOG: [Entry; 16] = [
+pub const CATALOG: [Entry; 19] = [
     entry(
         "paper-fig3",
         &[],
@@ -237,6 +245,30 @@ pub const CATALOG: [Entry; 16] = [
         "thesis_fig3_23_timing_savings",
         "firing-time saving of the optimal distribution against Delta-V",
     ),
+    entry(
+        "thesis-fig4-1",
+        &[],
+        Figure::ReferenceTransfer,
+        Fuel::Neglected,
+        "thesis_fig4_1_reference_transfer",
+        "radius of the analytical reference (thesis A.12) and of a propagation, 20 000 km to GEO",
+    ),
+    entry(
+        "thesis-fig4-2",
+        &[],
+        Figure::ReferenceTransferError,
+        Fuel::Neglected,
+        "thesis_fig4_2_reference_error",
+        "error of the reference in r, theta, v_r and v_theta, 20 000 km to GEO",
+    ),
+    entry(
+        "thesis-fig4-4",
+        &[],
+        Figure::ReferenceEscapeError,
+        Fuel::Neglected,
+        "thesis_fig4_4_reference_error_to_escape",
+        "the same to escape, beside the thrust-to-gravity ratio that sets the divergence",
+    ),
 ];
 
 const fn entry(
@@ -350,5 +382,8 @@ pub fn table(d: &Design, entry: &Entry, o: &FigureOptions) -> Result<FigureTable
         Figure::MassVolume => sizing::mass_volume(d, entry),
         Figure::OptimalFiringTimes => timing::optimal_firing_times(d, entry),
         Figure::TimingSavings => timing::timing_savings(d, entry),
+        Figure::ReferenceTransfer => reference::transfer(d, entry),
+        Figure::ReferenceTransferError => reference::errors(d, entry, false),
+        Figure::ReferenceEscapeError => reference::errors(d, entry, true),
     }
 }
