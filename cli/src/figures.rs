@@ -15,12 +15,15 @@ fn header(t: &FigureTable, k: usize) -> String {
     if c.unit == "-" { c.name.clone() } else { format!("{} ({})", c.name, c.unit) }
 }
 
-/// A cell as the table prints it: a whole number as such (a stage count, a Delta-V step), else
-/// five significant digits; empty where the curve has no value.
-fn cell(v: Option<f64>) -> String {
-    v.map_or(String::new(), |x| {
-        if x.fract() == 0.0 && x.abs() < 1e9 { format!("{x:.0}") } else { sig(x, 5) }
-    })
+/// A cell as the table prints it: five significant digits, or a whole number as such when its
+/// whole column is (a stage count, a Delta-V step); empty where the curve has no value.
+fn cell(v: Option<f64>, whole: bool) -> String {
+    v.map_or(String::new(), |x| if whole { format!("{x:.0}") } else { sig(x, 5) })
+}
+
+/// Whether every value of column `k` is a whole number (printed without decimals).
+fn whole_column(t: &FigureTable, k: usize) -> bool {
+    t.rows.iter().filter_map(|r| r[k]).all(|x| x.fract() == 0.0 && x.abs() < 1e9)
 }
 
 /// The terminal table. A table with more curves than rows (paper Fig 6) is printed with the
@@ -28,14 +31,15 @@ fn cell(v: Option<f64>) -> String {
 pub fn text_table(t: &FigureTable) -> Table {
     let ncol = t.columns.len();
     if ncol > 8 && ncol > t.rows.len() {
-        let x: Vec<String> = t.rows.iter().map(|r| cell(r[0])).collect();
+        let x: Vec<String> = t.rows.iter().map(|r| cell(r[0], whole_column(t, 0))).collect();
         let mut head = vec![header(t, 0)];
         head.extend(x);
         let refs: Vec<&str> = head.iter().map(String::as_str).collect();
         let mut out = Table::new(t.title.clone(), &refs);
         for k in 1..ncol {
             let mut row = vec![header(t, k)];
-            row.extend(t.rows.iter().map(|r| cell(r[k])));
+            let whole = whole_column(t, k);
+            row.extend(t.rows.iter().map(|r| cell(r[k], whole)));
             out.row(row);
         }
         return out;
@@ -52,9 +56,10 @@ pub fn text_table(t: &FigureTable) -> Table {
         t.title.clone()
     };
     let mut out = Table::new(title, &refs);
+    let whole: Vec<bool> = (0..ncol).map(|k| whole_column(t, k)).collect();
     for (i, r) in t.rows.iter().enumerate() {
         if i % stride == 0 || i + 1 == n {
-            out.row(r.iter().map(|v| cell(*v)));
+            out.row(r.iter().zip(&whole).map(|(v, w)| cell(*v, *w)));
         }
     }
     out
@@ -135,6 +140,11 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
                 let keep = |p: &(f64, f64)| p.1 <= 4.5;
                 let ana: Vec<_> = t.points(k).into_iter().filter(keep).collect();
                 let num: Vec<_> = t.points(k + 1).into_iter().filter(keep).collect();
+                // A count that needs more than the axis shows almost everywhere is in the table,
+                // not a stray dot on the plot.
+                if ana.len() < 2 {
+                    continue;
+                }
                 let label = name(k).split(',').next().unwrap_or_default().to_string();
                 c = c.line(label, &ana);
                 if !num.is_empty() {

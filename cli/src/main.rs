@@ -61,7 +61,7 @@ enum Command {
     /// What the design's stack delivers against the mission, and what the target needs: stages,
     /// mass, volume, time, success, margins.
     Mission(cmd::mission::Args),
-    /// The table behind a figure of the papers (paper Figs 3-8, 10; thesis Figs 3-8..3-23), as
+    /// The table behind a figure of the papers (paper Figs 3 to 8 and 10; thesis Figs 3-8 to 4-4), as
     /// text, CSV and PNG; `--no-fuel` for the fuel-neglected twins.
     Figure(cmd::figure::Args),
     /// Thesis Table 4.2: stages and payload for missions to near-Earth asteroids from GEO.

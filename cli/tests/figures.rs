@@ -181,7 +181,12 @@ fn paper_fig7_and_thesis_fig3_17_firing_time_ratio() {
     assert!((at(&column(&t17, "closed form against propagated"), 3000.0) - 0.53).abs() < 0.05);
     let t7 = figure("paper-fig7", &[]);
     assert!((at(&column(&t7, "closed form against propagated"), 3000.0) - 2.1).abs() < 0.1);
-    assert!(notes(&t7).contains("+2.1 % off there"), "{}", notes(&t7));
+    assert!(
+        notes(&t7).contains("+2.06 % off the propagated tau (paper section IV: ~1 %"),
+        "{}",
+        notes(&t7)
+    );
+    assert!(notes(&t7).contains("10.3 % shorter"), "{}", notes(&t7));
     let tau = at(&column(&t7, "tau, time-propagated"), 3000.0);
     assert!((100.0 * (1.0 - tau) - 10.3).abs() < 0.2, "{tau}");
 }

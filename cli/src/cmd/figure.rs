@@ -124,6 +124,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         let t = figures::table(d, e, &o).map_err(|err| anyhow::anyhow!("{}: {err}", e.name))?;
         if let Some(dir) = ctx.out_dir()? {
             crate::figures::write(dir, &t, d)?;
+            let stem = dir.join(e.file_stem);
+            eprintln!("stagesim: wrote {0}.csv and {0}.png", stem.display());
         }
         tables.push(t);
     }

@@ -115,10 +115,16 @@ pub(super) fn approximation_error(
         row.extend(cases.iter().map(|(_, st, f)| error_pct(&st.with_stages(n), *f)));
         t.rows.push(row);
     }
-    t.notes.push(format!(
-        "each stage loaded with the fuel its life burns (F L / c); m0 {} kg, m_s {} kg",
-        stack.initial_mass, stack.stage_dry_mass
-    ));
+    t.notes.push(match fuel {
+        Fuel::Accounted => format!(
+            "each stage loaded with the fuel its life burns (F L / c); m0 {} kg, m_s {} kg",
+            stack.initial_mass, stack.stage_dry_mass
+        ),
+        Fuel::Neglected => format!(
+            "no fuel mass: each stage gives F L / m_i (thesis eq 3.28); m0 {} kg, m_s {} kg",
+            stack.initial_mass, stack.stage_dry_mass
+        ),
+    });
     t.notes.push("negative: the approximation underestimates the Delta-V (paper section II), so the counts it gives are conservative".into());
     Ok(t)
 }
@@ -189,8 +195,12 @@ pub(super) fn stages_required(
         t.rows.push(vec![Some(f64::from(n)), Some(a), Some(x), Some(x - a)]);
     }
     t.notes.push("a target between two rows needs the larger N; the closed form steps first, so its count is never below the exact one".into());
-    if fuel == Fuel::Neglected {
-        t.notes.push("paper section III puts the 8 -> 9 transition of its baseline 9 m/s apart; eq 3 and eq 1 as printed give the difference in the N = 8 row (10.0 m/s for the baseline)".into());
+    if fuel == Fuel::Neglected
+        && let Some(diff) = t.at(8.0, 3)
+    {
+        t.notes.push(format!(
+            "paper section III puts the 8 -> 9 transition of its baseline 9 m/s apart; eq 3 and eq 1 as printed put it {diff:.1} m/s apart here (the N = 8 row)"
+        ));
     }
     Ok(t)
 }

@@ -1,4 +1,4 @@
-//! The tables behind the sources' figures, computed on the design's stage: paper Figs 3-8 and
+//! The tables behind the sources' figures, computed on the design's stage: paper Figs 3 to 8 and
 //! 10, their fuel-neglected twins in the thesis (Figs 3-8, 3-11, 3-13, 3-17, 3-19), thesis
 //! Figs 3-9, 3-16, 3-22 and 3-23, and the analytical reference trajectory of thesis Figs 4-1, 4-2
 //! and 4-4.
@@ -147,7 +147,7 @@ pub const CATALOG: [Entry; 19] = [
         Figure::MassRatioError,
         Fuel::Neglected,
         "thesis_fig3_9_mass_ratio_error",
-        "error of paper eq 3 against eq 1 over the dry-mass ratio m_s / m0, N = 2..10",
+        "error of paper eq 3 against eq 1 over the dry-mass ratio m_s / m0, N = 2, 4, 6, 8, 10",
     ),
     entry(
         "paper-fig5",

@@ -59,8 +59,10 @@ pub(super) fn timing_savings(d: &Design, e: &Entry) -> Result<FigureTable, Desig
         ],
     );
     const H: f64 = staging::analytic::HOUR;
-    for k in 1..=40 {
-        let dv = 100.0 * f64::from(k);
+    // Every 20 m/s: the saving drops at each new stage count, and the table should show the drop
+    // as a step, not a slope.
+    for k in 1..=200 {
+        let dv = 20.0 * f64::from(k);
         let st = mission::stage_timing(&stack, dv);
         t.rows.push(vec![
             Some(dv),

@@ -105,10 +105,33 @@ pub(super) fn thrust_lifetime(
         t.rows.push(row);
     }
     t.notes.push(format!(
-        "F0 = {:.4} mN (average thrust), L0 = {:.1} h (mission clock); each stage carries the fuel its life burns",
+        "F0 = {:.4} mN (average thrust), L0 = {:.1} h (mission clock); {}",
         1e3 * f0,
-        l0 / 3600.0
+        l0 / 3600.0,
+        match fuel {
+            Fuel::Accounted => "each stage carries the fuel its life burns",
+            Fuel::Neglected => "no fuel mass",
+        }
     ));
+    // How far the closed form sits above the exact boundary (it under-estimates the Delta-V, so
+    // it asks for more thrust): the paper's "no visible difference", as a number.
+    let excess: Vec<f64> = t
+        .rows
+        .iter()
+        .flat_map(|r| {
+            r[1..]
+                .chunks(2)
+                .filter_map(|p| Some(100.0 * (p[0]? / p.get(1).copied().flatten()? - 1.0)))
+        })
+        .collect();
+    if !excess.is_empty() {
+        t.notes.push(format!(
+            "{closed} asks {:.2} to {:.2} % more thrust than the exact boundary (paper: no visible difference)",
+            // N = 1 is exact in both (no averaging): a bisection's last bit, not a sign.
+            excess.iter().copied().fold(f64::INFINITY, f64::min).max(0.0),
+            excess.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+        ));
+    }
     t.notes.push(format!(
         "only counts that need at most {FIG6_MAX_THRUST_RATIO} F0 somewhere are listed (the paper spans 1-4 F0)"
     ));
@@ -158,8 +181,15 @@ pub(super) fn firing_time_ratio(
     }
     t.notes.push("tau < 1: staging shortens the firing time (the dropped dry mass raises the acceleration); the paper reads ~10 % at deep-space Delta-V".into());
     t.notes.push("below one stage's Delta-V the closed form's N_raw < 1 puts the averaged mass above m0 and tau above 1 (thesis 3.2.5); the propagated tau is 1 there".into());
-    if fuel == Fuel::Accounted {
-        t.notes.push("paper section IV: eq 11 is ~1 % off at 3 km/s; eq 11 as printed is +2.1 % off there at Isp 1000 s (~1 % holds near 1970 m/s, or at Isp 2500 s)".into());
+    if let (Some(err), Some(tau)) = (t.at(3000.0, 3), t.at(3000.0, 2)) {
+        t.notes.push(format!(
+            "at 3 km/s: the closed form is {err:+.2} % off the propagated tau ({}), and staging fires {:.1} % shorter than one tank of unlimited life",
+            match fuel {
+                Fuel::Accounted => "paper section IV: ~1 %; at Isp 1000 s eq 11 as printed reaches ~1 % near 1970 m/s, or at Isp 2500 s",
+                Fuel::Neglected => "thesis: ~0.5 %",
+            },
+            100.0 * (1.0 - tau)
+        ));
     }
     Ok(t)
 }
