@@ -138,7 +138,7 @@ fn where_the_equations_differ_from_the_papers_the_reason_is_printed() {
     assert_eq!(x["stages"], 8);
     assert!((x["eq3_m_s"].as_f64().unwrap() - 2524.9).abs() < 0.5, "{x}");
     assert!((x["eq1_m_s"].as_f64().unwrap() - 2535.0).abs() < 0.5, "{x}");
-    assert!(text.contains("the paper quotes 9 m/s for 8 -> 9"), "{text}");
+    assert!(text.contains("the paper quotes 9 m/s for its baseline's 8 -> 9"), "{text}");
     // tau with fuel at 3 km/s: eq 11 +2.1 % (0.1 pp) off the time-propagated ratio, not ~1 %.
     let (j, text) = stagesim(&[
         "--set",
@@ -165,9 +165,11 @@ fn where_the_equations_differ_from_the_papers_the_reason_is_printed() {
 #[test]
 fn any_margins_table_5_column_and_either_end_of_table_11() {
     // Margins tables 5, 6, 8, 11: the default is 14 d / 85 % and table 11's low end (duty-cycle
-    // margin 10 %, propellant 4 + 4 + 1.5 = 9.5 % inside the 9-13 % range); the high end is
-    // 14 % (table 6: 5 + 4 + 5), and table 5's 28 d / 85 % column asks 18 % missed-thrust
-    // propellant.
+    // margin 10 % = table 6's 5 + 0 + 5, power 10 % = table 8's 5 + 2 + 3, propellant 4 + 4 +
+    // 1.5 = 9.5 % inside the 9-13 % range). Table 5's power/duty margin of the column is split
+    // between fault detection and recovery (table 6) and the missed-thrust uncertainty (table 8),
+    // 5 % each for 14 d / 85 %: so the 28 d / 85 % column (24 %) gives 12 % each, and at table
+    // 11's high end (uploads 4 %) a duty-cycle margin of 21 %, power 17 %, propellant 18 %.
     let sum = |v: &Value| {
         v.as_array().unwrap().iter().map(|x| x["fraction"].as_f64().unwrap()).sum::<f64>()
     };
@@ -177,13 +179,22 @@ fn any_margins_table_5_column_and_either_end_of_table_11() {
     assert!((sum(&m["power_items"]) - 0.10).abs() < 1e-12, "{m}");
     assert!((sum(&m["propellant_items"]) - 0.095).abs() < 1e-12, "{m}");
     assert!((m["duty_cycle"].as_f64().unwrap() - 0.90).abs() < 1e-12);
+    assert!((m["power_margin"].as_f64().unwrap() - 0.10).abs() < 1e-12);
     let (j, text) = stagesim(&["mission", "--margins", "high", "--outage-days", "28"]);
     let m = &j["mission"]["margins"];
     assert_eq!(m["options"]["end"], "high");
     assert_eq!(m["options"]["outage"], "days28");
-    assert!((sum(&m["duty_cycle_items"]) - 0.14).abs() < 1e-12, "{m}");
+    assert!((sum(&m["duty_cycle_items"]) - 0.21).abs() < 1e-12, "{m}");
+    assert!((m["duty_cycle"].as_f64().unwrap() - 0.79).abs() < 1e-12, "{m}");
+    assert!((m["power_margin"].as_f64().unwrap() - 0.17).abs() < 1e-12, "{m}");
     assert!((m["propellant_items"][0]["fraction"].as_f64().unwrap() - 0.18).abs() < 1e-12, "{m}");
     assert!(text.contains("margin sub-elements") && text.contains("above the range"), "{text}");
+    // 28 d at 100 % coverage: table 5 gives "> 50 %", applied as its lower bound and said so.
+    let (j, text) = stagesim(&["mission", "--outage-days", "28", "--coverage-pct", "100"]);
+    let m = &j["mission"]["margins"];
+    assert_eq!(m["missed_thrust_power_or_duty_is_lower_bound"], true);
+    assert!((m["power_margin"].as_f64().unwrap() - 0.30).abs() < 1e-12, "{m}");
+    assert!(text.contains("power/duty > 50 %"), "{text}");
 }
 
 #[test]

@@ -5,7 +5,7 @@
 //! time staged / un-staged (eqs 9-11 and time propagation), success probability (eqs 14-16), the
 //! backloaded stage-timing saving (thesis 3.77-3.89) and what the recommended margins (margins
 //! table 11) cost; `--no-fuel` adds the sources' fuel-neglected model beside it. `--out DIR` writes
-//! paper Figs 3-8 and 10 and thesis Figs 3-16, 3-22, 3-23 as PNG and CSV (the tables `stagesim
+//! paper Figs 3 to 8 and 10 and thesis Figs 3-16, 3-22, 3-23 as PNG and CSV (the tables `stagesim
 //! figure` prints).
 
 use crate::Context;
@@ -126,10 +126,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if ctx.json {
         return ctx.print_json(&serde_json::json!({ "mission": m, "figures_skipped": notes }));
     }
-    print_tables(&d, &m);
+    // Asked for, so shown first; the fuel-accounted analysis the design is judged by follows.
     if let Some(nf) = &m.fuel_neglected {
         print_fuel_neglected(&m, nf);
     }
+    print_tables(&d, &m);
     for n in &notes {
         eprintln!("stagesim: note: {n}");
     }
@@ -257,7 +258,7 @@ fn print_fuel_neglected(m: &Mission, nf: &mission::FuelNeglected) {
     }
     t.print();
     println!(
-        "fuel neglected: what the papers' closed forms start from (paper section II); the design is judged with fuel accounted"
+        "fuel neglected: what the papers' closed forms start from (paper section II); the design is judged with fuel accounted, below"
     );
     println!();
 }
@@ -267,7 +268,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
     let a = &m.achieves;
     let target = match d.mission.target {
         Target::Escape => format!("escape ({})", d.mission.delta_v_rule.text()),
-        Target::DeltaV => "Delta-V given in the scenario".to_string(),
+        Target::DeltaV => "Delta-V given (scenario or --delta-v)".to_string(),
     };
     let needs_exact = m.needs.stages_exact.map_or("unreachable".to_string(), |n| n.to_string());
     let mut t = Table::new(
@@ -339,7 +340,10 @@ pub fn print_tables(d: &Design, m: &Mission) {
             "",
         ])
         .row([
-            format!("success probability, sigma_L = {} h", sig(d.stack.lifetime_sigma_s / HOUR, 3)),
+            format!(
+                "success probability, the review's (sigma_L = {} h; see below)",
+                sig(d.stack.lifetime_sigma_s / HOUR, 3)
+            ),
             sig(100.0 * m.success.probability, 5),
             "%".into(),
         ])
@@ -392,18 +396,33 @@ pub fn print_tables(d: &Design, m: &Mission) {
         dist(&mut t, "paper Fig 8, 5 stages, burned fuel".to_string(), f8);
     }
     if let Some(ts) = &m.stage_timing {
-        t.row(["backloaded timing: lambda_N (thesis eq 3.87)", &sig(ts.lambda_n, 4), ""]).row([
-            "backloaded timing: saving available / max",
-            &format!(
+        let head = format!("backloaded timing ({} stages, fuel neglected)", ts.stages);
+        t.row([format!("{head}: lambda_N (thesis eq 3.87)"), sig(ts.lambda_n, 4), String::new()]);
+        t.row([
+            format!("{head}: saving available / max"),
+            format!(
                 "{} / {}",
                 sig(ts.available_saving_s / HOUR, 4),
                 sig(ts.max_saving_s / HOUR, 4)
             ),
-            "h",
+            "h".into(),
         ]);
     }
     t.print();
     println!("mission Delta-V: {target}");
+    println!(
+        "success: {} % is the review's definition (normal Delta-V, exact mean, eq 15 sigma at each \
+         stage's mass; the FMU's prediction at t = 0); paper eqs 14-16 give {} % with the eq 5 \
+         mass average; the Monte Carlo of the design's loaded fuel gives {} %, with a narrower \
+         spread (sigma {} against the definition's {} m/s) because a stage that outlives its tank stops: \
+         the normal upside is not there. The success check warns when the Monte Carlo and the \
+         definition disagree.",
+        sig(100.0 * m.success.probability, 5),
+        sig(100.0 * m.success.eq16_probability, 5),
+        sig(100.0 * m.distribution.monte_carlo_probability, 5),
+        sig(m.distribution.monte_carlo_sigma_m_s, 4),
+        sig(m.success.delta_v_sigma_m_s, 4)
+    );
     if let Some(tau) = m.firing_time.tau_exact {
         println!(
             "tau: eq 11 is {:+.1} % off the exact ratio here; the paper's ~1 % (section IV) holds near \
@@ -414,12 +433,19 @@ pub fn print_tables(d: &Design, m: &Mission) {
     if let Some(x) = &m.transition_no_fuel {
         println!(
             "{} -> {} stages (fuel neglected) at {} m/s by paper eq 3, {} m/s exact (eq 1): {} m/s \
-             apart; the paper quotes 9 m/s for 8 -> 9, its equations give 10.0 m/s",
+             apart{}",
             x.stages,
             x.stages + 1,
             sig(x.eq3_m_s, 5),
             sig(x.eq1_m_s, 5),
-            sig(x.eq1_m_s - x.eq3_m_s, 3)
+            sig(x.eq1_m_s - x.eq3_m_s, 3),
+            // Paper section III quotes its baseline's 8 -> 9 step.
+            if x.stages == 8 {
+                "; the paper quotes 9 m/s for its baseline's 8 -> 9 (its eqs 1 and 3 as printed \
+                 give the difference here)"
+            } else {
+                ""
+            }
         );
     }
     let p = &d.propulsion;
@@ -489,9 +515,12 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ]);
         t.print();
         println!(
-            "margins cost {} extra stage(s); table 5 ({} d): power/duty {} %, propellant {} %, flight time {} %",
+            "margins cost {} extra stage(s); table 5 ({} d): power/duty {}{} % (split into the duty-cycle \
+             and power budgets below), propellant {} % (in the propellant budget), flight time {} % \
+             (not applied: the analysis does not lengthen the mission)",
             i.extra_stages,
             mo.outage.days(),
+            if i.missed_thrust_power_or_duty_is_lower_bound { "> " } else { "" },
             sig(100.0 * i.missed_thrust_power_or_duty_fraction, 2),
             sig(100.0 * i.missed_thrust_propellant_fraction, 2),
             sig(100.0 * i.missed_thrust_flight_time_fraction, 2)
@@ -565,7 +594,7 @@ pub fn eq7_versus_exact(m: &Mission) -> Option<String> {
     ))
 }
 
-/// The figures of the mission analysis: paper Figs 3-8 and 10, thesis Figs 3-16, 3-22 and 3-23.
+/// The figures of the mission analysis: paper Figs 3 to 8 and 10, thesis Figs 3-16, 3-22 and 3-23.
 pub const MISSION_FIGURES: [&str; 10] = [
     "paper-fig3",
     "paper-fig4",

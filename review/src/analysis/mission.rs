@@ -209,23 +209,30 @@ pub struct MarginItem {
 pub struct Margins {
     /// The table 5 column and table 11 end applied.
     pub options: MarginOptions,
-    /// Table 6's duty-cycle items at that end (they sum to the duty-cycle margin).
+    /// Table 6's duty-cycle items at that end (they sum to the duty-cycle margin); fault detection
+    /// and recovery carries half of table 5's power/duty margin for the chosen column.
     pub duty_cycle_items: Vec<MarginItem>,
-    /// Table 8's EP power items (they sum to the power margin).
+    /// Table 8's EP power items (they sum to the power margin); the missed-thrust uncertainty
+    /// carries the other half of table 5's power/duty margin.
     pub power_items: Vec<MarginItem>,
     /// The propellant items: table 5's missed thrust, thruster performance, residuals.
     pub propellant_items: Vec<MarginItem>,
     /// Table 11's recommended propellant range, low and high, against which the items' sum is
     /// shown.
     pub table_11_propellant_range_fraction: [f64; 2],
-    /// Duty-cycle margin of table 11.
+    /// Planned duty cycle: 1 minus the duty-cycle items' sum (table 11's 10-14 % for the
+    /// recommended 14 d / 85 % column).
     pub duty_cycle: f64,
-    /// EP power margin of table 11, held as thrust margin.
+    /// EP power margin, the power items' sum (table 11's 10 % for that column), held as a thrust
+    /// margin.
     pub power_margin: f64,
     /// Propellant reserve as a fraction of the fuel.
     pub propellant_reserve_fraction: f64,
-    /// Table 5 (14 d, 85 %): power or duty-cycle margin.
+    /// Table 5, the chosen column: power or duty-cycle margin (a lower bound where the table
+    /// gives "> 50 %").
     pub missed_thrust_power_or_duty_fraction: f64,
+    /// Whether table 5 gives that margin only as a lower bound ("> 50 %").
+    pub missed_thrust_power_or_duty_is_lower_bound: bool,
     /// Table 5: propellant margin.
     pub missed_thrust_propellant_fraction: f64,
     /// Table 5: flight-time margin.
@@ -461,7 +468,7 @@ const ASSUMPTIONS: [&str; 8] = [
     "escape Delta-V: paper eq 26 with the stack's initial acceleration F_avg / m0 and the pointing law's converged S (paper Table 2)",
     "firing time: staged N_raw L (eq 10), un-staged eq 9, exact = rocket equation per stage fired in turn until the target",
     "stage timing: fuel neglected (thesis eq 3.78), smallest feasible no-fuel stack",
-    "margins: table 11's duty-cycle margin at the chosen end (table 6 items), EP power 10 % as thrust margin (table 8 items), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt",
+    "margins: duty cycle = table 6's items at the chosen end of table 11, EP power = table 8's items as a thrust margin, table 5's power/duty margin of the chosen column split half into each (fault detection and recovery, missed-thrust uncertainty), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt",
 ];
 
 /// The backloaded stage timing (thesis eqs 3.77-3.89, fuel neglected) of the smallest no-fuel
@@ -518,17 +525,40 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         TableEnd::Low => r.low,
         TableEnd::High => r.high,
     };
-    let mut policy = MarginPolicy::recommended();
-    policy.duty_cycle = 1.0 - pick(margins::RECOMMENDED_MARGINS.duty_cycle_margin);
-    policy.propellant.missed_thrust = mt.propellant;
+    // Table 5's power/duty margin for missed thrust is split between the two budgets (margins
+    // section III.B: they are equivalent): table 6's fault detection and recovery and table 8's
+    // missed-thrust uncertainty, 5 % each for the recommended 14 d / 85 % column.
+    let missed_half = 0.5 * mt.power_or_duty_cycle.value();
     let items = |list: &[margins::BudgetItem], table: &str| -> Vec<MarginItem> {
         list.iter()
-            .map(|i| MarginItem {
-                name: format!("{} (table {table})", i.name),
-                fraction: pick(i.allocation),
+            .map(|i| {
+                let missed =
+                    i.name.starts_with("fault detection") || i.name.contains("missed-thrust");
+                MarginItem {
+                    name: if missed {
+                        format!(
+                            "{} (table {table}; half of table 5's power/duty margin{})",
+                            i.name,
+                            match mt.power_or_duty_cycle {
+                                margins::MarginValue::AtLeast(_) => ", of its lower bound",
+                                margins::MarginValue::Exactly(_) => "",
+                            }
+                        )
+                    } else {
+                        format!("{} (table {table})", i.name)
+                    },
+                    fraction: if missed { missed_half } else { pick(i.allocation) },
+                }
             })
             .collect()
     };
+    let (duty_cycle_items, power_items) =
+        (items(&margins::DUTY_CYCLE_ITEMS, "6"), items(&margins::POWER_ITEMS, "8"));
+    let sum = |v: &[MarginItem]| v.iter().map(|x| x.fraction).sum::<f64>();
+    let mut policy = MarginPolicy::recommended();
+    policy.duty_cycle = 1.0 - sum(&duty_cycle_items);
+    policy.power_margin = sum(&power_items);
+    policy.propellant.missed_thrust = mt.propellant;
     let pb = &policy.propellant;
     let propellant_items = vec![
         MarginItem {
@@ -548,8 +578,6 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         },
         MarginItem { name: "residuals (section III.E)".into(), fraction: pb.residuals },
     ];
-    let (duty_cycle_items, power_items) =
-        (items(&margins::DUTY_CYCLE_ITEMS, "6"), items(&margins::POWER_ITEMS, "8"));
     let range = margins::RECOMMENDED_MARGINS.propellant;
     let margins = margins::margin_impact(&stack, &policy, &hw, &env, dv).ok().map(|i| Margins {
         options: mo,
@@ -561,6 +589,10 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         power_margin: policy.power_margin,
         propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
         missed_thrust_power_or_duty_fraction: mt.power_or_duty_cycle.value(),
+        missed_thrust_power_or_duty_is_lower_bound: matches!(
+            mt.power_or_duty_cycle,
+            margins::MarginValue::AtLeast(_)
+        ),
         missed_thrust_propellant_fraction: mt.propellant,
         missed_thrust_flight_time_fraction: mt.flight_time,
         stages_raw: [i.stages_nominal.raw, i.stages_with_margins.raw],
