@@ -229,6 +229,20 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
     .collect();
     // The thesis' numbers are for its baseline (the rows that carry a published value).
     let thesis_baseline = rf.at_thrust_reduction.iter().any(|a| a.published_h.is_some());
+    if let (Some(printed), Some(physical), true) =
+        (&rf.thrust_reduction_printed_eq_4_48, &rf.thrust_reduction_physical, thesis_baseline)
+    {
+        const THESIS_UNSTAGED_C: f64 = 0.4323;
+        println!(
+            "unstaged C: the thesis' {THESIS_UNSTAGED_C} (eq 4.51) is eq 4.48 as printed, {} ({:+.2} %); \
+             the physical mass flow |F|/c gives {}: |F| <= F_r + F_theta, so the printed sum burns \
+             propellant faster and leaves a lighter spacecraft at escape, which needs less of the \
+             full thrust there, so a larger C still meets eq 4.51",
+            sig(printed.c, 4),
+            100.0 * (printed.c / THESIS_UNSTAGED_C - 1.0),
+            sig(physical.c, 4)
+        );
+    }
     if let (Some(&(_, ours)), true) = (variants.first(), thesis_baseline) {
         const THESIS_STAGED_C: f64 = 0.6978;
         println!(

@@ -150,7 +150,7 @@ fn print_thesis_comparison(f: &Fuse) {
     t.print();
     println!(
         "why: the lumped model with no lead resistance fuses in ~80 ms drawing 3.5 J; ~47 mOhm of \
-         leads and contacts (the default here) gives ~100 ms, 3.9 J, 4.17 V. 4.4 -> 4.2 V on 4 F \
+         leads and contacts (--thesis-test's default) gives ~100 ms, 3.9 J, 4.17 V. 4.4 -> 4.2 V on 4 F \
          is only 3.44 J, so the published 4 J and 4.2 V cannot both hold exactly."
     );
 }
@@ -214,7 +214,15 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     }
     print_tables(&f, d.release.charge_power_w);
     if args.thesis_test {
-        print_thesis_comparison(&f);
+        // The published numbers are for the published setup; a modified test is the user's.
+        if f.circuit == Design::thesis_vacuum_test(THESIS_HARNESS_OHM) {
+            print_thesis_comparison(&f);
+        } else {
+            println!(
+                "thesis vacuum test modified by the flags given: the published ~100 ms / ~4 J / \
+                 4.2 V are for `fuse --thesis-test` alone"
+            );
+        }
     }
     Ok(())
 }
