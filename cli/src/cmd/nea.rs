@@ -123,7 +123,10 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     }
     t.print();
     println!(
-        "stage counts: paper eq 7 rounded up; the thesis' target payload mass 2.69 kg follows with 0.2 kg dry stages (try --dry-mass-kg 0.2)"
+        "stage counts: paper eq 7 rounded up, as the thesis sizes them; 'exact' is the fewest stages whose \
+         rocket equation per stage (each burning F L / c) reaches the Delta-V (fewer where eq 7's \
+         conservative closed form asks for more); payloads are for eq 7's count. The thesis' target payload \
+         mass 2.69 kg follows with 0.2 kg dry stages (try --dry-mass-kg 0.2)"
     );
     Ok(())
 }
