@@ -119,7 +119,8 @@ fn commands(report_dir: &str) -> Vec<Vec<String>> {
     report.push(report_dir.to_string());
     report.extend(words("report --quick"));
     vec![
-        words("mission"),
+        words("mission --no-fuel"),
+        words("figure all --mc-samples 20000"),
         words("simulate"),
         words("escape --staged"),
         words("fuse"),

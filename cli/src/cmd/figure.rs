@@ -120,8 +120,17 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = ctx.design()?;
     let o = FigureOptions { mc_samples: args.mc_samples, seed: args.seed };
     let mut tables = Vec::new();
+    // `all` is every figure the design has; a named figure it cannot give is an error.
+    let all = args.names.iter().any(|n| n.eq_ignore_ascii_case("all"));
     for e in entries {
-        let t = figures::table(d, e, &o).map_err(|err| anyhow::anyhow!("{}: {err}", e.name))?;
+        let t = match figures::table(d, e, &o) {
+            Ok(t) => t,
+            Err(err) if all => {
+                eprintln!("stagesim: note: {} ({}) skipped: {err}", e.label(), e.name);
+                continue;
+            }
+            Err(err) => bail!("{} ({}): {err}", e.label(), e.name),
+        };
         if let Some(dir) = ctx.out_dir()? {
             crate::figures::write(dir, &t, d)?;
             let stem = dir.join(e.file_stem);

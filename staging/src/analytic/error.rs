@@ -31,7 +31,7 @@ pub enum AnalyticError {
     /// The (time-averaged or remaining) spacecraft mass would be zero or negative: the stack as
     /// described cannot exist or the mass-averaging approximation breaks down.
     #[error(
-        "{what} is {mass_kg} kg with {stages} stages: the stack consumes the whole spacecraft (need a positive mass)"
+        "{what} is {mass_kg:.4} kg with {stages} stages: the stack consumes the whole spacecraft (need a positive mass)"
     )]
     MassExhausted {
         /// Which mass went non-positive.

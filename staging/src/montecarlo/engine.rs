@@ -98,8 +98,9 @@ impl RandomStages {
 
     fn exhausted(&self) -> AnalyticError {
         AnalyticError::MassExhausted {
-            what: "spacecraft mass during a Monte Carlo sample",
-            mass_kg: self.start_mass,
+            what: "the spacecraft mass left under the stages' dry mass and loaded fuel",
+            mass_kg: self.start_mass
+                - f64::from(self.stages) * (self.dry_mass + self.fuel_per_stage),
             stages: f64::from(self.stages),
         }
     }
