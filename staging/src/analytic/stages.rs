@@ -75,7 +75,8 @@ pub fn stages_required(
 }
 
 /// Impulse each of `n` stages must give for a Delta-V:
-/// `F L = dV / n * (m0 - (n-1) m_s / 2) / (1 + dV / (2c))`, N s (paper eq 8).
+/// `F L = dV / n * (m0 - (n-1) m_s / 2) / (1 + dV / (2c))`, N s (paper eq 8): the fuel-neglected
+/// impulse, lowered by the fuel's share of the averaged mass.
 ///
 /// Uses `stack.initial_mass`, `stack.stage_dry_mass` and `stack.specific_impulse` only.
 pub fn stage_impulse_required(
@@ -83,10 +84,8 @@ pub fn stage_impulse_required(
     delta_v: f64,
     n: f64,
 ) -> Result<f64, AnalyticError> {
-    positive("delta_v (m/s)", delta_v)?;
-    positive("n (stages)", n)?;
-    let m = mass_average(stack, n, MassAverage::NoFuel)?;
-    Ok(delta_v / n * m / (1.0 + 0.5 * delta_v / stack.exhaust_velocity()))
+    let no_fuel = stage_impulse_required_no_fuel(stack, delta_v, n)?;
+    Ok(no_fuel / (1.0 + 0.5 * delta_v / stack.exhaust_velocity()))
 }
 
 /// Impulse each of `n` stages must give for a Delta-V with fuel neglected:
