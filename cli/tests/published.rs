@@ -198,14 +198,19 @@ fn any_margins_table_5_column_and_either_end_of_table_11() {
 }
 
 #[test]
-fn staged_thrust_reduction_variants_bracket_and_the_full_thrust_flow_gives_0_6978() {
-    // VALIDATION.md: the thesis' staged C 0.6978 is the full-thrust mass flow F / c (0.6959,
-    // 0.5 %); the physical |F| / c gives 0.5255, eq 4.48 as printed 0.5414.
+fn staged_thrust_reduction_variants_and_why_none_reproduces_0_6978() {
+    // VALIDATION.md: the physical |F| / c gives 0.5255, the component sum 0.5414 (0.024 kg of
+    // propellant lacking), the full-thrust flow F / c 0.6959 only with 0.54 kg lacking: no
+    // feasible reading reproduces the thesis' 0.6978, and escape says so.
     let (j, text) = stagesim(&["escape"]);
     let r = &j["reference"];
     let c = |k: &str| r[k]["c"].as_f64().unwrap();
-    assert!(rel(c("thrust_reduction_staged_full_thrust_flow"), 0.6978) < 5e-3, "{r}");
+    let short = |k: &str| r[k]["fuel_shortfall_kg"].as_f64().unwrap();
     assert!(rel(c("thrust_reduction_staged_physical"), 0.5255) < 1e-3, "{r}");
+    assert_eq!(short("thrust_reduction_staged_physical"), 0.0);
     assert!(rel(c("thrust_reduction_staged_printed_eq_4_48"), 0.5414) < 1e-3, "{r}");
-    assert!(text.contains("closest reading: full-thrust F/c gives 0.6959"), "{text}");
+    assert!(rel(c("thrust_reduction_staged_full_thrust_flow"), 0.6959) < 1e-3, "{r}");
+    assert!(short("thrust_reduction_staged_full_thrust_flow") > 0.5, "{r}");
+    assert!(text.contains("no feasible reading reproduces 0.6978"), "{text}");
+    assert!(text.contains("propellant the stages lack by escape"), "{text}");
 }

@@ -136,8 +136,8 @@ fn unstaged_thrust_reduction_factor_both_mass_flow_variants() {
     }
 }
 
-/// Staged C with the physical and the printed mass flow (the thesis' 0.6978 is the full-thrust
-/// flow's, next test; VALIDATION.md): with 8
+/// Staged C with the physical and the component-sum mass flow (the thesis' 0.6978: next test;
+/// VALIDATION.md): with 8
 /// fuel-limited stages (F L / c each, dry mass 0.1 kg dropped when empty) the factor is larger than
 /// unstaged; the value is reported, not pinned to the thesis.
 #[test]
@@ -161,17 +161,27 @@ fn staged_thrust_reduction_factor() {
     }
 }
 
-/// VALIDATION.md: the thesis' staged C = 0.6978 is reproduced (0.6959, 0.5 %) when the stages
-/// draw the full-thrust mass flow F / c whatever thrust the reference uses: a stage loaded with
-/// F L / c then empties at its nominal lifetime L, so staging runs on the stage clock.
+/// VALIDATION.md: the thesis' staged C = 0.6978 is not reproduced by a feasible reading. The
+/// full-thrust flow F / c lands near it (0.6959) only because its eight stages are empty at
+/// 8 L = 4000 h while the reference escapes near 6300 h: the last stage fires on some 0.54 kg of
+/// propellant the stack does not carry. The physical flow needs none (0.5255).
 #[test]
-fn staged_thrust_reduction_factor_with_full_thrust_flow_is_the_thesis_0_6978() {
+fn staged_thrust_reduction_factor_near_0_6978_needs_propellant_the_stack_lacks() {
     let fuel = F * 500.0 * HOUR / (1000.0 * G0);
-    let mut p = baseline(ReductionMassFlow::FullThrust);
-    p.staging = Some(ReductionStaging { stages: 8, dry_mass: 0.1, fuel_mass: fuel });
-    let staged = p.solve().unwrap();
-    assert!((staged.c / 0.6978 - 1.0).abs() < 5e-3, "{}", staged.c);
-    // Each stage empties at L: the stages dropped by escape are the whole lifetimes elapsed.
-    let lifetimes = (staged.escape_time / (500.0 * HOUR)).floor() as u32;
-    assert_eq!(staged.stages_dropped, lifetimes.min(7), "{staged:?}");
+    let staged = |flow| {
+        let mut p = baseline(flow);
+        p.staging = Some(ReductionStaging { stages: 8, dry_mass: 0.1, fuel_mass: fuel });
+        p.solve().unwrap()
+    };
+    let full = staged(ReductionMassFlow::FullThrust);
+    assert!((full.c / 0.6959 - 1.0).abs() < 1e-3, "{}", full.c);
+    // Empty at 8 L, yet burning F / c to escape: the shortfall is F (t_esc - 8 L) / c.
+    let expected = F * (full.escape_time - 8.0 * 500.0 * HOUR) / (1000.0 * G0);
+    assert!((full.fuel_shortfall / expected - 1.0).abs() < 1e-3, "{full:?}");
+    assert!(full.fuel_shortfall > 0.5, "{full:?}");
+    let physical = staged(ReductionMassFlow::Magnitude);
+    assert!(
+        (physical.c / 0.5255 - 1.0).abs() < 1e-3 && physical.fuel_shortfall == 0.0,
+        "{physical:?}"
+    );
 }

@@ -206,27 +206,30 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
     );
     let rf = &e.reference;
     r.row(["reference escape time, C = 1 (eq 4.47)", &sig(rf.escape_time_c1_s / HOUR, 5), "h"]);
+    let sum_reading = "(F_r+F_theta)/c, eq 4.48 without its root";
     for (name, c) in [
-        ("C unstaged, physical mass flow |F|/c", &rf.thrust_reduction_physical),
-        ("C unstaged, eq 4.48 as printed (F_r+F_theta)/c", &rf.thrust_reduction_printed_eq_4_48),
-        ("C staged (fuel-limited stages), physical", &rf.thrust_reduction_staged_physical),
-        ("C staged, eq 4.48 as printed", &rf.thrust_reduction_staged_printed_eq_4_48),
-        ("C staged, full-thrust mass flow F/c", &rf.thrust_reduction_staged_full_thrust_flow),
+        ("C unstaged, physical mass flow |F|/c".to_string(), &rf.thrust_reduction_physical),
+        (format!("C unstaged, {sum_reading}"), &rf.thrust_reduction_printed_eq_4_48),
+        (
+            "C staged (fuel-limited stages), physical".to_string(),
+            &rf.thrust_reduction_staged_physical,
+        ),
+        (format!("C staged, {sum_reading}"), &rf.thrust_reduction_staged_printed_eq_4_48),
+        (
+            "C staged, full-thrust mass flow F/c".to_string(),
+            &rf.thrust_reduction_staged_full_thrust_flow,
+        ),
     ] {
         if let Some(c) = c {
-            r.row([name, &sig(c.c, 4), ""]);
+            r.row([name.as_str(), &sig(c.c, 4), ""]);
             r.row(["  reference escape time at that C", &sig(c.escape_time / HOUR, 5), "h"]);
+            if c.fuel_shortfall > 0.0 {
+                // The last stage fires on to escape past its empty tank (the reduction's model).
+                r.row(["  propellant the stages lack by escape", &sig(c.fuel_shortfall, 4), "kg"]);
+            }
         }
     }
     r.print();
-    let variants: Vec<(&str, f64)> = [
-        ("physical |F|/c", &rf.thrust_reduction_staged_physical),
-        ("eq 4.48 as printed", &rf.thrust_reduction_staged_printed_eq_4_48),
-        ("full-thrust F/c", &rf.thrust_reduction_staged_full_thrust_flow),
-    ]
-    .into_iter()
-    .filter_map(|(n, c)| c.as_ref().map(|c| (n, c.c)))
-    .collect();
     // The thesis' numbers are for its baseline (the rows that carry a published value).
     let thesis_baseline = rf.at_thrust_reduction.iter().any(|a| a.published_h.is_some());
     if let (Some(printed), Some(physical), true) =
@@ -234,39 +237,48 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
     {
         const THESIS_UNSTAGED_C: f64 = 0.4323;
         println!(
-            "unstaged C: the thesis' {THESIS_UNSTAGED_C} (eq 4.51) is eq 4.48 as printed, {} ({:+.2} %); \
-             the physical mass flow |F|/c gives {}: |F| <= F_r + F_theta, so the printed sum burns \
-             propellant faster and leaves a lighter spacecraft at escape, which needs less of the \
-             full thrust there, so a larger C still meets eq 4.51",
+            "unstaged C: the thesis' {THESIS_UNSTAGED_C} (eq 4.51) is the component sum {} ({:+.2} %; \
+             the thesis prints eq 4.48 as -sqrt(F_r + F_theta)/c, dimensionally a typo); the \
+             physical mass flow |F|/c gives {}: |F| <= F_r + F_theta, so the sum burns propellant \
+             faster and leaves a lighter spacecraft at escape, which needs less of the full thrust \
+             there, so a larger C still meets eq 4.51",
             sig(printed.c, 4),
             100.0 * (printed.c / THESIS_UNSTAGED_C - 1.0),
             sig(physical.c, 4)
         );
     }
-    if let (Some(&(_, ours)), true) = (variants.first(), thesis_baseline) {
+    if let (Some(ours), true) = (&rf.thrust_reduction_staged_physical, thesis_baseline) {
         const THESIS_STAGED_C: f64 = 0.6978;
+        let described = |x: &Option<staging::trajectory::reference::ThrustReduction>| {
+            x.as_ref().map_or("no C".to_string(), |r| {
+                if r.fuel_shortfall > 0.0 {
+                    format!(
+                        "{}, with {} kg of propellant lacking",
+                        sig(r.c, 4),
+                        sig(r.fuel_shortfall, 3)
+                    )
+                } else {
+                    sig(r.c, 4)
+                }
+            })
+        };
+        let full = rf.thrust_reduction_staged_full_thrust_flow.as_ref();
         println!(
             "staged C: ours ({}) uses the physical mass flow |F|/c and drops a stage when its \
-             loaded fuel is gone; the thesis prints {THESIS_STAGED_C} for its staged baseline.",
-            sig(ours, 4)
+             loaded fuel is gone; the thesis prints {THESIS_STAGED_C} for its staged baseline. \
+             The component sum gives {}.{}",
+            sig(ours.c, 4),
+            described(&rf.thrust_reduction_staged_printed_eq_4_48),
+            full.map_or(String::new(), |f| format!(
+                " The full-thrust flow F/c gives {} ({:+.2} %), but only by burning {} kg of \
+                 propellant the stages do not carry (their tanks are empty before the reference \
+                 escapes at {} h): no feasible reading reproduces {THESIS_STAGED_C}.",
+                sig(f.c, 4),
+                100.0 * (f.c / THESIS_STAGED_C - 1.0),
+                sig(f.fuel_shortfall, 3),
+                sig(f.escape_time / HOUR, 5)
+            ))
         );
-        if let Some(&(name, c)) = variants
-            .iter()
-            .min_by(|a, b| (a.1 - THESIS_STAGED_C).abs().total_cmp(&(b.1 - THESIS_STAGED_C).abs()))
-        {
-            let off = 100.0 * (c / THESIS_STAGED_C - 1.0);
-            println!(
-                "  closest reading: {name} gives {} ({off:+.2} %){}",
-                sig(c, 4),
-                if name.starts_with("full-thrust") {
-                    "; with the full-thrust flow a stage loaded with F L / c empties at its \
-                     nominal lifetime, so the thesis' value matches staging on the stage clock \
-                     whatever thrust the reference uses"
-                } else {
-                    ""
-                }
-            );
-        }
     }
     let mut t = Table::new(
         "Reference escape time vs thrust reduction factor C (thesis eq 4.47, open loop)",

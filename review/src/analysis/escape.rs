@@ -103,13 +103,15 @@ pub struct Reference {
     pub escape_time_c1_s: f64,
     /// C for the unstaged spacecraft, physical mass flow `|F| / c`.
     pub thrust_reduction_physical: Option<ThrustReduction>,
-    /// C for the unstaged spacecraft, eq 4.48 as printed, `(F_r + F_theta) / c`.
+    /// C for the unstaged spacecraft, the component sum `(F_r + F_theta) / c` (thesis eq 4.48
+    /// without the root it is printed with, a typo): the reading that gives the thesis' 0.4323.
     pub thrust_reduction_printed_eq_4_48: Option<ThrustReduction>,
     /// C for the design's fuel-limited stages, physical mass flow.
     pub thrust_reduction_staged_physical: Option<ThrustReduction>,
-    /// The same stages with eq 4.48 as printed (a variant bracketing the thesis' 0.6978).
+    /// The same stages with the component sum (its `fuel_shortfall_kg` says what they lack).
     pub thrust_reduction_staged_printed_eq_4_48: Option<ThrustReduction>,
-    /// The same stages drawing the full-thrust mass flow `F / c` throughout (the other bracket).
+    /// The same stages drawing the full-thrust mass flow `F / c` throughout: near the thesis'
+    /// 0.6978 only by burning propellant the stages do not carry (`fuel_shortfall_kg`).
     pub thrust_reduction_staged_full_thrust_flow: Option<ThrustReduction>,
     /// The reference escape time at the thesis' C values and any asked for.
     pub at_thrust_reduction: Vec<ReferenceAtC>,

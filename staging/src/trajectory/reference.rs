@@ -175,10 +175,12 @@ pub fn compare_with_propagation(
 pub enum ReductionMassFlow {
     /// `m' = -|F| / c` (physical; default).
     Magnitude,
-    /// `m' = -(F_r + F_theta) / c`, eq 4.48 as printed.
+    /// `m' = -(F_r + F_theta) / c`: eq 4.48 without its root (the thesis prints
+    /// `-sqrt(F_r + F_theta) / c`, dimensionally a typo).
     PrintedSum,
     /// `m' = -F / c`: the thrusters draw the full-thrust mass flow however much of the thrust
-    /// the reference uses (a bracketing variant for the staged C of thesis 4.2.4).
+    /// the reference uses (a bracketing variant for the staged C of thesis 4.2.4, not a reading
+    /// of eq 4.48; its stages can run dry before escape, see [`ThrustReduction::fuel_shortfall`]).
     FullThrust,
 }
 
