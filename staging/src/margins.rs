@@ -218,10 +218,19 @@ pub struct BudgetItem {
     pub name: &'static str,
     /// Allocation range (low = high for a single value).
     pub allocation: FractionRange,
+    /// Whether the item is this budget's share of table 5's missed-thrust power/duty margin
+    /// (table 6's fault detection and recovery "assumes 5 % power margin (see Table 5)"; table
+    /// 8's uncertainty is "based on missed-thrust analysis").
+    pub missed_thrust_share: bool,
 }
 
 const fn item(name: &'static str, low: f64, high: f64) -> BudgetItem {
-    BudgetItem { name, allocation: FractionRange { low, high } }
+    BudgetItem { name, allocation: FractionRange { low, high }, missed_thrust_share: false }
+}
+
+/// A [`BudgetItem`] that is its budget's share of table 5's power/duty margin.
+const fn missed_thrust_item(name: &'static str, low: f64, high: f64) -> BudgetItem {
+    BudgetItem { name, allocation: FractionRange { low, high }, missed_thrust_share: true }
 }
 
 /// Margins table 6: the non-zero duty-cycle margin items (planned shutdowns modelled directly and
@@ -229,12 +238,12 @@ const fn item(name: &'static str, low: f64, high: f64) -> BudgetItem {
 pub const DUTY_CYCLE_ITEMS: [BudgetItem; 3] = [
     item("communications and tracking (1 weekly DSN pass)", 0.05, 0.05),
     item("uploads, regular maintenance", 0.0, 0.04),
-    item("fault detection and recovery", 0.05, 0.05),
+    missed_thrust_item("fault detection and recovery", 0.05, 0.05),
 ];
 
 /// Margins table 8: EP power margin items.
 pub const POWER_ITEMS: [BudgetItem; 3] = [
-    item("uncertainty (missed-thrust analysis), of thruster power", 0.05, 0.05),
+    missed_thrust_item("uncertainty (missed-thrust analysis), of thruster power", 0.05, 0.05),
     item("PPU dissipation, of PPU power", 0.02, 0.02),
     item("thruster performance, of thruster power", 0.03, 0.03),
 ];

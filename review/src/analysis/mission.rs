@@ -526,18 +526,19 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         TableEnd::High => r.high,
     };
     // Table 5's power/duty margin for missed thrust is split between the two budgets (margins
-    // section III.B: they are equivalent): table 6's fault detection and recovery and table 8's
-    // missed-thrust uncertainty, 5 % each for the recommended 14 d / 85 % column.
+    // section III.B: "the power/duty margin can be split between the power and duty cycle margin
+    // budgets"): table 6's fault detection and recovery and table 8's missed-thrust uncertainty,
+    // 5 % each for the recommended 14 d / 85 % column. The paper fixes the split only for that
+    // column; for the others, half into each is stagesim's assumption (said in the item names).
     let missed_half = 0.5 * mt.power_or_duty_cycle.value();
     let items = |list: &[margins::BudgetItem], table: &str| -> Vec<MarginItem> {
         list.iter()
             .map(|i| {
-                let missed =
-                    i.name.starts_with("fault detection") || i.name.contains("missed-thrust");
+                let missed = i.missed_thrust_share;
                 MarginItem {
                     name: if missed {
                         format!(
-                            "{} (table {table}; half of table 5's power/duty margin{})",
+                            "{} (table {table}; half of table 5's power/duty margin{}: the even split the paper gives for 14 d / 85 %)",
                             i.name,
                             match mt.power_or_duty_cycle {
                                 margins::MarginValue::AtLeast(_) => ", of its lower bound",
