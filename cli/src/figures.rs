@@ -73,7 +73,10 @@ pub fn csv(t: &FigureTable) -> String {
     let head: Vec<String> = (0..t.columns.len()).map(|k| header(t, k)).collect();
     let mut out = Table::new("", &head.iter().map(String::as_str).collect::<Vec<_>>());
     for r in &t.rows {
-        out.row(r.iter().map(|v| v.map_or(String::new(), |x| format!("{x}"))));
+        // A non-finite number is no value, as in the JSON (null).
+        out.row(
+            r.iter().map(|v| v.filter(|x| x.is_finite()).map_or(String::new(), |x| format!("{x}"))),
+        );
     }
     out.to_csv()
 }

@@ -104,7 +104,7 @@ fn paper_fig5_and_thesis_fig3_11_steps_agree_with_mission() {
         (
             "paper-fig5",
             "largest Delta-V of N stages, eq 6 (ceil(eq 7) steps past it)",
-            "largest Delta-V of N stages, exact rocket equation",
+            "largest Delta-V of N stages, exact rocket equation, fuel burned",
         ),
         (
             "thesis-fig3-11",
@@ -133,7 +133,8 @@ fn paper_fig5_and_thesis_fig3_11_steps_agree_with_mission() {
     let t5 = figure("paper-fig5", &[]);
     let eq6 = at(&column(&t5, "largest Delta-V of N stages, eq 6 (ceil(eq 7) steps past it)"), 8.0);
     assert_eq!(eq6, m["achieves"]["delta_v_capability_eq6_m_s"].as_f64().unwrap());
-    let ex = at(&column(&t5, "largest Delta-V of N stages, exact rocket equation"), 8.0);
+    let ex =
+        at(&column(&t5, "largest Delta-V of N stages, exact rocket equation, fuel burned"), 8.0);
     assert!((ex / m["achieves"]["delta_v_capability_m_s"].as_f64().unwrap() - 1.0).abs() < 1e-12);
 }
 
@@ -231,12 +232,18 @@ fn paper_fig10_is_missions_success_at_the_designs_sigma() {
     let t = figure("paper-fig10", &[]);
     let eq16 = at(&column(&t, "eqs 14-16"), 50.0);
     assert!((eq16 / 100.0 - m["eq16_probability"].as_f64().unwrap()).abs() < 1e-12);
-    let one = at(&column(&t, "the one definition (exact mean, eq 15 sigma)"), 50.0);
+    let one = at(&column(&t, "the review's definition (exact mean, eq 15 sigma)"), 50.0);
     assert!((one / 100.0 - m["probability"].as_f64().unwrap()).abs() < 1e-12);
     assert!((at(&column(&t, "eqs 14-16"), 40.0) - 99.34).abs() < 0.01);
     let mc = at(&column(&t, "Monte Carlo, fuel burned, 200000 samples"), 40.0);
     assert!(mc > 99.7 && mc < 99.8, "{mc}");
-    assert!(notes(&t).contains("which a Monte Carlo with burned fuel reproduces"));
+    assert!(
+        notes(&t).contains(
+            "eqs 14-16 99.34 % (below 99.7 %), Monte Carlo with burned fuel 99.77 % (above)"
+        ),
+        "{}",
+        notes(&t)
+    );
 }
 
 #[test]

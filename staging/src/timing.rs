@@ -53,7 +53,7 @@ pub enum TimingError {
         first_stage_time_s: f64,
     },
     /// The corner enumeration would be too large.
-    #[error("stages = {stages} is outside the accepted range 1..={max} for corner enumeration")]
+    #[error("stages = {stages} is out of range: expected 1..={max} for corner enumeration")]
     TooManyStages {
         /// Requested number of stages.
         stages: usize,

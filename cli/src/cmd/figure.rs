@@ -92,7 +92,9 @@ fn select(args: &Args) -> Result<Vec<&'static Entry>> {
             }
         }
     }
-    out.dedup_by_key(|e| e.name);
+    // Each figure once, in the order first asked for.
+    let mut seen = std::collections::HashSet::new();
+    out.retain(|e| seen.insert(e.name));
     Ok(out)
 }
 

@@ -413,15 +413,19 @@ pub fn print_tables(d: &Design, m: &Mission) {
     println!(
         "success: {} % is the review's definition (normal Delta-V, exact mean, eq 15 sigma at each \
          stage's mass; the FMU's prediction at t = 0); paper eqs 14-16 give {} % with the eq 5 \
-         mass average; the Monte Carlo of the design's loaded fuel gives {} %, with a narrower \
-         spread (sigma {} against the definition's {} m/s) because a stage that outlives its tank stops: \
-         the normal upside is not there. The success check warns when the Monte Carlo and the \
+         mass average; the Monte Carlo of the design's loaded fuel gives {} % (sigma {} against \
+         the definition's {} m/s{}). The success check warns when the Monte Carlo and the \
          definition disagree.",
         sig(100.0 * m.success.probability, 5),
         sig(100.0 * m.success.eq16_probability, 5),
         sig(100.0 * m.distribution.monte_carlo_probability, 5),
         sig(m.distribution.monte_carlo_sigma_m_s, 4),
-        sig(m.success.delta_v_sigma_m_s, 4)
+        sig(m.success.delta_v_sigma_m_s, 4),
+        if m.distribution.monte_carlo_sigma_m_s < 0.95 * m.success.delta_v_sigma_m_s {
+            ": narrower, because a stage that outlives its tank stops, so the normal upside is not there"
+        } else {
+            ""
+        }
     );
     if let Some(tau) = m.firing_time.tau_exact {
         println!(

@@ -247,7 +247,8 @@ fn running_header(header: &Header, seed: u64, quick: bool, fails: usize, warns: 
 }
 
 /// `s` as the inside of a CSS string: quotes and backslashes escaped, `<` written as a CSS
-/// escape (so no `</style>` can close the block), line breaks as spaces.
+/// escape (so no `</style>` can close the block), line breaks (CSS counts form feed as one) as
+/// spaces.
 fn css_string(s: &str) -> String {
     let mut o = String::with_capacity(s.len());
     for c in s.chars() {
@@ -255,7 +256,7 @@ fn css_string(s: &str) -> String {
             '\\' => o.push_str("\\\\"),
             '"' => o.push_str("\\\""),
             '<' => o.push_str("\\3c "),
-            '\n' | '\r' => o.push(' '),
+            '\n' | '\r' | '\x0c' => o.push(' '),
             _ => o.push(c),
         }
     }

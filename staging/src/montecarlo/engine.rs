@@ -97,10 +97,21 @@ impl RandomStages {
     }
 
     fn exhausted(&self) -> AnalyticError {
+        // What each stage takes off the spacecraft under this fuel model, at mean lifetimes.
+        let (what, fuel) = match self.model {
+            FuelModel::Neglected => ("the spacecraft mass left under the stages' dry mass", 0.0),
+            FuelModel::Burned => (
+                "the spacecraft mass left under the stages' dry mass and the fuel their mean lifetimes burn (a sample of longer lifetimes burns more)",
+                self.thrust * self.lifetime / self.exhaust_velocity,
+            ),
+            FuelModel::Loaded => (
+                "the spacecraft mass left under the stages' dry mass and loaded fuel",
+                self.fuel_per_stage,
+            ),
+        };
         AnalyticError::MassExhausted {
-            what: "the spacecraft mass left under the stages' dry mass and loaded fuel",
-            mass_kg: self.start_mass
-                - f64::from(self.stages) * (self.dry_mass + self.fuel_per_stage),
+            what,
+            mass_kg: self.start_mass - f64::from(self.stages) * (self.dry_mass + fuel),
             stages: f64::from(self.stages),
         }
     }

@@ -169,7 +169,7 @@ pub(super) fn stages_required(
         Fuel::Accounted => (
             "Paper Fig 5: stages required, where the count steps",
             "largest Delta-V of N stages, eq 6 (ceil(eq 7) steps past it)",
-            "largest Delta-V of N stages, exact rocket equation",
+            "largest Delta-V of N stages, exact rocket equation, fuel burned",
         ),
         Fuel::Neglected => (
             "Thesis Fig 3-11: stages required, fuel neglected, where the count steps",

@@ -10,16 +10,16 @@ use staging::trajectory::reference::{ReferenceTrajectory, compare_with_propagati
 
 /// The thesis' start: a circular medium Earth orbit of 20 000 km radius.
 const MEO_RADIUS_M: f64 = 20_000e3;
-/// Samples along the propagation: several per revolution (10 h at 20 000 km, 24 h at GEO), so
-/// the error's oscillation is drawn, not aliased.
-const SAMPLES_PER_HOUR: f64 = 0.25;
+/// Samples along the propagation: 2 an hour, 16 per revolution at 20 000 km (7.8 h) and more
+/// further out, so the error's once-a-revolution oscillation is drawn, not aliased.
+const SAMPLES_PER_HOUR: f64 = 2.0;
 /// Relative tolerance of the propagation (its own error stays far below the reference's).
 const RTOL: f64 = 1e-11;
 const HOUR: f64 = 3600.0;
 
 /// Samples for a propagation of `t_end` seconds.
 fn samples(t_end: f64) -> usize {
-    ((t_end / HOUR * SAMPLES_PER_HOUR).ceil() as usize).clamp(41, 20_001)
+    ((t_end / HOUR * SAMPLES_PER_HOUR).ceil() as usize).clamp(41, 40_001)
 }
 
 /// The reference from MEO with the design's initial acceleration `F_avg / m0`.

@@ -42,7 +42,7 @@ pub(super) fn mass_volume(d: &Design, e: &Entry) -> Result<FigureTable, DesignEr
         ]);
     }
     t.notes.push(format!(
-        "stage height {:.2} mm, iEPS heights (thesis 3.2.3); negative payload: the stack does not fit",
+        "stage height {:.2} mm, iEPS heights (thesis 3.2.4); negative payload: the stack does not fit",
         1e3 * d.stack.stage_height_m
     ));
     t.notes.push("thesis: nine stages leave a 1.9 kg payload of 0.9 U".into());

@@ -95,7 +95,7 @@ pub(super) fn success_vs_sigma(
             Column::new("stage lifetime standard deviation", "h"),
             Column::new("eqs 14-16", "%"),
             Column::new(format!("Monte Carlo, fuel burned, {} samples", o.mc_samples), "%"),
-            Column::new("the one definition (exact mean, eq 15 sigma)", "%"),
+            Column::new("the review's definition (exact mean, eq 15 sigma)", "%"),
         ],
     );
     let mo = MissionOptions { mc_samples: o.mc_samples, seed: o.seed, ..Default::default() };
@@ -124,11 +124,19 @@ pub(super) fn success_vs_sigma(
         ]);
     }
     let pct = |k: usize| t.at(40.0, k).map_or("-".to_string(), |p| format!("{p:.2} %"));
+    let verdict = |k: usize| match t.at(40.0, k) {
+        Some(p) if p > 99.7 => "above",
+        Some(_) => "below",
+        None => "-",
+    };
     t.notes.push(format!(
-        "paper (8 stages, GEO escape): above 99.7 % below 40 h, which a Monte Carlo with burned fuel reproduces and eqs 14-16 do not; here at 40 h: eqs 14-16 {}, Monte Carlo {}, the one definition {}",
+        "paper (8 stages, GEO escape): above 99.7 % below 40 h; here at 40 h: eqs 14-16 {} ({} 99.7 %), Monte Carlo with burned fuel {} ({}), the review's definition {} ({})",
         pct(1),
+        verdict(1),
         pct(2),
-        pct(3)
+        verdict(2),
+        pct(3),
+        verdict(3)
     ));
     t.notes.push(format!(
         "the design's sigma_L is {:.1} h",

@@ -8,6 +8,11 @@ use crate::error::DesignError;
 use staging::analytic::{self, StageStack};
 use staging::exact::{self, FuelModel};
 
+/// A percentage with the bisection's last bits (below 1e-6 %) shown as 0.
+fn tidy(pct: f64) -> f64 {
+    if pct.abs() < 1e-6 { 0.0 } else { pct }
+}
+
 /// The Delta-V of paper Fig 6, m/s.
 pub const FIG6_DELTA_V_M_S: f64 = 2500.0;
 
@@ -66,7 +71,7 @@ pub(super) fn thrust_lifetime(
     let (f0, l0, dv) = (stack.thrust, stack.lifetime, FIG6_DELTA_V_M_S);
     let closed = match fuel {
         Fuel::Accounted => "eq 8",
-        Fuel::Neglected => "eq 3.36",
+        Fuel::Neglected => "thesis eq 3.37 with c -> infinity",
     };
     let xs: Vec<f64> = (0..=10).map(|k| 1.0 + 0.1 * f64::from(k)).collect();
     let mut columns = vec![Column::new("lifetime L / L0", "-")];
@@ -127,9 +132,9 @@ pub(super) fn thrust_lifetime(
     if !excess.is_empty() {
         t.notes.push(format!(
             "{closed} asks {:.2} to {:.2} % more thrust than the exact boundary (paper: no visible difference)",
-            // N = 1 is exact in both (no averaging): a bisection's last bit, not a sign.
-            excess.iter().copied().fold(f64::INFINITY, f64::min).max(0.0),
-            excess.iter().copied().fold(f64::NEG_INFINITY, f64::max)
+            // Without fuel, N = 1 is exact in both forms: a bisection's last bits, not a sign.
+            tidy(excess.iter().copied().fold(f64::INFINITY, f64::min)),
+            tidy(excess.iter().copied().fold(f64::NEG_INFINITY, f64::max))
         ));
     }
     t.notes.push(format!(
@@ -185,7 +190,7 @@ pub(super) fn firing_time_ratio(
         t.notes.push(format!(
             "at 3 km/s: the closed form is {err:+.2} % off the propagated tau ({}), and staging fires {:.1} % shorter than one tank of unlimited life",
             match fuel {
-                Fuel::Accounted => "paper section IV: ~1 %; at Isp 1000 s eq 11 as printed reaches ~1 % near 1970 m/s, or at Isp 2500 s",
+                Fuel::Accounted => "paper section IV: ~1 %, which eq 11 as printed gives for the paper's baseline near 1970 m/s, or at Isp 2500 s",
                 Fuel::Neglected => "thesis: ~0.5 %",
             },
             100.0 * (1.0 - tau)
