@@ -72,6 +72,6 @@ pub(super) fn timing_savings(d: &Design, e: &Entry) -> Result<FigureTable, Desig
         ]);
     }
     t.notes.push("thesis 3.3.1: at 2 km/s lambda_N is 0.18 and the bound ~90 h".into());
-    t.notes.push("stages: the fewest whose fuel-neglected Delta-V (paper eq 1) reaches the target, as mission's stage timing takes them; the thesis rounds up eq 3.36, one more inside a ~10 m/s band below each step".into());
+    t.notes.push("stages: the fewest whose fuel-neglected Delta-V (paper eq 1) reaches the target, as mission's stage timing takes them; the thesis rounds up eq 3.36, one more just below each step, as wide as eq 1 and eq 3 part there (thesis-fig3-11's last column)".into());
     Ok(t)
 }
