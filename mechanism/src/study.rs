@@ -97,6 +97,10 @@ pub struct StudyRun {
     pub cg_offset_m: [f64; 2],
     /// Mean sampled spring rate, N/m.
     pub mean_stiffness_n_per_m: f64,
+    /// Sampled rate of every spring of the interface, N/m (their mismatch tips the stage).
+    pub spring_stiffnesses_n_per_m: Vec<f64>,
+    /// Sampled free length of every spring, m.
+    pub spring_free_lengths_m: Vec<f64>,
     /// Relative separation velocity along the axis, m/s.
     pub separation_velocity_m_s: f64,
     /// Magnitude of the stage's angular velocity, deg/s.
@@ -271,6 +275,13 @@ fn one_run(
             .map(|s| s.stiffness_n_per_m)
             .sum::<f64>()
             / d.interface.springs.len().max(1) as f64,
+        spring_stiffnesses_n_per_m: d
+            .interface
+            .springs
+            .iter()
+            .map(|s| s.stiffness_n_per_m)
+            .collect(),
+        spring_free_lengths_m: d.interface.springs.iter().map(|s| s.free_length_m).collect(),
         separation_velocity_m_s: r.separation_velocity_m_s,
         tip_off_deg_s: (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt(),
         min_clearance_m: r.min_clearance_m,

@@ -62,6 +62,18 @@ fn study_is_seeded_and_skew_gives_tip_off() {
     assert!(
         a.tip_off_deg_s.p01 <= a.tip_off_deg_s.p50 && a.tip_off_deg_s.p50 <= a.tip_off_deg_s.p99
     );
+    // Each spring's sampled rate and free length is recorded; their mean is the mean recorded.
+    let springs = d.interface.springs.len();
+    for r in &a.runs {
+        assert_eq!(r.spring_stiffnesses_n_per_m.len(), springs);
+        assert_eq!(r.spring_free_lengths_m.len(), springs);
+        let mean = r.spring_stiffnesses_n_per_m.iter().sum::<f64>() / springs as f64;
+        assert!((mean / r.mean_stiffness_n_per_m - 1.0).abs() < 1e-12);
+        assert!(
+            r.spring_stiffnesses_n_per_m.windows(2).any(|w| w[0] != w[1]),
+            "sampled per spring"
+        );
+    }
 }
 
 #[test]

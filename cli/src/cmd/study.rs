@@ -205,15 +205,18 @@ pub fn tip_off_drivers(st: &Study) -> Vec<(String, f64)> {
         ),
         ("mean spring rate".into(), runs.iter().map(|x| x.mean_stiffness_n_per_m).collect()),
     ];
-    let per_wire = |name: &str, f: fn(&mechanism::study::StudyRun) -> &Vec<f64>| {
+    // One input per wire or spring: "wire 2 release time", "spring 3 rate".
+    let each = |item: &str, name: &str, f: fn(&mechanism::study::StudyRun) -> &Vec<f64>| {
         let n = runs.iter().map(|x| f(x).len()).min().unwrap_or(0);
         (0..n)
-            .map(|w| (format!("wire {} {name}", w + 1), runs.iter().map(|x| f(x)[w]).collect()))
+            .map(|k| (format!("{item} {} {name}", k + 1), runs.iter().map(|x| f(x)[k]).collect()))
             .collect::<Vec<(String, Vec<f64>)>>()
     };
-    inputs.extend(per_wire("release time", |x| &x.release_times_s));
-    inputs.extend(per_wire("diameter", |x| &x.wire_diameters_m));
-    inputs.extend(per_wire("contact resistance", |x| &x.contact_resistances_ohm));
+    inputs.extend(each("wire", "release time", |x| &x.release_times_s));
+    inputs.extend(each("wire", "diameter", |x| &x.wire_diameters_m));
+    inputs.extend(each("wire", "contact resistance", |x| &x.contact_resistances_ohm));
+    inputs.extend(each("spring", "rate", |x| &x.spring_stiffnesses_n_per_m));
+    inputs.extend(each("spring", "free length", |x| &x.spring_free_lengths_m));
     let mut out: Vec<(String, f64)> =
         inputs.into_iter().filter_map(|(n, v)| spearman(&v, &tip).map(|r| (n, r))).collect();
     out.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
@@ -222,20 +225,20 @@ pub fn tip_off_drivers(st: &Study) -> Vec<(String, f64)> {
 
 /// `study_runs.csv`, `study_summary.json` and the PNG figures.
 ///
-/// `study_runs.csv` has one row per run with every input the run records (the mean sampled
-/// spring rate: the mechanism crate does not expose each spring's rate or free length) and its
-/// outputs; `study_summary.json` adds `tip_off_drivers`, the rank correlations of
+/// `study_runs.csv` has one row per run with every input the run records (each spring's sampled
+/// rate and free length, each wire's release time, diameter and contact resistance, as `;` lists
+/// in the interface's order) and its outputs; `study_summary.json` adds `tip_off_drivers`, the rank correlations of
 /// [`tip_off_drivers`].
 pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> Result<()> {
     let r = &st.result;
     let mut csv = String::from(
-        "run,skew_s,cg_x_m,cg_y_m,mean_stiffness_n_per_m,separation_velocity_m_s,tip_off_deg_s,min_clearance_m,recontact,switch_close_time_s,release_times_s,wire_diameters_m,contact_resistances_ohm\n",
+        "run,skew_s,cg_x_m,cg_y_m,mean_stiffness_n_per_m,separation_velocity_m_s,tip_off_deg_s,min_clearance_m,recontact,switch_close_time_s,release_times_s,wire_diameters_m,contact_resistances_ohm,spring_stiffnesses_n_per_m,spring_free_lengths_m\n",
     );
     let list = |v: &[f64]| v.iter().map(f64::to_string).collect::<Vec<_>>().join(";");
     for x in &r.runs {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
             x.index,
             x.skew_s,
             x.cg_offset_m[0],
@@ -248,7 +251,9 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
             x.switch_close_time_s.map_or(String::new(), |v| v.to_string()),
             list(&x.release_times_s),
             list(&x.wire_diameters_m),
-            list(&x.contact_resistances_ohm)
+            list(&x.contact_resistances_ohm),
+            list(&x.spring_stiffnesses_n_per_m),
+            list(&x.spring_free_lengths_m)
         );
     }
     std::fs::write(dir.join("study_runs.csv"), csv).context("writing study_runs.csv")?;
