@@ -31,7 +31,8 @@ fn whole_column(t: &FigureTable, k: usize) -> bool {
 pub fn text_table(t: &FigureTable) -> Table {
     let ncol = t.columns.len();
     if ncol > 8 && ncol > t.rows.len() {
-        let x: Vec<String> = t.rows.iter().map(|r| cell(r[0], whole_column(t, 0))).collect();
+        let whole_x = whole_column(t, 0);
+        let x: Vec<String> = t.rows.iter().map(|r| cell(r[0], whole_x)).collect();
         let mut head = vec![header(t, 0)];
         head.extend(x);
         let refs: Vec<&str> = head.iter().map(String::as_str).collect();

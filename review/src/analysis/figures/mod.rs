@@ -329,11 +329,6 @@ impl FigureTable {
         Self { entry: *entry, title, columns, rows: Vec::new(), notes: Vec::new() }
     }
 
-    /// The column named `name`.
-    pub fn column(&self, name: &str) -> Option<usize> {
-        self.columns.iter().position(|c| c.name == name)
-    }
-
     /// The points `(x, column k)` where the cell has a value.
     pub fn points(&self, k: usize) -> Vec<(f64, f64)> {
         self.rows

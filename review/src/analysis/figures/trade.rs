@@ -14,7 +14,7 @@ fn tidy(pct: f64) -> f64 {
 }
 
 /// The Delta-V of paper Fig 6, m/s.
-pub const FIG6_DELTA_V_M_S: f64 = 2500.0;
+const FIG6_DELTA_V_M_S: f64 = 2500.0;
 
 /// Thrusts past this multiple of the design's are off the paper's Fig 6 (it spans 1-4x); stage
 /// counts that need more everywhere are left out.
