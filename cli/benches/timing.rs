@@ -7,7 +7,7 @@ mod common;
 use std::hint::black_box;
 
 use staging::analytic::StageStack;
-use staging::margins::{MarginPolicy, margin_impact};
+use staging::margins::{FixedHardware, MarginPolicy, margin_impact};
 use staging::sizing::{Envelope, StageHardware, size_stack};
 use staging::timing::{
     TimingProblem, closed_form_schedule, corner_enumeration_schedule, lambda_n, optimal_schedule,
@@ -50,6 +50,6 @@ fn main() {
         "margins::margin_impact, escape 2695 m/s",
         1,
         "eq 7 twice + exact counts and capability",
-        || margin_impact(black_box(&stack), &policy, &hw, &env, 2695.0),
+        || margin_impact(black_box(&stack), &policy, &hw, &env, 2695.0, FixedHardware::default()),
     );
 }

@@ -147,6 +147,19 @@ fn check_case(case: &Case) {
             num(&design, "/stack/stage_height_m"),
         );
 
+        // margins: the nominal column is the design's sizing when it builds the design's count
+        // (the same stage height, given or eq 3.41).
+        if let Some(m) = mission.get("margins").filter(|m| !m.is_null())
+            && num(m, "/stages/0") == n
+        {
+            for (what, col, key) in [
+                ("payload mass", "/payload_mass_kg/0", "/sizing/payload_mass_kg"),
+                ("payload volume", "/payload_volume_u/0", "/sizing/payload_volume_u"),
+            ] {
+                same(case, &format!("{what} (margins nominal)"), num(m, col), num(&mission, key));
+            }
+        }
+
         // escape: the same average thrust, the design's stages.
         let esc = run(case, &["escape", "--staged"]).expect("escape");
         same(case, "average thrust (escape)", num(&esc, "/average_thrust_n"), f_avg);

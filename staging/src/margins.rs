@@ -14,7 +14,7 @@ use thiserror::Error;
 
 use crate::analytic::{self, AnalyticError, StageStack};
 use crate::exact::{self, FuelModel};
-use crate::sizing::{Envelope, SizingError, StageHardware, size_stack};
+use crate::sizing::{Envelope, SizingError, StageHardware, size_stack_with_height};
 
 /// Errors of the margin functions.
 #[derive(Debug, Clone, PartialEq, Error)]
@@ -588,6 +588,17 @@ impl MarginPolicy {
     /// loads its nominal burn `F' L / c` plus the propellant reserve; the reserve is dropped
     /// unburnt with the stage.
     pub fn design_stack(&self, stack: &StageStack) -> Result<StageStack, MarginsError> {
+        Ok(self.design_stages(stack, None)?.0)
+    }
+
+    /// [`Self::design_stack`] for a design that may fix its tanks: with `tank_kg` each stage
+    /// keeps that load, and the margined burn is what the tank holds beside its reserve
+    /// (`burn + reserve(burn) = tank`). Returns the stack and the fuel one stage burns, kg.
+    fn design_stages(
+        &self,
+        stack: &StageStack,
+        tank_kg: Option<f64>,
+    ) -> Result<(StageStack, f64), MarginsError> {
         stack.validate()?;
         fraction("power_margin", self.power_margin, false)?;
         let d = self.duty_cycle;
@@ -604,9 +615,59 @@ impl MarginPolicy {
             s.thrust *= d;
         }
         let burn = s.thrust * s.lifetime / s.exhaust_velocity();
-        s.fuel_per_stage = burn + self.propellant.reserve_kg(burn)?;
-        Ok(s)
+        match tank_kg {
+            None => {
+                s.fuel_per_stage = burn + self.propellant.reserve_kg(burn)?;
+                Ok((s, burn))
+            }
+            Some(tank) => {
+                s.fuel_per_stage = tank;
+                Ok((s, burn.min(self.propellant.usable_kg(tank)?)))
+            }
+        }
     }
+}
+
+impl PropellantBudget {
+    /// The burn `u` a tank of `tank_kg` holds beside its reserve, `u + reserve(u) = tank`, kg
+    /// (the reserve grows with the burn, so the root is unique).
+    pub fn usable_kg(&self, tank_kg: f64) -> Result<f64, MarginsError> {
+        if !(tank_kg.is_finite() && tank_kg > 0.0) {
+            return Err(MarginsError::InvalidParameter {
+                name: "tank (kg)",
+                value: tank_kg,
+                range: "> 0",
+            });
+        }
+        let excess = |u: f64| self.reserve_kg(u).map(|r| u + r - tank_kg);
+        if excess(0.0)? >= 0.0 {
+            return Err(MarginsError::InvalidParameter {
+                name: "tank (kg)",
+                value: tank_kg,
+                range: "more than the fixed reserve items (commissioning, leakage, fill error)",
+            });
+        }
+        let (mut lo, mut hi) = (0.0, tank_kg);
+        for _ in 0..100 {
+            let mid = 0.5 * (lo + hi);
+            if excess(mid)? > 0.0 {
+                hi = mid;
+            } else {
+                lo = mid;
+            }
+        }
+        Ok(0.5 * (lo + hi))
+    }
+}
+
+/// What a design fixes about its stages, which margins then do not resize.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct FixedHardware {
+    /// Fuel each stage's tank is loaded with, kg; `None`: each stage loads its nominal burn
+    /// `F L / c` (plus the reserve, with margins).
+    pub tank_kg: Option<f64>,
+    /// Height of a stage, m; `None`: thesis eq 3.41 from the fuel a stage holds.
+    pub stage_height_m: Option<f64>,
 }
 
 /// What the margins cost one mission.
@@ -641,33 +702,43 @@ pub struct MarginImpact {
 
 /// Applies `policy` to a design for `delta_v_m_s` and reports the cost: extra stages, Delta-V
 /// lost at the nominal count, payload mass and volume lost, extra time.
+///
+/// What `fixed` fixes (a built tank, a given stage height) both columns keep; the rest is sized
+/// for each column (tank = burn + reserve, height by thesis eq 3.41).
 pub fn margin_impact(
     stack: &StageStack,
     policy: &MarginPolicy,
     hardware: &StageHardware,
     envelope: &Envelope,
     delta_v_m_s: f64,
+    fixed: FixedHardware,
 ) -> Result<MarginImpact, MarginsError> {
-    let designed = policy.design_stack(stack)?;
-    let reserve = designed.fuel_per_stage - designed.fuel_burned_per_stage();
+    let (designed, burn) = policy.design_stages(stack, fixed.tank_kg)?;
     // For the closed form the unburnt reserve is mass dropped at each ejection.
     let mut effective = designed;
-    effective.stage_dry_mass += reserve;
-    effective.fuel_per_stage = designed.fuel_burned_per_stage();
+    effective.stage_dry_mass += designed.fuel_per_stage - burn;
+    effective.fuel_per_stage = burn;
 
-    let nominal_stack = StageStack { fuel_per_stage: stack.fuel_burned_per_stage(), ..*stack };
+    let nominal_stack = match fixed.tank_kg {
+        Some(tank) => StageStack { fuel_per_stage: tank, ..*stack },
+        None => StageStack { fuel_per_stage: stack.fuel_burned_per_stage(), ..*stack },
+    };
     let stages_nominal = analytic::stages_required_with_fuel(&nominal_stack, delta_v_m_s)?;
     let stages_with_margins = analytic::stages_required_with_fuel(&effective, delta_v_m_s)?;
     let stages_exact = (
         exact::stages_required(&nominal_stack, delta_v_m_s, FuelModel::Loaded).ok(),
-        exact::stages_required(&designed, delta_v_m_s, FuelModel::Loaded).ok(),
+        exact::stages_required(&effective, delta_v_m_s, FuelModel::Loaded).ok(),
     );
     let n0 = stages_nominal.rounded;
     let n1 = stages_with_margins.rounded;
     let cap_nominal = exact::delta_v(&nominal_stack.with_stages(n0), FuelModel::Loaded)?;
-    let cap_margined = exact::delta_v(&designed.with_stages(n0), FuelModel::Loaded)?;
-    let s0 = size_stack(&nominal_stack.with_stages(n0), hardware, envelope)?;
-    let s1 = size_stack(&designed.with_stages(n1), hardware, envelope)?;
+    let cap_margined = exact::delta_v(&effective.with_stages(n0), FuelModel::Loaded)?;
+    let size = |s: &StageStack, n: u32| {
+        let h = fixed.stage_height_m.unwrap_or_else(|| hardware.stage_height_m(s.fuel_per_stage));
+        size_stack_with_height(&s.with_stages(n), hardware, envelope, h)
+    };
+    let s0 = size(&nominal_stack, n0)?;
+    let s1 = size(&designed, n1)?;
     let stretch = match policy.lifetime_basis {
         LifetimeBasis::FiringTime => 1.0 / policy.duty_cycle,
         LifetimeBasis::ThrustArcTime => 1.0,

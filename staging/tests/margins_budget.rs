@@ -3,10 +3,11 @@
 use staging::analytic::{self, StageStack};
 use staging::exact::{self, FuelModel};
 use staging::margins::{
-    Combination, Coverage, DUTY_CYCLE_ITEMS, LifetimeBasis, MarginPolicy, MarginValue, Outage,
-    POWER_ITEMS, PropellantBudget, RECOMMENDED_MARGINS, compare_duty_cycle_models, margin_impact,
-    missed_thrust_margins, missed_thrust_margins_for, pointing_loss, recurring_pass_loss,
-    reduced_continuous_thrust, residual_fraction, root_sum_square, sum_items,
+    Combination, Coverage, DUTY_CYCLE_ITEMS, FixedHardware, LifetimeBasis, MarginPolicy,
+    MarginValue, Outage, POWER_ITEMS, PropellantBudget, RECOMMENDED_MARGINS,
+    compare_duty_cycle_models, margin_impact, missed_thrust_margins, missed_thrust_margins_for,
+    pointing_loss, recurring_pass_loss, reduced_continuous_thrust, residual_fraction,
+    root_sum_square, sum_items,
 };
 use staging::sizing::{Envelope, StageHardware};
 
@@ -137,7 +138,15 @@ fn recommended_margins_cost_the_escape_stack_a_stage() {
     let stack = StageStack::baseline();
     let hw = StageHardware::ieps();
     let env = Envelope::cubesat_3u();
-    let i = margin_impact(&stack, &MarginPolicy::recommended(), &hw, &env, 2695.0).unwrap();
+    let i = margin_impact(
+        &stack,
+        &MarginPolicy::recommended(),
+        &hw,
+        &env,
+        2695.0,
+        FixedHardware::default(),
+    )
+    .unwrap();
     assert_eq!(i.stages_nominal.rounded, 8);
     assert_eq!(i.stages_with_margins.rounded, 9);
     assert_eq!(i.extra_stages, 1);
@@ -160,7 +169,7 @@ fn recommended_margins_cost_the_escape_stack_a_stage() {
         lifetime_basis: LifetimeBasis::FiringTime,
         propellant: PropellantBudget::none(),
     };
-    let z = margin_impact(&stack, &none, &hw, &env, 2695.0).unwrap();
+    let z = margin_impact(&stack, &none, &hw, &env, 2695.0, FixedHardware::default()).unwrap();
     assert_eq!(z.extra_stages, 0);
     assert!((z.delta_v_capability_m_s.0 - z.delta_v_capability_m_s.1).abs() < 1e-9);
     assert!((z.payload_mass_kg.0 - z.payload_mass_kg.1).abs() < 1e-12);
@@ -182,10 +191,61 @@ fn margin_cost_is_monotonic() {
             lifetime_basis: LifetimeBasis::ThrustArcTime,
             propellant: PropellantBudget { missed_thrust: m, ..PropellantBudget::none() },
         };
-        let i = margin_impact(&stack, &p, &hw, &env, 2000.0).unwrap();
+        let i = margin_impact(&stack, &p, &hw, &env, 2000.0, FixedHardware::default()).unwrap();
         assert!(i.stages_with_margins.raw >= last_n);
         assert!(i.delta_v_capability_m_s.1 <= last_cap);
         last_n = i.stages_with_margins.raw;
         last_cap = i.delta_v_capability_m_s.1;
+    }
+}
+
+/// A design that fixes its tank or its stage height keeps them with margins: a tank of exactly
+/// the sized load (burn + reserve) gives the sized result, a larger tank holds the reserve at no
+/// extra stage, a smaller one burns only what it holds beside the reserve; a fixed height sets
+/// both columns' volume (thesis eq 3.47 with that height).
+#[test]
+fn margins_keep_the_hardware_a_design_fixes() {
+    let stack = StageStack::baseline();
+    let hw = StageHardware::ieps();
+    let env = Envelope::cubesat_3u();
+    let p = MarginPolicy::recommended();
+    let sized = margin_impact(&stack, &p, &hw, &env, 2695.0, FixedHardware::default()).unwrap();
+    let tank = sized.fuel_per_stage_kg.1;
+    let fixed = FixedHardware { tank_kg: Some(tank), stage_height_m: None };
+    let same_tank = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
+    assert!((same_tank.stages_with_margins.raw - sized.stages_with_margins.raw).abs() < 1e-9);
+    assert!((same_tank.delta_v_capability_m_s.1 - sized.delta_v_capability_m_s.1).abs() < 1e-6);
+    assert_eq!(same_tank.fuel_per_stage_kg, (tank, tank));
+
+    // usable + reserve(usable) = tank.
+    let u = p.propellant.usable_kg(tank).unwrap();
+    assert!((u + p.propellant.reserve_kg(u).unwrap() - tank).abs() < 1e-15);
+    assert!((u - stack.fuel_burned_per_stage() * 0.9).abs() < 1e-9, "burn F'L/c = 0.9 F L / c");
+
+    // A tank twice the burn already carries the reserve: the margins cost it no stage and no
+    // payload (the spacecraft mass is fixed, so the unburnt load only changes what is dropped).
+    let big = stack.fuel_burned_per_stage() * 2.0;
+    let fixed = FixedHardware { tank_kg: Some(big), stage_height_m: None };
+    let roomy = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
+    assert_eq!(roomy.fuel_per_stage_kg, (big, big));
+    assert_eq!(roomy.extra_stages, 0);
+    assert_eq!(roomy.payload_mass_kg.0, roomy.payload_mass_kg.1);
+    // A tank that holds only the margined burn F' L / c must keep the reserve out of it: the
+    // stage burns u = F' L / c / (1 + 9.5 %) and delivers less (exact, fuel exhausted first).
+    let lean = 0.9 * stack.fuel_burned_per_stage();
+    let fixed = FixedHardware { tank_kg: Some(lean), stage_height_m: None };
+    let tight = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
+    assert!(tight.delta_v_capability_m_s.1 < sized.delta_v_capability_m_s.1);
+    assert!(tight.stages_exact.1.unwrap() >= sized.stages_exact.1.unwrap());
+
+    let h = 0.025;
+    let fixed = FixedHardware { tank_kg: None, stage_height_m: Some(h) };
+    let tall = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
+    for (n, v) in [
+        (sized.stages_nominal.rounded, tall.payload_volume_m3.0),
+        (sized.stages_with_margins.rounded, tall.payload_volume_m3.1),
+    ] {
+        let hand = env.volume_m3 - (f64::from(n) * h + hw.ppu_height_m) * env.base_area_m2;
+        assert!((v - hand).abs() < 1e-15, "{v} vs {hand}");
     }
 }

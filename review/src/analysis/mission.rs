@@ -8,7 +8,7 @@ use crate::error::DesignError;
 use serde::Serialize;
 use staging::analytic::{self, MassAverage};
 use staging::exact::{self, FuelModel};
-use staging::margins::{self, Coverage, MarginPolicy, Outage};
+use staging::margins::{self, Coverage, FixedHardware, MarginPolicy, Outage};
 use staging::sizing::{self, StageHardware};
 use staging::timing::{self, TimingProblem};
 
@@ -468,7 +468,7 @@ const ASSUMPTIONS: [&str; 8] = [
     "escape Delta-V: paper eq 26 with the stack's initial acceleration F_avg / m0 and the pointing law's converged S (paper Table 2)",
     "firing time: staged N_raw L (eq 10), un-staged eq 9, exact = rocket equation per stage fired in turn until the target",
     "stage timing: fuel neglected (thesis eq 3.78), smallest feasible no-fuel stack",
-    "margins: duty cycle = table 6's items at the chosen end of table 11, EP power = table 8's items as a thrust margin, table 5's power/duty margin of the chosen column split half into each (fault detection and recovery, missed-thrust uncertainty), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt",
+    "margins: duty cycle = table 6's items at the chosen end of table 11, EP power = table 8's items as a thrust margin, table 5's power/duty margin of the chosen column split half into each (fault detection and recovery, missed-thrust uncertainty), propellant = table 5's missed thrust of the chosen column + 4 % thruster performance + 1.5 % residuals, carried and dropped unburnt; a tank or stage height the scenario gives stays in both columns (a given tank then burns what it holds beside the reserve)",
 ];
 
 /// The backloaded stage timing (thesis eqs 3.77-3.89, fuel neglected) of the smallest no-fuel
@@ -580,34 +580,41 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         MarginItem { name: "residuals (section III.E)".into(), fraction: pb.residuals },
     ];
     let range = margins::RECOMMENDED_MARGINS.propellant;
-    let margins = margins::margin_impact(&stack, &policy, &hw, &env, dv).ok().map(|i| Margins {
-        options: mo,
-        duty_cycle_items,
-        power_items,
-        propellant_items,
-        table_11_propellant_range_fraction: [range.low, range.high],
-        duty_cycle: policy.duty_cycle,
-        power_margin: policy.power_margin,
-        propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
-        missed_thrust_power_or_duty_fraction: mt.power_or_duty_cycle.value(),
-        missed_thrust_power_or_duty_is_lower_bound: matches!(
-            mt.power_or_duty_cycle,
-            margins::MarginValue::AtLeast(_)
-        ),
-        missed_thrust_propellant_fraction: mt.propellant,
-        missed_thrust_flight_time_fraction: mt.flight_time,
-        stages_raw: [i.stages_nominal.raw, i.stages_with_margins.raw],
-        stages: [i.stages_nominal.rounded, i.stages_with_margins.rounded],
-        extra_stages: i.extra_stages,
-        delta_v_capability_m_s: [i.delta_v_capability_m_s.0, i.delta_v_capability_m_s.1],
-        fuel_per_stage_kg: [i.fuel_per_stage_kg.0, i.fuel_per_stage_kg.1],
-        payload_mass_kg: [i.payload_mass_kg.0, i.payload_mass_kg.1],
-        payload_volume_u: [
-            i.payload_volume_m3.0 / sizing::CUBESAT_UNIT_M3,
-            i.payload_volume_m3.1 / sizing::CUBESAT_UNIT_M3,
-        ],
-        elapsed_time_s: [i.elapsed_time_s.0, i.elapsed_time_s.1],
-    });
+    // A given tank or stage height is built hardware: both columns keep it, as the design does.
+    let given = |rule: &Rule, v: f64| matches!(rule, Rule::Given).then_some(v);
+    let fixed = FixedHardware {
+        tank_kg: given(&d.stack.fuel_rule, stack.fuel_per_stage),
+        stage_height_m: given(&d.stack.height_rule, d.stack.stage_height_m),
+    };
+    let margins =
+        margins::margin_impact(&stack, &policy, &hw, &env, dv, fixed).ok().map(|i| Margins {
+            options: mo,
+            duty_cycle_items,
+            power_items,
+            propellant_items,
+            table_11_propellant_range_fraction: [range.low, range.high],
+            duty_cycle: policy.duty_cycle,
+            power_margin: policy.power_margin,
+            propellant_reserve_fraction: policy.propellant.reserve_kg(1.0).unwrap_or(f64::NAN),
+            missed_thrust_power_or_duty_fraction: mt.power_or_duty_cycle.value(),
+            missed_thrust_power_or_duty_is_lower_bound: matches!(
+                mt.power_or_duty_cycle,
+                margins::MarginValue::AtLeast(_)
+            ),
+            missed_thrust_propellant_fraction: mt.propellant,
+            missed_thrust_flight_time_fraction: mt.flight_time,
+            stages_raw: [i.stages_nominal.raw, i.stages_with_margins.raw],
+            stages: [i.stages_nominal.rounded, i.stages_with_margins.rounded],
+            extra_stages: i.extra_stages,
+            delta_v_capability_m_s: [i.delta_v_capability_m_s.0, i.delta_v_capability_m_s.1],
+            fuel_per_stage_kg: [i.fuel_per_stage_kg.0, i.fuel_per_stage_kg.1],
+            payload_mass_kg: [i.payload_mass_kg.0, i.payload_mass_kg.1],
+            payload_volume_u: [
+                i.payload_volume_m3.0 / sizing::CUBESAT_UNIT_M3,
+                i.payload_volume_m3.1 / sizing::CUBESAT_UNIT_M3,
+            ],
+            elapsed_time_s: [i.elapsed_time_s.0, i.elapsed_time_s.1],
+        });
 
     Ok(Mission {
         delta_v_target_m_s: dv,
