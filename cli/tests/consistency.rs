@@ -329,3 +329,36 @@ fn check_case(case: &Case) {
         let _ = std::fs::remove_dir_all(&dir);
     }
 }
+
+/// A given tank below what a lifetime burns (0.05 kg against F L / c = 0.1175 kg) limits each
+/// stage: the exact count, the exact firing sequence and the margins all fly that tank, and the
+/// text says the paper's closed forms overstate the stack.
+#[test]
+fn a_tank_that_runs_dry_is_flown_as_loaded_everywhere() {
+    let case = sets("fuel 0.05 kg", &["stages.fuel_mass_kg=0.05"]);
+    let m = run(&case, &["mission"]).unwrap()["mission"].clone();
+    assert_eq!(m["sizing"]["tank_limits_stage"], true);
+    let burn = num(&m, "/sizing/fuel_burned_per_lifetime_kg");
+    assert!((burn - 0.64e-3 * 500.0 * 3600.0 / (1000.0 * 9.80665)).abs() < 1e-12, "{burn}");
+    // The exact sequence fires as many stages as the exact count, each until its tank is dry:
+    // 0.05 kg at F / c.
+    let times = m["firing_time"]["stage_times_exact_s"].as_array().unwrap();
+    assert_eq!(times.len() as f64, num(&m, "/needs/stages_exact"));
+    let dry_after = 0.05 * 1000.0 * 9.80665 / 0.64e-3;
+    for t in &times[..times.len() - 1] {
+        assert!((t.as_f64().unwrap() - dry_after).abs() < 1e-6 * dry_after, "{t} vs {dry_after}");
+    }
+    assert_eq!(m["margins"]["fuel_per_stage_kg"][0], 0.05);
+    assert_eq!(m["margins"]["fuel_per_stage_kg"][1], 0.05);
+
+    let out = Command::new(env!("CARGO_BIN_EXE_stagesim"))
+        .args(&case.args)
+        .arg("mission")
+        .output()
+        .unwrap();
+    let text = String::from_utf8_lossy(&out.stdout);
+    assert!(text.contains("runs dry at 42.6 % of its lifetime"), "{text}");
+
+    let d = run(&sets("default", &[]), &["mission"]).unwrap();
+    assert_eq!(d["mission"]["sizing"]["tank_limits_stage"], false);
+}

@@ -427,6 +427,17 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ""
         }
     );
+    if m.sizing.tank_limits_stage {
+        println!(
+            "tank: each stage's {} kg runs dry at {} % of its lifetime (it would burn F L / c = {} \
+             kg): the paper's closed forms (eqs 6, 7, 9-16) take a stage's impulse as F L and \
+             overstate this stack; the exact rows and the Monte Carlo fire each stage until its \
+             tank or its lifetime ends",
+            sig(m.sizing.fuel_per_stage_kg, 4),
+            sig(100.0 * m.sizing.fuel_per_stage_kg / m.sizing.fuel_burned_per_lifetime_kg, 3),
+            sig(m.sizing.fuel_burned_per_lifetime_kg, 4)
+        );
+    }
     if let Some(tau) = m.firing_time.tau_exact {
         println!(
             "tau: eq 11 is {:+.1} % off the exact ratio here; the paper's ~1 % (section IV) holds near \

@@ -104,6 +104,10 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("fits the spacecraft", yes(m.sizing.fits));
             r.add("stage height", mm(m.sizing.stage_height_m));
             r.add("fuel per stage", format!("{} g", sig(m.sizing.fuel_per_stage_kg * 1e3, 4)));
+            if m.sizing.tank_limits_stage {
+                let f = m.sizing.fuel_per_stage_kg / m.sizing.fuel_burned_per_lifetime_kg;
+                r.add("tank runs dry before the lifetime ends", format!("yes, at {}", pct(f)));
+            }
             r.add("average thrust", format!("{} mN", sig(m.average_thrust_n * 1e3, 4)));
             if let Some(t) = &m.stage_timing {
                 r.add("firing-time saving of optimal timing", hours(t.available_saving_s));

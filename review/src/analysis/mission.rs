@@ -127,6 +127,11 @@ pub struct Sizing {
     pub payload_volume_u: f64,
     /// Whether payload mass and volume are both non-negative.
     pub fits: bool,
+    /// What one stage burns over its lifetime, `F L / c` (paper eq 4 per stage), kg.
+    pub fuel_burned_per_lifetime_kg: f64,
+    /// The tank runs dry before the lifetime ends (fuel per stage below `F L / c`): the paper's
+    /// closed forms, which take a stage's impulse as `F L`, then overstate the stack.
+    pub tank_limits_stage: bool,
 }
 
 /// Firing time to the mission Delta-V.
@@ -134,8 +139,9 @@ pub struct Sizing {
 pub struct FiringTime {
     /// Staged, `N_raw L` (paper eq 10), s.
     pub staged_eq10_s: f64,
-    /// Staged, exact: stages fired in turn (rocket equation per stage, burned fuel) until the
-    /// target is reached, s; `None` when the design cannot reach it.
+    /// Staged, exact: the design's stages fired in turn (rocket equation per stage, each until its
+    /// lifetime or its tank ends) until the target is reached, s; `None` when the design's stage
+    /// cannot reach it.
     pub staged_exact_s: Option<f64>,
     /// Firing time of each stage in that sequence, s.
     pub stage_times_exact_s: Vec<f64>,
@@ -514,7 +520,7 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let sz = sizing::size_stack_with_height(&stack, &hw, &env, d.stack.stage_height_m)?;
 
     let t_unstaged = analytic::unstaged_time_with_fuel(&stack, dv)?;
-    let firing = exact::firing_time_to_delta_v(&stack, dv, FuelModel::Burned).ok();
+    let firing = exact::firing_time_to_delta_v(&stack, dv, FuelModel::Loaded).ok();
     let tau_exact = firing.as_ref().map(|f| f.total_time / t_unstaged);
 
     let stage_timing = stage_timing(&stack, dv);
@@ -648,6 +654,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             payload_mass_kg: sz.payload_mass_kg,
             payload_volume_u: sz.payload_volume_u(),
             fits: sz.fits(),
+            fuel_burned_per_lifetime_kg: stack.fuel_burned_per_stage(),
+            tank_limits_stage: stack.fuel_per_stage < stack.fuel_burned_per_stage() * (1.0 - 1e-12),
         },
         firing_time: FiringTime {
             staged_eq10_s: analytic::staged_time_with_fuel(&stack, dv)?,
