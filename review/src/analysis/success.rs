@@ -60,7 +60,8 @@ pub fn success(d: &Design) -> Result<Success, DesignError> {
     let active = predictions::active_delta_v(&p, m0, Some(p.stage_fuel_mass), p.lifetime, 1.0);
     let dropped = m0 - (p.stage_fuel_mass + p.stage_dry_mass);
     let unfired = predictions::unfired_stages(&p, dropped, p.stage_count - 1);
-    let pred = predictions::combine(active, &unfired);
+    let active_sigma = predictions::active_sigma(&p, m0, Some(p.lifetime), 1.0);
+    let pred = predictions::combine(active, active_sigma, &unfired);
     let target = d.mission.delta_v_target_m_s;
     let sigmas = d.mission.success_sigmas;
     let stack = d.stage_stack();

@@ -326,7 +326,14 @@ impl Model {
         // event or input change, and a function of the state alone, so a replayed state reads
         // the same bits).
         let m_dropped = self.seg.mass - (self.seg.fuel + self.p.stage_dry_mass);
-        let pred = predictions::combine(active_dv, &self.unfired_prediction(m_dropped, unfired));
+        // The active stage's scatter at its mass when the segment began (fixed like m_dropped).
+        let active_sigma =
+            predictions::active_sigma(&self.p, self.seg.mass, firing.then_some(life_left), zeta);
+        let pred = predictions::combine(
+            active_dv,
+            active_sigma,
+            &self.unfired_prediction(m_dropped, unfired),
+        );
         let hold = if firing && zeta < 1.0 && zeta > 0.0 {
             if self.p.policy == Policy::HoldAndEject {
                 (self.planned[self.stage as usize] - now.fire).max(0.0)

@@ -9,8 +9,8 @@ use crate::analytic::normal_cdf;
 pub struct Prediction {
     /// Expected further Delta-V, m/s.
     pub delta_v_capacity: f64,
-    /// Standard deviation of the further Delta-V from the unfired stages' lifetimes, m/s
-    /// (paper eq 15 with each stage at its own mass).
+    /// Standard deviation of the further Delta-V from the lifetimes of the active stage and the
+    /// unfired ones, m/s (paper eq 15 with each stage at its own mass).
     pub delta_v_sigma: f64,
 }
 
@@ -54,11 +54,22 @@ pub fn unfired_stages(p: &Parameters, mass: f64, unfired: u32) -> Prediction {
     Prediction { delta_v_capacity: dv, delta_v_sigma: var.sqrt() }
 }
 
-/// The active arc's Delta-V (m/s) added to the unfired stages' prediction.
-pub fn combine(active_delta_v: f64, unfired: &Prediction) -> Prediction {
+/// The active stage's lifetime scatter in Delta-V, m/s: paper eq 15's term `zeta F sigma_L / m`
+/// at mass `mass` (kg) while it fires with mean life `active_life` (s) left; zero when no stage
+/// fires or it is past its mean life (the model then expects nothing more of it).
+pub fn active_sigma(p: &Parameters, mass: f64, active_life: Option<f64>, zeta: f64) -> f64 {
+    match active_life {
+        Some(life) if life > 0.0 && mass > 0.0 => zeta * p.thrust * p.lifetime_sigma / mass,
+        _ => 0.0,
+    }
+}
+
+/// The active arc's Delta-V and scatter (m/s) added to the unfired stages' prediction: means
+/// add, independent lifetimes add their variances (paper eq 15).
+pub fn combine(active_delta_v: f64, active_sigma: f64, unfired: &Prediction) -> Prediction {
     Prediction {
         delta_v_capacity: active_delta_v + unfired.delta_v_capacity,
-        delta_v_sigma: unfired.delta_v_sigma,
+        delta_v_sigma: active_sigma.hypot(unfired.delta_v_sigma),
     }
 }
 
