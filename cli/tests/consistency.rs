@@ -362,3 +362,27 @@ fn a_tank_that_runs_dry_is_flown_as_loaded_everywhere() {
     let d = run(&sets("default", &[]), &["mission"]).unwrap();
     assert_eq!(d["mission"]["sizing"]["tank_limits_stage"], false);
 }
+
+/// The success definition's spread is paper eq 15 over every stage, the one that fires first
+/// included: `sigma^2 = sum_i (F sigma_L / m_i)^2` with `m_i` the mass at stage i's ignition. A
+/// single stage therefore has a spread (it used to read 0, so P(success) was 0 or 1).
+#[test]
+fn the_success_spread_counts_every_stage() {
+    for (name, s) in [("1 stage", &["stages.count=1"][..]), ("default", &[][..])] {
+        let case = sets(name, s);
+        let d = run(&case, &["scenario", "--check"]).unwrap()["design"].clone();
+        let m = run(&case, &["mission"]).unwrap()["mission"].clone();
+        let f = num(&d, "/propulsion/operating_thrust_n");
+        let sigma_l = num(&d, "/stack/lifetime_sigma_s");
+        let (m0, wet) =
+            (num(&d, "/spacecraft/initial_mass_kg"), num(&d, "/stack/stage_wet_mass_kg"));
+        let n = num(&d, "/stack/count") as usize;
+        let hand =
+            (0..n).map(|i| (f * sigma_l / (m0 - i as f64 * wet)).powi(2)).sum::<f64>().sqrt();
+        let sigma = num(&m, "/success/delta_v_sigma_m_s");
+        assert!((sigma - hand).abs() <= 1e-12 * hand, "{name}: {sigma} vs eq 15 by hand {hand}");
+        let (mean, cut) =
+            (num(&m, "/success/delta_v_mean_m_s"), num(&m, "/success/cutoff_delta_v_m_s"));
+        assert!((mean - cut - 3.0 * hand).abs() <= 1e-9 * mean, "{name}: 3-sigma cutoff {cut}");
+    }
+}

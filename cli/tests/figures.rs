@@ -254,7 +254,10 @@ fn thesis_fig3_16_nine_stages_leave_1_9_kg_and_0_9_u() {
     assert!((at(&column(&t, "payload mass left"), 9.0) / 1.883 - 1.0).abs() < 0.005);
     assert!((at(&column(&t, "payload volume left"), 9.0) / 0.902 - 1.0).abs() < 0.005);
     let s = &json(&["mission"])["mission"]["sizing"];
-    assert_eq!(at(&column(&t, "propulsion mass"), 8.0), s["system_mass_kg"].as_f64().unwrap());
+    assert_eq!(
+        at(&column(&t, "propulsion system mass, stages + PPU"), 8.0),
+        s["system_mass_kg"].as_f64().unwrap()
+    );
     assert_eq!(at(&column(&t, "propulsion volume"), 8.0), s["system_volume_u"].as_f64().unwrap());
 }
 
@@ -275,7 +278,8 @@ fn thesis_fig3_23_saving_at_2_km_s_is_missions_stage_timing() {
     );
     assert!((at(&column(&t, "bound lambda_N L"), 2000.0) / 88.2 - 1.0).abs() < 0.005);
     let t22 = figure("thesis-fig3-22", &[]);
-    let first = at(&column(&t22, "2000 m/s (7 stages), firing time / lifetime"), 1.0);
+    let first =
+        at(&column(&t22, "2000 m/s (7 stages, fuel neglected), firing time / lifetime"), 1.0);
     assert!((first / 0.355 - 1.0).abs() < 0.005, "{first}");
 }
 

@@ -460,7 +460,7 @@ pub static VARIABLES: &[Variable] = &[
         .display("mN")
         .positive()
         .nominal(6.4e-4)
-        .describe("Thrust of the active stage at full throttle")
+        .describe("Operating thrust of the active stage at throttle input 1 (a design throttle is already in it)")
         .param(|p| p.thrust, |p, v| p.thrust = v),
     real(9, "thruster.specificImpulse")
         .unit("s")
@@ -671,7 +671,7 @@ pub static VARIABLES: &[Variable] = &[
     real(213, "successProbability")
         .min(0.0)
         .max(1.0)
-        .describe("Probability that mission.deltaVTarget is reached (paper eqs 14-16 on the remaining stages)")
+        .describe("Probability that mission.deltaVTarget is reached: normal Delta-V, mean deltaVCapacity, spread paper eq 15 over the active and unfired stages")
         .output(C, |o| o.success_probability),
     real(214, "holdTimeRequired")
         .unit("s")

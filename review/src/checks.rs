@@ -232,7 +232,7 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         ("margins-stages", "Stages vs stages needed with system margins", MG_SRC),
         ("success-probability", "Probability of reaching the mission Delta-V", SP_SRC),
         ("stack-volume", "Stack volume vs spacecraft form factor", VOL_SRC),
-        ("stack-mass", "Stack wet mass vs spacecraft mass", MASS_SRC),
+        ("stack-mass", "Propulsion system mass (stages + PPU) vs spacecraft mass", MASS_SRC),
     ];
     let Some(m) = b.ran(&s.mission, &names) else { return };
     let a = &m.achieves;
@@ -259,7 +259,10 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
                 Some(f64::from(g.stages[1])),
                 "",
                 format!("{have} stages"),
-                format!(">= {} stages (nominal {})", g.stages[1], g.stages[0]),
+                format!(
+                    ">= {} stages (paper eq 7 with margins; {} without)",
+                    g.stages[1], g.stages[0]
+                ),
                 MG_SRC,
             );
         }
@@ -411,7 +414,7 @@ fn simulate(d: &Design, s: &Sections, b: &mut Builder) {
 fn fuse(s: &Sections, b: &mut Builder) {
     const SRC: &str =
         "thesis 2.1.1/2.4.1; lumped electrothermal transient with ESR; every wire must melt";
-    const EN_SRC: &str = "thesis eq 2.2 energy to melt; Fig 2-4 energy available behind the ESR";
+    const EN_SRC: &str = "full-melt energy of every wire (sensible + latent heat; thesis eq 2.2 counts the sensible part); Fig 2-4 energy available behind the ESR";
     const HOLD_SRC: &str =
         "wire UTS x area (thesis 2.1: ~16 N for SS304 0.203 mm) with safety factor";
     let ids = [
@@ -460,7 +463,12 @@ fn fuse(s: &Sections, b: &mut Builder) {
         Some(r),
         Some(2.0),
         "",
-        format!("{} x", sig(r, 3)),
+        format!(
+            "{} x ({} J available / {} J full melt)",
+            sig(r, 3),
+            sig(f.check.available_energy_j, 4),
+            sig(f.check.required_energy_j, 4)
+        ),
         ">= 2 x (>= 1 x fuses at all)".into(),
         EN_SRC,
     );
@@ -651,15 +659,22 @@ fn modes(d: &Design, s: &Sections, b: &mut Builder) {
         ),
     }
     let rv = &m.random_vibration;
+    // Per wire, as `modes` prints it; the interface is named by the stage above it in firing
+    // order (1 = outermost), as `eject` numbers stages.
     let worst = rv.interfaces.get(rv.governing_stage);
-    let (load, hold) =
-        worst.map_or((f64::NAN, f64::NAN), |i| (i.peak_tension_n, i.holding_strength_n));
+    let load = worst.map_or(f64::NAN, |i| i.peak_tension_per_wire_n);
     let mos = rv.min_margin_of_safety;
     b.margin(
         "random-vibration",
         "Fuse wires hold the random-vibration load (worst interface)",
         mos,
-        format!("MoS {} ({} N peak vs {} N held)", sig(mos, 3), sig(load, 4), sig(hold, 4)),
+        format!(
+            "MoS {} under stage {} ({} N peak per wire vs {} N held)",
+            sig(mos, 3),
+            m.inputs.stages - rv.governing_stage,
+            sig(load, 4),
+            sig(m.inputs.wire.holding_strength_n, 4)
+        ),
         RV_SRC,
     );
 }

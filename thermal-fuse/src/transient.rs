@@ -236,7 +236,7 @@ impl FuseEnd {
     /// Why the run ended, in words.
     pub fn text(&self) -> String {
         match self {
-            FuseEnd::AllReleased => "every wire released".into(),
+            FuseEnd::AllReleased => "every wire melted through".into(),
             FuseEnd::CircuitOpen => "the circuit opened (no current can flow)".into(),
             FuseEnd::EnergyExhausted { remaining_j, needed_j } => format!(
                 "the capacitor's remaining energy ({remaining_j:.3e} J) cannot melt any wire any \

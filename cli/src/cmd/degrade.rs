@@ -41,7 +41,8 @@ pub struct Args {
     #[arg(long, default_value_t = 1, value_name = "N")]
     stage: u32,
 
-    /// Hours the degraded stage fired at nominal thrust before the drop (t_n^-).
+    /// Hours on the mission clock the degraded stage had fired at nominal thrust before the drop
+    /// (t_n^-); with a duty cycle d below 1, the thruster-on hours are d times this.
     #[arg(long, value_name = "T")]
     after_h: f64,
 

@@ -260,13 +260,23 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
     }
     t.print();
     let e = &o.energy;
-    let mut t = Table::new("outcome and energy split (J)", &["quantity", "value"]);
-    t.row(["status".to_string(), status_text(o.status).to_string()]);
+    let mut t = Table::new("transient outcome and energy split (J)", &["quantity", "value"]);
+    // A series string's nominal transient melts identical wires together, but the design check
+    // rejects it (review::analysis::fuse::series_string): say so on the status line.
+    let status = match fuse::series_string(design) {
+        Some(_) if o.status == FuseStatus::AllReleased => {
+            "every wire melted together: identical wires, nominal only (series: not a release, see \
+             the design check)"
+                .to_string()
+        }
+        _ => status_text(o.status).to_string(),
+    };
+    t.row(["status".to_string(), status]);
     t.row([
         "run ended".to_string(),
         format!("after {} ms: {}", sig(o.end_time_s * 1e3, 4), o.ended.text()),
     ]);
-    t.row(["stage release time ms".to_string(), ms(o.stage_release_time_s())]);
+    t.row(["stage release time ms".to_string(), ms(f.release.release_time_s)]);
     t.row(["release skew ms".to_string(), ms(o.release_skew_s())]);
     t.row(["peak current A".to_string(), sig(o.peak_current_a, 4)]);
     t.row(["min terminal voltage V (ESR dip)".to_string(), sig(o.min_terminal_voltage_v, 4)]);

@@ -315,7 +315,11 @@ pub fn print_tables(d: &Design, m: &Mission) {
             sig(m.sizing.stage_height_m * 1e3, 4),
             "mm".into(),
         ])
-        .row(["stack mass (thesis eq 3.40)", &sig(m.sizing.system_mass_kg, 4), "kg"])
+        .row([
+            "propulsion system mass, stages + PPU (thesis eq 3.40)",
+            &sig(m.sizing.system_mass_kg, 4),
+            "kg",
+        ])
         .row(["stack volume (thesis eq 3.47)", &sig(m.sizing.system_volume_u, 4), "U"])
         .row(["payload mass left", &sig(m.sizing.payload_mass_kg, 4), "kg"])
         .row(["payload volume left", &sig(m.sizing.payload_volume_u, 4), "U"])
@@ -325,7 +329,10 @@ pub fn print_tables(d: &Design, m: &Mission) {
             "days",
         ])
         .row([
-            "firing time staged, exact rocket equation per stage",
+            &format!(
+                "firing time staged, exact rocket equation per stage ({} stages)",
+                m.firing_time.stage_times_exact_s.len()
+            ),
             &m.firing_time.staged_exact_s.map_or("unreachable".into(), |t| sig(t / DAY, 4)),
             "days",
         ])
@@ -386,7 +393,11 @@ pub fn print_tables(d: &Design, m: &Mission) {
             "m/s".into(),
         ]);
     };
-    dist(&mut t, format!("Delta-V of the {} stages", m.distribution.stages), &m.distribution);
+    dist(
+        &mut t,
+        format!("Delta-V of the design's {} stage(s)", m.distribution.stages),
+        &m.distribution,
+    );
     t.row([
         "  Monte Carlo P(Delta-V >= target), loaded fuel".to_string(),
         sig(100.0 * m.distribution.monte_carlo_probability, 5),
@@ -427,6 +438,15 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ""
         }
     );
+    if d.propulsion.duty_cycle < 1.0 {
+        println!(
+            "times are on the mission clock: at duty cycle {} a stage's {} h of thruster-on life \
+             last {} h (the thrust is averaged over the duty cycle, margins paper section 3)",
+            sig(d.propulsion.duty_cycle, 3),
+            sig(d.stack.lifetime_s / HOUR, 4),
+            sig(d.stack.lifetime_s / HOUR / d.propulsion.duty_cycle, 4)
+        );
+    }
     if m.sizing.tank_limits_stage {
         println!(
             "tank: each stage's {} kg runs dry at {} % of its lifetime (it would burn F L / c = {} \
@@ -494,10 +514,15 @@ pub fn print_tables(d: &Design, m: &Mission) {
                     staging::margins::Coverage::Full100 => 100,
                 }
             ),
-            &["quantity", "nominal", "with margins", "unit"],
+            &["quantity", "no margins", "with margins", "unit"],
         );
         t.row(["stages, eq 7 raw", &sig(i.stages_raw[0], 4), &sig(i.stages_raw[1], 4), ""])
-            .row(["stages to build", &i.stages[0].to_string(), &i.stages[1].to_string(), ""])
+            .row([
+                "stages to build (eq 7 rounded up)",
+                &i.stages[0].to_string(),
+                &i.stages[1].to_string(),
+                "",
+            ])
             .row([
                 format!("Delta-V of {} stages, exact", i.stages[0]),
                 sig(i.delta_v_capability_m_s[0], 5),
@@ -529,6 +554,13 @@ pub fn print_tables(d: &Design, m: &Mission) {
                 "days",
             ]);
         t.print();
+        if i.stages[0] != m.achieves.stages {
+            println!(
+                "the margins columns build paper eq 7's counts ({} and {} stages), not the design's \
+                 {}: their payload differs from the sizing table's",
+                i.stages[0], i.stages[1], m.achieves.stages
+            );
+        }
         println!(
             "margins cost {} extra stage(s); table 5 ({} d): power/duty {}{} % (split into the duty-cycle \
              and power budgets below), propellant {} % (in the propellant budget), flight time {} % \

@@ -364,11 +364,11 @@ fn print_tables(
     t.print();
     let mut t = Table::new(
         format!(
-            "Wire load vs holding strength (factor of safety {}); interface i holds stage i and all outboard",
+            "Wire load vs holding strength (factor of safety {}); the interface under stage k holds stage k and every stage outboard (stage 1 = outermost, fired first)",
             sig(random.settings.factor_of_safety, 3)
         ),
         &[
-            "interface",
+            "under stage",
             "mass held (kg)",
             "Miles load (N)",
             "modal load (N)",
@@ -378,9 +378,10 @@ fn print_tables(
             "MS",
         ],
     );
-    for m in &random.interfaces {
+    let n = random.interfaces.len();
+    for m in random.interfaces.iter().rev() {
         t.row([
-            format!("{}", m.stage + 1),
+            format!("{}", n - m.stage),
             sig(m.supported_mass_kg, 4),
             sig(m.miles_load_n, 4),
             sig(m.modal_load_n, 4),
@@ -392,9 +393,9 @@ fn print_tables(
     }
     t.print();
     println!(
-        "minimum margin of safety {} at interface {} (bus side = 1): {}",
+        "minimum margin of safety {} at the interface under stage {} (1 = outermost): {}",
         sig(random.min_margin_of_safety, 3),
-        random.governing_stage + 1,
+        n - random.governing_stage,
         if random.min_margin_of_safety >= 0.0 {
             "the wires hold"
         } else {

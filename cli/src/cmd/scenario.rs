@@ -60,7 +60,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             "mm",
             d.stack.height_rule.text(),
         ])
-        .row(["wet stack mass", &sig(d.stack.wet_mass_kg, 4), "kg", ""])
+        .row(["wet mass of the stages (without the PPU)", &sig(d.stack.wet_mass_kg, 4), "kg", ""])
         .row(["spacecraft initial mass", &sig(d.spacecraft.initial_mass_kg, 4), "kg", ""])
         .row([
             "average thrust F x throttle x duty",

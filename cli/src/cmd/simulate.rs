@@ -68,16 +68,21 @@ pub fn print_table(sim: &Simulation) {
     t.row(["fuse time per release", &sig(sim.fuse_time_s * 1e3, 4), "ms"])
         .row(["escape time", &days(sim.escape_time_s, &limit), "days"])
         .row(["all stages spent at", &days(sim.exhausted_time_s, &limit), "days"])
-        .row(["stages ejected", &sim.last.stages_ejected.to_string(), ""])
-        .row(["Delta-V delivered", &sig(sim.last.delta_v_m_s, 5), "m/s"])
+        .row(["run ended at (last communication point)", &days(Some(sim.last.time_s), ""), "days"])
+        .row(["stages ejected by then", &sim.last.stages_ejected.to_string(), ""])
+        .row(["Delta-V delivered by then", &sig(sim.last.delta_v_m_s, 5), "m/s"])
         .row(["Delta-V target", &sig(sim.delta_v_target_m_s, 5), "m/s"])
         .row([
             "success probability at t = 0",
             &sig(100.0 * sim.initial.success_probability, 5),
             "%",
         ])
-        .row(["final mass", &sig(sim.last.mass_kg, 5), "kg"])
-        .row(["total firing time", &sig(sim.last.total_firing_time_s / 3600.0, 5), "h"]);
+        .row(["mass at the end of the run", &sig(sim.last.mass_kg, 5), "kg"])
+        .row([
+            "thruster-on time by then, all stages",
+            &sig(sim.last.total_firing_time_s / 3600.0, 5),
+            "h",
+        ]);
     for c in &sim.options.inputs {
         t.row(["input change", &c.to_string(), ""]);
     }

@@ -6,7 +6,7 @@
 pub const CAPTIONS: &[(&str, &str)] = &[
     (
         "paper_fig3_delta_v_vs_wet_mass.png",
-        "Delta-V of 1 to 9 stages (markers, exact rocket equation) against the propulsion wet mass, beside a single stage of unlimited lifetime (dashed). Look for the first marker above the mission Delta-V line: the fewest stages that reach the target.",
+        "Delta-V of 1 to 9 stages (markers, exact rocket equation) against the stages' wet mass (the paper's propulsion wet mass), beside a single stage of unlimited lifetime (dashed). Look for the first marker above the mission Delta-V line: the fewest stages that reach the target.",
     ),
     (
         "paper_fig4_delta_v_error.png",

@@ -94,7 +94,8 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("reaches the target", yes(m.achieves.reaches_target));
             r.add("probability of success", pct(m.success.probability));
             if let Some(t) = m.firing_time.staged_exact_s {
-                r.add("firing time to the target (exact)", hours(t));
+                let n = m.firing_time.stage_times_exact_s.len();
+                r.add(format!("firing time to the target (exact, {n} stages)"), hours(t));
             }
             r.add("firing time of all stages", hours(m.achieves.firing_time_all_stages_s));
             r.add("propulsion system mass", format!("{} kg", sig(m.sizing.system_mass_kg, 4)));
@@ -110,7 +111,13 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             }
             r.add("average thrust", format!("{} mN", sig(m.average_thrust_n * 1e3, 4)));
             if let Some(t) = &m.stage_timing {
-                r.add("firing-time saving of optimal timing", hours(t.available_saving_s));
+                r.add(
+                    format!(
+                        "firing-time saving of optimal timing ({} stages, fuel neglected)",
+                        t.stages
+                    ),
+                    hours(t.available_saving_s),
+                );
             }
             if let Some(g) = &m.margins {
                 r.add("stages with system margins", int(g.stages[1]));
@@ -207,10 +214,7 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             let Some(j) = e.ejections.first() else { return vec![] };
             let x = &j.result;
             r.add("stage ejected", int(j.stage as u64));
-            r.add(
-                "separation velocity",
-                format!("{} mm/s", sig(x.separation_velocity_m_s * 1e3, 4)),
-            );
+            r.add("separation velocity", format!("{} m/s", sig(x.separation_velocity_m_s, 4)));
             r.add(
                 "tip-off rate of the stage",
                 format!("{} deg/s", sig(norm3(x.stage_tip_off_deg_s), 3)),
@@ -244,7 +248,7 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("minimum clearance p1", mm(q.min_clearance_m.p01));
             r.add(
                 "separation velocity p1",
-                format!("{} mm/s", sig(q.separation_velocity_m_s.p01 * 1e3, 4)),
+                format!("{} m/s", sig(q.separation_velocity_m_s.p01, 4)),
             );
             r.add("re-contact probability", pct(q.recontact_probability));
             r.add("release skew p99", ms(q.skew_s.p99));
@@ -260,7 +264,10 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("first mode, fixed base", format!("{} Hz", sig(rv.first_mode_hz, 4)));
             r.add("first-mode requirement", format!("{} Hz", sig(m.inputs.requirement_hz, 4)));
             r.add("wire-load margin of safety (worst)", sig(rv.min_margin_of_safety, 3));
-            r.add("governing stage", int(rv.governing_stage as u64));
+            r.add(
+                "weakest interface: under stage (1 = outermost, fired first)",
+                int((m.inputs.stages - rv.governing_stage) as u64),
+            );
             r.add("input level", format!("{} g rms", sig(rv.input_grms, 3)));
             r.add("Miles response at the first mode", format!("{} g rms", sig(rv.miles_grms, 3)));
             r.add("stages in the stack", int(m.inputs.stages as u64));

@@ -386,7 +386,7 @@ impl Design {
                 key: "spacecraft.initial_mass_kg".into(),
                 value: m0.to_string(),
                 accepted: format!(
-                    "must exceed the wet stack mass {:.4} kg ({} stages x ({} kg dry + {:.4} kg \
+                    "must exceed the wet mass of the stages {:.4} kg ({} stages x ({} kg dry + {:.4} kg \
                      fuel)); lower stages.count or the stage mass",
                     stack.wet_mass_kg, stack.count, stack.dry_mass_kg, stack.fuel_mass_kg
                 ),

@@ -82,7 +82,9 @@ fn a_stack_heavier_than_the_spacecraft_is_named() {
     let o = ["stages.count=20".parse().unwrap()];
     let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
     assert!(
-        e.contains("`spacecraft.initial_mass_kg` = 4: must exceed the wet stack mass 4.3494 kg"),
+        e.contains(
+            "`spacecraft.initial_mass_kg` = 4: must exceed the wet mass of the stages 4.3494 kg"
+        ),
         "{e}"
     );
 }

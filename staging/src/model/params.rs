@@ -138,7 +138,8 @@ pub struct Parameters {
     /// `stage.lifetimeSeed`: 0 = every stage lives the mean lifetime; otherwise lifetimes are
     /// seeded normal draws `N(L, sigma^2)` truncated at 0 (ChaCha8).
     pub lifetime_seed: u64,
-    /// `thruster.thrust`: thrust of the active stage at full throttle, N.
+    /// `thruster.thrust`: operating thrust of the active stage at throttle input 1, N (a design
+    /// throttle is already in it: `F throttle`).
     pub thrust: f64,
     /// `thruster.specificImpulse`: s (`c = Isp g0`, paper eq 4).
     pub specific_impulse: f64,

@@ -38,11 +38,11 @@ pub(super) fn wet_mass(d: &Design, e: &Entry) -> Result<FigureTable, DesignError
     let mut t = FigureTable::new(
         e,
         format!(
-            "Paper Fig 3: Delta-V against propulsion wet mass ({} kg spacecraft)",
+            "Paper Fig 3: Delta-V against the stages' wet mass (the paper's propulsion wet mass; {} kg spacecraft)",
             stack.initial_mass
         ),
         vec![
-            Column::new("propulsion wet mass", "kg"),
+            Column::new("wet mass of the stages", "kg"),
             Column::new("stages", "-"),
             Column::new("stage-based, exact rocket equation", "m/s"),
             Column::new("one stage of unlimited lifetime", "m/s"),

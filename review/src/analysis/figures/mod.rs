@@ -123,7 +123,7 @@ pub const CATALOG: [Entry; 19] = [
         Figure::DeltaVVsWetMass,
         Fuel::Accounted,
         "paper_fig3_delta_v_vs_wet_mass",
-        "Delta-V against propulsion wet mass: 1..9 stages and one stage of unlimited life",
+        "Delta-V against the stages' wet mass: 1..9 stages and one stage of unlimited life",
     ),
     entry(
         "paper-fig4",

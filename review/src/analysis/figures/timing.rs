@@ -21,9 +21,9 @@ pub(super) fn optimal_firing_times(d: &Design, e: &Entry) -> Result<FigureTable,
             .collect();
     let mut columns = vec![Column::new("stage", "-")];
     for (dv, st) in &cases {
-        let n = st
-            .as_ref()
-            .map_or("no stack reaches it".to_string(), |s| format!("{} stages", s.stages));
+        let n = st.as_ref().map_or("no stack reaches it".to_string(), |s| {
+            format!("{} stages, fuel neglected", s.stages)
+        });
         columns.push(Column::new(format!("{dv:.0} m/s ({n}), firing time / lifetime"), "-"));
     }
     let mut t =
