@@ -386,3 +386,23 @@ fn the_success_spread_counts_every_stage() {
         assert!((mean - cut - 3.0 * hand).abs() <= 1e-9 * mean, "{name}: 3-sigma cutoff {cut}");
     }
 }
+
+/// `scenario --check` says what a valid design already shows it will fail: a stack over the
+/// spacecraft volume (the auto count at throttle 0.5 is 0.097 U over), a series string that
+/// cannot release; nothing for the default.
+#[test]
+fn scenario_check_names_what_the_design_will_fail() {
+    let findings = |case: &Case| {
+        run(case, &["scenario", "--check"]).unwrap()["findings"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|x| x.as_str().unwrap().to_string())
+            .collect::<Vec<_>>()
+    };
+    let f = findings(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=auto"]));
+    assert!(f.len() == 1 && f[0].contains("over the spacecraft volume"), "{f:?}");
+    let f = findings(&sets("series", &["staging.wire_topology=series"]));
+    assert!(f.len() == 1 && f[0].contains("series string"), "{f:?}");
+    assert!(findings(&sets("default", &[])).is_empty());
+}

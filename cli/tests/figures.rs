@@ -188,7 +188,7 @@ fn paper_fig7_and_thesis_fig3_17_firing_time_ratio() {
         notes(&t7)
     );
     assert!(notes(&t7).contains("10.3 % shorter"), "{}", notes(&t7));
-    let tau = at(&column(&t7, "tau, time-propagated"), 3000.0);
+    let tau = at(&column(&t7, "tau, exact (stages fired in turn)"), 3000.0);
     assert!((100.0 * (1.0 - tau) - 10.3).abs() < 0.2, "{tau}");
 }
 

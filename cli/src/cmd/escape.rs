@@ -137,7 +137,7 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         e.eq25_escape_time_s,
         e.eq26_delta_v_m_s,
         e.eq29_firing_time_ratio,
-        e.firing_time_ratio_propagated,
+        e.firing_time_ratio_to_escape,
     );
     let r0 = d.orbit.initial_radius_m;
     let title = format!(
@@ -185,7 +185,7 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         ])
         .row(["stages fired", "1", &st(&|r| r.stages.len().to_string()), "", ""])
         .row([
-            "firing-time ratio staged/unstaged",
+            "firing-time ratio staged/unstaged to escape",
             "",
             &opt(tau_num, 4),
             &format!("{} (eq 29)", opt(tau_eq29, 4)),
@@ -402,7 +402,7 @@ fn write_outputs(
     samples.extend(last);
 
     let mut csv = String::from(
-        "t_s,stage,r_m,theta_rad,v_r_m_s,v_theta_m_s,mass_kg,x_m,y_m,specific_energy_j_kg,f_r_n,f_theta_n,r_reference_m\n",
+        "t_s,stage,r_m,theta_rad,v_r_m_s,v_theta_m_s,mass_kg,x_m,y_m,specific_energy_j_per_kg,f_r_n,f_theta_n,r_reference_m\n",
     );
     let mut xy = Vec::with_capacity(samples.len());
     let mut rt = Vec::with_capacity(samples.len());

@@ -338,7 +338,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ])
         .row(["firing time un-staged (eq 9)", &sig(m.firing_time.unstaged_eq9_s / DAY, 4), "days"])
         .row([
-            "ratio tau, eq 11 / exact",
+            "ratio tau staged / un-staged, eq 11 / exact",
             &format!(
                 "{} / {}",
                 sig(m.firing_time.tau_eq11, 4),

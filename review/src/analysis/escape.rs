@@ -138,8 +138,9 @@ pub struct Escape {
     pub unstaged: Spiral,
     /// The design's stack (with `staged`).
     pub staged: Option<Spiral>,
-    /// Propagated firing-time ratio staged / unstaged (both escaped).
-    pub firing_time_ratio_propagated: Option<f64>,
+    /// Firing-time ratio staged / unstaged to escape, by the orbit propagation (both escaped);
+    /// `mission`'s tau is to the eq 26 Delta-V by the rocket equation.
+    pub firing_time_ratio_to_escape: Option<f64>,
     /// The analytical reference.
     pub reference: Reference,
 }
@@ -255,7 +256,7 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
         .ok(),
         unstaged: Spiral::of(unstaged),
         staged: staged.map(Spiral::of),
-        firing_time_ratio_propagated: ratio,
+        firing_time_ratio_to_escape: ratio,
         reference: Reference {
             escape_time_c1_s: reference.escape_time(),
             thrust_reduction_physical: reduction(ReductionMassFlow::Magnitude, false),

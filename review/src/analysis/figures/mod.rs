@@ -187,7 +187,7 @@ pub const CATALOG: [Entry; 19] = [
         Figure::FiringTimeRatio,
         Fuel::Accounted,
         "paper_fig7_firing_time_ratio",
-        "firing-time ratio staged / un-staged: eq 11 and time-propagated",
+        "firing-time ratio staged / un-staged: eq 11 and exact (stages fired in turn)",
     ),
     entry(
         "thesis-fig3-17",
@@ -195,7 +195,7 @@ pub const CATALOG: [Entry; 19] = [
         Figure::FiringTimeRatio,
         Fuel::Neglected,
         "thesis_fig3_17_firing_time_ratio_no_fuel",
-        "the same without fuel: thesis eq 3.51 and time-propagated",
+        "the same without fuel: thesis eq 3.51 and exact (stages fired in turn)",
     ),
     entry(
         "paper-fig8",

@@ -166,7 +166,7 @@ pub(super) fn firing_time_ratio(
         vec![
             Column::new("mission Delta-V", "m/s"),
             Column::new(closed, "-"),
-            Column::new("tau, time-propagated", "-"),
+            Column::new("tau, exact (stages fired in turn)", "-"),
             Column::new("closed form against propagated", "%"),
         ],
     );
