@@ -348,6 +348,8 @@ fn a_tank_that_runs_dry_is_flown_as_loaded_everywhere() {
     for t in &times[..times.len() - 1] {
         assert!((t.as_f64().unwrap() - dry_after).abs() < 1e-6 * dry_after, "{t} vs {dry_after}");
     }
+    let all = num(&m, "/achieves/firing_time_all_stages_s");
+    assert!((all - 8.0 * dry_after).abs() < 1e-6 * all, "all stages fire {all} s");
     assert_eq!(m["margins"]["fuel_per_stage_kg"][0], 0.05);
     assert_eq!(m["margins"]["fuel_per_stage_kg"][1], 0.05);
 

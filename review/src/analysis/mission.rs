@@ -24,7 +24,8 @@ pub struct Achieves {
     pub delta_v_capability_eq6_m_s: f64,
     /// Whether the exact capability reaches the mission Delta-V.
     pub reaches_target: bool,
-    /// Firing time of all stages on the mission clock, `N L / d`, s.
+    /// Firing time of all stages on the mission clock, `N L / d`, s; a tank that runs dry first
+    /// ends its stage sooner (`fuel c / F`).
     pub firing_time_all_stages_s: f64,
 }
 
@@ -631,7 +632,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             delta_v_capability_m_s: cap,
             delta_v_capability_eq6_m_s: cap_eq6,
             reaches_target: cap >= dv,
-            firing_time_all_stages_s: f64::from(stack.stages) * stack.lifetime,
+            firing_time_all_stages_s: f64::from(stack.stages)
+                * stack.lifetime.min(stack.fuel_per_stage / stack.mass_flow()),
         },
         needs: Needs {
             stages_eq7_raw: n_eq7.raw,
