@@ -326,9 +326,10 @@ impl Model {
         // event or input change, and a function of the state alone, so a replayed state reads
         // the same bits).
         let m_dropped = self.seg.mass - (self.seg.fuel + self.p.stage_dry_mass);
-        // The active stage's scatter at its mass when the segment began (fixed like m_dropped).
-        let active_sigma =
-            predictions::active_sigma(&self.p, self.seg.mass, firing.then_some(life_left), zeta);
+        // The active stage's scatter at its ignition mass, which like m_dropped stays fixed
+        // over the stage whatever the inputs do (mass and fuel fall together while it fires).
+        let ignition_mass = m_dropped + self.p.stage_fuel_mass + self.p.stage_dry_mass;
+        let active_sigma = predictions::active_sigma(&self.p, ignition_mass, firing, zeta);
         let pred = predictions::combine(
             active_dv,
             active_sigma,

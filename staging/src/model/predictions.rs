@@ -55,12 +55,13 @@ pub fn unfired_stages(p: &Parameters, mass: f64, unfired: u32) -> Prediction {
 }
 
 /// The active stage's lifetime scatter in Delta-V, m/s: paper eq 15's term `zeta F sigma_L / m`
-/// at mass `mass` (kg) while it fires with mean life `active_life` (s) left; zero when no stage
-/// fires or it is past its mean life (the model then expects nothing more of it).
-pub fn active_sigma(p: &Parameters, mass: f64, active_life: Option<f64>, zeta: f64) -> f64 {
-    match active_life {
-        Some(life) if life > 0.0 && mass > 0.0 => zeta * p.thrust * p.lifetime_sigma / mass,
-        _ => 0.0,
+/// at its ignition mass `ignition_mass` (kg) while it fires (its end is uncertain until it is
+/// ejected, so the term holds until then and changes only at staging events); zero otherwise.
+pub fn active_sigma(p: &Parameters, ignition_mass: f64, firing: bool, zeta: f64) -> f64 {
+    if firing && ignition_mass > 0.0 {
+        zeta * p.thrust * p.lifetime_sigma / ignition_mass
+    } else {
+        0.0
     }
 }
 
