@@ -360,6 +360,12 @@ fn a_tank_that_runs_dry_is_flown_as_loaded_everywhere() {
         .unwrap();
     let text = String::from_utf8_lossy(&out.stdout);
     assert!(text.contains("runs dry at 42.6 % of its lifetime"), "{text}");
+    // The closed forms fly the same tank: paper eq 7 now asks about as many stages as the exact
+    // count (it used to take the impulse F L and ask 8 of the 16).
+    let (eq7, exact) = (num(&m, "/needs/stages_eq7"), num(&m, "/needs/stages_exact"));
+    assert!((eq7 - exact).abs() <= 1.0, "eq 7 {eq7} vs exact {exact}");
+    let margined = num(&m, "/margins/stages/1");
+    assert!(margined >= eq7, "margins ask {margined} stages, eq 7 {eq7}");
 
     let d = run(&sets("default", &[]), &["mission"]).unwrap();
     assert_eq!(d["mission"]["sizing"]["tank_limits_stage"], false);

@@ -630,22 +630,19 @@ impl MarginPolicy {
 
 impl PropellantBudget {
     /// The burn `u` a tank of `tank_kg` holds beside its reserve, `u + reserve(u) = tank`, kg
-    /// (the reserve grows with the burn, so the root is unique).
+    /// (the reserve grows with the burn, so the root is unique); 0 when the fixed reserve items
+    /// (commissioning, leakage, fill error) alone fill the tank.
     pub fn usable_kg(&self, tank_kg: f64) -> Result<f64, MarginsError> {
-        if !(tank_kg.is_finite() && tank_kg > 0.0) {
+        if !(tank_kg.is_finite() && tank_kg >= 0.0) {
             return Err(MarginsError::InvalidParameter {
                 name: "tank (kg)",
                 value: tank_kg,
-                range: "> 0",
+                range: ">= 0",
             });
         }
         let excess = |u: f64| self.reserve_kg(u).map(|r| u + r - tank_kg);
         if excess(0.0)? >= 0.0 {
-            return Err(MarginsError::InvalidParameter {
-                name: "tank (kg)",
-                value: tank_kg,
-                range: "more than the fixed reserve items (commissioning, leakage, fill error)",
-            });
+            return Ok(0.0);
         }
         let (mut lo, mut hi) = (0.0, tank_kg);
         for _ in 0..100 {
@@ -714,30 +711,37 @@ pub fn margin_impact(
     fixed: FixedHardware,
 ) -> Result<MarginImpact, MarginsError> {
     let (designed, burn) = policy.design_stages(stack, fixed.tank_kg)?;
-    // For the closed form the unburnt reserve is mass dropped at each ejection.
+    // For the closed form the unburnt reserve is mass dropped at each ejection, and a tank that
+    // holds less than a lifetime's burn ends its stage early.
     let mut effective = designed;
     effective.stage_dry_mass += designed.fuel_per_stage - burn;
     effective.fuel_per_stage = burn;
+    if burn < designed.fuel_burned_per_stage() {
+        effective.lifetime = burn / designed.mass_flow();
+    }
 
-    let nominal_stack = match fixed.tank_kg {
+    // Without margins: the given tank, or the tank each stage's lifetime burns; the closed
+    // forms take it as it burns.
+    let nominal_loaded = match fixed.tank_kg {
         Some(tank) => StageStack { fuel_per_stage: tank, ..*stack },
         None => StageStack { fuel_per_stage: stack.fuel_burned_per_stage(), ..*stack },
     };
+    let nominal_stack = nominal_loaded.as_burned();
     let stages_nominal = analytic::stages_required_with_fuel(&nominal_stack, delta_v_m_s)?;
     let stages_with_margins = analytic::stages_required_with_fuel(&effective, delta_v_m_s)?;
     let stages_exact = (
-        exact::stages_required(&nominal_stack, delta_v_m_s, FuelModel::Loaded).ok(),
+        exact::stages_required(&nominal_loaded, delta_v_m_s, FuelModel::Loaded).ok(),
         exact::stages_required(&effective, delta_v_m_s, FuelModel::Loaded).ok(),
     );
     let n0 = stages_nominal.rounded;
     let n1 = stages_with_margins.rounded;
-    let cap_nominal = exact::delta_v(&nominal_stack.with_stages(n0), FuelModel::Loaded)?;
+    let cap_nominal = exact::delta_v(&nominal_loaded.with_stages(n0), FuelModel::Loaded)?;
     let cap_margined = exact::delta_v(&effective.with_stages(n0), FuelModel::Loaded)?;
     let size = |s: &StageStack, n: u32| {
         let h = fixed.stage_height_m.unwrap_or_else(|| hardware.stage_height_m(s.fuel_per_stage));
         size_stack_with_height(&s.with_stages(n), hardware, envelope, h)
     };
-    let s0 = size(&nominal_stack, n0)?;
+    let s0 = size(&nominal_loaded, n0)?;
     let s1 = size(&designed, n1)?;
     let stretch = match policy.lifetime_basis {
         LifetimeBasis::FiringTime => 1.0 / policy.duty_cycle,
@@ -750,12 +754,12 @@ pub fn margin_impact(
         stages_exact,
         extra_stages: i64::from(n1) - i64::from(n0),
         delta_v_capability_m_s: (cap_nominal, cap_margined),
-        fuel_per_stage_kg: (nominal_stack.fuel_per_stage, designed.fuel_per_stage),
+        fuel_per_stage_kg: (nominal_loaded.fuel_per_stage, designed.fuel_per_stage),
         payload_mass_kg: (s0.payload_mass_kg, s1.payload_mass_kg),
         payload_volume_m3: (s0.payload_volume_m3, s1.payload_volume_m3),
         elapsed_time_s: (
-            stages_nominal.raw * stack.lifetime,
-            stages_with_margins.raw * stack.lifetime * stretch,
+            stages_nominal.raw * nominal_stack.lifetime,
+            stages_with_margins.raw * effective.lifetime * stretch,
         ),
     })
 }

@@ -222,20 +222,24 @@ fn margins_keep_the_hardware_a_design_fixes() {
     assert!((u + p.propellant.reserve_kg(u).unwrap() - tank).abs() < 1e-15);
     assert!((u - stack.fuel_burned_per_stage() * 0.9).abs() < 1e-9, "burn F'L/c = 0.9 F L / c");
 
-    // A tank twice the burn already carries the reserve: the margins cost it no stage and no
-    // payload (the spacecraft mass is fixed, so the unburnt load only changes what is dropped).
+    // A tank twice the burn already carries the reserve, which then costs nothing: the margins
+    // cost exactly what the same policy without a propellant reserve costs (the power margin).
     let big = stack.fuel_burned_per_stage() * 2.0;
     let fixed = FixedHardware { tank_kg: Some(big), stage_height_m: None };
     let roomy = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
     assert_eq!(roomy.fuel_per_stage_kg, (big, big));
-    assert_eq!(roomy.extra_stages, 0);
-    assert_eq!(roomy.payload_mass_kg.0, roomy.payload_mass_kg.1);
+    let no_reserve = MarginPolicy { propellant: PropellantBudget::none(), ..p };
+    let bare = margin_impact(&stack, &no_reserve, &hw, &env, 2695.0, fixed).unwrap();
+    assert_eq!(roomy.stages_with_margins.raw, bare.stages_with_margins.raw);
+    assert_eq!(roomy.delta_v_capability_m_s, bare.delta_v_capability_m_s);
+    assert!(roomy.stages_with_margins.raw > roomy.stages_nominal.raw);
     // A tank that holds only the margined burn F' L / c must keep the reserve out of it: the
-    // stage burns u = F' L / c / (1 + 9.5 %) and delivers less (exact, fuel exhausted first).
+    // stage burns u = F' L / c / (1 + 9.5 %), 9 % less impulse: more stages, closed form and
+    // exact.
     let lean = 0.9 * stack.fuel_burned_per_stage();
     let fixed = FixedHardware { tank_kg: Some(lean), stage_height_m: None };
     let tight = margin_impact(&stack, &p, &hw, &env, 2695.0, fixed).unwrap();
-    assert!(tight.delta_v_capability_m_s.1 < sized.delta_v_capability_m_s.1);
+    assert!(tight.stages_with_margins.raw > sized.stages_with_margins.raw);
     assert!(tight.stages_exact.1.unwrap() >= sized.stages_exact.1.unwrap());
 
     let h = 0.025;

@@ -25,7 +25,7 @@ pub struct Achieves {
     /// Whether the exact capability reaches the mission Delta-V.
     pub reaches_target: bool,
     /// Firing time of all stages on the mission clock, `N L / d`, s; a tank that runs dry first
-    /// ends its stage sooner (`fuel c / F`).
+    /// ends its stage sooner (`fuel c / F_avg`).
     pub firing_time_all_stages_s: f64,
 }
 
@@ -405,7 +405,11 @@ pub(crate) fn distribution(
     o: &MissionOptions,
     bins: usize,
 ) -> Result<(Distribution, staging::montecarlo::Histogram), DesignError> {
-    let eq = analytic::delta_v_distribution(stack, average)?;
+    // Paper eqs 14-15 on the stage as it burns when the Monte Carlo flies the loaded tank.
+    let eq = match fuel {
+        FuelModel::Loaded => analytic::delta_v_distribution(&stack.as_burned(), average)?,
+        _ => analytic::delta_v_distribution(stack, average)?,
+    };
     let mut cfg = staging::montecarlo::MonteCarloConfig::new(o.mc_samples, o.seed);
     cfg.bins = bins;
     let mc = staging::montecarlo::delta_v_distribution(stack, fuel, target, &cfg, None)?;
@@ -511,16 +515,19 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let stack = d.stage_stack();
     let dv = d.mission.delta_v_target_m_s;
     let cap = exact::delta_v(&stack, FuelModel::Loaded)?;
-    let cap_eq6 = analytic::delta_v_with_fuel(&stack)?;
-    let n_eq7 = analytic::stages_required_with_fuel(&stack, dv)?;
-    let n_nofuel = analytic::stages_required_no_fuel(&stack, dv)?;
+    // The closed forms take each stage as it burns (the same stack unless the scenario gives a
+    // tank other than F L / c).
+    let closed = stack.as_burned();
+    let cap_eq6 = analytic::delta_v_with_fuel(&closed)?;
+    let n_eq7 = analytic::stages_required_with_fuel(&closed, dv)?;
+    let n_nofuel = analytic::stages_required_no_fuel(&closed, dv)?;
     let n_exact = exact::stages_required(&stack, dv, FuelModel::Loaded).ok();
 
     let hw = StageHardware::ieps();
     let env = d.envelope();
     let sz = sizing::size_stack_with_height(&stack, &hw, &env, d.stack.stage_height_m)?;
 
-    let t_unstaged = analytic::unstaged_time_with_fuel(&stack, dv)?;
+    let t_unstaged = analytic::unstaged_time_with_fuel(&closed, dv)?;
     let firing = exact::firing_time_to_delta_v(&stack, dv, FuelModel::Loaded).ok();
     let tau_exact = firing.as_ref().map(|f| f.total_time / t_unstaged);
 
@@ -660,11 +667,11 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             tank_limits_stage: stack.fuel_per_stage < stack.fuel_burned_per_stage() * (1.0 - 1e-12),
         },
         firing_time: FiringTime {
-            staged_eq10_s: analytic::staged_time_with_fuel(&stack, dv)?,
+            staged_eq10_s: analytic::staged_time_with_fuel(&closed, dv)?,
             staged_exact_s: firing.as_ref().map(|f| f.total_time),
             stage_times_exact_s: firing.map(|f| f.stage_times).unwrap_or_default(),
             unstaged_eq9_s: t_unstaged,
-            tau_eq11: analytic::firing_time_ratio_with_fuel(&stack, dv)?,
+            tau_eq11: analytic::firing_time_ratio_with_fuel(&closed, dv)?,
             tau_exact,
         },
         success: success::success(d)?,
@@ -688,8 +695,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         .ok()
         .map(|x| x.0),
         transition_no_fuel: match (
-            analytic::delta_v_no_fuel(&stack),
-            analytic::delta_v_sum_no_fuel(&stack),
+            analytic::delta_v_no_fuel(&closed),
+            analytic::delta_v_sum_no_fuel(&closed),
         ) {
             (Ok(eq3), Ok(eq1)) => {
                 Some(Transition { stages: stack.stages, eq3_m_s: eq3, eq1_m_s: eq1 })

@@ -60,11 +60,13 @@ pub fn success(d: &Design) -> Result<Success, DesignError> {
     let active = predictions::active_delta_v(&p, m0, Some(p.stage_fuel_mass), p.lifetime, 1.0);
     let dropped = m0 - (p.stage_fuel_mass + p.stage_dry_mass);
     let unfired = predictions::unfired_stages(&p, dropped, p.stage_count - 1);
-    let active_sigma = predictions::active_sigma(&p, m0, Some(p.lifetime), 1.0);
+    let active_sigma = predictions::active_sigma(&p, m0, true, 1.0);
     let pred = predictions::combine(active, active_sigma, &unfired);
     let target = d.mission.delta_v_target_m_s;
     let sigmas = d.mission.success_sigmas;
-    let stack = d.stage_stack();
+    // Paper eqs 14-16 take each stage as it burns (the design's stack unless its tank differs
+    // from F L / c).
+    let stack = d.stage_stack().as_burned();
     let eq = analytic::delta_v_distribution(&stack, MassAverage::WithFuel)?;
     Ok(Success {
         definition: DEFINITION,

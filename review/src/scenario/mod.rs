@@ -299,7 +299,7 @@ impl Scenario {
         }
         p.positive("stages.dry_mass_kg", st.dry_mass_kg, "kg");
         if let Some(fuel) = st.fuel_mass_kg {
-            p.non_negative("stages.fuel_mass_kg", fuel, "kg");
+            p.positive("stages.fuel_mass_kg", fuel, "kg");
         }
         p.positive("stages.lifetime_h", st.lifetime_h, "h");
         p.non_negative("stages.lifetime_sigma_h", st.lifetime_sigma_h, "h");

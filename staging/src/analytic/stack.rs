@@ -132,6 +132,22 @@ impl StageStack {
     pub fn initial_acceleration(&self) -> f64 {
         self.thrust / self.initial_mass
     }
+
+    /// The stack as the closed forms must see it when a stage's tank is not what its lifetime
+    /// burns (the papers take `fuel = F L / c`): each stage burns `min(fuel, F L / c)`, over
+    /// `min(L, fuel c / F)`, and drops the rest of its load unburnt with its dry mass, as
+    /// [`crate::exact::FuelModel::Loaded`] flies it. The same stack when the tank is `F L / c`.
+    pub fn as_burned(&self) -> StageStack {
+        let lifetime_burn = self.fuel_burned_per_stage();
+        let burn = lifetime_burn.min(self.fuel_per_stage);
+        let mut s = *self;
+        s.stage_dry_mass += self.fuel_per_stage - burn;
+        s.fuel_per_stage = burn;
+        if burn < lifetime_burn {
+            s.lifetime = burn / self.mass_flow();
+        }
+        s
+    }
 }
 
 /// Which time-averaged mass a closed form uses.
