@@ -258,7 +258,10 @@ fn thesis_fig3_16_nine_stages_leave_1_9_kg_and_0_9_u() {
         at(&column(&t, "propulsion system mass, stages + PPU"), 8.0),
         s["system_mass_kg"].as_f64().unwrap()
     );
-    assert_eq!(at(&column(&t, "propulsion volume"), 8.0), s["system_volume_u"].as_f64().unwrap());
+    assert_eq!(
+        at(&column(&t, "propulsion system volume, stages + PPU"), 8.0),
+        s["system_volume_u"].as_f64().unwrap()
+    );
 }
 
 #[test]

@@ -231,7 +231,11 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         ),
         ("margins-stages", "Stages vs stages needed with system margins", MG_SRC),
         ("success-probability", "Probability of reaching the mission Delta-V", SP_SRC),
-        ("stack-volume", "Stack volume vs spacecraft form factor", VOL_SRC),
+        (
+            "stack-volume",
+            "Propulsion system volume (stages + PPU) vs spacecraft form factor",
+            VOL_SRC,
+        ),
         ("stack-mass", "Propulsion system mass (stages + PPU) vs spacecraft mass", MASS_SRC),
     ];
     let Some(m) = b.ran(&s.mission, &names) else { return };

@@ -277,7 +277,7 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
         format!("after {} ms: {}", sig(o.end_time_s * 1e3, 4), o.ended.text()),
     ]);
     t.row(["stage release time ms".to_string(), ms(f.release.release_time_s)]);
-    t.row(["release skew ms".to_string(), ms(o.release_skew_s())]);
+    t.row(["release skew ms".to_string(), ms(o.release_skew_s().filter(|_| f.release.releases))]);
     t.row(["peak current A".to_string(), sig(o.peak_current_a, 4)]);
     t.row(["min terminal voltage V (ESR dip)".to_string(), sig(o.min_terminal_voltage_v, 4)]);
     t.row(["final capacitor voltage V".to_string(), sig(o.final_capacitor_voltage_v, 5)]);

@@ -320,7 +320,11 @@ pub fn print_tables(d: &Design, m: &Mission) {
             &sig(m.sizing.system_mass_kg, 4),
             "kg",
         ])
-        .row(["stack volume (thesis eq 3.47)", &sig(m.sizing.system_volume_u, 4), "U"])
+        .row([
+            "propulsion system volume, stages + PPU (thesis eq 3.47)",
+            &sig(m.sizing.system_volume_u, 4),
+            "U",
+        ])
         .row(["payload mass left", &sig(m.sizing.payload_mass_kg, 4), "kg"])
         .row(["payload volume left", &sig(m.sizing.payload_volume_u, 4), "U"])
         .row([
@@ -329,10 +333,10 @@ pub fn print_tables(d: &Design, m: &Mission) {
             "days",
         ])
         .row([
-            &format!(
-                "firing time staged, exact rocket equation per stage ({} stages)",
-                m.firing_time.stage_times_exact_s.len()
-            ),
+            &match m.firing_time.stage_times_exact_s.len() {
+                0 => "firing time staged, exact rocket equation per stage".to_string(),
+                n => format!("firing time staged, exact rocket equation per stage ({n} stages)"),
+            },
             &m.firing_time.staged_exact_s.map_or("unreachable".into(), |t| sig(t / DAY, 4)),
             "days",
         ])
@@ -384,12 +388,21 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ])
         .row([
             format!("{label}: sigma, eq 15 / Monte Carlo"),
-            format!(
-                "{} / {} ({:+.1} %)",
-                sig(x.eq15_sigma_m_s, 4),
-                sig(x.monte_carlo_sigma_m_s, 4),
-                100.0 * x.eq15_sigma_error_fraction
-            ),
+            if x.eq15_sigma_error_fraction.is_finite() {
+                format!(
+                    "{} / {} ({:+.1} %)",
+                    sig(x.eq15_sigma_m_s, 4),
+                    sig(x.monte_carlo_sigma_m_s, 4),
+                    100.0 * x.eq15_sigma_error_fraction
+                )
+            } else {
+                // Every sample the same (e.g. tanks that run dry before any lifetime ends).
+                format!(
+                    "{} / {} (no spread to compare)",
+                    sig(x.eq15_sigma_m_s, 4),
+                    sig(x.monte_carlo_sigma_m_s, 4)
+                )
+            },
             "m/s".into(),
         ]);
     };
@@ -447,15 +460,25 @@ pub fn print_tables(d: &Design, m: &Mission) {
             sig(d.stack.lifetime_s / HOUR / d.propulsion.duty_cycle, 4)
         );
     }
+    let (tank, burn) = (m.sizing.fuel_per_stage_kg, m.sizing.fuel_burned_per_lifetime_kg);
     if m.sizing.tank_limits_stage {
         println!(
-            "tank: each stage's {} kg runs dry at {} % of its lifetime (it would burn F L / c = {} \
-             kg): the paper's closed forms (eqs 6, 7, 9-16) take a stage's impulse as F L and \
-             overstate this stack; the exact rows and the Monte Carlo fire each stage until its \
-             tank or its lifetime ends",
-            sig(m.sizing.fuel_per_stage_kg, 4),
-            sig(100.0 * m.sizing.fuel_per_stage_kg / m.sizing.fuel_burned_per_lifetime_kg, 3),
-            sig(m.sizing.fuel_burned_per_lifetime_kg, 4)
+            "tank: each stage's {} kg runs dry at {} % of its lifetime (a lifetime would burn \
+             F L / c = {} kg): the closed forms (eqs 6-16) take each stage as it burns, {} kg \
+             over {} % of L; the exact rows and the Monte Carlo fire it until its tank or its \
+             lifetime ends",
+            sig(tank, 4),
+            sig(100.0 * tank / burn, 3),
+            sig(burn, 4),
+            sig(tank, 4),
+            sig(100.0 * tank / burn, 3)
+        );
+    } else if tank > burn * (1.0 + 1e-9) {
+        println!(
+            "tank: each stage carries {} kg more than its lifetime burns (F L / c = {} kg); every \
+             model drops it unburnt with the stage",
+            sig(tank - burn, 3),
+            sig(burn, 4)
         );
     }
     if let Some(tau) = m.firing_time.tau_exact {

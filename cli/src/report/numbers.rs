@@ -95,9 +95,15 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("probability of success", pct(m.success.probability));
             if let Some(t) = m.firing_time.staged_exact_s {
                 let n = m.firing_time.stage_times_exact_s.len();
-                r.add(format!("firing time to the target (exact, {n} stages)"), hours(t));
+                r.add(
+                    format!("firing time to the target (exact, {n} stages; mission clock)"),
+                    hours(t),
+                );
             }
-            r.add("firing time of all stages", hours(m.achieves.firing_time_all_stages_s));
+            r.add(
+                "firing time of all stages (mission clock)",
+                hours(m.achieves.firing_time_all_stages_s),
+            );
             r.add("propulsion system mass", format!("{} kg", sig(m.sizing.system_mass_kg, 4)));
             r.add("propulsion system volume", format!("{} U", sig(m.sizing.system_volume_u, 3)));
             r.add("payload mass left", format!("{} kg", sig(m.sizing.payload_mass_kg, 4)));

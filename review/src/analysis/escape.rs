@@ -139,7 +139,7 @@ pub struct Escape {
     /// The design's stack (with `staged`).
     pub staged: Option<Spiral>,
     /// Firing-time ratio staged / unstaged to escape, by the orbit propagation (both escaped);
-    /// `mission`'s tau is to the eq 26 Delta-V by the rocket equation.
+    /// `mission`'s tau is to the mission Delta-V by the rocket equation.
     pub firing_time_ratio_to_escape: Option<f64>,
     /// The analytical reference.
     pub reference: Reference,

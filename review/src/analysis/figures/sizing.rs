@@ -19,7 +19,7 @@ pub(super) fn mass_volume(d: &Design, e: &Entry) -> Result<FigureTable, DesignEr
         vec![
             Column::new("stages", "-"),
             Column::new("propulsion system mass, stages + PPU", "kg"),
-            Column::new("propulsion volume", "U"),
+            Column::new("propulsion system volume, stages + PPU", "U"),
             Column::new("payload mass left", "kg"),
             Column::new("payload volume left", "U"),
         ],
