@@ -116,6 +116,9 @@ fn non_positive_mass() {
     assert_eq!(p, ["`spacecraft.initial_mass_kg` = -4: must be a finite number > 0 kg"]);
     let p = problems_of(&edited("dry_mass_kg = 0.1", "dry_mass_kg = 0.0"));
     assert_eq!(p, ["`stages.dry_mass_kg` = 0: must be a finite number > 0 kg"]);
+    // A stage without propellant cannot fire: refused, not analysed as a stack of zero impulse.
+    let p = problems_of(&edited("dry_mass_kg = 0.1", "dry_mass_kg = 0.1\nfuel_mass_kg = 0.0"));
+    assert_eq!(p, ["`stages.fuel_mass_kg` = 0: must be a finite number > 0 kg"]);
 }
 
 #[test]
