@@ -85,3 +85,19 @@ def test_series_string_is_refused_by_stagesim_and_the_fmu(fmu_path, stagesim_bin
     start["staging.wireTopology"] = 2
     with pytest.raises(Exception):
         simulate_fmu(fmu_path, start_values=start, stop_time=3600.0, output_interval=600.0)
+
+
+def test_a_seeded_run_repeats_in_the_fmu(fmu_path, stagesim_bin):
+    """`simulate --lifetime-seed 5` draws the stage lifetimes; its `fmu_parameters` carry the seed,
+    so the FMU given them releases the stages at the same times (to within one step) and ends with
+    the same Delta-V, not the mean-lifetime sequence."""
+    sim = stagesim(stagesim_bin, [], "simulate", "--step-h", "6", "--lifetime-seed", "5")
+    mean = stagesim(stagesim_bin, [], "simulate", "--step-h", "6")
+    start = dict(sim["fmu_parameters"])
+    assert start["stage.lifetimeSeed"] == 5
+    assert sim["release_times_s"][0] != mean["release_times_s"][0]
+    res = simulate_fmu(fmu_path, start_values=start, stop_time=sim["last"]["time_s"],
+                       output_interval=STEP_S, output=["stagesEjected", "deltaV"])
+    first = next(k for k, n in enumerate(res["stagesEjected"]) if n >= 1)
+    assert res["time"][first - 1] < sim["release_times_s"][0] <= res["time"][first]
+    assert res["deltaV"][-1] == pytest.approx(sim["last"]["delta_v_m_s"], rel=1e-9)

@@ -12,7 +12,8 @@ fn esc(s: &str) -> String {
 }
 
 fn opt(v: Option<f64>) -> String {
-    v.map(|x| format!("{x}")).unwrap_or_default()
+    v.map(|x| if x == f64::MIN_POSITIVE { "> 0".to_string() } else { crate::vars::real_text(x) })
+        .unwrap_or_default()
 }
 
 /// The HTML page.

@@ -476,7 +476,9 @@ impl Instance {
     pub fn set(&mut self, ty: ValueType, vrs: &[u32], values: &[f64]) -> Op<()> {
         for (vr, value) in vrs.iter().zip(values) {
             let var = lookup(*vr, ty)?;
-            if self.state == State::StepComplete && var.causality != Causality::Input {
+            // Inputs can always be set; outputs and calculated parameters never (the model says
+            // so); fixed parameters only until initialization ends.
+            if self.state == State::StepComplete && var.causality == Causality::Parameter {
                 return Err(format!(
                     "{} (vr {vr}) is a {} with variability '{}': it can only be set before fmi2ExitInitializationMode",
                     var.name,

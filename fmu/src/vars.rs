@@ -426,7 +426,7 @@ pub static VARIABLES: &[Variable] = &[
         .param(|p| f64::from(p.stage_count), |p, v| p.stage_count = v as u32),
     real(3, "stage.dryMass")
         .unit("kg")
-        .min(0.0)
+        .positive()
         .nominal(0.1)
         .describe("Dry mass of one stage, dropped at its ejection")
         .param(|p| p.stage_dry_mass, |p, v| p.stage_dry_mass = v),
@@ -448,7 +448,7 @@ pub static VARIABLES: &[Variable] = &[
         .display("h")
         .min(0.0)
         .nominal(1.8e5)
-        .describe("Standard deviation of the stage lifetime (paper eq 13)")
+        .describe("Standard deviation of the stage lifetime (paper eq 13), at most stage.lifetime / 3")
         .param(|p| p.lifetime_sigma, |p, v| p.lifetime_sigma = v),
     integer(7, "stage.lifetimeSeed")
         .min(0.0)
@@ -482,6 +482,7 @@ pub static VARIABLES: &[Variable] = &[
         .param(|p| p.delta_v_target, |p, v| p.delta_v_target = v),
     real(12, "mission.successSigmas")
         .min(0.0)
+        .max(staging::model::MAX_SUCCESS_SIGMAS)
         .describe("k of the k-sigma worst case (paper eqs 16, 19)")
         .param(|p| p.success_sigmas, |p, v| p.success_sigmas = v),
     enumeration(13, "staging.policy", &POLICY)
@@ -534,7 +535,7 @@ pub static VARIABLES: &[Variable] = &[
         .param(|p| p.wire_length, |p, v| p.wire_length = v),
     integer(21, "staging.wiresPerStage")
         .min(1.0)
-        .max(64.0)
+        .max(staging::model::MAX_WIRES_PER_STAGE as f64)
         .describe("Fuse wires per stage (one per mechanism), connected as staging.wireTopology")
         .param(|p| f64::from(p.wires_per_stage), |p, v| p.wires_per_stage = v as u32),
     enumeration(27, "staging.wireTopology", &WIRE_TOPOLOGY)
@@ -583,7 +584,7 @@ pub static VARIABLES: &[Variable] = &[
     real(100, "throttle")
         .min(0.0)
         .max(1.0)
-        .describe("Fraction of full thrust commanded (mass flow scales with it, Isp fixed)")
+        .describe("Command on thruster.thrust, the operating thrust (thrust and mass flow scale with it, Isp fixed; while it is above 0 the stage uses its lifetime at the duty cycle)")
         .input(C, |i| i.throttle, |i, v| i.throttle = v),
     real(101, "thrustFactor")
         .min(0.0)
@@ -609,13 +610,13 @@ pub static VARIABLES: &[Variable] = &[
         .display("mN")
         .min(0.0)
         .nominal(6.4e-4)
-        .describe("Current thrust magnitude")
+        .describe("Current thrust averaged over the duty cycle: thruster.thrust x throttle x thrustFactor x thruster.dutyCycle")
         .output(C, |o| o.thrust),
     real(203, "massFlow")
         .unit("kg/s")
         .min(0.0)
         .nominal(6.5e-8)
-        .describe("Current fuel mass flow (positive = consumed)")
+        .describe("Current fuel mass flow averaged over the duty cycle (positive = consumed)")
         .output(C, |o| o.mass_flow),
     real(204, "acceleration")
         .unit("m/s2")
@@ -666,7 +667,7 @@ pub static VARIABLES: &[Variable] = &[
         .display("km/s")
         .min(0.0)
         .nominal(2695.0)
-        .describe("Predicted further Delta-V of the remaining stages (rocket equation with mass drops)")
+        .describe("Predicted further Delta-V of the remaining stages at throttle 1 and the current thrustFactor (rocket equation with mass drops)")
         .output(C, |o| o.delta_v_capacity),
     real(213, "successProbability")
         .min(0.0)
@@ -749,29 +750,45 @@ pub fn index(var: &Variable) -> usize {
 /// Checks `value` for `var`: finite, integral for Integer/Enumeration, within `[min, max]`.
 /// The error names the variable, the value and the accepted range.
 pub fn check(var: &Variable, value: f64) -> Result<(), String> {
+    // A `positive()` bound reads as the open interval it stands for.
+    let low = |lo: f64| {
+        if lo == f64::MIN_POSITIVE { "(0".to_string() } else { format!("[{}", real_text(lo)) }
+    };
     let range = || match (var.min, var.max) {
-        (Some(lo), Some(hi)) => format!("[{lo}, {hi}]"),
-        (Some(lo), None) => format!("[{lo}, inf)"),
-        (None, Some(hi)) => format!("(-inf, {hi}]"),
+        (Some(lo), Some(hi)) => format!("{}, {}]", low(lo), real_text(hi)),
+        (Some(lo), None) => format!("{}, inf)", low(lo)),
+        (None, Some(hi)) => format!("(-inf, {}]", real_text(hi)),
         (None, None) => "any finite value".to_string(),
     };
     let unit = var.unit.map(|u| format!(" {u}")).unwrap_or_default();
+    let shown = real_text(value);
     if !value.is_finite() {
         return Err(format!(
-            "{} = {value}{unit} is not finite: expected {}{unit}",
+            "{} = {shown}{unit} is not finite: expected {}{unit}",
             var.name,
             range()
         ));
     }
     if matches!(var.kind, Kind::Integer | Kind::Enumeration(_)) && value.fract() != 0.0 {
-        return Err(format!("{} = {value} is not an integer", var.name));
+        return Err(format!("{} = {shown} is not an integer", var.name));
     }
     if var.min.is_some_and(|lo| value < lo) || var.max.is_some_and(|hi| value > hi) {
         return Err(format!(
-            "{} = {value}{unit} is out of range: expected {}{unit}",
+            "{} = {shown}{unit} is out of range: expected {}{unit}",
             var.name,
             range()
         ));
     }
     Ok(())
+}
+
+/// A real as modelDescription.xml and the log write it: shortest round-trip digits, with an
+/// exponent for very small or large magnitudes (`2.2250738585072014e-308`, not 330 digits).
+pub fn real_text(v: f64) -> String {
+    let a = v.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
 }

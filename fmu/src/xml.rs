@@ -80,7 +80,7 @@ pub struct DefaultExperiment {
 
 /// Formats a real for an XML attribute (shortest representation that round-trips).
 fn real(v: f64) -> String {
-    format!("{v}")
+    crate::vars::real_text(v)
 }
 
 /// modelDescription.xml for the given default experiment.

@@ -114,3 +114,22 @@ fn guid_is_stable_and_value_references_unique() {
     vrs.dedup();
     assert_eq!(vrs.len(), VARIABLES.len());
 }
+
+/// Every number in modelDescription.xml reads back to the table's bound, and none is written as
+/// hundreds of digits (a `positive()` bound is 2.2250738585072014e-308, once 330 characters); the
+/// range error for such a variable says "(0, inf)".
+#[test]
+fn bounds_are_short_and_exact() {
+    let xml = fmu::model_description_xml().expect("model description");
+    for attr in xml.split(" min=\"").skip(1).chain(xml.split(" max=\"").skip(1)) {
+        let value = &attr[..attr.find('"').unwrap()];
+        assert!(value.len() <= 24, "bound written as {} characters: {value}", value.len());
+        assert!(value.parse::<f64>().is_ok(), "{value}");
+    }
+    assert!(xml.contains("min=\"2.2250738585072014e-308\""));
+    let thrust = VARIABLES.iter().find(|v| v.name == "thruster.thrust").unwrap();
+    let e = fmu::vars::check(thrust, -1e-3).unwrap_err();
+    assert!(e.contains("expected (0, inf) N"), "{e}");
+    let e = fmu::vars::check(thrust, -1e-300).unwrap_err();
+    assert!(e.contains("= -1e-300 N"), "{e}");
+}

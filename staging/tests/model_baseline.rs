@@ -63,3 +63,27 @@ fn time_to_target_matches_time_propagated_reference() {
     assert!((o.mass - reference.final_mass).abs() < 1e-12);
     assert_eq!(o.active_stage, reference.stages_used());
 }
+
+/// The model refuses what a scenario refuses, with the parameter named: a lifetime spread above a
+/// third of the mean, a massless stage, more sigmas or wires than scenarios allow.
+#[test]
+fn the_model_takes_the_scenario_limits() {
+    let ok = Parameters::baseline();
+    assert!(ok.validate().is_ok());
+    type Edit = fn(&mut Parameters);
+    let cases: [(&str, Edit); 4] = [
+        ("stage.lifetimeSigma", |p| p.lifetime_sigma = p.lifetime / 2.0),
+        ("stage.dryMass", |p| p.stage_dry_mass = 0.0),
+        ("mission.successSigmas", |p| p.success_sigmas = 7.0),
+        ("staging.wiresPerStage", |p| p.wires_per_stage = 17),
+    ];
+    for (name, edit) in cases {
+        let mut p = ok;
+        edit(&mut p);
+        let e = p.validate().expect_err(name).to_string();
+        assert!(e.contains(name), "{name}: {e}");
+    }
+    let mut p = ok;
+    p.lifetime_sigma = p.lifetime / 3.0;
+    assert!(p.validate().is_ok(), "a third is accepted");
+}

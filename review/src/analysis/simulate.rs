@@ -279,6 +279,13 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
     if !(o.step_s.is_finite() && o.step_s > 0.0) {
         return Err(bad("communication step (s)", o.step_s, "must be > 0"));
     }
+    if o.lifetime_seed > i32::MAX as u64 {
+        return Err(DesignError::Option {
+            name: "lifetime seed",
+            value: o.lifetime_seed.to_string(),
+            accepted: format!("0 to {} (the FMU's stage.lifetimeSeed is an FMI Integer)", i32::MAX),
+        });
+    }
     if !(o.max_time_s.is_finite() && o.max_time_s > 0.0) {
         return Err(bad("time limit (s)", o.max_time_s, "must be > 0"));
     }
@@ -348,7 +355,15 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
         escape_time_s: escape,
         exhausted_time_s: exhausted,
         release_times_s: releases,
-        fmu_parameters: d.fmu_parameters(),
+        fmu_parameters: {
+            // The run's lifetime draws are part of what the FMU must be given to repeat it.
+            let mut v = d.fmu_parameters();
+            v.push((
+                "stage.lifetimeSeed",
+                crate::design::FmuValue::Integer(o.lifetime_seed as i64),
+            ));
+            v
+        },
         initial,
         last,
         samples,

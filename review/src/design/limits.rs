@@ -22,7 +22,8 @@ pub const MIN_ORBIT_PERIOD_S: f64 = 3600.0;
 /// Largest lifetime spread accepted, as a fraction of the mean lifetime: the normal lifetime
 /// model (paper section IV.B) puts `Phi(-mean / sigma)` of the stages at a negative lifetime,
 /// 0.13 % at a third; beyond that the model, and every probability built on it, is meaningless.
-pub const MAX_LIFETIME_SIGMA_FRACTION: f64 = 1.0 / 3.0;
+/// The FMU checks the same limit.
+pub use staging::model::MAX_LIFETIME_SIGMA_FRACTION;
 
 /// Checks the resolved design; every problem found is reported at once.
 pub(super) fn check(d: &Design) -> Result<(), DesignError> {

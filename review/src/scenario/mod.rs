@@ -19,6 +19,7 @@ pub use sized::OrAuto;
 
 use serde::{Deserialize, Serialize};
 use serde_with::{As, DisplayFromStr};
+use staging::model::{MAX_SUCCESS_SIGMAS, MAX_WIRES_PER_STAGE};
 use std::fmt;
 
 /// The default scenario's commented TOML text (paper Table 1 baseline on a 3U CubeSat).
@@ -320,7 +321,7 @@ impl Scenario {
         } else {
             p.non_negative("mission.delta_v_m_s", mi.delta_v_m_s, "m/s");
         }
-        p.range("mission.success_sigmas", mi.success_sigmas, 0.0, 6.0, "sigmas");
+        p.range("mission.success_sigmas", mi.success_sigmas, 0.0, MAX_SUCCESS_SIGMAS, "sigmas");
 
         let sg = &self.staging;
         p.positive("staging.capacitance_f", sg.capacitance_f, "F");
@@ -330,7 +331,12 @@ impl Scenario {
         p.non_negative("staging.harness_resistance_ohm", sg.harness_resistance_ohm, "Ohm");
         p.positive("staging.wire_diameter_mm", sg.wire_diameter_mm, "mm");
         p.positive("staging.wire_length_mm", sg.wire_length_mm, "mm");
-        p.int_range("staging.mechanisms_per_stage", sg.mechanisms_per_stage, 1, 16);
+        p.int_range(
+            "staging.mechanisms_per_stage",
+            sg.mechanisms_per_stage,
+            1,
+            MAX_WIRES_PER_STAGE,
+        );
 
         let sp = &self.springs;
         p.int_range("springs.per_interface", sp.per_interface, 0, 16);

@@ -33,7 +33,7 @@ impl Number for u32 {
     fn from_f64(_: f64) -> Option<Self> {
         None
     }
-    const EXPECTED: &'static str = "a whole number >= 0 or \"auto\"";
+    const EXPECTED: &'static str = "a whole number or \"auto\"";
 }
 
 impl Number for f64 {

@@ -106,7 +106,7 @@ fn every_unknown_key_is_reported_at_once() {
 #[test]
 fn auto_is_the_only_word_a_number_key_takes() {
     let msg = parse_error_of("[stages]\ncount = \"many\"\n");
-    assert!(msg.contains("a whole number >= 0 or \"auto\""), "{msg}");
+    assert!(msg.contains("a whole number or \"auto\""), "{msg}");
     assert!(Scenario::from_toml("[stages]\ncount = \"auto\"\nheight_mm = \"auto\"\n").is_ok());
 }
 

@@ -33,7 +33,10 @@ pub mod predictions;
 pub use circuit::Circuit;
 pub use error::ModelError;
 pub use io::{Inputs, Outputs, StagingState, StepReport};
-pub use params::{MAX_STAGES, Parameters, Pointing, Policy};
+pub use params::{
+    MAX_LIFETIME_SIGMA_FRACTION, MAX_STAGES, MAX_SUCCESS_SIGMAS, MAX_WIRES_PER_STAGE, Parameters,
+    Pointing, Policy,
+};
 /// The fuse-wire material (`staging.wireMaterial`): thermal-fuse's materials table, whose
 /// [`Material::ALL`] order is the FMU enumeration's.
 pub use thermal_fuse::Material;

@@ -275,7 +275,7 @@ impl Parameters {
                 range: "1..=1000",
             });
         }
-        check("stage.dryMass", p.stage_dry_mass, p.stage_dry_mass >= 0.0, "[0, inf) kg")?;
+        check("stage.dryMass", p.stage_dry_mass, p.stage_dry_mass > 0.0, "(0, inf) kg")?;
         check("stage.fuelMass", p.stage_fuel_mass, p.stage_fuel_mass >= 0.0, "[0, inf) kg")?;
         check("stage.lifetime", p.lifetime, p.lifetime > 0.0, "(0, inf) s")?;
         check("stage.lifetimeSigma", p.lifetime_sigma, p.lifetime_sigma >= 0.0, "[0, inf) s")?;
@@ -293,18 +293,23 @@ impl Parameters {
             "(0, 1]",
         )?;
         check("mission.deltaVTarget", p.delta_v_target, p.delta_v_target > 0.0, "(0, inf) m/s")?;
-        check("mission.successSigmas", p.success_sigmas, p.success_sigmas >= 0.0, "[0, inf)")?;
+        check(
+            "mission.successSigmas",
+            p.success_sigmas,
+            (0.0..=MAX_SUCCESS_SIGMAS).contains(&p.success_sigmas),
+            "[0, 6]",
+        )?;
         check("staging.capacitance", p.capacitance, p.capacitance > 0.0, "(0, inf) F")?;
         check("staging.esr", p.esr, p.esr >= 0.0, "[0, inf) Ohm")?;
         check("staging.chargeVoltage", p.charge_voltage, p.charge_voltage > 0.0, "(0, inf) V")?;
         check("staging.chargePower", p.charge_power, p.charge_power > 0.0, "(0, inf) W")?;
         check("staging.wireDiameter", p.wire_diameter, p.wire_diameter > 0.0, "(0, inf) m")?;
         check("staging.wireLength", p.wire_length, p.wire_length > 0.0, "(0, inf) m")?;
-        if !(1..=64).contains(&p.wires_per_stage) {
+        if !(1..=MAX_WIRES_PER_STAGE).contains(&p.wires_per_stage) {
             return Err(ModelError::Parameter {
                 name: "staging.wiresPerStage",
                 value: f64::from(p.wires_per_stage),
-                range: "1..=64",
+                range: "1..=16",
             });
         }
         check("orbit.mu", p.orbit_mu, p.orbit_mu > 0.0, "(0, inf) m^3/s^2")?;
@@ -335,9 +340,28 @@ impl Parameters {
                 range: "greater than stage.count x (stage.dryMass + stage.fuelMass)",
             });
         }
+        // The normal lifetime model needs sigma well below the mean (0.13 % of draws negative at
+        // a third), the same limit a scenario has.
+        if p.lifetime_sigma > MAX_LIFETIME_SIGMA_FRACTION * p.lifetime {
+            return Err(ModelError::Parameter {
+                name: "stage.lifetimeSigma",
+                value: p.lifetime_sigma,
+                range: "at most stage.lifetime / 3",
+            });
+        }
         Ok(())
     }
 }
+
+/// Largest lifetime spread as a fraction of the mean lifetime, for the FMU and scenarios alike:
+/// the normal model then puts 0.13 % of lifetimes below zero.
+pub const MAX_LIFETIME_SIGMA_FRACTION: f64 = 1.0 / 3.0;
+
+/// Most sigmas a success or hold requirement can ask (paper eqs 16, 19), as scenarios allow.
+pub const MAX_SUCCESS_SIGMAS: f64 = 6.0;
+
+/// Most fuse wires (mechanisms) on one stage, as scenarios allow.
+pub const MAX_WIRES_PER_STAGE: u32 = 16;
 
 /// Lifetime of one hour in seconds (re-exported for callers that quote hours).
 pub const HOUR_S: f64 = HOUR;
