@@ -406,3 +406,17 @@ fn an_interface_without_springs_cannot_be_ejected_and_says_why() {
     // The analyses that need no springs still run.
     json(&["springs.per_interface=0"], &["modes"]);
 }
+
+/// A negative or zero step is refused by the flag's name and unit (`--step-h -1` used to be
+/// clap's "unexpected argument '-1'", `--step-h=-1` a converted "-3600 s").
+#[test]
+fn simulate_names_a_bad_step_or_limit_flag() {
+    for (args, says) in [
+        (&["simulate", "--step-h", "-1"][..], "--step-h = -1: must be a finite number > 0 h"),
+        (&["simulate", "--step-h=0"][..], "--step-h = 0"),
+        (&["simulate", "--max-days", "-2"][..], "--max-days = -2"),
+    ] {
+        let e = error(&[], args);
+        assert!(e.contains(says), "{args:?}: {e}");
+    }
+}

@@ -26,7 +26,7 @@ const DAY: f64 = 24.0 * HOUR;
 pub struct Args {
     /// Judge against this mission Delta-V, m/s, instead of the scenario's target (the same as
     /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
-    #[arg(long, value_name = "M/S", conflicts_with = "escape")]
+    #[arg(long, value_name = "M/S", conflicts_with = "escape", allow_negative_numbers = true)]
     delta_v: Option<f64>,
 
     /// Judge against escape from the scenario's initial circular orbit (paper eq 26 with the

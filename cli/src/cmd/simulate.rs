@@ -4,20 +4,20 @@
 use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result};
+use anyhow::{Context as _, Result, bail};
 use review::analysis::simulate::{self, InputChange, SimulateOptions, Simulation, Snapshot};
 use std::fmt::Write as _;
 
 /// Run the time-domain model (the FMU's behaviour) on the design.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Communication step, h.
-    #[arg(long, default_value_t = 6.0, value_name = "H")]
+    /// Communication step, h (> 0).
+    #[arg(long, default_value_t = 6.0, value_name = "H", allow_negative_numbers = true)]
     step_h: f64,
 
-    /// Simulated time limit, days (the run also ends at escape or when no stage is left; the
-    /// output says which ended it).
-    #[arg(long, default_value_t = 400.0, value_name = "DAYS")]
+    /// Simulated time limit, days (> 0; the run also ends at escape or when no stage is left;
+    /// the output says which ended it).
+    #[arg(long, default_value_t = 400.0, value_name = "DAYS", allow_negative_numbers = true)]
     max_days: f64,
 
     /// Seed of the stage lifetimes (0: every stage has the mean lifetime).
@@ -33,6 +33,11 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
+    for (flag, v, unit) in [("--step-h", args.step_h, "h"), ("--max-days", args.max_days, "days")] {
+        if !(v.is_finite() && v > 0.0) {
+            bail!("{flag} = {v}: must be a finite number > 0 {unit}");
+        }
+    }
     let d = ctx.design()?;
     let options = SimulateOptions {
         step_s: args.step_h * 3600.0,
