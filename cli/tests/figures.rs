@@ -179,11 +179,11 @@ fn paper_fig7_and_thesis_fig3_17_firing_time_ratio() {
     // +2.1 % (0.1 pp) against the paper's ~1 %, with the reason printed; staging saves ~10 % at
     // 3 km/s (time-propagated 10.3 %, 0.2 pp).
     let t17 = figure("thesis-fig3-17", &[]);
-    assert!((at(&column(&t17, "closed form against propagated"), 3000.0) - 0.53).abs() < 0.05);
+    assert!((at(&column(&t17, "closed form against exact"), 3000.0) - 0.53).abs() < 0.05);
     let t7 = figure("paper-fig7", &[]);
-    assert!((at(&column(&t7, "closed form against propagated"), 3000.0) - 2.1).abs() < 0.1);
+    assert!((at(&column(&t7, "closed form against exact"), 3000.0) - 2.1).abs() < 0.1);
     assert!(
-        notes(&t7).contains("+2.06 % off the propagated tau (paper section IV: ~1 %"),
+        notes(&t7).contains("+2.06 % off the exact tau (paper section IV: ~1 %"),
         "{}",
         notes(&t7)
     );

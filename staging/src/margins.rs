@@ -584,16 +584,11 @@ impl MarginPolicy {
 
     /// The stack as designed with these margins: thrust `(1 - power margin) F`, times the duty
     /// cycle if the lifetime counts thrust-arc time (reduced continuous thrust over the same
-    /// `L`); for firing-time lifetimes the duty cycle stretches elapsed time only. Each stage
-    /// loads its nominal burn `F' L / c` plus the propellant reserve; the reserve is dropped
-    /// unburnt with the stage.
-    pub fn design_stack(&self, stack: &StageStack) -> Result<StageStack, MarginsError> {
-        Ok(self.design_stages(stack, None)?.0)
-    }
-
-    /// [`Self::design_stack`] for a design that may fix its tanks: with `tank_kg` each stage
-    /// keeps that load, and the margined burn is what the tank holds beside its reserve
-    /// (`burn + reserve(burn) = tank`). Returns the stack and the fuel one stage burns, kg.
+    /// `L`); for firing-time lifetimes the duty cycle stretches elapsed time only. Without
+    /// `tank_kg` each stage loads its nominal burn `F' L / c` plus the propellant reserve; with it
+    /// each stage keeps that load and burns what it holds beside its reserve (`burn +
+    /// reserve(burn) = tank`). The reserve is dropped unburnt with the stage. Returns the stack
+    /// and the fuel one stage burns, kg.
     fn design_stages(
         &self,
         stack: &StageStack,
@@ -713,12 +708,8 @@ pub fn margin_impact(
     let (designed, burn) = policy.design_stages(stack, fixed.tank_kg)?;
     // For the closed form the unburnt reserve is mass dropped at each ejection, and a tank that
     // holds less than a lifetime's burn ends its stage early.
-    let mut effective = designed;
+    let mut effective = StageStack { fuel_per_stage: burn, ..designed }.as_burned();
     effective.stage_dry_mass += designed.fuel_per_stage - burn;
-    effective.fuel_per_stage = burn;
-    if burn < designed.fuel_burned_per_stage() {
-        effective.lifetime = burn / designed.mass_flow();
-    }
 
     // Without margins: the given tank, or the tank each stage's lifetime burns; the closed
     // forms take it as it burns.

@@ -222,7 +222,7 @@ fn print_fuel_neglected(m: &Mission, nf: &mission::FuelNeglected) {
             opt(f.tau_exact, 1.0, 4),
             opt(nf.tau_exact, 1.0, 4),
             "",
-            "time-propagated",
+            "stages fired in turn",
         ),
         (
             "Delta-V mean, eqs 14-15 / Monte Carlo",

@@ -87,26 +87,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
 /// not fit the spacecraft (thesis eqs 3.39-3.47), a release circuit that cannot release a stage.
 fn findings(d: &Design) -> Vec<String> {
     let mut out = Vec::new();
-    let hw = staging::sizing::StageHardware::ieps();
-    if let Ok(sz) = staging::sizing::size_stack_with_height(
-        &d.stage_stack(),
-        &hw,
-        &d.envelope(),
-        d.stack.stage_height_m,
-    ) {
-        if sz.payload_volume_m3 < 0.0 {
-            out.push(format!(
-                "the stack is {} U over the spacecraft volume (the review's stack-volume check \
-                 fails; `stagesim mission` sizes it)",
-                sig(-sz.payload_volume_u(), 3)
-            ));
-        }
-        if sz.payload_mass_kg < 0.0 {
-            out.push(format!(
-                "the propulsion system is {} kg over the spacecraft mass (stages + PPU)",
-                sig(-sz.payload_mass_kg, 3)
-            ));
-        }
+    let fit = review::analysis::mission::stack_fit(d, d.stack.count);
+    if let Some(why) = fit.why_not {
+        out.push(format!(
+            "{why} (the review's stack checks fail; `stagesim mission` sizes the stack)"
+        ));
     }
     if let Some(why) = review::analysis::fuse::series_string(&d.fuse_design()) {
         out.push(format!("{why}: simulate, eject and study refuse this design"));

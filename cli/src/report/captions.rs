@@ -22,7 +22,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "paper_fig7_firing_time_ratio.png",
-        "Ratio of the staged to the un-staged firing time against mission Delta-V: eq 11 and the time-propagated value. Below 1 the stack reaches that Delta-V sooner than one long-lived thruster; read the ratio at the mission Delta-V.",
+        "Ratio of the staged to the un-staged firing time against mission Delta-V: eq 11 and the exact value (stages fired in turn). Below 1 the stack reaches that Delta-V sooner than one long-lived thruster; read the ratio at the mission Delta-V.",
     ),
     (
         "paper_fig8_delta_v_density.png",

@@ -68,7 +68,7 @@ pub struct StackFit {
 }
 
 /// Sizes `n` stages of `d`'s stage design (thesis eqs 3.39-3.47, the design's stage height).
-fn stack_fit(d: &Design, n: u32) -> StackFit {
+pub fn stack_fit(d: &Design, n: u32) -> StackFit {
     let hw = StageHardware::ieps();
     match sizing::size_stack_with_height(
         &d.stage_stack_with(n),
@@ -520,7 +520,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let closed = stack.as_burned();
     let cap_eq6 = analytic::delta_v_with_fuel(&closed)?;
     let n_eq7 = analytic::stages_required_with_fuel(&closed, dv)?;
-    let n_nofuel = analytic::stages_required_no_fuel(&closed, dv)?;
+    // The fuel-neglected twins neglect the tank too: the stack as the sources model it.
+    let n_nofuel = analytic::stages_required_no_fuel(&stack, dv)?;
     let n_exact = exact::stages_required(&stack, dv, FuelModel::Loaded).ok();
 
     let hw = StageHardware::ieps();
@@ -695,8 +696,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
         .ok()
         .map(|x| x.0),
         transition_no_fuel: match (
-            analytic::delta_v_no_fuel(&closed),
-            analytic::delta_v_sum_no_fuel(&closed),
+            analytic::delta_v_no_fuel(&stack),
+            analytic::delta_v_sum_no_fuel(&stack),
         ) {
             (Ok(eq3), Ok(eq1)) => {
                 Some(Transition { stages: stack.stages, eq3_m_s: eq3, eq1_m_s: eq1 })

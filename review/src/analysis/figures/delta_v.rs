@@ -38,7 +38,7 @@ pub(super) fn wet_mass(d: &Design, e: &Entry) -> Result<FigureTable, DesignError
     let mut t = FigureTable::new(
         e,
         format!(
-            "Paper Fig 3: Delta-V against the stages' wet mass (the paper's propulsion wet mass; {} kg spacecraft)",
+            "Paper Fig 3: Delta-V against the stages' wet mass ({} kg spacecraft)",
             stack.initial_mass
         ),
         vec![
@@ -68,7 +68,7 @@ pub(super) fn wet_mass(d: &Design, e: &Entry) -> Result<FigureTable, DesignError
     }
     t.rows.sort_by(|a, b| a[0].partial_cmp(&b[0]).unwrap_or(std::cmp::Ordering::Equal));
     t.notes.push(
-        "each stage carries the design's fuel; the single stage has one stage's dry mass and unlimited life (Isp the design's)".into(),
+        "the stages' wet mass is what the paper calls propulsion wet mass (no PPU); each stage carries the design's fuel; the single stage has one stage's dry mass and unlimited life (Isp the design's)".into(),
     );
     Ok(t)
 }

@@ -144,7 +144,7 @@ pub(super) fn thrust_lifetime(
 }
 
 /// Paper Fig 7 / thesis Fig 3-17: the firing-time ratio staged / un-staged `tau` against the
-/// Delta-V, paper eq 11 (thesis eq 3.51 without fuel) and time-propagated (stages fired in turn
+/// Delta-V, paper eq 11 (thesis eq 3.51 without fuel) and exact (stages fired in turn
 /// against one tank of unlimited life, both exact).
 pub(super) fn firing_time_ratio(
     d: &Design,
@@ -167,7 +167,7 @@ pub(super) fn firing_time_ratio(
             Column::new("mission Delta-V", "m/s"),
             Column::new(closed, "-"),
             Column::new("tau, exact (stages fired in turn)", "-"),
-            Column::new("closed form against propagated", "%"),
+            Column::new("closed form against exact", "%"),
         ],
     );
     let model = fuel.exact_model();
@@ -185,10 +185,10 @@ pub(super) fn firing_time_ratio(
         t.rows.push(vec![Some(dv), ana, num, err]);
     }
     t.notes.push("tau < 1: staging shortens the firing time (the dropped dry mass raises the acceleration); the paper reads ~10 % at deep-space Delta-V".into());
-    t.notes.push("below one stage's Delta-V the closed form's N_raw < 1 puts the averaged mass above m0 and tau above 1 (thesis 3.2.5); the propagated tau is 1 there".into());
+    t.notes.push("below one stage's Delta-V the closed form's N_raw < 1 puts the averaged mass above m0 and tau above 1 (thesis 3.2.5); the exact tau is 1 there".into());
     if let (Some(err), Some(tau)) = (t.at(3000.0, 3), t.at(3000.0, 2)) {
         t.notes.push(format!(
-            "at 3 km/s: the closed form is {err:+.2} % off the propagated tau ({}), and staging fires {:.1} % shorter than one tank of unlimited life",
+            "at 3 km/s: the closed form is {err:+.2} % off the exact tau ({}), and staging fires {:.1} % shorter than one tank of unlimited life",
             match fuel {
                 Fuel::Accounted => "paper section IV: ~1 %, which eq 11 as printed gives for the paper's baseline near 1970 m/s, or at Isp 2500 s",
                 Fuel::Neglected => "thesis: ~0.5 %",
