@@ -672,7 +672,7 @@ pub static VARIABLES: &[Variable] = &[
     real(213, "successProbability")
         .min(0.0)
         .max(1.0)
-        .describe("Probability that mission.deltaVTarget is reached: normal Delta-V, mean deltaVCapacity, spread paper eq 15 over the active and unfired stages")
+        .describe("Probability that mission.deltaVTarget is reached: exact law of the loaded stages left (each fires to its normal lifetime, the active one given the life it has used, or to its empty tank), at throttle 1 and the current thrustFactor")
         .output(C, |o| o.success_probability),
     real(214, "holdTimeRequired")
         .unit("s")

@@ -16,5 +16,6 @@ pub mod margins;
 pub mod model;
 pub mod montecarlo;
 pub mod sizing;
+pub mod success;
 pub mod timing;
 pub mod trajectory;

@@ -98,8 +98,9 @@ pub struct Outputs {
     /// remaining mean life or fuel at the current thrust factor, the unfired ones for their mean
     /// life), rocket equation with mass drops, m/s.
     pub delta_v_capacity: f64,
-    /// `successProbability`: probability the mission Delta-V is reached: normal further Delta-V,
-    /// mean `deltaVCapacity`, spread paper eq 15 over the active and unfired stages.
+    /// `successProbability`: probability the mission Delta-V is reached: the exact law of the
+    /// loaded stages left ([`crate::success`]): the active stage to its lifetime given the life it
+    /// has used, or to its empty tank, the unfired ones to their lifetimes or tanks.
     pub success_probability: f64,
     /// `holdTimeRequired`: hold-and-eject firing time still to go for the degraded stage
     /// (paper eq 22), s; 0 when no hold is active.

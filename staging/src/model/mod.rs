@@ -48,7 +48,7 @@ use orbit::Orbit;
 use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, StandardNormal};
-use std::cell::Cell;
+use std::cell::RefCell;
 
 /// Version of the [`Model::save_state`] word layout; bump on any change to it.
 pub const STATE_VERSION: u32 = 1;
@@ -110,10 +110,22 @@ pub struct Model {
     /// Orbit state at the model time (read from the dense output after every step).
     orbit_now: [f64; 5],
     escape_reported: bool,
-    /// The unfired stages' prediction, keyed by (mass once the active stage is dropped, as bits;
-    /// number of unfired stages): constant between staging events, so computed once per stage
-    /// rather than at every output read.
-    unfired_prediction: Cell<Option<(u64, u32, predictions::Prediction)>>,
+    /// Lattice step of the success law (m/s), fixed by the parameters
+    /// ([`predictions::lattice_step`]).
+    success_step: f64,
+    /// The unfired stages' capacity (m/s) and success law, keyed by (mass once the active stage
+    /// is dropped, as bits; number of unfired stages): constant between staging events, so
+    /// computed once per stage rather than at every output read.
+    unfired_cache: RefCell<Option<UnfiredCache>>,
+}
+
+/// The unfired stages' prediction as the model keeps it between staging events.
+#[derive(Debug, Clone)]
+struct UnfiredCache {
+    mass_bits: u64,
+    unfired: u32,
+    capacity: f64,
+    law: crate::success::Law,
 }
 
 impl Model {
@@ -180,7 +192,8 @@ impl Model {
             orbit_now: [0.0; 5],
             orbit,
             escape_reported: false,
-            unfired_prediction: Cell::new(None),
+            success_step: predictions::lattice_step(p),
+            unfired_cache: RefCell::new(None),
         };
         m.rebase()?;
         m.decide(false)?;
@@ -329,15 +342,25 @@ impl Model {
         // event or input change, and a function of the state alone, so a replayed state reads
         // the same bits).
         let m_dropped = self.seg.mass - (self.seg.fuel + self.p.stage_dry_mass);
-        // The active stage's scatter at its ignition mass, which like m_dropped stays fixed
-        // over the stage whatever the inputs do (mass and fuel fall together while it fires).
-        let ignition_mass = m_dropped + self.p.stage_fuel_mass + self.p.stage_dry_mass;
-        let active_sigma = predictions::active_sigma(&self.p, ignition_mass, firing, zeta);
-        let pred = predictions::combine(
-            active_dv,
-            active_sigma,
-            &self.unfired_prediction(m_dropped, unfired),
-        );
+        let active_burn = firing.then(|| {
+            predictions::active_burn(
+                &self.p,
+                now.mass,
+                now.fire,
+                now.fuel,
+                self.planned[self.stage as usize],
+                zeta,
+            )
+        });
+        let (capacity, success_probability) = self.with_unfired(m_dropped, unfired, |cap, law| {
+            let p = predictions::success_probability(
+                self.p.delta_v_target,
+                now.delta_v,
+                active_burn.as_ref(),
+                law,
+            );
+            (active_dv + cap, p)
+        });
         let hold = if firing && zeta < 1.0 && zeta > 0.0 {
             if self.p.policy == Policy::HoldAndEject {
                 (self.planned[self.stage as usize] - now.fire).max(0.0)
@@ -363,12 +386,8 @@ impl Model {
             total_firing_time: now.total_fire,
             staging_state: self.state,
             capacitor_voltage: self.voltage_now(),
-            delta_v_capacity: pred.delta_v_capacity,
-            success_probability: predictions::success_probability(
-                self.p.delta_v_target,
-                now.delta_v,
-                &pred,
-            ),
+            delta_v_capacity: capacity,
+            success_probability,
             hold_time_required: hold,
             orbit_r: 0.0,
             orbit_theta: 0.0,
@@ -507,21 +526,32 @@ impl Model {
             (false, None) => {}
             _ => return None,
         }
-        self.unfired_prediction.set(None);
+        self.unfired_cache.replace(None);
         w.next().is_none().then_some(())
     }
 
     /// Caches the orbit state at the model time.
-    /// [`predictions::unfired_stages`] from mass `m` (kg), kept while `m` and `unfired` stay.
-    fn unfired_prediction(&self, m: f64, unfired: u32) -> predictions::Prediction {
-        match self.unfired_prediction.get() {
-            Some((bits, n, pred)) if bits == m.to_bits() && n == unfired => pred,
-            _ => {
-                let pred = predictions::unfired_stages(&self.p, m, unfired);
-                self.unfired_prediction.set(Some((m.to_bits(), unfired, pred)));
-                pred
-            }
+    /// Runs `f` on the unfired stages' capacity (m/s) and success law from mass `m` (kg), kept
+    /// while `m` and `unfired` stay.
+    fn with_unfired<R>(
+        &self,
+        m: f64,
+        unfired: u32,
+        f: impl FnOnce(f64, &crate::success::Law) -> R,
+    ) -> R {
+        let mut cache = self.unfired_cache.borrow_mut();
+        let stale =
+            !matches!(&*cache, Some(c) if c.mass_bits == m.to_bits() && c.unfired == unfired);
+        if stale {
+            *cache = None;
         }
+        let c = cache.get_or_insert_with(|| UnfiredCache {
+            mass_bits: m.to_bits(),
+            unfired,
+            capacity: predictions::unfired_capacity(&self.p, m, unfired),
+            law: predictions::unfired_law(&self.p, m, unfired, self.success_step),
+        });
+        f(c.capacity, &c.law)
     }
 
     fn refresh_orbit(&mut self) {
