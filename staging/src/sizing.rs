@@ -53,6 +53,11 @@ pub struct StageHardware {
     pub ppu_mass_kg: f64,
     /// Power processing unit height `h_PPU`, m (thesis: 3 cm).
     pub ppu_height_m: f64,
+    /// Mass of the release electronics beside the PPU (the ultracapacitor that fuses every
+    /// stage's wires), kg; the thesis' eqs 3.39-3.47 do not count it (0 in [`Self::ieps`]).
+    pub release_electronics_mass_kg: f64,
+    /// Volume of the release electronics, m^3; not in the thesis' eqs (0 in [`Self::ieps`]).
+    pub release_electronics_volume_m3: f64,
 }
 
 impl StageHardware {
@@ -67,6 +72,18 @@ impl StageHardware {
             propellant_density_kg_m3: 1500.0,
             ppu_mass_kg: 0.160,
             ppu_height_m: 0.030,
+            release_electronics_mass_kg: 0.0,
+            release_electronics_volume_m3: 0.0,
+        }
+    }
+
+    /// These components with the release electronics `mass_kg`, `volume_m3` counted beside the
+    /// PPU.
+    pub fn with_release_electronics(self, mass_kg: f64, volume_m3: f64) -> Self {
+        Self {
+            release_electronics_mass_kg: mass_kg,
+            release_electronics_volume_m3: volume_m3,
+            ..self
         }
     }
 
@@ -85,6 +102,8 @@ impl StageHardware {
         positive("propellant_density (kg/m^3)", self.propellant_density_kg_m3)?;
         non_negative("ppu_mass (kg)", self.ppu_mass_kg)?;
         non_negative("ppu_height (m)", self.ppu_height_m)?;
+        non_negative("release_electronics_mass (kg)", self.release_electronics_mass_kg)?;
+        non_negative("release_electronics_volume (m^3)", self.release_electronics_volume_m3)?;
         Ok(())
     }
 
@@ -133,7 +152,8 @@ pub struct StackSizing {
     pub fuel_per_stage_kg: f64,
     /// Wet mass of one stage, `m_fuel + m_S`, kg (thesis eq. 3.39).
     pub stage_wet_mass_kg: f64,
-    /// Propulsion system mass, `N m_wet + m_PPU`, kg (thesis eq. 3.40).
+    /// Propulsion system mass, `N m_wet + m_PPU` (thesis eq. 3.40) plus the release
+    /// electronics, kg.
     pub system_mass_kg: f64,
     /// Fuel column height per tank, m (thesis eq. 3.45).
     pub fuel_height_m: f64,
@@ -141,7 +161,8 @@ pub struct StackSizing {
     pub stage_height_m: f64,
     /// Propulsion system height, `N h_S + h_PPU`, m (thesis eq. 3.46).
     pub system_height_m: f64,
-    /// Propulsion system volume, `h_system A_system`, m^3 (thesis eq. 3.47).
+    /// Propulsion system volume, `h_system A_system` (thesis eq. 3.47) plus the release
+    /// electronics, m^3.
     pub system_volume_m3: f64,
     /// Spacecraft mass left for the payload, `m_0 - m_system`, kg (negative: does not fit).
     pub payload_mass_kg: f64,
@@ -193,9 +214,11 @@ pub fn size_stack_with_height(
     let n = f64::from(stack.stages);
     let fuel = stack.fuel_per_stage;
     let stage_wet_mass_kg = fuel + stack.stage_dry_mass;
-    let system_mass_kg = n * stage_wet_mass_kg + hardware.ppu_mass_kg;
+    let system_mass_kg =
+        n * stage_wet_mass_kg + hardware.ppu_mass_kg + hardware.release_electronics_mass_kg;
     let system_height_m = n * stage_height_m + hardware.ppu_height_m;
-    let system_volume_m3 = system_height_m * envelope.base_area_m2;
+    let system_volume_m3 =
+        system_height_m * envelope.base_area_m2 + hardware.release_electronics_volume_m3;
     Ok(StackSizing {
         stages: stack.stages,
         fuel_per_stage_kg: fuel,

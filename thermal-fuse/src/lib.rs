@@ -18,6 +18,8 @@
 //! - [`survey`](mod@survey): fusing metric (thesis eqs 2.1-2.2, Fig 2-3), load sizing and available energy
 //!   (Fig 2-4).
 //! - [`check`](mod@check): the design check (holds? fuses? how fast, what margins, what skew?).
+//! - [`capacitor`]: the release capacitor as a part: pulse current rating, mass and volume of a
+//!   documented family of ultracapacitors.
 //! - [`charging`]: charging the capacitor from bus power (thesis Fig 2-13).
 //! - [`skew`]: seeded parallel Monte Carlo of the release-time skew under tolerances.
 //! - [`table`]: temperature tables and their enthalpy integral.
@@ -46,6 +48,7 @@
 //! assert!(t > 0.08 && t < 0.12);
 //! ```
 
+pub mod capacitor;
 pub mod charging;
 pub mod check;
 pub mod design;
