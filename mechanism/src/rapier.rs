@@ -457,9 +457,11 @@ pub const SEPARATION_TOLERANCE_REL: f64 = 0.01;
 /// Agreement required of the tip-off rate, relative (issue 7: 5 %).
 pub const TIP_OFF_TOLERANCE_REL: f64 = 0.05;
 
-/// Absolute tip-off agreement that also counts, deg/s: a symmetric release has zero tip-off in
-/// MuJoCo and ~1e-6 deg/s in rapier (Gauss-Seidel joint order), where 5 % of zero means nothing.
-pub const TIP_OFF_TOLERANCE_ABS_DEG_S: f64 = 1e-5;
+/// Absolute tip-off agreement that also counts, as a fraction of the tip-off limit the design is
+/// judged against: a symmetric release has zero tip-off in MuJoCo and 1e-6 to 3e-3 deg/s in
+/// rapier (Gauss-Seidel joint order, more so with many mechanisms), where 5 % of zero means
+/// nothing; two engines that differ by 1 % of the limit give the same verdict on it.
+pub const TIP_OFF_TOLERANCE_OF_LIMIT: f64 = 0.01;
 
 /// MuJoCo and rapier side by side, with relative differences (rapier / MuJoCo - 1).
 #[derive(Debug, Clone, PartialEq)]
@@ -503,11 +505,17 @@ impl CrossCheck {
     }
 
     /// Tip-off rates within [`TIP_OFF_TOLERANCE_REL`] (magnitude), or every axis within
-    /// [`TIP_OFF_TOLERANCE_ABS_DEG_S`].
-    pub fn tip_off_agrees(&self) -> bool {
+    /// [`tip_off_tolerance_abs_deg_s`] of the tip-off limit `limit_deg_s`.
+    pub fn tip_off_agrees(&self, limit_deg_s: f64) -> bool {
         self.tip_off_rel_diff.is_some_and(|r| r.abs() <= TIP_OFF_TOLERANCE_REL)
-            || self.tip_off_abs_diff_deg_s <= TIP_OFF_TOLERANCE_ABS_DEG_S
+            || self.tip_off_abs_diff_deg_s <= tip_off_tolerance_abs_deg_s(limit_deg_s)
     }
+}
+
+/// The absolute tip-off tolerance for a design judged against a tip-off limit of `limit_deg_s`:
+/// [`TIP_OFF_TOLERANCE_OF_LIMIT`] of it, deg/s.
+pub fn tip_off_tolerance_abs_deg_s(limit_deg_s: f64) -> f64 {
+    TIP_OFF_TOLERANCE_OF_LIMIT * limit_deg_s
 }
 
 fn norm3(v: [f64; 3]) -> f64 {

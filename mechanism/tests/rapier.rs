@@ -91,7 +91,7 @@ fn symmetric_release_engines_agree_and_meet_closed_form() {
     assert!(c.separation_velocity_rel_diff.abs() < 1e-2, "{c:?}");
     assert!(c.tip_off_rel_diff.is_none(), "MuJoCo symmetric tip-off {}", c.tip_off_deg_s[0]);
     assert!(c.tip_off_abs_diff_deg_s < 1e-5, "tip-off difference {}", c.tip_off_abs_diff_deg_s);
-    assert!(c.separation_agrees() && c.tip_off_agrees());
+    assert!(c.separation_agrees() && c.tip_off_agrees(5.0));
     for w in ra.stage_tip_off_deg_s.iter().chain(&ra.bus_tip_off_deg_s) {
         assert!(w.abs() < 1e-5, "rapier symmetric tip-off {w} deg/s");
     }
@@ -124,7 +124,7 @@ fn skewed_release_engines_agree() {
         c.tip_off_deg_s[1]
     );
     assert!(c.tip_off_deg_s[0] > 1.0, "a 2 ms skew tips the stage by degrees per second");
-    assert!(c.separation_agrees() && c.tip_off_agrees());
+    assert!(c.separation_agrees() && c.tip_off_agrees(5.0));
     let (wm, wr) = (mj.stage_tip_off_deg_s[1], ra.stage_tip_off_deg_s[1]);
     assert!((wr / wm - 1.0).abs() < 5e-2, "stage w_y MuJoCo {wm} rapier {wr}");
     let (bm, br) = (mj.bus_tip_off_deg_s[1], ra.bus_tip_off_deg_s[1]);
