@@ -328,6 +328,120 @@ pub fn probability(target: f64, achieved: f64, active: &Law, rest: &Law) -> f64 
     )
 }
 
+/// One lattice of a [`BurnInFlight`]: cumulative mass and mass x value from the top point down.
+#[derive(Debug, Clone, PartialEq)]
+struct InFlightSums {
+    /// Largest point, the burn's remaining Delta-V from its start, m/s.
+    top_m_s: f64,
+    /// Spacing, m/s.
+    step_m_s: f64,
+    /// `P(T > burn start)` times the lattice's mass of points `0..j`, entry `j`.
+    mass_above: Vec<f64>,
+    /// The same weighted by the rest's success probability at each point, entry `j`.
+    value_above: Vec<f64>,
+    /// The rest's success probability at each point.
+    value: Vec<f64>,
+}
+
+impl InFlightSums {
+    fn new(
+        burn: &StageBurn,
+        step: f64,
+        achieved: f64,
+        target: f64,
+        rest: &Lattice,
+        s0: f64,
+    ) -> Self {
+        let lat = Lattice::stage(burn, step);
+        let value: Vec<f64> = (0..lat.mass.len())
+            .map(|k| rest.at_least(target - achieved - (lat.top_m_s - k as f64 * step)))
+            .collect();
+        let (mut mass_above, mut value_above) = (vec![0.0], vec![0.0]);
+        for (m, v) in lat.mass.iter().zip(&value) {
+            mass_above.push(mass_above.last().copied().unwrap_or(0.0) + m * s0);
+            value_above.push(value_above.last().copied().unwrap_or(0.0) + m * s0 * v);
+        }
+        InFlightSums { top_m_s: lat.top_m_s, step_m_s: step, mass_above, value_above, value }
+    }
+
+    /// The probability once the burn has given `done` (m/s) and the lifetime is known to exceed
+    /// the present: `survive` = `P(end of burn > now)`, `tail` = `P(T > now)`.
+    fn probability(&self, done: f64, survive: f64, tail: f64) -> f64 {
+        let h = self.step_m_s;
+        let n = self.value.len();
+        let j = ((self.top_m_s + 0.5 * h - done) / h).floor().max(0.0) as usize;
+        let num = if j >= n {
+            self.value_above[n]
+        } else {
+            // The cell of the present keeps the part of its mass above it.
+            self.value_above[j] + (survive - self.mass_above[j]).max(0.0) * self.value[j]
+        };
+        num / tail
+    }
+}
+
+/// A stage's burn prepared at one point of its firing, so that the success probability at any
+/// later point of the same burn (the same mass flow per second of firing) costs two normal
+/// tails instead of a new lattice: the law of the burn's end given that the lifetime exceeds the
+/// present is the law from the start cut at the present's Delta-V and renormalised, and the
+/// cumulative sums of that law times the rest's success probability are kept. At the start it
+/// equals [`probability`] on [`Law::stage`] of the burn to rounding.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BurnInFlight {
+    burn: StageBurn,
+    /// `P(T > t)` is dropped above this firing time when no cap ends the burn there.
+    beyond: f64,
+    /// `None` when the law is one point (an exact lifetime, or a certain end): the probability
+    /// is then constant while the burn lasts.
+    sums: Option<(InFlightSums, InFlightSums)>,
+    /// The probability at the start.
+    at_start: f64,
+}
+
+impl BurnInFlight {
+    /// Prepares `burn` (from its start) after `achieved` (m/s) delivered, towards `target` (m/s),
+    /// with the independent law `rest` of the stages after it.
+    pub fn new(burn: &StageBurn, achieved: f64, target: f64, rest: &Law) -> Self {
+        let h = rest.coarse.step_m_s;
+        let at_start = probability(target, achieved, &Law::stage(burn, h), rest);
+        let (mean, sigma) = (burn.lifetime_s, burn.lifetime_sigma_s);
+        let t0 = burn.fired_s.max(0.0);
+        let s0 = if sigma > 0.0 { upper_tail(t0, mean, sigma) } else { 0.0 };
+        if !burn.fires() || s0 <= 0.0 {
+            return BurnInFlight { burn: *burn, beyond: 0.0, sums: None, at_start };
+        }
+        let hi = burn.cap_s.min(mean.max(t0) + TAIL_SIGMAS * sigma);
+        let beyond = if burn.cap_s > hi { upper_tail(hi, mean, sigma) } else { 0.0 };
+        let sums = (
+            InFlightSums::new(burn, h, achieved, target, &rest.coarse, s0),
+            InFlightSums::new(burn, 0.5 * h, achieved, target, &rest.fine, s0),
+        );
+        BurnInFlight { burn: *burn, beyond, sums: Some(sums), at_start }
+    }
+
+    /// The success probability once the burn has reached firing time `fired_s` (s, not before
+    /// its start), the lifetime being known to exceed it.
+    pub fn probability(&self, fired_s: f64) -> f64 {
+        let Some((coarse, fine)) = &self.sums else {
+            return self.at_start;
+        };
+        let b = &self.burn;
+        if fired_s <= b.fired_s {
+            return self.at_start;
+        }
+        let tail = upper_tail(fired_s, b.lifetime_s, b.lifetime_sigma_s);
+        if tail <= 0.0 {
+            // Certain to end now: what the rest gives from here.
+            let done = b.delta_v(fired_s.min(b.cap_s));
+            let j = ((coarse.top_m_s + 0.5 * coarse.step_m_s - done) / coarse.step_m_s).floor();
+            return coarse.value.get(j.max(0.0) as usize).copied().unwrap_or(0.0);
+        }
+        let survive = tail - self.beyond;
+        let done = b.delta_v(fired_s.min(b.cap_s));
+        richardson(coarse.probability(done, survive, tail), fine.probability(done, survive, tail))
+    }
+}
+
 /// The success probability of a stack with its numerical error.
 #[derive(Debug, Clone, Copy, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -441,6 +555,28 @@ mod tests {
         let expect = normal_cdf(-2.0) / normal_cdf(-1.5);
         let p = law.at_least(s.delta_v(t));
         assert!((p - expect).abs() < 1e-5, "{p} vs {expect}");
+    }
+
+    #[test]
+    fn a_prepared_burn_reads_as_a_new_lattice_would() {
+        // Stage 1 of three from its start; read at several points of its firing against the law
+        // built afresh from each point (the model's slow path).
+        let burn = stage(4.0, 500.0 * 3600.0);
+        let rest: Vec<StageBurn> =
+            [3.7825, 3.565].iter().map(|m| stage(*m, 500.0 * 3600.0)).collect();
+        let h = lattice_step(&[burn, rest[0], rest[1]]);
+        let rest = Law::stack(&rest, h);
+        let target = 1050.0;
+        let prepared = BurnInFlight::new(&burn, 0.0, target, &rest);
+        for hours in [0.0, 120.0, 430.0, 470.0, 499.0, 500.0] {
+            let t = hours * 3600.0;
+            let done = burn.delta_v(t);
+            let now =
+                StageBurn { mass_kg: burn.mass_kg - burn.mass_flow_kg_s * t, fired_s: t, ..burn };
+            let fresh = probability(target, done, &Law::stage(&now, h), &rest);
+            let p = prepared.probability(t);
+            assert!((p - fresh).abs() < 2e-6, "{hours} h: prepared {p} vs fresh {fresh}");
+        }
     }
 
     #[test]

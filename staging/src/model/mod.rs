@@ -117,7 +117,14 @@ pub struct Model {
     /// is dropped, as bits; number of unfired stages): constant between staging events, so
     /// computed once per stage rather than at every output read.
     unfired_cache: RefCell<Option<UnfiredCache>>,
+    /// The active stage's burn prepared at its segment's start ([`crate::success::BurnInFlight`]),
+    /// keyed by (stage, segment start time, thrust factor, unfired cache key), so that reading
+    /// `successProbability` while a stage fires costs two normal tails.
+    active_cache: RefCell<Option<(ActiveKey, crate::success::BurnInFlight)>>,
 }
+
+/// What the active stage's prepared burn depends on.
+type ActiveKey = (u32, u64, u64, u64, u32);
 
 /// The unfired stages' prediction as the model keeps it between staging events.
 #[derive(Debug, Clone)]
@@ -194,6 +201,7 @@ impl Model {
             escape_reported: false,
             success_step: predictions::lattice_step(p),
             unfired_cache: RefCell::new(None),
+            active_cache: RefCell::new(None),
         };
         m.rebase()?;
         m.decide(false)?;
@@ -353,12 +361,24 @@ impl Model {
             )
         });
         let (capacity, success_probability) = self.with_unfired(m_dropped, unfired, |cap, law| {
-            let p = predictions::success_probability(
-                self.p.delta_v_target,
-                now.delta_v,
-                active_burn.as_ref(),
-                law,
-            );
+            let p = match active_burn {
+                Some(b) if self.burn_follows_prediction(zeta) => {
+                    self.active_probability(m_dropped, unfired, zeta, law).unwrap_or_else(|| {
+                        predictions::success_probability(
+                            self.p.delta_v_target,
+                            now.delta_v,
+                            Some(&b),
+                            law,
+                        )
+                    })
+                }
+                b => predictions::success_probability(
+                    self.p.delta_v_target,
+                    now.delta_v,
+                    b.as_ref(),
+                    law,
+                ),
+            };
             (active_dv + cap, p)
         });
         let hold = if firing && zeta < 1.0 && zeta > 0.0 {
@@ -527,10 +547,54 @@ impl Model {
             _ => return None,
         }
         self.unfired_cache.replace(None);
+        self.active_cache.replace(None);
         w.next().is_none().then_some(())
     }
 
     /// Caches the orbit state at the model time.
+    /// Whether the segment burns fuel per second of firing as the prediction does (`zeta F / c`:
+    /// throttle 1), so that the burn prepared at its start predicts every later point of it.
+    fn burn_follows_prediction(&self, zeta: f64) -> bool {
+        let s = &self.seg;
+        if s.life_rate <= 0.0 {
+            return true;
+        }
+        let predicted = zeta * self.p.thrust / self.c;
+        let per_fire = s.flow / s.life_rate;
+        (per_fire - predicted).abs() <= 1e-12 * predicted.max(f64::MIN_POSITIVE)
+    }
+
+    /// The success probability now from the active burn prepared at the segment's start (kept
+    /// while the segment lasts); `None` when no stage fires.
+    fn active_probability(
+        &self,
+        m_dropped: f64,
+        unfired: u32,
+        zeta: f64,
+        law: &crate::success::Law,
+    ) -> Option<f64> {
+        if self.state != StagingState::Firing {
+            return None;
+        }
+        let key = (self.stage, self.seg.t.to_bits(), zeta.to_bits(), m_dropped.to_bits(), unfired);
+        let mut cache = self.active_cache.borrow_mut();
+        if !matches!(&*cache, Some((k, _)) if *k == key) {
+            let s = &self.seg;
+            let burn = predictions::active_burn(
+                &self.p,
+                s.mass,
+                s.fire,
+                s.fuel,
+                self.planned[self.stage as usize],
+                zeta,
+            );
+            let prepared =
+                crate::success::BurnInFlight::new(&burn, s.delta_v, self.p.delta_v_target, law);
+            *cache = Some((key, prepared));
+        }
+        cache.as_ref().map(|(_, b)| b.probability(self.now().fire))
+    }
+
     /// Runs `f` on the unfired stages' capacity (m/s) and success law from mass `m` (kg), kept
     /// while `m` and `unfired` stay.
     fn with_unfired<R>(
