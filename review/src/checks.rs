@@ -206,7 +206,7 @@ pub const RECONTACT_RUNS: usize = 300;
 pub fn checks(d: &Design, s: &Sections, o: &ReviewOptions) -> Vec<Check> {
     let mut b = Builder { out: Vec::new() };
     mission(d, s, &mut b);
-    degrade(s, &mut b);
+    degrade(d, s, &mut b);
     simulate(d, s, &mut b);
     fuse(s, &mut b);
     eject(d, s, &mut b);
@@ -219,10 +219,11 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
     const DV_SRC: &str =
         "exact rocket equation per stage; target: paper eq 26 (escape) or scenario";
     const MG_SRC: &str = "margins tables 5 and 11 (duty cycle, missed thrust, propellant reserve)";
-    const SP_SRC: &str =
-        "normal Delta-V, exact mean and paper eq 15 spread (the FMU's successProbability at t = 0)";
-    const VOL_SRC: &str = "thesis eqs 3.43-3.47 with the design's stage height";
-    const MASS_SRC: &str = "thesis eqs 3.39-3.42; payload = initial mass - stack";
+    const SP_SRC: &str = "exact law of the loaded stages, normal lifetimes (paper eq 13) censored by the tank; the FMU's successProbability at t = 0";
+    const VOL_SRC: &str =
+        "thesis eqs 3.43-3.47 with the design's stage height, plus the release capacitor";
+    const MASS_SRC: &str =
+        "thesis eqs 3.39-3.42 plus the release capacitor; payload = initial mass - system";
     let names = [
         (
             "delta-v-capability",
@@ -233,10 +234,14 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         ("success-probability", "Probability of reaching the mission Delta-V", SP_SRC),
         (
             "stack-volume",
-            "Propulsion system volume (stages + PPU) vs spacecraft form factor",
+            "Propulsion system volume (stages + PPU + capacitor) vs spacecraft form factor",
             VOL_SRC,
         ),
-        ("stack-mass", "Propulsion system mass (stages + PPU) vs spacecraft mass", MASS_SRC),
+        (
+            "stack-mass",
+            "Propulsion system mass (stages + PPU + capacitor) vs spacecraft mass",
+            MASS_SRC,
+        ),
     ];
     let Some(m) = b.ran(&s.mission, &names) else { return };
     let a = &m.achieves;
@@ -248,7 +253,16 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         Some(a.delta_v_capability_m_s),
         Some(m.delta_v_target_m_s),
         "m/s",
-        format!("{} m/s ({} stages; {need})", sig(a.delta_v_capability_m_s, 4), a.stages),
+        format!(
+            "{} m/s ({} stages; {need}{})",
+            sig(a.delta_v_capability_m_s, 4),
+            a.stages,
+            if !a.releases_stages && a.stages > 1 {
+                "; the capacitor releases no stage, so only stage 1 flies"
+            } else {
+                ""
+            }
+        ),
         format!(">= {} m/s", sig(m.delta_v_target_m_s, 4)),
         DV_SRC,
     );
@@ -282,31 +296,25 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
             MG_SRC,
         ),
     }
-    // The one definition (the FMU's prediction) judges; the Monte Carlo of the loaded stack (a
-    // stage that outlives its tank stops) is shown beside it, and a disagreement is WARN.
-    let (p, mc, lim) = (
-        m.success.probability,
-        m.distribution.monte_carlo_probability,
-        d.requirements.success_probability,
-    );
-    let verdict = match (p >= lim, mc >= lim) {
-        (true, true) => Verdict::Pass,
-        (false, _) => Verdict::Fail,
-        (true, false) => Verdict::Warn,
-    };
-    let note = if verdict == Verdict::Warn {
-        "; the normal approximation passes, the loaded-fuel Monte Carlo does not"
-    } else {
-        ""
-    };
+    // The exact law of the loaded stages (the FMU's prediction) judges; the seeded Monte Carlo
+    // of the same stages and the paper's normal approximation are shown beside it.
+    let (p, lim) = (m.success.probability, d.requirements.success_probability);
+    let mc = &m.distribution;
     b.push(
         names[2].0,
         names[2].1,
-        verdict,
+        if p >= lim { Verdict::Pass } else { Verdict::Fail },
         Some(p),
         Some(lim),
         "",
-        format!("{} (Monte Carlo, loaded fuel: {}{note})", sig(p, 4), sig(mc, 4)),
+        format!(
+            "{} (exact, error {:.0e}; Monte Carlo {} +- {}; paper eq 16 approximation {})",
+            sig(p, 5),
+            m.success.probability_error_estimate,
+            sig(mc.monte_carlo_probability, 5),
+            sig(mc.monte_carlo_standard_error, 1),
+            sig(m.success.eq16_probability, 4)
+        ),
         format!(">= {}", sig(lim, 4)),
         SP_SRC,
     );
@@ -327,8 +335,9 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
         Some(d.spacecraft.initial_mass_kg),
         "kg",
         format!(
-            "{} kg (payload left {} kg)",
+            "{} kg (capacitor {} kg; payload left {} kg)",
             sig(sz.system_mass_kg, 4),
+            sig(sz.release_capacitor_mass_kg, 3),
             sig(sz.payload_mass_kg, 4)
         ),
         format!("< {} kg", sig(d.spacecraft.initial_mass_kg, 4)),
@@ -336,11 +345,25 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
     );
 }
 
-fn degrade(s: &Sections, b: &mut Builder) {
+fn degrade(d: &Design, s: &Sections, b: &mut Builder) {
     const ID: &str = "degraded-stage";
     const NAME: &str = "Degraded stage 1 (75 % thrust after 100 h): hold-and-eject success";
     const SRC: &str =
         "paper eqs 17-22, Monte Carlo of paper Fig 9; the hold cut to the stage's remaining life";
+    if d.stack.count < 2 {
+        b.push(
+            ID,
+            NAME,
+            Verdict::NotApplicable,
+            None,
+            None,
+            "",
+            "one stage: there is no next stage to eject to".into(),
+            String::new(),
+            SRC,
+        );
+        return;
+    }
     let Some(r) = s.degrade.ok() else {
         b.not_evaluated(ID, NAME, &s.degrade, SRC);
         return;
@@ -419,12 +442,18 @@ fn fuse(s: &Sections, b: &mut Builder) {
     const SRC: &str =
         "thesis 2.1.1/2.4.1; lumped electrothermal transient with ESR; every wire must melt";
     const EN_SRC: &str = "full-melt energy of every wire (sensible + latent heat; thesis eq 2.2 counts the sensible part); Fig 2-4 energy available behind the ESR";
-    const HOLD_SRC: &str =
-        "wire UTS x area (thesis 2.1: ~16 N for SS304 0.203 mm) with safety factor";
+    const HOLD_SRC: &str = "wire UTS x area (thesis 2.1: ~16 N for SS304 0.203 mm) / 1.25 (NASA-STD-5001 yield factor); load: springs' preload shared by the wires + every stage at the handling acceleration";
+    const V_SRC: &str =
+        "capacitor rated voltage (scenario; thesis 2.4.1: 5.4 V) x derating (scenario)";
+    const I_SRC: &str = "transient's peak current vs the rated pulse current (scenario, or C V_R / 2 / (pulse + ESR C): the datasheet convention at the fusing pulse)";
+    const CH_SRC: &str = "charge at the bus power (ideal charger, thesis 2.4.1) within the shortest stage firing time on the mission clock";
     let ids = [
         ("release", "Capacitor releases the stage (every wire melts)", SRC),
         ("fuse-energy", "Fuse energy margin (available to wires / needed)", EN_SRC),
         ("wire-load", "Wires hold the static spring and handling load", HOLD_SRC),
+        ("capacitor-voltage", "Capacitor charge voltage within its derated rating", V_SRC),
+        ("capacitor-current", "Capacitor peak current within its pulse rating", I_SRC),
+        ("capacitor-recharge", "Capacitor recharged before the next release is needed", CH_SRC),
     ];
     let Some(f) = b.ran(&s.fuse, &ids) else { return };
     let limit = "every wire melts within the time limit".to_string();
@@ -477,13 +506,82 @@ fn fuse(s: &Sections, b: &mut Builder) {
         EN_SRC,
     );
     let m = f.check.load_margin;
-    b.margin(ids[2].0, ids[2].1, m, format!("margin of safety {}", sig(m, 3)), HOLD_SRC);
+    let wl = &f.wire_load;
+    b.margin(
+        ids[2].0,
+        ids[2].1,
+        m,
+        format!(
+            "MoS {}: {} N per wire ({} N spring preload + {} N handling at {} g; {} governs) vs \
+             {} N held / {}",
+            sig(m, 3),
+            sig(f.check.load_per_wire_n, 4),
+            sig(wl.spring_preload_per_wire_n, 3),
+            sig(wl.handling_per_wire_n, 3),
+            sig(wl.handling_acceleration_m_s2 / staging::analytic::G0, 3),
+            wl.governed_by,
+            sig(f.check.weakest_wire_holding_n, 4),
+            f.options.safety_factor
+        ),
+        HOLD_SRC,
+    );
+    let e = &f.electronics;
+    b.push(
+        ids[3].0,
+        ids[3].1,
+        if e.charge_voltage_v <= e.voltage_limit_v { Verdict::Pass } else { Verdict::Fail },
+        Some(e.charge_voltage_v),
+        Some(e.voltage_limit_v),
+        "V",
+        format!("{} V (rated {} V)", sig(e.charge_voltage_v, 4), sig(e.rated_voltage_v, 4)),
+        format!(
+            "<= {} V ({} % of rated)",
+            sig(e.voltage_limit_v, 4),
+            sig(100.0 * e.voltage_limit_v / e.rated_voltage_v, 3)
+        ),
+        V_SRC,
+    );
+    b.push(
+        ids[4].0,
+        ids[4].1,
+        if e.peak_current_a <= e.pulse_current_rating_a { Verdict::Pass } else { Verdict::Fail },
+        Some(e.peak_current_a),
+        Some(e.pulse_current_rating_a),
+        "A",
+        format!("{} A peak over a {} ms pulse", sig(e.peak_current_a, 4), sig(e.pulse_s * 1e3, 3)),
+        format!(
+            "<= {} A ({})",
+            sig(e.pulse_current_rating_a, 4),
+            if matches!(e.pulse_current_rule, crate::design::Rule::Given) {
+                "the part's rating"
+            } else {
+                "datasheet convention at this pulse"
+            }
+        ),
+        I_SRC,
+    );
+    let hours = 1.0 / 3600.0;
+    let charge = e.charge_time_from_empty_s.max(e.recharge_time_s);
+    b.push(
+        ids[5].0,
+        ids[5].1,
+        if charge <= e.shortest_stage_firing_s { Verdict::Pass } else { Verdict::Fail },
+        Some(charge * hours),
+        Some(e.shortest_stage_firing_s * hours),
+        "h",
+        format!(
+            "{} h from empty ({} h recharge after a release)",
+            sig(e.charge_time_from_empty_s * hours, 3),
+            sig(e.recharge_time_s * hours, 3)
+        ),
+        format!("<= {} h (shortest stage firing)", sig(e.shortest_stage_firing_s * hours, 4)),
+        CH_SRC,
+    );
 }
 
 fn eject(d: &Design, s: &Sections, b: &mut Builder) {
     const SRC: &str = "MuJoCo ejection; limit from the scenario (deployer practice)";
-    const XC_SRC: &str =
-        "rapier3d-f64 on the same design; tolerances 1 % (velocity), 5 % (tip-off)";
+    const XC_SRC: &str = "rapier3d-f64 on the same design; tolerances 1 % (velocity), 5 % (tip-off) or, for a near-zero tip-off, 1 % of the tip-off limit per axis";
     let ids = [
         ("separation-velocity", "Separation velocity, nominal release", SRC),
         ("cross-check", "MuJoCo-rapier cross-check of the nominal ejection", XC_SRC),
@@ -504,10 +602,16 @@ fn eject(d: &Design, s: &Sections, b: &mut Builder) {
         Some(c) => {
             let cc = &c.comparison;
             let tip = match cc.tip_off_rel_diff {
-                Some(r) => format!("tip-off {} %", sig(r * 100.0, 2)),
-                None => {
-                    format!("tip-off {} deg/s apart (near zero)", sig(cc.tip_off_abs_diff_deg_s, 2))
+                Some(r) if r.abs() <= mechanism::rapier::TIP_OFF_TOLERANCE_REL => {
+                    format!("tip-off {} %", sig(r * 100.0, 2))
                 }
+                _ => format!(
+                    "tip-off {} deg/s apart per axis (tolerance {} deg/s, 1 % of the {} deg/s \
+                     limit)",
+                    sig(cc.tip_off_abs_diff_deg_s, 2),
+                    sig(c.tip_off_tolerance_abs_deg_s, 2),
+                    sig(d.requirements.tip_off_deg_s, 3)
+                ),
             };
             let ok = c.separation_agrees && c.tip_off_agrees;
             b.push(

@@ -174,7 +174,7 @@ pub struct Plan {
     pub degrade: DegradeOptions,
     /// Fuse with the skew Monte Carlo.
     pub fuse: FuseOptions,
-    /// Time-domain model, 6 h steps, 400 days.
+    /// Time-domain model, 6 h steps, to the design's horizon ([`simulate::horizon_s`]).
     pub simulate: SimulateOptions,
     /// Stage 1, with the cross-check.
     pub eject: EjectOptions,
@@ -187,8 +187,8 @@ pub struct Plan {
 }
 
 impl Plan {
-    /// The review's options for every analysis.
-    pub fn new(o: &ReviewOptions) -> Self {
+    /// The review's options for every analysis of `d`.
+    pub fn new(d: &Design, o: &ReviewOptions) -> Self {
         Plan {
             mission: MissionOptions { seed: o.seed, ..MissionOptions::default() },
             degrade: DegradeOptions::paper_fig9(o.degrade_samples(), o.seed),
@@ -203,7 +203,7 @@ impl Plan {
                 }),
                 ..FuseOptions::default()
             },
-            simulate: SimulateOptions::default(),
+            simulate: SimulateOptions::for_design(d),
             eject: EjectOptions::default(),
             study: StudyOptions { runs: o.study_runs(), seed: o.seed, ..StudyOptions::default() },
             escape: EscapeOptions::default(),
@@ -224,7 +224,7 @@ pub trait Observer: Sync {
 
 /// Runs every analysis of the review on `d` and judges them.
 pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
-    let plan = Plan::new(o);
+    let plan = Plan::new(d, o);
     let mut i = 0;
     let mut timed = |key: &str| {
         let k = i;

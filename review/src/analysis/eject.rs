@@ -97,8 +97,11 @@ pub struct Crossed {
     pub comparison: CrossCheck,
     /// Separation velocities agree within [`rapier::SEPARATION_TOLERANCE_REL`].
     pub separation_agrees: bool,
-    /// Tip-off rates agree within [`rapier::TIP_OFF_TOLERANCE_REL`] (or the absolute floor).
+    /// Tip-off rates agree within [`rapier::TIP_OFF_TOLERANCE_REL`], or within
+    /// `tip_off_tolerance_abs_deg_s` on every axis.
     pub tip_off_agrees: bool,
+    /// The absolute tip-off tolerance: 1 % of the design's tip-off limit, deg/s.
+    pub tip_off_tolerance_abs_deg_s: f64,
 }
 
 /// One ejection.
@@ -171,7 +174,10 @@ pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
             let c = rapier::compare(&result, &ra);
             Some(Crossed {
                 separation_agrees: c.separation_agrees(),
-                tip_off_agrees: c.tip_off_agrees(),
+                tip_off_agrees: c.tip_off_agrees(d.requirements.tip_off_deg_s),
+                tip_off_tolerance_abs_deg_s: rapier::tip_off_tolerance_abs_deg_s(
+                    d.requirements.tip_off_deg_s,
+                ),
                 rapier: ra,
                 comparison: c,
             })

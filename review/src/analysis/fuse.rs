@@ -29,8 +29,9 @@ pub struct FuseOptions {
     pub circuit: Option<thermal_fuse::Design>,
     /// Thermal model, time limit, traces.
     pub solver: SolverOptions,
-    /// Load each wire must hold, N (thesis Fig 2-4: 4 wires x 10 N).
-    pub load_per_wire_n: f64,
+    /// Load each wire must hold, N; `None`: the design's static load ([`WireLoad`]: the springs'
+    /// preload plus the handling load).
+    pub load_per_wire_n: Option<f64>,
     /// Required safety factor on the wire load.
     pub safety_factor: f64,
     /// The release-skew Monte Carlo, if any.
@@ -42,8 +43,8 @@ impl Default for FuseOptions {
         Self {
             circuit: None,
             solver: SolverOptions { record_traces: true, ..SolverOptions::default() },
-            load_per_wire_n: 10.0,
-            safety_factor: 1.25,
+            load_per_wire_n: None,
+            safety_factor: WIRE_SAFETY_FACTOR,
             skew: None,
         }
     }
@@ -74,6 +75,86 @@ pub struct WireEnergy {
     pub holding_load_n: f64,
 }
 
+/// Safety factor on the wires' static load (NASA-STD-5001's 1.25 on yield for metallic flight
+/// hardware verified by test; the fuse wire's holding load is its UTS x area, so this is
+/// conservative against the ultimate factor only by the test the hardware gets).
+pub const WIRE_SAFETY_FACTOR: f64 = 1.25;
+
+/// The static load on one stage interface's wires: the ejection springs' preload, which the
+/// wires hold from assembly until release, plus the stages outboard of the interface under the
+/// ground-handling acceleration. The innermost interface (stage N on the bus) carries every
+/// stage and governs; the preload is the same at every interface.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct WireLoad {
+    /// Springs' preload on one interface, `n_springs k x_preload`, N.
+    pub spring_preload_per_interface_n: f64,
+    /// That preload per wire (the wires share it equally), N.
+    pub spring_preload_per_wire_n: f64,
+    /// Mass outboard of the governing (innermost) interface: every stage, wet, kg.
+    pub outboard_mass_kg: f64,
+    /// Handling acceleration along the stack axis, m/s^2 (`requirements.handling_load_g` g0).
+    pub handling_acceleration_m_s2: f64,
+    /// The outboard mass under that acceleration, per wire, N.
+    pub handling_per_wire_n: f64,
+    /// The static load per wire, preload + handling, N.
+    pub load_per_wire_n: f64,
+    /// Which of the two is the larger part: `spring preload` or `handling`.
+    pub governed_by: &'static str,
+}
+
+impl WireLoad {
+    /// The design's static wire load (type docs).
+    pub fn of(d: &Design) -> Self {
+        let sp = &d.springs;
+        let preload = f64::from(sp.per_interface) * sp.stiffness_n_per_m * sp.preload_compression_m;
+        let wires = f64::from(d.release.wires_per_stage.max(1));
+        let outboard = d.stack.wet_mass_kg;
+        let accel = d.requirements.handling_load_g * staging::analytic::G0;
+        let handling = outboard * accel / wires;
+        let spring = preload / wires;
+        WireLoad {
+            spring_preload_per_interface_n: preload,
+            spring_preload_per_wire_n: spring,
+            outboard_mass_kg: outboard,
+            handling_acceleration_m_s2: accel,
+            handling_per_wire_n: handling,
+            load_per_wire_n: spring + handling,
+            governed_by: if spring >= handling { "spring preload" } else { "handling" },
+        }
+    }
+}
+
+/// The release capacitor as a part, against its ratings and the staging timeline.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Electronics {
+    /// Charge voltage, V.
+    pub charge_voltage_v: f64,
+    /// Rated voltage, V.
+    pub rated_voltage_v: f64,
+    /// Largest charge voltage allowed, derating x rated, V.
+    pub voltage_limit_v: f64,
+    /// Peak current of the fusing discharge (the transient's), A.
+    pub peak_current_a: f64,
+    /// Duration of the fusing pulse: until the last wire melts, or the transient's end, s.
+    pub pulse_s: f64,
+    /// Rated pulse current, A (given, or the datasheet convention at `pulse_s`).
+    pub pulse_current_rating_a: f64,
+    /// How the rating was decided.
+    pub pulse_current_rule: crate::design::Rule,
+    /// Charge from empty to the charge voltage at the bus power (the first release), s.
+    pub charge_time_from_empty_s: f64,
+    /// Recharge from the voltage left after a release back to the charge voltage, s.
+    pub recharge_time_s: f64,
+    /// Shortest firing time of a stage on the mission clock (`min(L, tank) / d`), s: the
+    /// capacitor must be charged again within it, so that the next stage's release is ready when
+    /// that stage ends.
+    pub shortest_stage_firing_s: f64,
+    /// Mass counted in the propulsion system budget, kg.
+    pub mass_kg: f64,
+    /// Volume counted in the propulsion system budget, m^3.
+    pub volume_m3: f64,
+}
+
 /// The fuse analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fuse {
@@ -89,6 +170,10 @@ pub struct Fuse {
     pub charge: ChargeResult,
     /// Release-skew Monte Carlo, if asked.
     pub skew: Option<SkewStudy>,
+    /// The static load the wires hold.
+    pub wire_load: WireLoad,
+    /// The capacitor against its ratings and the timeline.
+    pub electronics: Electronics,
     /// Energy to fuse the first wire: thesis eq 2.2 beside the full melt.
     pub wire_energy: WireEnergy,
     /// The assumptions behind the numbers.
@@ -141,6 +226,21 @@ pub fn stage_release(circuit: &thermal_fuse::Design, check: &DesignCheck) -> Sta
     }
 }
 
+/// Whether `d`'s release circuit frees a stage (the transient of [`fuse`] without its traces,
+/// charge and skew): what `mission` needs before it may count on more than one stage.
+///
+/// # Errors
+/// When thermal-fuse rejects the circuit.
+pub fn releases(d: &Design) -> Result<StageRelease, DesignError> {
+    let circuit = d.fuse_design();
+    let req = Requirements {
+        stage_load_n: WireLoad::of(d).load_per_wire_n * circuit.wires.len() as f64,
+        load_safety_factor: WIRE_SAFETY_FACTOR,
+    };
+    let check = thermal_fuse::check(&circuit, &req, &SolverOptions::default())?;
+    Ok(stage_release(&circuit, &check))
+}
+
 /// Runs the fuse analysis.
 ///
 /// # Errors
@@ -148,8 +248,10 @@ pub fn stage_release(circuit: &thermal_fuse::Design, check: &DesignCheck) -> Sta
 /// circuit that does not fuse is a result ([`StageRelease::releases`] false), not an error.
 pub fn fuse(d: &Design, o: &FuseOptions) -> Result<Fuse, DesignError> {
     let circuit = o.circuit.clone().unwrap_or_else(|| d.fuse_design());
+    let wire_load = WireLoad::of(d);
     let req = Requirements {
-        stage_load_n: o.load_per_wire_n * circuit.wires.len() as f64,
+        stage_load_n: o.load_per_wire_n.unwrap_or(wire_load.load_per_wire_n)
+            * circuit.wires.len() as f64,
         load_safety_factor: o.safety_factor,
     };
     let check = thermal_fuse::check(&circuit, &req, &o.solver)?;
@@ -187,8 +289,11 @@ pub fn fuse(d: &Design, o: &FuseOptions) -> Result<Fuse, DesignError> {
         ),
         holding_load_n: holding,
     };
+    let electronics = electronics(d, &circuit, &check, &charge)?;
     Ok(Fuse {
         wire_energy,
+        wire_load,
+        electronics,
         release: stage_release(&circuit, &check),
         circuit,
         options: o.clone(),
@@ -196,5 +301,60 @@ pub fn fuse(d: &Design, o: &FuseOptions) -> Result<Fuse, DesignError> {
         charge,
         skew,
         assumptions: ASSUMPTIONS.to_vec(),
+    })
+}
+
+/// The capacitor of `circuit` against its ratings and `d`'s staging timeline.
+fn electronics(
+    d: &Design,
+    circuit: &thermal_fuse::Design,
+    check: &DesignCheck,
+    charge: &ChargeResult,
+) -> Result<Electronics, DesignError> {
+    let cap = &circuit.capacitor;
+    let r = &d.release;
+    let pulse = check.release_time_s.unwrap_or(check.outcome.end_time_s);
+    let (rating, rule) = match r.capacitor_pulse_current_a {
+        Some(i) => (i, crate::design::Rule::Given),
+        None => (
+            thermal_fuse::capacitor::pulse_current_rating_a(
+                cap.capacitance_f,
+                r.capacitor_rated_voltage_v,
+                cap.esr_ohm,
+                pulse,
+            ),
+            crate::design::Rule::Computed(format!(
+                "auto: C V_R / 2 / (pulse + ESR C), the datasheet convention at the {:.1} ms \
+                 fusing pulse",
+                pulse * 1e3
+            )),
+        ),
+    };
+    let left = check.outcome.final_capacitor_voltage_v.clamp(0.0, cap.initial_voltage_v);
+    let source = ChargeSource {
+        bus_power_w: d.release.charge_power_w,
+        current_limit_a: None,
+        efficiency: 1.0,
+    };
+    let recharge = if left < cap.initial_voltage_v {
+        thermal_fuse::charge(cap, &source, left, cap.initial_voltage_v)?.time_s
+    } else {
+        0.0
+    };
+    let p = &d.propulsion;
+    let burn = d.stack.fuel_mass_kg * p.exhaust_velocity_m_s / p.operating_thrust_n;
+    Ok(Electronics {
+        charge_voltage_v: cap.initial_voltage_v,
+        rated_voltage_v: r.capacitor_rated_voltage_v,
+        voltage_limit_v: d.requirements.capacitor_voltage_derating * r.capacitor_rated_voltage_v,
+        peak_current_a: check.outcome.peak_current_a,
+        pulse_s: pulse,
+        pulse_current_rating_a: rating,
+        pulse_current_rule: rule,
+        charge_time_from_empty_s: charge.time_s,
+        recharge_time_s: recharge,
+        shortest_stage_firing_s: d.stack.lifetime_s.min(burn) / p.duty_cycle,
+        mass_kg: r.capacitor_mass_kg,
+        volume_m3: r.capacitor_volume_m3,
     })
 }

@@ -9,7 +9,7 @@ use serde::Serialize;
 use staging::analytic::{self, MassAverage};
 use staging::exact::{self, FuelModel};
 use staging::margins::{self, Coverage, FixedHardware, MarginPolicy, Outage};
-use staging::sizing::{self, StageHardware};
+use staging::sizing;
 use staging::timing::{self, TimingProblem};
 
 /// What the scenario's stack achieves.
@@ -22,8 +22,13 @@ pub struct Achieves {
     pub delta_v_capability_m_s: f64,
     /// The same from paper eq 6 (fuel accounted), m/s.
     pub delta_v_capability_eq6_m_s: f64,
-    /// Whether the exact capability reaches the mission Delta-V.
+    /// Whether the exact capability reaches the mission Delta-V with stages the capacitor can
+    /// release (a stack whose wires do not melt delivers its first stage only).
     pub reaches_target: bool,
+    /// Whether the capacitor releases a stage (every wire melts; thesis 2.1.1).
+    pub releases_stages: bool,
+    /// Why it does not, in words.
+    pub release_why_not: Option<String>,
     /// Firing time of all stages on the mission clock, `N L / d`, s; a tank that runs dry first
     /// ends its stage sooner (`fuel c / F_avg`).
     pub firing_time_all_stages_s: f64,
@@ -69,7 +74,7 @@ pub struct StackFit {
 
 /// Sizes `n` stages of `d`'s stage design (thesis eqs 3.39-3.47, the design's stage height).
 pub fn stack_fit(d: &Design, n: u32) -> StackFit {
-    let hw = StageHardware::ieps();
+    let hw = d.hardware();
     match sizing::size_stack_with_height(
         &d.stage_stack_with(n),
         &hw,
@@ -114,14 +119,23 @@ pub struct Sizing {
     pub stage_wet_mass_kg: f64,
     /// Stage height, m (the design's: given or thesis eq 3.41).
     pub stage_height_m: f64,
-    /// Propulsion system mass `N m_wet + m_PPU`, kg (thesis eq 3.40).
+    /// Propulsion system mass `N m_wet + m_PPU` (thesis eq 3.40) plus the release capacitor,
+    /// kg: what the spacecraft's mass budget carries.
     pub system_mass_kg: f64,
+    /// Thesis eq 3.40 as published, `N m_wet + m_PPU` (stages and PPU only), kg.
+    pub system_mass_eq3_40_kg: f64,
+    /// The release capacitor counted in the system mass, kg.
+    pub release_capacitor_mass_kg: f64,
+    /// The release capacitor counted in the system volume, U.
+    pub release_capacitor_volume_u: f64,
     /// Propulsion system height `N h_S + h_PPU`, m (thesis eq 3.46).
     pub system_height_m: f64,
-    /// Propulsion system volume, m^3 (thesis eq 3.47).
+    /// Propulsion system volume, m^3 (thesis eq 3.47 plus the release capacitor).
     pub system_volume_m3: f64,
-    /// Propulsion system volume, U.
+    /// Propulsion system volume, U (thesis eq 3.47 plus the release capacitor).
     pub system_volume_u: f64,
+    /// Thesis eq 3.47 as published (stages and PPU only), U.
+    pub system_volume_eq3_47_u: f64,
     /// Spacecraft mass left for the payload, kg (negative: does not fit).
     pub payload_mass_kg: f64,
     /// Spacecraft volume left for the payload, U (negative: does not fit).
@@ -288,6 +302,8 @@ pub struct Distribution {
     pub monte_carlo_sigma_m_s: f64,
     /// Monte Carlo `P(Delta-V >= mission target)`.
     pub monte_carlo_probability: f64,
+    /// Its standard error, `sqrt(p (1 - p) / samples)`.
+    pub monte_carlo_standard_error: f64,
     /// `eq14 / Monte Carlo - 1` (the paper: -0.8 % for 5 stages of its baseline).
     pub eq14_mean_error_fraction: f64,
     /// `eq15 / Monte Carlo - 1` (the paper: -9 %).
@@ -424,6 +440,9 @@ pub(crate) fn distribution(
         monte_carlo_mean_m_s: mc.summary.mean,
         monte_carlo_sigma_m_s: mc.summary.std_dev,
         monte_carlo_probability: mc.success_probability,
+        monte_carlo_standard_error: (mc.success_probability * (1.0 - mc.success_probability)
+            / mc.summary.samples as f64)
+            .sqrt(),
         eq14_mean_error_fraction: eq.mean / mc.summary.mean - 1.0,
         eq15_sigma_error_fraction: eq.std_dev / mc.summary.std_dev - 1.0,
     };
@@ -524,7 +543,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
     let n_nofuel = analytic::stages_required_no_fuel(&stack, dv)?;
     let n_exact = exact::stages_required(&stack, dv, FuelModel::Loaded).ok();
 
-    let hw = StageHardware::ieps();
+    let release = super::fuse::releases(d)?;
+    let hw = d.hardware();
     let env = d.envelope();
     let sz = sizing::size_stack_with_height(&stack, &hw, &env, d.stack.stage_height_m)?;
 
@@ -639,7 +659,9 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             stages: stack.stages,
             delta_v_capability_m_s: cap,
             delta_v_capability_eq6_m_s: cap_eq6,
-            reaches_target: cap >= dv,
+            reaches_target: cap >= dv && (release.releases || stack.stages == 1),
+            releases_stages: release.releases,
+            release_why_not: release.why_not.clone(),
             firing_time_all_stages_s: f64::from(stack.stages)
                 * stack.lifetime.min(stack.fuel_per_stage / stack.mass_flow()),
         },
@@ -658,9 +680,14 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             stage_wet_mass_kg: sz.stage_wet_mass_kg,
             stage_height_m: sz.stage_height_m,
             system_mass_kg: sz.system_mass_kg,
+            system_mass_eq3_40_kg: sz.system_mass_kg - hw.release_electronics_mass_kg,
+            release_capacitor_mass_kg: hw.release_electronics_mass_kg,
+            release_capacitor_volume_u: hw.release_electronics_volume_m3 / sizing::CUBESAT_UNIT_M3,
             system_height_m: sz.system_height_m,
             system_volume_m3: sz.system_volume_m3,
             system_volume_u: sz.system_volume_u(),
+            system_volume_eq3_47_u: (sz.system_volume_m3 - hw.release_electronics_volume_m3)
+                / sizing::CUBESAT_UNIT_M3,
             payload_mass_kg: sz.payload_mass_kg,
             payload_volume_u: sz.payload_volume_u(),
             fits: sz.fits(),

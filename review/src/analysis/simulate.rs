@@ -134,6 +134,31 @@ impl Default for SimulateOptions {
     }
 }
 
+impl SimulateOptions {
+    /// The defaults with the design's own horizon ([`horizon_s`]).
+    pub fn for_design(d: &Design) -> Self {
+        Self { max_time_s: horizon_s(d, &[]), ..Self::default() }
+    }
+}
+
+/// How far past the nominal end of the stack a run's horizon reaches (a fraction of it).
+pub const HORIZON_MARGIN: f64 = 0.25;
+
+/// The time limit that lets a run of `d` end by itself (escape or the stack spent), s: every
+/// stage fired to its lifetime plus 4 sigma on the mission clock (`(L + 4 sigma_L) / d`), one
+/// charge from empty and one fuse per stage, plus [`HORIZON_MARGIN`], after the last input
+/// change. A run that reaches it is still flying stages: the limit is never what decides whether
+/// a design escapes.
+pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
+    let st = &d.stack;
+    let r = &d.release;
+    let life = (st.lifetime_s + 4.0 * st.lifetime_sigma_s) / d.propulsion.duty_cycle;
+    let charge = 0.5 * r.capacitance_f * r.charge_voltage_v.powi(2) / r.charge_power_w;
+    let per_stage = life + 1.1 * charge + 10.0;
+    let last_input = inputs.iter().map(|c| c.time_s).fold(0.0, f64::max);
+    last_input + (1.0 + HORIZON_MARGIN) * f64::from(st.count) * per_stage
+}
+
 /// Most communication steps one run may take (a bounded run: a smaller step or a longer limit
 /// is refused with this number).
 pub const MAX_STEPS: f64 = 5.0e6;
@@ -236,7 +261,8 @@ pub struct Simulation {
     pub release_times_s: Vec<f64>,
     /// Outputs after initialization (t = 0, the inputs at t = 0 applied).
     pub initial: Snapshot,
-    /// Outputs at the end.
+    /// Outputs at the end: at the escape or the last stage's end when the run ended there (the
+    /// model finds that event exactly), else at the last communication point.
     pub last: Snapshot,
     /// The FMU parameter start values that run the same design in the FMU, by FMI variable name
     /// (units as modelDescription.xml declares them: SI).
@@ -312,6 +338,7 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
     let mut samples = vec![initial.clone()];
     let (mut escape, mut exhausted, mut releases) = (None, None, Vec::new());
     let mut steps = 0;
+    let mut at_event = None;
     while model.time() < o.max_time_s && escape.is_none() && exhausted.is_none() {
         let t = model.time();
         // The step ends at the next communication point, the next input change or the limit.
@@ -320,10 +347,17 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
             t_next = t_next.min(c.time_s);
         }
         let t_next = t_next.min(o.max_time_s);
+        let before = model.clone();
         let report = model.step(t, (t_next - t).max(0.0))?;
         steps += 1;
         escape = escape.or(report.escape_time);
         exhausted = exhausted.or(report.exhausted_time);
+        // The run ends at the event, not at the end of its step: the model's state there.
+        if let Some(te) = escape.or(exhausted).filter(|te| *te < model.time()) {
+            let mut m = before;
+            m.step(t, (te - t).max(0.0))?;
+            at_event = Some(Snapshot::of(te, &m.outputs()));
+        }
         if report.stages_released > 0 {
             releases.push(report.last_release_time.unwrap_or(model.time()));
         }
@@ -336,7 +370,8 @@ pub fn simulate(d: &Design, o: &SimulateOptions) -> Result<Simulation, DesignErr
         if changed {
             model.set_inputs(&inputs)?;
         }
-        samples.push(Snapshot::of(model.time(), &model.outputs()));
+        samples
+            .push(at_event.clone().unwrap_or_else(|| Snapshot::of(model.time(), &model.outputs())));
     }
     let ending = if escape.is_some() {
         Ending::Escape

@@ -24,7 +24,6 @@ use mechanism::{BoxBody, InterfaceSpec, StackDesign};
 use serde::Serialize;
 use serde_with::{As, DisplayFromStr};
 use staging::analytic::{self, G0, StageStack};
-use staging::exact::{self, FuelModel};
 use staging::sizing::{CUBESAT_UNIT_M3, Envelope, StageHardware};
 
 /// Seconds per hour, for the scenario's hour keys.
@@ -147,6 +146,20 @@ pub struct Release {
     pub charge_voltage_v: f64,
     /// Bus power while charging, W.
     pub charge_power_w: f64,
+    /// Rated voltage of the capacitor, V.
+    pub capacitor_rated_voltage_v: f64,
+    /// Rated pulse current of the capacitor, A; `None`: the datasheet convention at the fusing
+    /// pulse ([`thermal_fuse::capacitor::pulse_current_rating_a`]), known once the transient ran.
+    pub capacitor_pulse_current_a: Option<f64>,
+    /// Mass of the capacitor, kg (counted once: one capacitor fires every stage through the
+    /// routing switch, thesis 2.1).
+    pub capacitor_mass_kg: f64,
+    /// How the mass was decided.
+    pub capacitor_mass_rule: Rule,
+    /// Volume of the capacitor, m^3.
+    pub capacitor_volume_m3: f64,
+    /// How the volume was decided.
+    pub capacitor_volume_rule: Rule,
     /// Lead and contact resistance in series with the wires, Ohm.
     pub harness_resistance_ohm: f64,
     /// Wire material.
@@ -206,6 +219,10 @@ pub struct Requirements {
     pub min_clearance_m: f64,
     /// Required probability of reaching the mission Delta-V.
     pub success_probability: f64,
+    /// Largest charge voltage as a fraction of the capacitor's rated voltage.
+    pub capacitor_voltage_derating: f64,
+    /// Ground-handling acceleration along the stack axis, g.
+    pub handling_load_g: f64,
 }
 
 /// The resolved design every analysis takes.
@@ -305,6 +322,15 @@ impl Design {
                 esr_ohm: s.staging.esr_ohm,
                 charge_voltage_v: s.staging.charge_voltage_v,
                 charge_power_w: s.staging.charge_power_w,
+                capacitor_rated_voltage_v: s.staging.capacitor_rated_voltage_v,
+                capacitor_pulse_current_a: match s.staging.capacitor_pulse_current_a {
+                    OrAuto::Value(i) => Some(i),
+                    OrAuto::Auto => None,
+                },
+                capacitor_mass_kg: 0.0,
+                capacitor_mass_rule: Rule::Given,
+                capacitor_volume_m3: 0.0,
+                capacitor_volume_rule: Rule::Given,
                 harness_resistance_ohm: s.staging.harness_resistance_ohm,
                 wire_material: s.staging.wire_material,
                 wire_diameter_m: s.staging.wire_diameter_mm * 1e-3,
@@ -327,7 +353,29 @@ impl Design {
                 min_separation_velocity_m_s: s.requirements.min_separation_velocity_m_s,
                 min_clearance_m: s.requirements.min_clearance_mm * 1e-3,
                 success_probability: s.requirements.success_probability,
+                capacitor_voltage_derating: s.requirements.capacitor_voltage_derating,
+                handling_load_g: s.requirements.handling_load_g,
             },
+        };
+        let (cap, rated) = (s.staging.capacitance_f, s.staging.capacitor_rated_voltage_v);
+        let family = format!(
+            "auto: the ultracapacitor family ({} Wh/kg at the rated voltage, {} g/cm^3)",
+            thermal_fuse::capacitor::SPECIFIC_ENERGY_J_PER_KG / 3600.0,
+            thermal_fuse::capacitor::PACKAGED_DENSITY_KG_M3 / 1000.0
+        );
+        let r = &mut design.release;
+        (r.capacitor_mass_kg, r.capacitor_mass_rule) = match s.staging.capacitor_mass_kg {
+            OrAuto::Value(m) => (m, Rule::Given),
+            OrAuto::Auto => (
+                thermal_fuse::capacitor::family_mass_kg(cap, rated),
+                Rule::Computed(family.clone()),
+            ),
+        };
+        (r.capacitor_volume_m3, r.capacitor_volume_rule) = match s.staging.capacitor_volume_cm3 {
+            OrAuto::Value(v) => (v * 1e-6, Rule::Given),
+            OrAuto::Auto => {
+                (thermal_fuse::capacitor::family_volume_m3(cap, rated), Rule::Computed(family))
+            }
         };
 
         // The mission Delta-V: escape needs only the initial acceleration, not the count.
@@ -354,27 +402,24 @@ impl Design {
         design.mission.delta_v_target_m_s = dv;
         design.mission.delta_v_rule = dv_rule;
 
+        (stack.stage_height_m, stack.height_rule) = match st.height_mm {
+            OrAuto::Value(h) => (h * 1e-3, Rule::Given),
+            OrAuto::Auto => (
+                StageHardware::ieps().stage_height_m(fuel),
+                Rule::Computed(
+                    "auto: thesis eq 3.41, iEPS component heights and this fuel column".into(),
+                ),
+            ),
+        };
         stack.count = match st.count {
             OrAuto::Value(n) => n,
             OrAuto::Auto => {
-                let n = exact::stages_required(&design.stage_stack_with(1), dv, FuelModel::Loaded)
-                    .map_err(|e| match e {
-                        analytic::AnalyticError::Unreachable { max_m_s, stages, .. } => {
-                            DesignError::Invalid(vec![Problem {
-                                key: "stages.count".into(),
-                                value: "\"auto\"".into(),
-                                accepted: format!(
-                                    "no stage count reaches the mission Delta-V {dv:.1} m/s: the \
-                                     most stages that fit on the {m0} kg spacecraft ({stages}) give \
-                                     {max_m_s:.1} m/s (exact rocket equation); raise thrust x \
-                                     lifetime or lower the target"
-                                ),
-                            }])
-                        }
-                        other => DesignError::Analytic(other),
-                    })?;
+                design.stack = stack.clone();
+                let n = design.count_for_success()?;
                 stack.count_rule = Rule::Computed(format!(
-                    "auto: fewest stages whose exact Delta-V reaches {dv:.1} m/s"
+                    "auto: fewest stages that fit and reach {dv:.1} m/s with probability >= {} \
+                     (exact law of the loaded stages)",
+                    design.requirements.success_probability
                 ));
                 n
             }
@@ -392,18 +437,72 @@ impl Design {
                 ),
             }]));
         }
-        (stack.stage_height_m, stack.height_rule) = match st.height_mm {
-            OrAuto::Value(h) => (h * 1e-3, Rule::Given),
-            OrAuto::Auto => (
-                StageHardware::ieps().stage_height_m(fuel),
-                Rule::Computed(
-                    "auto: thesis eq 3.41, iEPS component heights and this fuel column".into(),
-                ),
-            ),
-        };
         design.stack = stack;
         limits::check(&design)?;
         Ok(design)
+    }
+
+    /// `stages.count = "auto"`: the fewest stages whose exact success probability reaches the
+    /// requirement and whose stack (stages, PPU and release capacitor) fits the spacecraft's mass
+    /// and volume; when none does, the problem says how close the best count comes and what
+    /// binds. `self.stack` holds everything but the count.
+    fn count_for_success(&mut self) -> Result<u32, DesignError> {
+        let m0 = self.spacecraft.initial_mass_kg;
+        let need = self.requirements.success_probability;
+        let dv = self.mission.delta_v_target_m_s;
+        let (hw, env) = (self.hardware(), self.envelope());
+        let mut best: Option<(u32, f64)> = None;
+        let mut why_stop = String::new();
+        for n in 1..=sc::MAX_STAGES {
+            let fit = staging::sizing::size_stack_with_height(
+                &self.stage_stack_with(n),
+                &hw,
+                &env,
+                self.stack.stage_height_m,
+            );
+            match fit {
+                Ok(sz) if sz.fits() => {}
+                Ok(sz) => {
+                    why_stop = if sz.payload_mass_kg < 0.0 {
+                        format!(
+                            "{n} stages are {:.3} kg over the spacecraft mass",
+                            -sz.payload_mass_kg
+                        )
+                    } else {
+                        format!(
+                            "{n} stages are {:.3} U over the spacecraft volume",
+                            -sz.payload_volume_u()
+                        )
+                    };
+                    break;
+                }
+                Err(e) => {
+                    why_stop = format!("{n} stages cannot be sized: {e}");
+                    break;
+                }
+            }
+            self.stack.count = n;
+            let p = crate::analysis::success::probability_at_start(&self.model_parameters());
+            if p >= need {
+                return Ok(n);
+            }
+            // More stages only add Delta-V: the last count that fits comes closest.
+            best = Some((n, p));
+        }
+        let best = best.map_or("no stage fits at all".to_string(), |(n, p)| {
+            format!("the most that fit, {n}, reach it with probability {p:.4}")
+        });
+        Err(DesignError::Invalid(vec![Problem {
+            key: "stages.count".into(),
+            value: "\"auto\"".into(),
+            accepted: format!(
+                "no stage count that fits the {m0} kg, {} U spacecraft reaches the mission \
+                 Delta-V {dv:.1} m/s with probability >= {need}: {best}; {why_stop}. Raise \
+                 thrust x lifetime, lower the lifetime spread or the target, or give more mass \
+                 or volume",
+                self.spacecraft.volume_u
+            ),
+        }]))
     }
 
     /// The embedded default scenario, resolved.
@@ -544,6 +643,15 @@ impl Design {
             r.wires_per_stage as usize,
             r.wire_topology,
             thermal_fuse::Environment::Vacuum,
+        )
+    }
+
+    /// The stage and PPU components of the sizing (thesis section 3.2.4, iEPS) with this
+    /// design's release capacitor counted beside the PPU.
+    pub fn hardware(&self) -> StageHardware {
+        StageHardware::ieps().with_release_electronics(
+            self.release.capacitor_mass_kg,
+            self.release.capacitor_volume_m3,
         )
     }
 

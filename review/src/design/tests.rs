@@ -52,14 +52,40 @@ fn given_fuel_is_the_fuel_everywhere() {
 }
 
 #[test]
-fn auto_count_is_the_exact_count_for_the_target() {
+fn auto_count_is_the_fewest_stages_that_reach_the_success_requirement() {
+    // Paper Table 1 baseline to GEO escape: 8 stages reach the target at mean lifetimes but only
+    // with probability 0.984 (tanks of one lifetime censor every longer one); the 0.99
+    // requirement needs 9.
     let d = design(&["stages.count=\"auto\""]);
-    let n =
-        exact::stages_required(&d.stage_stack(), d.mission.delta_v_target_m_s, FuelModel::Loaded)
-            .unwrap();
-    assert_eq!(d.stack.count, n);
-    assert_eq!(n, 8);
+    let p = |n: u32| {
+        let mut q = d.model_parameters();
+        q.stage_count = n;
+        crate::analysis::success::probability_at_start(&q)
+    };
+    assert_eq!(d.stack.count, 9);
+    assert!(p(9) >= 0.99 && p(8) < 0.99, "{} {}", p(8), p(9));
     assert!(matches!(d.stack.count_rule, Rule::Computed(_)));
+}
+
+#[test]
+fn auto_count_says_why_no_count_fits() {
+    // 1 kg: three stages fit the mass (0.65 kg + PPU), the fourth does not, and three give too
+    // little for the 5000 m/s asked.
+    let e = Design::resolve(
+        &Scenario::parse(
+            "",
+            &[
+                "stages.count=\"auto\"".parse().unwrap(),
+                "spacecraft.initial_mass_kg=1".parse().unwrap(),
+                "mission.target=\"delta-v\"".parse().unwrap(),
+                "mission.delta_v_m_s=5000".parse().unwrap(),
+            ],
+        )
+        .unwrap(),
+    )
+    .unwrap_err()
+    .to_string();
+    assert!(e.contains("stages.count") && e.contains("over the spacecraft mass"), "{e}");
 }
 
 #[test]
@@ -97,7 +123,9 @@ fn an_unreachable_auto_count_says_what_the_most_stages_give() {
         "mission.delta_v_m_s=20000".parse().unwrap(),
     ];
     let e = Design::resolve(&Scenario::parse("", &o).unwrap()).unwrap_err().to_string();
-    assert!(e.contains("no stage count reaches the mission Delta-V 20000.0 m/s"), "{e}");
+    assert!(e.contains("reaches the mission Delta-V 20000.0 m/s with probability >= 0.99"), "{e}");
+    // The most stages that fit (13 of 19.98 mm in 3 U with the PPU) and what stops the 14th.
+    assert!(e.contains("the most that fit, 13,") && e.contains("14 stages are"), "{e}");
 }
 
 #[test]

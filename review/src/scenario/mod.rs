@@ -135,6 +135,16 @@ pub struct Staging {
     pub charge_voltage_v: f64,
     /// Average bus power available for charging, W.
     pub charge_power_w: f64,
+    /// Rated voltage of the capacitor, V (thesis 2.4.1: the Tecate PBL-4.0/5.4 is rated 5.4 V).
+    pub capacitor_rated_voltage_v: f64,
+    /// Rated pulse current of the capacitor, A, or `"auto"`: the datasheet convention at the
+    /// fusing pulse's duration (`thermal_fuse::capacitor`).
+    pub capacitor_pulse_current_a: OrAuto<f64>,
+    /// Mass of the capacitor, kg, or `"auto"`: the documented ultracapacitor family's mass for
+    /// its capacitance and rated voltage (`thermal_fuse::capacitor`).
+    pub capacitor_mass_kg: OrAuto<f64>,
+    /// Volume of the capacitor, cm^3, or `"auto"`: the family's volume.
+    pub capacitor_volume_cm3: OrAuto<f64>,
     /// Lead and contact resistance in series with the wires, Ohm.
     pub harness_resistance_ohm: f64,
     /// Fuse-wire material, by its thermal-fuse name (`ss304`, `nichrome`, ...).
@@ -208,6 +218,11 @@ pub struct Requirements {
     pub min_clearance_mm: f64,
     /// Required probability of reaching the mission Delta-V, 0..1.
     pub success_probability: f64,
+    /// Largest charge voltage as a fraction of the capacitor's rated voltage, (0, 1].
+    pub capacitor_voltage_derating: f64,
+    /// Quasi-static acceleration along the stack axis while the spacecraft is handled on the
+    /// ground (the stages hanging from their wires), in g.
+    pub handling_load_g: f64,
 }
 
 /// One problem found in a scenario: the key, the value, what is accepted.
@@ -328,6 +343,16 @@ impl Scenario {
         p.positive("staging.esr_ohm", sg.esr_ohm, "Ohm");
         p.positive("staging.charge_voltage_v", sg.charge_voltage_v, "V");
         p.positive("staging.charge_power_w", sg.charge_power_w, "W");
+        p.positive("staging.capacitor_rated_voltage_v", sg.capacitor_rated_voltage_v, "V");
+        for (key, v, unit) in [
+            ("staging.capacitor_pulse_current_a", sg.capacitor_pulse_current_a, "A"),
+            ("staging.capacitor_mass_kg", sg.capacitor_mass_kg, "kg"),
+            ("staging.capacitor_volume_cm3", sg.capacitor_volume_cm3, "cm^3"),
+        ] {
+            if let OrAuto::Value(x) = v {
+                p.positive(key, x, unit);
+            }
+        }
         p.non_negative("staging.harness_resistance_ohm", sg.harness_resistance_ohm, "Ohm");
         p.positive("staging.wire_diameter_mm", sg.wire_diameter_mm, "mm");
         p.positive("staging.wire_length_mm", sg.wire_length_mm, "mm");
@@ -367,6 +392,8 @@ impl Scenario {
         );
         p.non_negative("requirements.min_clearance_mm", rq.min_clearance_mm, "mm");
         p.fraction("requirements.success_probability", rq.success_probability, false);
+        p.fraction("requirements.capacitor_voltage_derating", rq.capacitor_voltage_derating, false);
+        p.range("requirements.handling_load_g", rq.handling_load_g, 0.0, 100.0, "g");
         p.list
     }
 }

@@ -41,8 +41,8 @@ pub enum Figure {
     ThrustLifetime,
     /// Firing-time ratio staged / un-staged (paper Fig 7, thesis Figs 3-17, 3-18).
     FiringTimeRatio,
-    /// Delta-V density of five stages, eqs 14-15 against a Monte Carlo (paper Fig 8, thesis Figs
-    /// 3-19, 3-20).
+    /// Delta-V density of the paper's five stages and of the design's count, eqs 14-15 against a
+    /// Monte Carlo (paper Fig 8, thesis Figs 3-19, 3-20).
     DeltaVDensity,
     /// Success probability against the lifetime spread (paper Fig 10).
     SuccessVsSigma,
@@ -203,7 +203,7 @@ pub const CATALOG: [Entry; 19] = [
         Figure::DeltaVDensity,
         Fuel::Accounted,
         "paper_fig8_delta_v_density",
-        "Delta-V density of five stages: eqs 14-15 (eq 5 mass average) against a Monte Carlo",
+        "Delta-V density of the paper's 5 stages and the design's N: eqs 14-15 (eq 5 mass average) against a Monte Carlo",
     ),
     entry(
         "thesis-fig3-19",
