@@ -38,7 +38,7 @@ fn target_scenario() {
 
 #[test]
 fn throttle_half() {
-    check_case(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=auto"]));
+    check_case(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=14"]));
 }
 
 #[test]
@@ -371,33 +371,46 @@ fn a_tank_that_runs_dry_is_flown_as_loaded_everywhere() {
     assert_eq!(d["mission"]["sizing"]["tank_limits_stage"], false);
 }
 
-/// The success definition's spread is paper eq 15 over every stage, the one that fires first
-/// included: `sigma^2 = sum_i (F sigma_L / m_i)^2` with `m_i` the mass at stage i's ignition. A
-/// single stage therefore has a spread (it used to read 0, so P(success) was 0 or 1).
+/// The success probability is the exact law of the loaded stages, every stage counted (a single
+/// stage has a spread too); the mission's seeded Monte Carlo of the same stages, an independent
+/// computation, agrees within its standard error, in probability, mean and spread. The Delta-V
+/// cutoff at `Phi(sigmas)` is that law's quantile, so the Monte Carlo's share above it is
+/// `Phi(sigmas)`.
 #[test]
-fn the_success_spread_counts_every_stage() {
+fn the_success_probability_is_the_monte_carlos_of_the_loaded_stages() {
     for (name, s) in [("1 stage", &["stages.count=1"][..]), ("default", &[][..])] {
         let case = sets(name, s);
-        let d = run(&case, &["scenario", "--check"]).unwrap()["design"].clone();
         let m = run(&case, &["mission"]).unwrap()["mission"].clone();
-        let f = num(&d, "/propulsion/operating_thrust_n");
-        let sigma_l = num(&d, "/stack/lifetime_sigma_s");
-        let (m0, wet) =
-            (num(&d, "/spacecraft/initial_mass_kg"), num(&d, "/stack/stage_wet_mass_kg"));
-        let n = num(&d, "/stack/count") as usize;
-        let hand =
-            (0..n).map(|i| (f * sigma_l / (m0 - i as f64 * wet)).powi(2)).sum::<f64>().sqrt();
-        let sigma = num(&m, "/success/delta_v_sigma_m_s");
-        assert!((sigma - hand).abs() <= 1e-12 * hand, "{name}: {sigma} vs eq 15 by hand {hand}");
-        let (mean, cut) =
-            (num(&m, "/success/delta_v_mean_m_s"), num(&m, "/success/cutoff_delta_v_m_s"));
-        assert!((mean - cut - 3.0 * hand).abs() <= 1e-9 * mean, "{name}: 3-sigma cutoff {cut}");
+        let (p, err) =
+            (num(&m, "/success/probability"), num(&m, "/success/probability_error_estimate"));
+        let (q, se) = (
+            num(&m, "/distribution/monte_carlo_probability"),
+            num(&m, "/distribution/monte_carlo_standard_error"),
+        );
+        assert!(
+            (p - q).abs() <= 4.0 * se + err + 1e-9,
+            "{name}: exact {p} vs Monte Carlo {q} +- {se}"
+        );
+        let (mean, sigma) =
+            (num(&m, "/success/delta_v_mean_m_s"), num(&m, "/success/delta_v_sigma_m_s"));
+        let (mc_mean, mc_sigma) = (
+            num(&m, "/distribution/monte_carlo_mean_m_s"),
+            num(&m, "/distribution/monte_carlo_sigma_m_s"),
+        );
+        let n = num(&m, "/distribution/samples");
+        assert!(
+            (mean - mc_mean).abs() <= 4.0 * sigma / n.sqrt(),
+            "{name}: mean {mean} vs {mc_mean}"
+        );
+        assert!((sigma / mc_sigma - 1.0).abs() < 0.01, "{name}: sigma {sigma} vs {mc_sigma}");
+        assert!(sigma > 0.0, "{name}: a single stage has a spread too");
     }
 }
 
 /// `scenario --check` says what a valid design already shows it will fail: a stack over the
-/// spacecraft volume (the auto count at throttle 0.5 is 0.097 U over), a series string that
-/// cannot release; nothing for the default.
+/// spacecraft volume (14 stages at throttle 0.5 are 0.102 U over), a series string that cannot
+/// release; nothing for the default. `"auto"` sizes only to a stack that fits, so there it is
+/// refused, naming what binds.
 #[test]
 fn scenario_check_names_what_the_design_will_fail() {
     let findings = |case: &Case| {
@@ -408,8 +421,14 @@ fn scenario_check_names_what_the_design_will_fail() {
             .map(|x| x.as_str().unwrap().to_string())
             .collect::<Vec<_>>()
     };
-    let f = findings(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=auto"]));
+    let f = findings(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=14"]));
     assert!(f.len() == 1 && f[0].contains("over the spacecraft volume"), "{f:?}");
+    let e = run(
+        &sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=auto"]),
+        &["scenario", "--check"],
+    )
+    .unwrap_err();
+    assert!(e.contains("stages.count") && e.contains("over the spacecraft volume"), "{e}");
     let f = findings(&sets("series", &["staging.wire_topology=series"]));
     assert!(f.len() == 1 && f[0].contains("series string"), "{f:?}");
     assert!(findings(&sets("default", &[])).is_empty());

@@ -38,7 +38,17 @@ fn scenario() -> impl Strategy<Value = Vec<String>> {
         log_range(6478.2, 400_000.0),
         prop::option::of(100.0..8000.0),
     );
-    (thruster, stages, staging, rest).prop_map(|(th, st, sg, r)| {
+    // The release capacitor's part and the handling load (issue 21): "auto" or a given value.
+    let part = (
+        log_range(2.0, 20.0),
+        prop::option::of(log_range(0.5, 500.0)),
+        prop::option::of(log_range(1e-4, 1.0)),
+        prop::option::of(log_range(0.1, 1000.0)),
+        0.5..=1.0,
+        0.0..10.0,
+        any::<bool>(),
+    );
+    (thruster, stages, staging, rest, part).prop_map(|(th, st, sg, r, pt)| {
         let (thrust, isp, throttle, duty) = th;
         let (life, sigma_fraction, count, dry, fuel) = st;
         let (cap, esr, wire, mech) = sg;
@@ -62,6 +72,22 @@ fn scenario() -> impl Strategy<Value = Vec<String>> {
         ];
         if let Some(f) = fuel {
             sets.push(format!("stages.fuel_mass_kg={f:e}"));
+        }
+        let (rated, pulse, mass, volume, derating, handling, auto_count) = pt;
+        sets.push(format!("staging.capacitor_rated_voltage_v={rated:e}"));
+        sets.push(format!("requirements.capacitor_voltage_derating={derating:e}"));
+        sets.push(format!("requirements.handling_load_g={handling:e}"));
+        for (key, v) in [
+            ("staging.capacitor_pulse_current_a", pulse),
+            ("staging.capacitor_mass_kg", mass),
+            ("staging.capacitor_volume_cm3", volume),
+        ] {
+            if let Some(v) = v {
+                sets.push(format!("{key}={v:e}"));
+            }
+        }
+        if auto_count {
+            sets.push("stages.count=\"auto\"".into());
         }
         if let Some(dv) = delta_v {
             sets.push("mission.target=\"delta-v\"".into());

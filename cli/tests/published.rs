@@ -154,7 +154,7 @@ fn where_the_equations_differ_from_the_papers_the_reason_is_printed() {
     // Thesis Table 3.2 target mass: 1.11 kg from the equations against the printed 1.3 kg.
     let target = concat!(env!("CARGO_MANIFEST_DIR"), "/../scenarios/3u-target.toml");
     let (j, text) = stagesim(&["--scenario", target, "mission"]);
-    let m = j["mission"]["sizing"]["system_mass_kg"].as_f64().unwrap();
+    let m = j["mission"]["sizing"]["system_mass_eq3_40_kg"].as_f64().unwrap();
     assert!(rel(m, 1.11) < 0.005, "{m}");
     assert!(text.contains("thesis Table 3.2 prints 1.3 kg"), "{text}");
     // The material survey: the tin metric and the BeCu ranking.

@@ -219,7 +219,9 @@ fn a_report_shows_only_this_runs_figures() {
     let planted = dir.join("mission").join("old.png");
     std::fs::write(&planted, b"an earlier design's figure").unwrap();
     let r = report(&dir, &["--set", "stages.count=2"]);
-    assert!(!planted.exists(), "an earlier figure survived the second report");
+    // The report removes only what it wrote: a file of the user's stays, and the page does not
+    // show it.
+    assert!(planted.exists(), "the report deleted a file it did not write");
     let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
     assert!(!html.contains("old.png"));
     for (key, s) in r["sections"].as_object().unwrap() {
@@ -301,13 +303,15 @@ fn a_lifetime_spread_like_the_mean_is_refused_and_no_cutoff_goes_negative() {
             && e.contains("a third of stages.lifetime_h"),
         "{e}"
     );
-    // At the edge, with 6 sigmas and two stages, mean - 6 sigma is below zero: no cutoff.
+    // At the edge, with 6 sigmas and two stages, the normal model's mean - 6 sigma was below
+    // zero; the exact law (lifetimes truncated at zero) puts its Phi(6) quantile just above it.
     let sets = ["stages.lifetime_sigma_h=166", "mission.success_sigmas=6", "stages.count=2"];
     let r = json(&sets, &["mission"]);
-    assert!(r["mission"]["success"]["cutoff_delta_v_m_s"].is_null(), "{}", r["mission"]["success"]);
+    let cut = &r["mission"]["success"]["cutoff_delta_v_m_s"];
+    assert!(cut.is_null() || (0.0..50.0).contains(&f(cut)), "{}", r["mission"]["success"]);
     let t = table(&sets, &["mission"]);
     let row = t.lines().find(|l| l.contains("Delta-V reached at 6 sigma")).unwrap();
-    assert!(row.contains("none") && !row.contains(" -"), "{row}");
+    assert!(!row.contains(" -"), "{row}");
     // The default keeps its cutoff.
     let r = json(&[], &["mission"]);
     assert!(f(&r["mission"]["success"]["cutoff_delta_v_m_s"]) > 0.0);
@@ -352,10 +356,11 @@ fn mission_offers_the_exact_count_when_eq7_does_not_fit() {
             && t.contains("--set stages.count=14"),
         "{t}"
     );
-    // The offered design is one: "auto" sizes the same 14.
-    let auto = json(&[sets[0], sets[1], "stages.count=\"auto\""], &["mission"]);
-    assert_eq!(auto["mission"]["achieves"]["stages"], 14);
-    assert_eq!(auto["mission"]["sizing"]["fits"], true);
+    // "auto" sizes to the success requirement: the 14 that fit reach the target with
+    // probability 0.09 only (tanks of one lifetime), so it refuses, naming what binds.
+    let e = error(&[sets[0], sets[1], "stages.count=\"auto\""], &["mission"]);
+    assert!(e.contains("the most that fit, 14, reach it with probability 0.08"), "{e}");
+    assert!(e.contains("15 stages are") && e.contains("over the spacecraft volume"), "{e}");
 }
 
 #[test]
@@ -419,4 +424,181 @@ fn simulate_names_a_bad_step_or_limit_flag() {
         let e = error(&[], args);
         assert!(e.contains(says), "{args:?}: {e}");
     }
+}
+
+// ---- issue 21: checks a design can be signed on ----
+
+/// The ids of the FAIL rows of a report.json.
+fn failing(r: &Value) -> Vec<String> {
+    r["review"]["checks"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .filter(|c| c["verdict"] == "FAIL")
+        .map(|c| c["id"].as_str().unwrap().to_string())
+        .collect()
+}
+
+#[test]
+fn a_capacitor_that_cannot_fly_fails_its_rows() {
+    // Seen: 100 F charged to 8 V with 2 mOhm passed every row (1428 A peak, a part rated 5.4 V).
+    let dir = temp("bigcap");
+    let sets = [
+        "--set",
+        "staging.capacitance_f=100",
+        "--set",
+        "staging.charge_voltage_v=8",
+        "--set",
+        "staging.esr_ohm=0.002",
+    ];
+    let r = report(&dir, &sets);
+    let fails = failing(&r);
+    assert!(fails.contains(&"capacitor-voltage".to_string()), "{fails:?}");
+    assert_eq!(check(&r, "capacitor-voltage")["limit"], 0.9 * 5.4);
+    // The family's part for 100 F / 5.4 V weighs C V^2 / 2 / (2.4 Wh/kg) = 0.169 kg, and the
+    // propulsion system carries it.
+    let sz = &r["review"]["sections"]["mission"]["ran"]["sizing"];
+    assert!((f(&sz["release_capacitor_mass_kg"]) - 0.16875).abs() < 1e-4, "{sz}");
+    assert!(
+        (f(&sz["system_mass_kg"]) - f(&sz["system_mass_eq3_40_kg"]) - 0.16875).abs() < 1e-4,
+        "{sz}"
+    );
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_thesis_test_capacitor_passes_the_electronics_checks() {
+    // Thesis 2.4.1: the 4 F / 5.4 V part at 4.4 V into one SS304 wire through 47 mOhm of leads:
+    // 11.3 A peak over ~99 ms, within the 12 A the datasheet convention gives at that pulse.
+    let dir = temp("thesiscap");
+    let sets = [
+        "--set",
+        "staging.mechanisms_per_stage=1",
+        "--set",
+        "staging.harness_resistance_ohm=0.047",
+    ];
+    let r = report(&dir, &sets);
+    for id in ["release", "capacitor-voltage", "capacitor-current", "capacitor-recharge"] {
+        assert_eq!(check(&r, id)["verdict"], "PASS", "{}", check(&r, id));
+    }
+    let i = check(&r, "capacitor-current");
+    assert!((f(&i["value"]) - 11.3).abs() < 0.2 && (f(&i["limit"]) - 12.0).abs() < 0.2, "{i}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn the_peak_current_is_judged_against_the_pulse_rating() {
+    // The baseline's two parallel wires draw 4.4 V / (0.2 + 0.071) Ohm = 16.3 A for 196 ms; the
+    // 4 F / 5.4 V / 0.2 Ohm part is rated C V_R / 2 / (0.196 s + 0.8 s) = 10.8 A for that pulse.
+    let e = &json(&[], &["fuse"])["electronics"];
+    assert!((f(&e["peak_current_a"]) - 16.26).abs() < 0.05, "{e}");
+    assert!((f(&e["pulse_current_rating_a"]) - 10.84).abs() < 0.05, "{e}");
+    // A part whose datasheet gives 20 A passes it.
+    let e = &json(&["staging.capacitor_pulse_current_a=20"], &["fuse"])["electronics"];
+    assert_eq!(f(&e["pulse_current_rating_a"]), 20.0);
+    assert_eq!(e["pulse_current_rule"], "given");
+}
+
+#[test]
+fn the_springs_load_the_wires() {
+    // Seen: 5000 N/m springs, 120 N of preload per interface (60 N a wire against 16.3 N) and the
+    // row said PASS with a fixed 10 N a wire.
+    let r = json(&["springs.stiffness_n_per_m=5000"], &["fuse"]);
+    let w = &r["wire_load"];
+    assert_eq!(f(&w["spring_preload_per_interface_n"]), 4.0 * 5000.0 * 0.006);
+    assert_eq!(f(&w["spring_preload_per_wire_n"]), 60.0);
+    assert_eq!(w["governed_by"], "spring preload");
+    assert!(f(&r["check"]["load_margin"]) < -0.7, "{}", r["check"]);
+    // The default: 6 N of preload and 8 stages x 0.2175 kg at 1 g on 2 wires, 8.53 N: handling
+    // governs, and 14.5 N a wire is more than 16.3 N / 1.25 holds.
+    let r = json(&[], &["fuse"]);
+    let w = &r["wire_load"];
+    assert!((f(&w["load_per_wire_n"]) - 14.53).abs() < 0.01, "{w}");
+    assert_eq!(w["governed_by"], "handling");
+    assert!(f(&r["check"]["load_margin"]) < 0.0);
+}
+
+#[test]
+fn the_escape_horizon_follows_the_design() {
+    // Seen: 30 stages on a 12 kg craft escape GEO after ~467 days, and the report's fixed 400
+    // days FAILed it with "time limit reached"; plain simulate stopped there too.
+    let sets = ["spacecraft.initial_mass_kg=12", "stages.count=30", "spacecraft.volume_u=8"];
+    let r = json(&sets, &["simulate", "--step-h", "24"]);
+    assert_eq!(r["ending"], "escape", "{}", r["ending"]);
+    let t = f(&r["escape_time_s"]);
+    assert!((t / 86_400.0 - 467.4).abs() < 1.0, "{t}");
+    assert!(f(&r["options"]["max_time_s"]) > 1000.0 * 86_400.0);
+    // The run ends at the escape event, with the model's values there.
+    assert_eq!(f(&r["last"]["time_s"]), t);
+    assert!(r["last"]["orbit_specific_energy_j_per_kg"].as_f64().unwrap().abs() < 1e-3);
+}
+
+#[test]
+fn simulate_reports_the_escape_events_values() {
+    // Seen: firing time 3246 h after an escape at 3243 h, Delta-V at the end of the 6 h step.
+    let r = json(&[], &["simulate"]);
+    let t = f(&r["escape_time_s"]);
+    assert_eq!(f(&r["last"]["time_s"]), t);
+    assert!(f(&r["last"]["total_firing_time_s"]) <= t);
+    let esc = json(&[], &["escape", "--staged"]);
+    let dv = f(&esc["staged"]["run"]["delta_v_m_s"]);
+    assert!((f(&r["last"]["delta_v_m_s"]) / dv - 1.0).abs() < 2e-3, "{} vs {dv}", r["last"]);
+}
+
+#[test]
+fn many_mechanisms_cross_check_against_the_tip_off_limit() {
+    // Seen: 7 mechanisms, rapier's 4e-5..3e-3 deg/s of tip-off on a symmetric release WARNed
+    // against an absolute 1e-5 deg/s.
+    // (The 4 F capacitor melts none of 7 wires: the release times are given.)
+    let r = json(
+        &["staging.mechanisms_per_stage=7"],
+        &["eject", "--release-ms", "100,100,100,100,100,100,100"],
+    );
+    let c = &r["ejections"][0]["cross_check"];
+    assert_eq!(f(&c["tip_off_tolerance_abs_deg_s"]), 0.05);
+    assert_eq!(c["tip_off_agrees"], true, "{}", c["comparison"]);
+}
+
+#[test]
+fn mission_does_not_approve_a_stack_whose_capacitor_cannot_stage() {
+    let r = json(&["staging.esr_ohm=1e9"], &["mission"]);
+    assert_eq!(r["mission"]["achieves"]["releases_stages"], false);
+    assert_eq!(r["mission"]["achieves"]["reaches_target"], false);
+    let t = table(&["staging.esr_ohm=1e9"], &["mission"]);
+    assert!(
+        t.contains("NO: no stage can be released") && t.contains("release: the capacitor"),
+        "{t}"
+    );
+}
+
+#[test]
+fn one_stage_has_no_degraded_stage_decision_and_check_says_it_falls_short() {
+    let dir = temp("onestage");
+    let r = report(&dir, &["--set", "stages.count=1"]);
+    assert_eq!(check(&r, "degraded-stage")["verdict"], "N/A", "{}", check(&r, "degraded-stage"));
+    let _ = std::fs::remove_dir_all(&dir);
+    let c = json(&["stages.count=1"], &["scenario", "--check"]);
+    let notes = c["findings"].to_string();
+    assert!(notes.contains("against the mission's 2695"), "{notes}");
+}
+
+#[test]
+fn auto_stages_reach_the_success_requirement() {
+    // Seen: a LEO escape sized to the mean got 13 stages at 75.8 % (Monte Carlo 9 %). From 500
+    // km on 4 U the mean asks 14 stages, which reach the target with probability 0.09 only.
+    let sets = ["stages.count=\"auto\"", "orbit.initial_radius_km=6878", "spacecraft.volume_u=4"];
+    let m = json(&sets, &["mission"]);
+    let p = f(&m["mission"]["success"]["probability"]);
+    assert!(p >= 0.99, "{p}");
+    assert!(f(&m["mission"]["distribution"]["monte_carlo_probability"]) > 0.985);
+    let n = f(&m["mission"]["achieves"]["stages"]);
+    let mean_count = f(&m["mission"]["needs"]["stages_exact"]);
+    assert_eq!((n, mean_count), (15.0, 14.0));
+    // The review agrees: the capability and success rows pass.
+    let dir = temp("leoauto");
+    let r = report(&dir, &["--set", sets[0], "--set", sets[1], "--set", sets[2]]);
+    for id in ["delta-v-capability", "success-probability"] {
+        assert_eq!(check(&r, id)["verdict"], "PASS", "{}", check(&r, id));
+    }
+    let _ = std::fs::remove_dir_all(&dir);
 }

@@ -63,7 +63,7 @@ fn rows(e: &Eject) -> Vec<Row<'_>> {
 }
 
 /// The MuJoCo-rapier table: both values and `rapier / MuJoCo - 1`.
-fn cross_check_table(results: &[Row<'_>]) -> Table {
+fn cross_check_table(results: &[Row<'_>], tip_limit_deg_s: f64) -> Table {
     let mut t = Table::new(
         "Cross-check: MuJoCo vs rapier3d-f64 (same design, timestep, release times)".to_string(),
         &[
@@ -94,7 +94,11 @@ fn cross_check_table(results: &[Row<'_>]) -> Table {
             },
             sig(ra.kinetic_energy_j / ra.spring_energy_j, 5),
             format!("{:.1e}", ra.momentum_error_rel),
-            if c.separation_agrees() && c.tip_off_agrees() { "yes".into() } else { "NO".into() },
+            if c.separation_agrees() && c.tip_off_agrees(tip_limit_deg_s) {
+                "yes".into()
+            } else {
+                "NO".into()
+            },
         ]);
     }
     t
@@ -184,6 +188,13 @@ pub fn print_tables(e: &Eject, from_file: bool) {
     let results = rows(e);
     let source = e.release.source;
     let cross_check = e.options.cross_check && !from_file;
+    // The analysis' tolerance for a near-zero tip-off: 1 % of the design's tip-off limit.
+    let tip_tol = e
+        .ejections
+        .iter()
+        .find_map(|j| j.cross_check.as_ref())
+        .map_or(0.0, |c| c.tip_off_tolerance_abs_deg_s);
+    let tip_limit = tip_tol / mechanism::rapier::TIP_OFF_TOLERANCE_OF_LIMIT;
     {
         let mut t = Table::new(
             format!(
@@ -220,14 +231,17 @@ pub fn print_tables(e: &Eject, from_file: bool) {
         }
         t.print();
         if cross_check {
-            cross_check_table(&results).print();
+            cross_check_table(&results, tip_limit).print();
             for (k, _, cross) in &results {
                 if let Some((_, c)) = cross
-                    && !(c.separation_agrees() && c.tip_off_agrees())
+                    && !(c.separation_agrees() && c.tip_off_agrees(tip_limit))
                 {
                     println!(
                         "stage_{k}: MuJoCo and rapier DISAGREE beyond 1 % (separation velocity) or \
-                         5 % (tip-off): see the table above"
+                         5 % (tip-off; for a near-zero tip-off {} deg/s per axis, 1 % of the {} \
+                         deg/s limit): see the table above",
+                        sig(tip_tol, 2),
+                        sig(tip_limit, 3)
                     );
                 }
             }

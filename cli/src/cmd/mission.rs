@@ -289,7 +289,22 @@ pub fn print_tables(d: &Design, m: &Mission) {
             "m/s".into(),
         ])
         .row(["Delta-V capability, paper eq 6", &sig(a.delta_v_capability_eq6_m_s, 5), "m/s"])
-        .row(["reaches the target", if a.reaches_target { "yes" } else { "NO" }, ""])
+        .row([
+            "the capacitor releases a stage (every wire melts)",
+            if a.releases_stages { "yes" } else { "NO" },
+            "",
+        ])
+        .row([
+            "reaches the target",
+            if a.reaches_target {
+                "yes"
+            } else if !a.releases_stages && a.stages > 1 {
+                "NO: no stage can be released"
+            } else {
+                "NO"
+            },
+            "",
+        ])
         .row(["stages needed, exact (numerical)", &needs_exact, ""])
         .row([
             "stages needed, paper eq 7 raw / rounded up",
@@ -317,11 +332,33 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ])
         .row([
             "propulsion system mass, stages + PPU (thesis eq 3.40)",
-            &sig(m.sizing.system_mass_kg, 4),
+            &sig(m.sizing.system_mass_eq3_40_kg, 4),
             "kg",
         ])
         .row([
             "propulsion system volume, stages + PPU (thesis eq 3.47)",
+            &sig(m.sizing.system_volume_eq3_47_u, 4),
+            "U",
+        ])
+        .row([
+            format!(
+                "release capacitor, one for all stages ({})",
+                d.release.capacitor_mass_rule.text()
+            ),
+            format!(
+                "{} kg, {} U",
+                sig(m.sizing.release_capacitor_mass_kg, 3),
+                sig(m.sizing.release_capacitor_volume_u, 3)
+            ),
+            String::new(),
+        ])
+        .row([
+            "propulsion system mass, stages + PPU + capacitor",
+            &sig(m.sizing.system_mass_kg, 4),
+            "kg",
+        ])
+        .row([
+            "propulsion system volume, stages + PPU + capacitor",
             &sig(m.sizing.system_volume_u, 4),
             "U",
         ])
@@ -352,14 +389,18 @@ pub fn print_tables(d: &Design, m: &Mission) {
         ])
         .row([
             format!(
-                "success probability, the review's (sigma_L = {} h; see below)",
+                "success probability, exact law of the loaded stages (sigma_L = {} h)",
                 sig(d.stack.lifetime_sigma_s / HOUR, 3)
             ),
-            sig(100.0 * m.success.probability, 5),
+            format!(
+                "{} (error {:.0e})",
+                sig(100.0 * m.success.probability, 5),
+                100.0 * m.success.probability_error_estimate
+            ),
             "%".into(),
         ])
         .row([
-            "  paper eqs 14-16 (eq 5 mass average)",
+            "  paper eqs 14-16, the paper's normal approximation (eq 5 mass average)",
             &sig(100.0 * m.success.eq16_probability, 5),
             "%",
         ])
@@ -370,7 +411,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
                 sig(100.0 * m.success.cutoff_probability, 4)
             ),
             m.success.cutoff_delta_v_m_s.map_or_else(
-                || "none: the normal model reaches below 0 m/s".to_string(),
+                || "none: more than the rest of the outcomes give 0 m/s".to_string(),
                 |c| sig(c, 5),
             ),
             "m/s".into(),
@@ -434,19 +475,29 @@ pub fn print_tables(d: &Design, m: &Mission) {
     }
     t.print();
     println!("mission Delta-V: {target}");
+    if let (false, Some(why)) = (a.releases_stages, &a.release_why_not) {
+        println!(
+            "release: the capacitor cannot release a stage ({why}): the stack flies its first \
+             stage only, whatever the Delta-V rows above say it could give (stagesim fuse)"
+        );
+    }
     println!(
-        "success: {} % is the review's definition (normal Delta-V, exact mean, eq 15 sigma at each \
-         stage's mass; the FMU's prediction at t = 0); paper eqs 14-16 give {} % with the eq 5 \
-         mass average; the Monte Carlo of the design's loaded fuel gives {} % (sigma {} against \
-         the definition's {} m/s{}). The success check warns when the Monte Carlo and the \
-         definition disagree.",
+        "success: {} % is the exact probability of the design's loaded stages (each fires to its \
+         lifetime or its empty tank; lattice convolution, error estimate {:.0e} %; the FMU's \
+         successProbability at t = 0) and is what the review judges; the seeded Monte Carlo of \
+         the same stages gives {} % ({} samples, standard error {} %); paper eqs 14-16 give {} % \
+         with the eq 5 mass average (sigma {} against the exact {} m/s{}).",
         sig(100.0 * m.success.probability, 5),
-        sig(100.0 * m.success.eq16_probability, 5),
+        100.0 * m.success.probability_error_estimate,
         sig(100.0 * m.distribution.monte_carlo_probability, 5),
-        sig(m.distribution.monte_carlo_sigma_m_s, 4),
+        m.distribution.samples,
+        sig(100.0 * m.distribution.monte_carlo_standard_error, 2),
+        sig(100.0 * m.success.eq16_probability, 5),
+        sig(m.success.eq15_sigma_m_s, 4),
         sig(m.success.delta_v_sigma_m_s, 4),
-        if m.distribution.monte_carlo_sigma_m_s < 0.95 * m.success.delta_v_sigma_m_s {
-            ": narrower, because a stage that outlives its tank stops, so the normal upside is not there"
+        if m.success.delta_v_sigma_m_s < 0.95 * m.success.eq15_sigma_m_s {
+            ": the exact law is narrower, because a stage that outlives its tank stops, so the \
+             normal upside is not there"
         } else {
             ""
         }
@@ -514,7 +565,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         println!(
             "thesis Table 3.2 prints 1.3 kg for the target-performance stack; thesis eqs 3.39-3.42 \
              give {} kg with this {} kg stage dry mass (1.31 kg needs 0.2 kg)",
-            sig(m.sizing.system_mass_kg, 3),
+            sig(m.sizing.system_mass_eq3_40_kg, 3),
             d.stack.dry_mass_kg
         );
     }

@@ -83,8 +83,10 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     Ok(())
 }
 
-/// What a valid design already shows it will fail, before any analysis runs: a stack that does
-/// not fit the spacecraft (thesis eqs 3.39-3.47), a release circuit that cannot release a stage.
+/// What a valid design already shows it will fail from its quick analyses: a stack that does
+/// not fit the spacecraft (thesis eqs 3.39-3.47), a stack short of the mission Delta-V at mean
+/// lifetimes, a release circuit that cannot release a stage, a capacitor charged beyond its
+/// derated voltage.
 fn findings(d: &Design) -> Vec<String> {
     let mut out = Vec::new();
     let fit = review::analysis::mission::stack_fit(d, d.stack.count);
@@ -93,8 +95,34 @@ fn findings(d: &Design) -> Vec<String> {
             "{why} (the review's stack checks fail; `stagesim mission` sizes the stack)"
         ));
     }
+    let target = d.mission.delta_v_target_m_s;
+    if let Ok(cap) = staging::exact::delta_v(&d.stage_stack(), staging::exact::FuelModel::Loaded)
+        && cap < target
+    {
+        out.push(format!(
+            "the {} stage(s) give {cap:.1} m/s at mean lifetimes (exact rocket equation) against \
+             the mission's {target:.1} m/s: the Delta-V and success checks fail (`stages.count = \
+             \"auto\"` sizes the stack to the success requirement)",
+            d.stack.count
+        ));
+    }
     if let Some(why) = review::analysis::fuse::series_string(&d.fuse_design()) {
         out.push(format!("{why}: simulate, eject and study refuse this design"));
+    } else if let Ok(r) = review::analysis::fuse::releases(d)
+        && let Some(why) = r.why_not
+    {
+        out.push(format!("the capacitor cannot release a stage: {why} (`stagesim fuse`)"));
+    }
+    let r = &d.release;
+    let limit = d.requirements.capacitor_voltage_derating * r.capacitor_rated_voltage_v;
+    if r.charge_voltage_v > limit {
+        out.push(format!(
+            "the capacitor is charged to {} V, above {limit:.3} V ({} x its {} V rating): the \
+             capacitor-voltage check fails",
+            r.charge_voltage_v,
+            d.requirements.capacitor_voltage_derating,
+            r.capacitor_rated_voltage_v
+        ));
     }
     out
 }

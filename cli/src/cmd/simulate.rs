@@ -16,9 +16,10 @@ pub struct Args {
     step_h: f64,
 
     /// Simulated time limit, days (> 0; the run also ends at escape or when no stage is left;
-    /// the output says which ended it).
-    #[arg(long, default_value_t = 400.0, value_name = "DAYS", allow_negative_numbers = true)]
-    max_days: f64,
+    /// the output says which ended it) [default: the design's horizon, every stage fired to its
+    /// lifetime + 4 sigma with its charge and fuse, plus 25 %].
+    #[arg(long, value_name = "DAYS", allow_negative_numbers = true)]
+    max_days: Option<f64>,
 
     /// Seed of the stage lifetimes (0: every stage has the mean lifetime).
     #[arg(long, default_value_t = 0)]
@@ -33,15 +34,20 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    for (flag, v, unit) in [("--step-h", args.step_h, "h"), ("--max-days", args.max_days, "days")] {
-        if !(v.is_finite() && v > 0.0) {
+    let checked = [("--step-h", Some(args.step_h), "h"), ("--max-days", args.max_days, "days")];
+    for (flag, v, unit) in checked {
+        if let Some(v) = v
+            && !(v.is_finite() && v > 0.0)
+        {
             bail!("{flag} = {v}: must be a finite number > 0 {unit}");
         }
     }
     let d = ctx.design()?;
     let options = SimulateOptions {
         step_s: args.step_h * 3600.0,
-        max_time_s: args.max_days * 86_400.0,
+        max_time_s: args
+            .max_days
+            .map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * 86_400.0),
         lifetime_seed: args.lifetime_seed,
         inputs: args.inputs.clone(),
     };
@@ -73,7 +79,15 @@ pub fn print_table(sim: &Simulation) {
     t.row(["fuse time per release", &sig(sim.fuse_time_s * 1e3, 4), "ms"])
         .row(["escape time", &days(sim.escape_time_s, &limit), "days"])
         .row(["all stages spent at", &days(sim.exhausted_time_s, &limit), "days"])
-        .row(["run ended at (last communication point)", &days(Some(sim.last.time_s), ""), "days"])
+        .row([
+            if sim.ending == simulate::Ending::TimeLimit {
+                "run ended at (last communication point)"
+            } else {
+                "run ended at (the event that ended it)"
+            },
+            &days(Some(sim.last.time_s), ""),
+            "days",
+        ])
         .row(["stages ejected by then", &sim.last.stages_ejected.to_string(), ""])
         .row(["Delta-V delivered by then", &sig(sim.last.delta_v_m_s, 5), "m/s"])
         .row(["Delta-V target", &sig(sim.delta_v_target_m_s, 5), "m/s"])

@@ -104,8 +104,14 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
                 "firing time of all stages (mission clock)",
                 hours(m.achieves.firing_time_all_stages_s),
             );
-            r.add("propulsion system mass", format!("{} kg", sig(m.sizing.system_mass_kg, 4)));
-            r.add("propulsion system volume", format!("{} U", sig(m.sizing.system_volume_u, 3)));
+            r.add(
+                "propulsion system mass, stages + PPU + capacitor",
+                format!("{} kg", sig(m.sizing.system_mass_kg, 4)),
+            );
+            r.add(
+                "propulsion system volume, stages + PPU + capacitor",
+                format!("{} U", sig(m.sizing.system_volume_u, 3)),
+            );
             r.add("payload mass left", format!("{} kg", sig(m.sizing.payload_mass_kg, 4)));
             r.add("payload volume left", format!("{} U", sig(m.sizing.payload_volume_u, 3)));
             r.add("fits the spacecraft", yes(m.sizing.fits));
@@ -138,7 +144,10 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
                 if let Some(t) = sp.escape_time_s {
                     r.add(format!("escape time ({what})"), hours(t));
                 }
-                r.add(format!("firing time ({what})"), hours(sp.run.firing_time));
+                r.add(
+                    format!("time under averaged thrust, mission clock ({what})"),
+                    hours(sp.run.firing_time),
+                );
                 r.add(format!("Delta-V flown ({what})"), format!("{} m/s", sig(sp.run.delta_v, 5)));
                 r.add(format!("revolutions ({what})"), sig(sp.run.revolutions, 4));
             }
@@ -210,7 +219,7 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("mission target", format!("{} m/s", sig(m.delta_v_target_m_s, 5)));
             r.add("stages ejected", int(m.last.stages_ejected));
             r.add("success probability at t = 0", pct(m.initial.success_probability));
-            r.add("firing time", hours(m.last.total_firing_time_s));
+            r.add("thruster-on time, all stages", hours(m.last.total_firing_time_s));
             r.add("final mass", format!("{} kg", sig(m.last.mass_kg, 4)));
             r.add("fuse time per release", ms(m.fuse_time_s));
             r.add("communication steps", int(m.steps as u64));
