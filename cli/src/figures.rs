@@ -161,14 +161,19 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
             .line(name(1), &t.points(1))
             .dashed(name(2), &t.points(2)),
         Figure::DeltaVDensity => {
-            let mc = t.points(1);
-            let w = if mc.len() > 1 { mc[1].0 - mc[0].0 } else { 1.0 };
-            let bars: Vec<_> = mc.iter().map(|p| (p.0 - 0.5 * w, p.1)).collect();
-            let mut c = Chart::new(&t.title, x, "probability density (1/(m/s))")
-                .series(name(1), &bars, Kind::Bars)
-                .line(name(2), &t.points(2));
-            // The statistics (the first two notes) read the figure; the rest is in the table.
-            for n in t.notes.iter().take(2) {
+            // Columns in pairs (Monte Carlo, eqs 14-15): the paper's five stages, then the
+            // design's count when it differs; each pair on its own histogram bins.
+            let mut c = Chart::new(&t.title, x, "probability density (1/(m/s))");
+            let pairs = (t.columns.len() - 1) / 2;
+            for k in (1..t.columns.len() - 1).step_by(2) {
+                let mc = t.points(k);
+                let w = if mc.len() > 1 { mc[1].0 - mc[0].0 } else { 1.0 };
+                let bars: Vec<_> = mc.iter().map(|p| (p.0 - 0.5 * w, p.1)).collect();
+                c = c.series(name(k), &bars, Kind::Bars).line(name(k + 1), &t.points(k + 1));
+            }
+            // The statistics (two notes per stage count) read the figure; the rest is in the
+            // table.
+            for n in t.notes.iter().take(2 * pairs) {
                 c = c.note(n.clone());
             }
             c

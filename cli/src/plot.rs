@@ -5,8 +5,10 @@
 //!
 //! - one palette of distinct colours (Okabe-Ito first, colour-blind safe); every legend entry, data
 //!   or reference line, gets its own colour, and marker series each get their own marker shape;
-//! - the legend goes into the plot corner the data leaves empty, or outside to the right when no
-//!   corner is empty; each entry is drawn as its series is (dashed, thin, marker, bar);
+//! - the legend goes into the plot corner the data leaves empty, or, when none is, under the plot
+//!   in as many columns as the image width holds (the image grows taller, never wider, so every
+//!   figure prints its text at the same size); each entry is drawn as its series is (dashed,
+//!   thin, marker, bar);
 //! - ticks are computed here ("nice" 1-2-5 steps, exact 0, thousands separators from 10 000;
 //!   1-2-5 per decade on short log axes, integers only on integer axes);
 //! - a series identical to an earlier one is named in that one's legend entry ("wire 1 = wire 2
@@ -161,8 +163,81 @@ struct Entry {
 enum Place {
     /// Inside the plot: (column, row), 0 = left / bottom, 1 = centre, 2 = right / top.
     Inside(u8, u8),
-    /// Outside, right of the plot.
-    Right,
+    /// Under the plot, within the image width (the image grows taller by the legend).
+    Below,
+}
+
+/// How the legend's entries are laid out: the entries drawn with a swatch in columns of `rows`,
+/// filled down first (so an entry stays beside the one it was added after), each column as wide
+/// as its widest entry, then the text-only notes (last in [`Chart::entries`]), one a line across
+/// the whole box.
+#[derive(Debug, Clone, PartialEq, Eq)]
+struct Layout {
+    rows: usize,
+    /// Entries with a swatch (the first ones).
+    swatched: usize,
+    /// Text-only notes (the rest).
+    notes: usize,
+    /// Width of each column, pixels.
+    column_px: Vec<i32>,
+    /// Width of the widest note, pixels.
+    note_px: i32,
+}
+
+impl Layout {
+    /// One column: the legend inside the plot.
+    fn single(entries: &[Entry]) -> Self {
+        Self::with_columns(entries, 1)
+    }
+
+    /// The most columns whose box fits in `width_px` (at least one), with as few rows as that
+    /// allows: the legend under the plot.
+    fn fitting(entries: &[Entry], width_px: i32) -> Self {
+        let n = Self::single(entries).swatched;
+        (2..=n)
+            .rev()
+            .map(|c| Self::with_columns(entries, c))
+            .find(|l| l.size().0 <= width_px)
+            .unwrap_or_else(|| Self::single(entries))
+    }
+
+    /// `columns` columns at most, as many rows as they need, and no empty column.
+    fn with_columns(entries: &[Entry], columns: usize) -> Self {
+        // DejaVu Sans at 15 px averages about 7.2 px per character; 52 px hold the swatch and
+        // the padding.
+        let width = |e: &Entry| 52 + (e.label.chars().count() as f64 * 7.2) as i32;
+        let (notes, swatched): (Vec<&Entry>, Vec<&Entry>) =
+            entries.iter().partition(|e| matches!(e.swatch, Swatch::None));
+        let rows = swatched.len().div_ceil(columns.max(1));
+        let column_px = swatched
+            .chunks(rows.max(1))
+            .map(|c| c.iter().map(|e| width(e)).max().unwrap_or(0))
+            .collect();
+        Self {
+            rows,
+            swatched: swatched.len(),
+            notes: notes.len(),
+            column_px,
+            note_px: notes.iter().map(|e| width(e)).max().unwrap_or(0),
+        }
+    }
+
+    /// The box, pixels.
+    fn size(&self) -> (i32, i32) {
+        let w = self.column_px.iter().sum::<i32>().max(self.note_px);
+        (w, 10 + LEGEND_ROW * (self.rows + self.notes) as i32)
+    }
+
+    /// Offset of entry `k`'s line from the box's top-left corner, pixels.
+    fn cell(&self, k: usize) -> (i32, i32) {
+        if k < self.swatched {
+            let rows = self.rows.max(1);
+            let x = self.column_px.iter().take(k / rows).sum::<i32>();
+            (x, LEGEND_ROW * (k % rows) as i32)
+        } else {
+            (0, LEGEND_ROW * (self.rows + k - self.swatched) as i32)
+        }
+    }
 }
 
 const MARGIN: u32 = 15;
@@ -437,6 +512,12 @@ impl Chart {
         self
     }
 
+    /// The series added so far, in order (for tests of a figure's content).
+    #[cfg(test)]
+    pub fn series_list(&self) -> &[Series] {
+        &self.series
+    }
+
     /// Renders the chart to a PNG file.
     pub fn save(&self, path: &Path) -> Result<()> {
         register_font();
@@ -534,15 +615,13 @@ impl Chart {
         (entries, drawn)
     }
 
-    /// Legend box size in pixels for these entries.
+    /// Legend box size in pixels for these entries in one column (inside the plot).
     fn legend_size(entries: &[Entry]) -> (i32, i32) {
-        let chars = entries.iter().map(|e| e.label.chars().count()).max().unwrap_or(0);
-        // DejaVu Sans at 15 px averages about 7.2 px per character.
-        (52 + (chars as f64 * 7.2) as i32, 10 + LEGEND_ROW * entries.len() as i32)
+        Layout::single(entries).size()
     }
 
     /// Where a legend of `size` pixels on a plot of `plot` pixels covers no data: a corner, the
-    /// middle of an edge or the centre, else outside on the right.
+    /// middle of an edge or the centre, else under the plot.
     fn place(&self, x: &Axis, y: &Axis, plot: (i32, i32), size: (i32, i32)) -> Place {
         let fx = |v: f64| {
             if x.log {
@@ -598,7 +677,7 @@ impl Chart {
         let w = (f64::from(size.0) + 20.0) / f64::from(plot.0);
         let h = (f64::from(size.1) + 20.0) / f64::from(plot.1);
         if w > 0.6 || h > 0.7 {
-            return Place::Right;
+            return Place::Below;
         }
         // Corners first, then the middles of the edges, then the centre.
         const CANDIDATES: [(u8, u8); 9] =
@@ -611,7 +690,7 @@ impl Chart {
                 return Place::Inside(col, row);
             }
         }
-        Place::Right
+        Place::Below
     }
 
     fn draw(&self, path: &Path) -> Result<()> {
@@ -632,8 +711,17 @@ impl Chart {
         } else {
             self.place(&probe_x, &probe_y, plot_px(self.size.0), lsize)
         };
-        let legend_w = if place == Place::Right { lsize.0 as u32 + 2 * MARGIN } else { 0 };
-        let width = self.size.0 + legend_w;
+        // Under the plot the legend takes as many columns as the image width holds, and the
+        // image grows taller by it: the width, and with it the printed text size, stays the
+        // same for every figure.
+        let layout = if place == Place::Below {
+            Layout::fitting(&entries, (self.size.0 - 2 * MARGIN) as i32)
+        } else {
+            Layout::single(&entries)
+        };
+        let lsize = layout.size();
+        let legend_h = if place == Place::Below { lsize.1.unsigned_abs() + MARGIN } else { 0 };
+        let (width, height) = (self.size.0, self.size.1 + legend_h);
         let (pw, ph) = plot_px(self.size.0);
         if self.equal_aspect && !self.log_x && !self.log_y {
             let (ux, uy) = ((x1 - x0) / f64::from(pw), (y1 - y0) / f64::from(ph));
@@ -648,10 +736,20 @@ impl Chart {
         let xa = Axis::new(x0, x1, self.log_x, self.int_x);
         let ya = Axis::new(y0, y1, self.log_y, self.int_y);
 
-        let root = BitMapBackend::new(path, (width, self.size.1)).into_drawing_area();
+        let root = BitMapBackend::new(path, (width, height)).into_drawing_area();
         root.fill(&WHITE).map_err(|e| anyhow!("{e}"))?;
-        let body = root.titled(&self.title, ("sans-serif", 24)).map_err(|e| anyhow!("{e}"))?;
-        let (plot_area, legend_area) = body.split_horizontally(self.size.0);
+        // A title wider than the image is set smaller (down to the axis labels' size) rather
+        // than cut off at the edges. plotters' estimate runs about 10 % short of the glyphs it
+        // draws with the embedded font, hence the 1.15.
+        let fits = |px: &f64| {
+            root.estimate_text_size(&self.title, &("sans-serif", *px).into())
+                .is_ok_and(|(w, _)| f64::from(w) * 1.15 + f64::from(2 * MARGIN) <= f64::from(width))
+        };
+        let title_px = [24.0, 22.0, 20.0].into_iter().find(fits).unwrap_or(18.0);
+        let body =
+            root.titled(&self.title, ("sans-serif", title_px)).map_err(|e| anyhow!("{e}"))?;
+        let body_h = body.dim_in_pixel().1;
+        let (plot_area, legend_area) = body.split_vertically(body_h.saturating_sub(legend_h));
         let mut chart = ChartBuilder::on(&plot_area)
             .margin(MARGIN)
             .x_label_area_size(X_AREA)
@@ -729,7 +827,13 @@ impl Chart {
 
         if !entries.is_empty() {
             let (target, origin) = match place {
-                Place::Right => (&legend_area, (MARGIN as i32, MARGIN as i32 + 10)),
+                Place::Below => {
+                    // Centred under the plotting area, inside the image.
+                    let (rx, _) = chart.plotting_area().get_pixel_range();
+                    let x = (rx.start + rx.end - lsize.0) / 2;
+                    let x = x.min(width as i32 - MARGIN as i32 - lsize.0).max(MARGIN as i32);
+                    (&legend_area, (x, 0))
+                }
                 Place::Inside(col, row) => {
                     // The plotting area's pixel range is absolute; the legend is drawn on the
                     // plot area, whose origin is its own base pixel. Pixel y grows downwards.
@@ -742,28 +846,31 @@ impl Chart {
                     (&plot_area, (x - px, y - py))
                 }
             };
-            draw_legend(target, origin, lsize, &entries)?;
+            draw_legend(target, origin, &layout, &entries)?;
         }
         root.present().map_err(|e| anyhow!("{e}"))?;
         Ok(())
     }
 }
 
-/// Draws the legend box at `origin` (pixels in `area`), each entry in its series' style.
+/// Draws the legend box at `origin` (pixels in `area`) in `layout`, each entry in its series'
+/// style.
 fn draw_legend(
     area: &DrawingArea<BitMapBackend<'_>, plotters::coord::Shift>,
     origin: (i32, i32),
-    size: (i32, i32),
+    layout: &Layout,
     entries: &[Entry],
 ) -> Result<()> {
     let (ox, oy) = origin;
+    let size = layout.size();
     area.draw(&Rectangle::new([(ox, oy), (ox + size.0, oy + size.1)], WHITE.mix(0.9).filled()))
         .drawn()?;
     area.draw(&Rectangle::new([(ox, oy), (ox + size.0, oy + size.1)], BLACK.stroke_width(1)))
         .drawn()?;
     for (k, e) in entries.iter().enumerate() {
-        let cy = oy + 5 + LEGEND_ROW * k as i32 + LEGEND_ROW / 2;
-        let (a, b) = (ox + 8, ox + 36);
+        let (dx, dy) = layout.cell(k);
+        let cy = oy + 5 + dy + LEGEND_ROW / 2;
+        let (a, b) = (ox + dx + 8, ox + dx + 36);
         let c = e.color;
         match e.swatch {
             Swatch::Line => {
@@ -924,6 +1031,44 @@ mod tests {
         let (he, _) = h.entries();
         assert_eq!(h.place(&x, &x, (900, 500), Chart::legend_size(&he)), Place::Inside(1, 0));
         assert!(matches!(place, Place::Inside(0, 2) | Place::Inside(2, 0)), "{place:?}");
+    }
+
+    /// Width and height of a PNG, from its IHDR chunk.
+    fn png_size(path: &Path) -> (u32, u32) {
+        let b = std::fs::read(path).unwrap();
+        let be = |i: usize| u32::from_be_bytes([b[i], b[i + 1], b[i + 2], b[i + 3]]);
+        (be(16), be(20))
+    }
+
+    #[test]
+    fn a_legend_with_no_free_corner_goes_under_the_plot_not_beside_it() {
+        // Ten curves across the whole plot (paper Fig 6): no corner is free. The legend goes
+        // under the plot in several columns; the image keeps its width and grows taller.
+        let mut c = Chart::new("t", "x (-)", "y (-)").note("lines: closed form; markers: exact");
+        for k in 1..=10 {
+            let pts: Vec<(f64, f64)> =
+                (0..=20).map(|i| (f64::from(i), f64::from(k) + 0.5 * f64::from(i % 2))).collect();
+            c = c.line(format!("N = {k}"), &pts);
+        }
+        let (entries, _) = c.entries();
+        let x = Axis::new(0.0, 20.0, false, false);
+        let y = Axis::new(1.0, 10.5, false, false);
+        assert_eq!(c.place(&x, &y, (895, 525), Chart::legend_size(&entries)), Place::Below);
+        let layout = Layout::fitting(&entries, 970);
+        assert!(layout.column_px.len() >= 4, "{layout:?}");
+        assert!(layout.size().0 <= 970, "{layout:?}");
+        // Every entry has its own cell.
+        let cells: std::collections::HashSet<_> =
+            (0..entries.len()).map(|k| layout.cell(k)).collect();
+        assert_eq!(cells.len(), entries.len());
+        let dir = std::env::temp_dir().join(format!("stagesim-plot-below-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let p = dir.join("below.png");
+        c.save(&p).unwrap();
+        let (w, h) = png_size(&p);
+        assert_eq!(w, 1000, "the legend must not widen the image");
+        assert!(h > 650 && h < 650 + 140, "{h}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 
     #[test]

@@ -197,20 +197,41 @@ fn paper_fig8_and_thesis_fig3_19_are_missions_distribution() {
     // VALIDATION.md: mean -0.8 % (0.1 pp), std -9 % (1 pp) with fuel; the figure's statistics
     // are mission's paper_fig8_five_stages (same samples, same seed) and its density
     // integrates to the Monte Carlo's in-range fraction.
-    let m = &json(&["mission"])["mission"]["paper_fig8_five_stages"];
+    let mission = json(&["mission"]);
+    let m = &mission["mission"]["paper_fig8_five_stages"];
     let t = figure("paper-fig8", &[]);
     let text = notes(&t);
     let pct = |x: f64| format!("({:+.2} %)", 100.0 * x);
     assert!(text.contains(&pct(m["eq14_mean_error_fraction"].as_f64().unwrap())), "{text}");
     let mean = 100.0 * m["eq14_mean_error_fraction"].as_f64().unwrap();
     assert!((mean + 0.8).abs() < 0.1, "{mean}");
-    let mc = column(&t, "Monte Carlo, 200000 samples, seed 1");
+    let mc = column(&t, "5 stages, paper: Monte Carlo, fuel burned, 200000 samples, seed 1");
     let w = mc[1].0 - mc[0].0;
     let area: f64 = mc.iter().map(|p| p.1 * w).sum();
     assert!(area > 0.999 && area <= 1.0 + 1e-12, "{area}");
-    let pdf = column(&t, "normal density, eqs 14-15");
+    let pdf = column(&t, "5 stages, paper: normal density, eqs 14-15");
     let area: f64 = pdf.iter().map(|p| p.1 * w).sum();
     assert!((area - 1.0).abs() < 0.01, "{area}");
+    // Beside the paper's five, the design's own 8 stages, as mission reports them (its
+    // distribution, the loaded tank: same samples, same seed), each curve on its own bins.
+    assert!(t["title"].as_str().unwrap().contains("5 stages (paper) and 8 (design)"));
+    let own = &mission["mission"]["distribution"];
+    assert_eq!(own["stages"], 8);
+    assert!(
+        text.contains(&format!(
+            "8 stages, design: eq 14 mean {:.1} m/s, Monte Carlo {:.1} m/s",
+            own["eq14_mean_m_s"].as_f64().unwrap(),
+            own["monte_carlo_mean_m_s"].as_f64().unwrap()
+        )),
+        "{text}"
+    );
+    let mc8 = column(&t, "8 stages, design: Monte Carlo, loaded tank, 200000 samples, seed 1");
+    let w8 = mc8[1].0 - mc8[0].0;
+    let area: f64 = mc8.iter().map(|p| p.1 * w8).sum();
+    assert!(area > 0.999 && area <= 1.0 + 1e-12, "{area}");
+    let pdf8 = column(&t, "8 stages, design: normal density, eqs 14-15");
+    assert_eq!(pdf8.len(), mc8.len());
+    assert!(mc8[0].0 > mc.last().unwrap().0, "8 stages reach further than 5");
     // Without fuel (thesis Fig 3-19) the normal density is a good fit: both moments within 1 %
     // (the eq 2 mass average against eq 1's per-stage masses).
     let t19 = figure("paper-fig8", &["--no-fuel"]);
@@ -221,6 +242,27 @@ fn paper_fig8_and_thesis_fig3_19_are_missions_distribution() {
     let n19 = notes(&t19);
     let mean = n19.split('(').nth(1).unwrap().split(' ').next().unwrap();
     assert!(mean.parse::<f64>().unwrap().abs() < 1.0, "{n19}");
+    assert!(
+        n19.contains(&format!(
+            "8 stages, design: eq 14 mean {:.1} m/s, Monte Carlo {:.1} m/s",
+            nf["eq14_mean_m_s"].as_f64().unwrap(),
+            nf["monte_carlo_mean_m_s"].as_f64().unwrap()
+        )),
+        "{n19}"
+    );
+}
+
+#[test]
+fn paper_fig8_of_a_five_stage_design_says_so() {
+    // Five stages without fuel are the paper's case exactly: one pair of curves, and a note
+    // that says the design has the paper's count. With fuel, the design's loaded tank is
+    // another model, so its pair is drawn beside the paper's.
+    let t = figure("thesis-fig3-19", &["--set", "stages.count=5"]);
+    assert_eq!(t["columns"].as_array().unwrap().len(), 3, "{}", t["columns"]);
+    assert!(notes(&t).contains("the design has the paper's 5 stages"), "{}", notes(&t));
+    let t = figure("paper-fig8", &["--set", "stages.count=5"]);
+    assert_eq!(t["columns"].as_array().unwrap().len(), 5, "{}", t["columns"]);
+    column(&t, "5 stages, design: Monte Carlo, loaded tank, 200000 samples, seed 1");
 }
 
 #[test]
@@ -232,7 +274,7 @@ fn paper_fig10_is_missions_success_at_the_designs_sigma() {
     let t = figure("paper-fig10", &[]);
     let eq16 = at(&column(&t, "eqs 14-16"), 50.0);
     assert!((eq16 / 100.0 - m["eq16_probability"].as_f64().unwrap()).abs() < 1e-12);
-    let one = at(&column(&t, "the review's definition (exact mean, eq 15 sigma)"), 50.0);
+    let one = at(&column(&t, "the review's: exact, loaded tanks"), 50.0);
     assert!((one / 100.0 - m["probability"].as_f64().unwrap()).abs() < 1e-12);
     assert!((at(&column(&t, "eqs 14-16"), 40.0) - 99.34).abs() < 0.01);
     let mc = at(&column(&t, "Monte Carlo, fuel burned, 200000 samples"), 40.0);
@@ -256,11 +298,13 @@ fn thesis_fig3_16_nine_stages_leave_1_9_kg_and_0_9_u() {
     let s = &json(&["mission"])["mission"]["sizing"];
     assert_eq!(
         at(&column(&t, "propulsion system mass, stages + PPU"), 8.0),
-        s["system_mass_kg"].as_f64().unwrap()
+        s["system_mass_eq3_40_kg"].as_f64().unwrap()
     );
-    assert_eq!(
-        at(&column(&t, "propulsion system volume, stages + PPU"), 8.0),
-        s["system_volume_u"].as_f64().unwrap()
+    assert!(
+        (at(&column(&t, "propulsion system volume, stages + PPU"), 8.0)
+            - s["system_volume_eq3_47_u"].as_f64().unwrap())
+        .abs()
+            < 1e-12
     );
 }
 

@@ -72,9 +72,10 @@ pub struct Args {
     /// Time after which an unmelted wire counts as not fused, s.
     #[arg(long, default_value_t = 5.0, value_name = "S")]
     time_limit_s: f64,
-    /// Load each wire must hold, N (thesis Fig 2-4: 4 wires x 10 N).
-    #[arg(long, default_value_t = 10.0, value_name = "N")]
-    load_per_wire_n: f64,
+    /// Load each wire must hold, N [default: the design's static load, the springs' preload
+    /// shared by the wires plus every stage under the handling acceleration].
+    #[arg(long, value_name = "N")]
+    load_per_wire_n: Option<f64>,
     /// Required safety factor on the wire load.
     #[arg(long, default_value_t = 1.25)]
     safety_factor: f64,
@@ -188,7 +189,7 @@ fn model_text(m: ThermalModel) -> String {
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if args.survey {
-        return run_survey(ctx);
+        return run_survey(args, ctx);
     }
     let d = ctx.design()?;
     let opts = FuseOptions {
@@ -370,11 +371,15 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
     }
 }
 
-fn run_survey(ctx: &Context) -> Result<()> {
+/// `fuse --survey`: the material table of thesis Figs 2-3/2-4 (the thesis' 40 N wire and 50 J
+/// capacitor), and with `--out DIR` their figures, Fig 2-4 drawn for the design's circuit (the
+/// flags change it as for a transient) beside the thesis' reference.
+fn run_survey(args: &Args, ctx: &Context) -> Result<()> {
     let inputs = SurveyInputs::thesis();
     let rows = thermal_fuse::survey(&inputs).context("material survey")?;
     if let Some(dir) = ctx.out_dir()? {
-        survey_plots(dir, &inputs, &rows)?;
+        let circuit = design_from(args, ctx.design()?)?;
+        survey_plots(dir, &inputs, &rows, &circuit)?;
     }
     if ctx.json {
         return ctx.print_json(&json!({
@@ -552,13 +557,43 @@ pub fn write_plots(
         .save(&dir.join("fuse_esr_sweep_not_fused.png"))?;
     }
     let rows = thermal_fuse::survey(&SurveyInputs::thesis()).context("material survey")?;
-    survey_plots(dir, &SurveyInputs::thesis(), &rows)
+    survey_plots(dir, &SurveyInputs::thesis(), &rows, design)
 }
 
+/// Three significant digits without trailing zeros, for a legend: "4", "4.4", "38.7".
+fn short(x: f64) -> String {
+    let s = sig(x, 3);
+    if s.contains('.') && !s.contains('e') {
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        s
+    }
+}
+
+/// The wires of `circuit` as thesis Fig 2-4 places a load: their room-temperature (ambient)
+/// network resistance, Ohm, and the energy that melts every one of them completely, J (the
+/// design check's `required_energy_j`). Contact resistances count with the wire they sit on.
+fn wire_load(circuit: &Design) -> (f64, f64) {
+    let t0 = circuit.ambient_temperature_k;
+    let branch = circuit.wires.iter().map(|w| w.resistance_at(t0) + w.contact_resistance_ohm);
+    let r_ohm = match circuit.topology {
+        Topology::Series => branch.sum::<f64>(),
+        Topology::Parallel => 1.0 / branch.map(|r| 1.0 / r).sum::<f64>(),
+    };
+    let melt_j =
+        circuit.wires.iter().map(|w| w.mass_kg() * w.material.props().enthalpy_to_liquid(t0)).sum();
+    (r_ohm, melt_j)
+}
+
+/// Thesis Figs 2-3 and 2-4 as PNG. Fig 2-4 is drawn for the design's capacitor `circuit`
+/// (`1/2 C V^2` at its charge voltage, behind its ESR + harness), with its stage's wires as a
+/// marker; the thesis' 50 J capacitor at its two ESRs stays as the dashed, labelled reference, as
+/// do the materials' markers (wires sized for the thesis' load and length).
 fn survey_plots(
     dir: &std::path::Path,
     inputs: &SurveyInputs,
     rows: &[thermal_fuse::SurveyRow],
+    circuit: &Design,
 ) -> Result<()> {
     // Fig 2-3: UTS vs fusing energy density, with the Gamma = 10 line through the origin.
     let mut ch = Chart::new(
@@ -573,34 +608,122 @@ fn survey_plots(
     // UTS = rho c dT / Gamma -> MPa = (J/mm^3 x 1e9) / 10 / 1e6.
     ch = ch.dashed("Gamma = 10", &[(0.0, 0.0), (xmax, xmax * 1e9 / 10.0 / 1e6)]);
     ch.save(&dir.join("fuse_fig2_3.png"))?;
-    // Fig 2-4: available energy vs wire resistance, with the materials' requirements.
+    fig2_4_chart(inputs, rows, circuit)?.save(&dir.join("fuse_fig2_4.png"))
+}
+
+/// Thesis Fig 2-4 for `circuit`: the energy its capacitor delivers into a wire behind its ESR +
+/// harness against the wire's resistance (first series), the thesis' 50 J capacitor at its two
+/// ESRs as the labelled reference (dashed), the design's wires at their full-melt energy, and
+/// the materials at their eq 2.2 energy for the thesis' load and length.
+fn fig2_4_chart(
+    inputs: &SurveyInputs,
+    rows: &[thermal_fuse::SurveyRow],
+    circuit: &Design,
+) -> Result<Chart> {
+    let cap = &circuit.capacitor;
+    let energy_j = cap.energy_at(cap.initial_voltage_v);
+    let series_ohm = cap.esr_ohm + circuit.harness_resistance_ohm;
+    let (load_ohm, melt_j) = wire_load(circuit);
     let mut ch = Chart::new(
         format!(
-            "available energy from a {} J capacitor (thesis Fig 2-4)",
-            inputs.capacitor_energy_j
+            "thesis Fig 2-4: energy available behind the ESR, this design's capacitor ({} J)",
+            short(energy_j)
         ),
         "wire resistance (mOhm)",
         "energy (J)",
     )
     .log_x()
     .log_y();
-    let (rmin, rmax) = rows.iter().fold((f64::INFINITY, 0.0f64), |(a, b), r| {
-        (a.min(r.resistance_ohm), b.max(r.resistance_ohm))
-    });
+    let (rmin, rmax) = rows
+        .iter()
+        .fold((load_ohm, load_ohm), |(a, b), r| (a.min(r.resistance_ohm), b.max(r.resistance_ohm)));
+    let curve = |e_j: f64, r_ohm: f64| -> Result<Vec<(f64, f64)>> {
+        let c = survey::available_energy_curve(e_j, r_ohm, rmin / 3.0, rmax * 3.0, 80)?;
+        Ok(c.iter().map(|(r, e)| (r * 1e3, *e)).collect())
+    };
+    ch = ch.line(
+        format!(
+            "this design: {} F at {} V = {} J, ESR + harness {} mOhm",
+            short(cap.capacitance_f),
+            short(cap.initial_voltage_v),
+            short(energy_j),
+            short(series_ohm * 1e3)
+        ),
+        &curve(energy_j, series_ohm)?,
+    );
     for esr in inputs.esr_ohm {
-        let c = survey::available_energy_curve(
-            inputs.capacitor_energy_j,
-            esr,
-            rmin / 3.0,
-            rmax * 3.0,
-            80,
-        )?;
-        let pts: Vec<(f64, f64)> = c.iter().map(|(r, e)| (r * 1e3, *e)).collect();
-        ch = ch.line(format!("ESR {} mOhm", esr * 1e3), &pts);
+        ch = ch.dashed(
+            format!(
+                "thesis reference: {} J, ESR {} mOhm",
+                short(inputs.capacitor_energy_j),
+                short(esr * 1e3)
+            ),
+            &curve(inputs.capacitor_energy_j, esr)?,
+        );
+    }
+    if let Some(w0) = circuit.wires.first() {
+        ch = ch.points(
+            format!(
+                "this design's {} x {} {} mm ({}): full melt",
+                circuit.wires.len(),
+                w0.material.name(),
+                short(w0.diameter_m * 1e3),
+                circuit.topology
+            ),
+            &[(load_ohm * 1e3, melt_j)],
+        );
     }
     for r in rows {
         ch = ch.points(r.material.name(), &[(r.resistance_ohm * 1e3, r.sensible_fuse_energy_j)]);
     }
-    ch.save(&dir.join("fuse_fig2_4.png"))?;
-    Ok(())
+    ch = ch.note(format!(
+        "material markers: eq 2.2, one wire holding {} N over {} mm (thesis)",
+        short(inputs.load_n),
+        short(inputs.length_m * 1e3)
+    ));
+    Ok(ch)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fig2_4_draws_the_designs_capacitor_through_the_checks_available_energy() {
+        // The default design's circuit: 4 F / 0.2 Ohm at 4.4 V, 10 mOhm of harness, two SS304
+        // wires in parallel.
+        let circuit = Design::uniform(
+            Capacitor::thesis(),
+            0.01,
+            Wire::thesis(),
+            2,
+            Topology::Parallel,
+            Environment::Vacuum,
+        );
+        let inputs = SurveyInputs::thesis();
+        let rows = thermal_fuse::survey(&inputs).unwrap();
+        let chart = fig2_4_chart(&inputs, &rows, &circuit).unwrap();
+        let s = chart.series_list();
+        assert_eq!(s[0].label, "this design: 4 F at 4.4 V = 38.7 J, ESR + harness 210 mOhm");
+        assert_eq!(s[1].label, "thesis reference: 50 J, ESR 200 mOhm");
+        assert_eq!(s[2].label, "thesis reference: 50 J, ESR 100 mOhm");
+        assert_eq!(s[1].kind, Kind::Dashed);
+        // The design's wires sit where the design check puts them: at their full-melt energy,
+        // below the design's curve, which passes through the check's available energy there.
+        let check = thermal_fuse::check(
+            &circuit,
+            &thermal_fuse::Requirements { stage_load_n: 20.0, load_safety_factor: 1.0 },
+            &SolverOptions::default(),
+        )
+        .unwrap();
+        let (r_mohm, melt_j) = s[3].points[0];
+        assert!(s[3].label.starts_with("this design's 2 x SS304"), "{}", s[3].label);
+        assert!((melt_j / check.required_energy_j - 1.0).abs() < 1e-12);
+        let curve = &s[0].points;
+        let k = curve.windows(2).position(|w| w[0].0 <= r_mohm && r_mohm <= w[1].0).unwrap();
+        let (a, b) = (curve[k], curve[k + 1]);
+        let e = a.1 + (b.1 - a.1) * (r_mohm - a.0) / (b.0 - a.0);
+        assert!((e / check.available_energy_j - 1.0).abs() < 0.01, "{e} vs {check:?}");
+        assert!(melt_j < e);
+    }
 }

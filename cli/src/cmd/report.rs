@@ -4,8 +4,10 @@
 //! results (`review::checks`), draws each section's figures with the same plot functions the
 //! subcommands use, and writes a self-contained `DIR/index.html` (figures as PNG files beside it),
 //! `DIR/report.json` (every typed result and check) and `DIR/scenario.toml` (the scenario as
-//! reviewed, overrides applied). The report owns the sub-folders it writes: they are cleared
-//! first, so a page never shows an earlier design's figures.
+//! reviewed, overrides applied). The report owns exactly the files it wrote, no folder: it lists
+//! them in `DIR/.stagesim-report-manifest` and the next report into `DIR` deletes those files and
+//! nothing else (a user's `DIR/eject/notes.txt` survives), so a page never shows an earlier
+//! design's figures and never costs the user a file.
 
 use crate::Context;
 use crate::cmd;
@@ -14,8 +16,9 @@ use anyhow::{Context as _, Result, bail};
 use review::checks::Verdict;
 use review::report::{Observer, Outcome, Plan, Review, ReviewOptions, SECTIONS};
 use serde_json::{Value, json};
-use std::path::{Path, PathBuf};
-use std::time::Instant;
+use std::collections::{BTreeSet, HashMap};
+use std::path::{Component, Path, PathBuf};
+use std::time::{Instant, SystemTime};
 
 /// Which verdicts make `stagesim report` exit non-zero (for CI gates).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
@@ -28,6 +31,7 @@ pub enum FailOn {
 
 /// Run every analysis and write an HTML + JSON design review.
 #[derive(Debug, clap::Args)]
+#[command(after_help = OUT_HELP)]
 pub struct Args {
     /// Small Monte Carlo sizes (for tests and quick looks); the page and every statistical row
     /// say so, and a check the small sample cannot resolve is WARN "not resolved".
@@ -111,19 +115,155 @@ fn commands(ctx: &Context, o: &ReviewOptions) -> [String; 8] {
     ]
 }
 
-/// Removes what an earlier report wrote into `dir` (its sub-folders and files), nothing else.
-fn clear_owned(dir: &Path) -> Result<()> {
-    for (key, _, _) in SECTIONS {
-        let sub = dir.join(key);
-        if sub.is_dir() {
-            std::fs::remove_dir_all(&sub).with_context(|| format!("clearing {}", sub.display()))?;
+/// What `--help` says about the folder the report writes into.
+const OUT_HELP: &str = "Output: --out DIR (required) receives index.html, report.json, \
+scenario.toml, design_checks.csv and one sub-folder per section with its figures (PNG) and their \
+data (CSV). Every file the report writes is listed in DIR/.stagesim-report-manifest; the next \
+report into DIR deletes exactly the files listed there (then the folders they leave empty) and \
+never any other file, so your own files in DIR or its sub-folders are kept (they are not shown \
+on the page either).";
+
+/// The list, in the report folder, of the files the last report wrote there: one path relative
+/// to the folder per line, `/`-separated. Written after every other file.
+pub const MANIFEST: &str = ".stagesim-report-manifest";
+
+/// Whether `rel` (a manifest line) names a file the report could have written: a relative path of
+/// plain components, either directly in the report folder or inside a section's sub-folder. A
+/// line that is anything else (an edited or foreign manifest, `../x`, `/etc/x`) is never deleted.
+fn owned_path(rel: &Path) -> bool {
+    let parts: Vec<_> = rel.components().collect();
+    if parts.is_empty() || !parts.iter().all(|c| matches!(c, Component::Normal(_))) {
+        return false;
+    }
+    (parts.len() == 1 && rel != Path::new(MANIFEST))
+        || SECTIONS.iter().any(|(key, _, _)| parts[0].as_os_str() == *key)
+}
+
+/// Deletes the files the previous report listed in `dir`'s manifest, then the folders that
+/// deletion leaves empty (up to, not including, `dir`), then the manifest itself; returns how
+/// many files were deleted. No manifest: nothing is deleted (a folder a report never wrote, or
+/// one written before reports kept a manifest, keeps every file it holds).
+fn clear_owned(dir: &Path) -> Result<usize> {
+    let manifest = dir.join(MANIFEST);
+    let text = match std::fs::read_to_string(&manifest) {
+        Ok(t) => t,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(0),
+        Err(e) => {
+            return Err(e).with_context(|| format!("reading {}", manifest.display()));
+        }
+    };
+    let mut deleted = 0;
+    let mut parents = BTreeSet::new();
+    for line in text.lines().map(str::trim).filter(|l| !l.is_empty()) {
+        let rel = Path::new(line);
+        if !owned_path(rel) {
+            eprintln!(
+                "stagesim report: note: {} lists '{line}', which a report does not write; left alone",
+                manifest.display()
+            );
+            continue;
+        }
+        let path = dir.join(rel);
+        // A file (or a link, removed as such) that is still there; a folder of that name or a
+        // file the user already deleted is left as it is.
+        let Ok(meta) = std::fs::symlink_metadata(&path) else { continue };
+        if meta.is_dir() {
+            continue;
+        }
+        std::fs::remove_file(&path).with_context(|| {
+            format!("removing {} (written by the previous report)", path.display())
+        })?;
+        deleted += 1;
+        parents.extend(rel.ancestors().skip(1).filter(|a| !a.as_os_str().is_empty()));
+    }
+    // Deepest first, so a folder emptied by removing its empty sub-folder goes too; a folder
+    // that still holds anything (a user's file) is kept: `remove_dir` only removes empty ones.
+    let mut parents: Vec<&Path> = parents.into_iter().collect();
+    parents.sort_by_key(|p| std::cmp::Reverse(p.components().count()));
+    for p in parents {
+        let _ = std::fs::remove_dir(dir.join(p));
+    }
+    std::fs::remove_file(&manifest).with_context(|| format!("removing {}", manifest.display()))?;
+    Ok(deleted)
+}
+
+/// Size and modification time of a file: a file whose pair changed across the run was written
+/// by it.
+type Stamp = (u64, Option<SystemTime>);
+
+/// The files a report may write in `dir` (those directly in it and those anywhere inside a
+/// section's sub-folder, the manifest excepted), by path relative to `dir`, with their stamps.
+fn snapshot(dir: &Path) -> HashMap<PathBuf, Stamp> {
+    let mut out = HashMap::new();
+    let stamp = |m: &std::fs::Metadata| (m.len(), m.modified().ok());
+    if let Ok(entries) = std::fs::read_dir(dir) {
+        for e in entries.flatten() {
+            if let Ok(m) = e.metadata()
+                && m.is_file()
+                && e.file_name() != MANIFEST
+            {
+                out.insert(PathBuf::from(e.file_name()), stamp(&m));
+            }
         }
     }
-    for f in ["index.html", "report.json", "scenario.toml"] {
-        let p = dir.join(f);
-        if p.is_file() {
-            std::fs::remove_file(&p).with_context(|| format!("removing {}", p.display()))?;
+    let mut stack: Vec<PathBuf> = SECTIONS.iter().map(|(key, _, _)| PathBuf::from(key)).collect();
+    while let Some(rel) = stack.pop() {
+        let Ok(entries) = std::fs::read_dir(dir.join(&rel)) else { continue };
+        for e in entries.flatten() {
+            let Ok(m) = e.metadata() else { continue };
+            let r = rel.join(e.file_name());
+            if m.is_dir() {
+                stack.push(r);
+            } else if m.is_file() {
+                out.insert(r, stamp(&m));
+            }
         }
+    }
+    out
+}
+
+/// The files of `dir` that are new or changed since `before`: what this report wrote.
+fn written_since(dir: &Path, before: &HashMap<PathBuf, Stamp>) -> BTreeSet<PathBuf> {
+    snapshot(dir).into_iter().filter(|(p, s)| before.get(p) != Some(s)).map(|(p, _)| p).collect()
+}
+
+/// The manifest's text: one `/`-separated relative path per line, sorted.
+fn manifest_text(files: &BTreeSet<PathBuf>) -> String {
+    let mut s = String::new();
+    for f in files {
+        let parts: Vec<String> =
+            f.components().map(|c| c.as_os_str().to_string_lossy().into_owned()).collect();
+        s.push_str(&parts.join("/"));
+        s.push('\n');
+    }
+    s
+}
+
+/// Writes the manifest of what this report wrote into `dir` (everything new or changed since
+/// `before`), and notes the files in the section folders it did not write (left in place, not on
+/// the page).
+fn write_manifest(dir: &Path, before: &HashMap<PathBuf, Stamp>) -> Result<()> {
+    let written = written_since(dir, before);
+    let path = dir.join(MANIFEST);
+    std::fs::write(&path, manifest_text(&written))
+        .with_context(|| format!("writing {}", path.display()))?;
+    let foreign: Vec<String> = before
+        .keys()
+        .filter(|p| p.components().count() > 1 && !written.contains(*p))
+        .map(|p| p.display().to_string())
+        .collect();
+    if !foreign.is_empty() {
+        let mut shown: Vec<&str> = foreign.iter().map(String::as_str).collect();
+        shown.sort_unstable();
+        let more = shown.len().saturating_sub(3);
+        shown.truncate(3);
+        eprintln!(
+            "stagesim report: note: kept {} file(s) in the section folders that this report did not \
+             write (not on the page): {}{}",
+            foreign.len(),
+            shown.join(", "),
+            if more > 0 { format!(" and {more} more") } else { String::new() }
+        );
     }
     Ok(())
 }
@@ -214,15 +354,40 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     };
     let d = ctx.design()?;
     clear_owned(dir)?;
+    // What is in the folder now is not the report's (the user's, or an old report's without a
+    // manifest): whatever is new or changed when the report is done is what it wrote.
+    let before = snapshot(dir);
+    let written = write(args, ctx, d, dir, &before);
+    // The manifest also after a failure half-way, so the next run still clears what this one
+    // wrote; the report's own error comes first.
+    let manifest = write_manifest(dir, &before);
+    written?;
+    manifest
+}
+
+/// Runs the review and writes the report into `dir`, of which `before` is what was there; the
+/// `--fail-on` verdict gate is its error after everything is written.
+fn write(
+    args: &Args,
+    ctx: &Context,
+    d: &review::Design,
+    dir: &Path,
+    before: &HashMap<PathBuf, Stamp>,
+) -> Result<()> {
     let started = Instant::now();
     let options = ReviewOptions { quick: args.quick, seed: args.seed };
     let progress = Progress { seconds: std::sync::Mutex::new(Vec::new()) };
     let review = review::report::review(d, &options, &progress);
-    let plan = Plan::new(&options);
+    let plan = Plan::new(d, &options);
     let notes = figures(dir, &review, &plan);
     for n in &notes {
         eprintln!("stagesim report: note: {n}");
     }
+    // The page shows the figures and data this run drew, never a file that was already there.
+    let drawn = written_since(dir, before);
+    let ours = |files: Vec<PathBuf>| -> Vec<PathBuf> {
+        files.into_iter().filter(|f| drawn.contains(f)).collect()
+    };
     let scenario_text = ctx.scenario.to_toml();
     let scenario_file = dir.join("scenario.toml");
     std::fs::write(&scenario_file, &scenario_text)
@@ -252,8 +417,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             command: cmds[i].clone(),
             seconds: seconds.get(i).copied().unwrap_or(f64::NAN),
             result,
-            figures: files_in(&dir.join(key), "png"),
-            data: files_in(&dir.join(key), "csv"),
+            figures: ours(files_in(&dir.join(key), "png")),
+            data: ours(files_in(&dir.join(key), "csv")),
         })
         .collect();
     let runtime = started.elapsed().as_secs_f64();

@@ -26,7 +26,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "paper_fig8_delta_v_density.png",
-        "Delta-V density of 5 stages (the paper's case, whatever this design's count) with a normal lifetime scatter: Monte Carlo of the exact rocket equation with burned fuel (bars) and the normal approximation of eqs 14-15 (line). They differ because eqs 14-15 linearise the rocket equation about mass-averaged stages; look at the offset of the two means.",
+        "Delta-V density with a normal lifetime scatter: the paper's 5 stages (Monte Carlo of the exact rocket equation with burned fuel, and eqs 14-15) beside the design's own count (its loaded tanks, which cut every lifetime longer than a tank: the density stops at the full-tank Delta-V). Eqs 14-15 linearise the rocket equation about mass-averaged stages; look at the offset of the means, and at how much of the design's normal curve lies beyond its full tanks.",
     ),
     (
         "paper_fig10_success_probability.png",
@@ -102,7 +102,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "fuse_fig2_4.png",
-        "Energy a capacitor delivers into a wire against the wire's resistance for two ESRs, with the sensible energy each material needs to fuse (thesis Fig 2-4). A material fuses where its marker lies below the curve of the ESR used.",
+        "Energy a capacitor delivers into the wires against their resistance: the design's capacitor (solid) and the thesis' 50 J reference at 200 and 100 mOhm (dashed), with the sensible energy each material needs to fuse (thesis Fig 2-4) and the design's wires at their full-melt energy. A wire fuses where its marker lies below the curve of the capacitor used.",
     ),
     (
         "simulate_delta_v.png",
