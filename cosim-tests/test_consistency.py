@@ -24,7 +24,7 @@ CASES = {
     "1 stage": ["stages.count=1"],
     "12 kg 6U, Isp 3000 s": ["spacecraft.initial_mass_kg=12", "spacecraft.volume_u=6",
                              "thruster.specific_impulse_s=3000", "stages.count=auto"],
-    "throttle 0.5": ["thruster.throttle=0.5", "stages.count=auto"],
+    "throttle 0.5": ["thruster.throttle=0.5", "stages.count=14"],
     "duty cycle 0.5": ["thruster.duty_cycle=0.5"],
     "fuel 0.05 kg": ["stages.fuel_mass_kg=0.05"],
     "3 stages": ["stages.count=3"],

@@ -306,11 +306,16 @@ fn check_case(case: &Case) {
             num(&check("success-probability"), "/value"),
             p_success,
         );
+        // The row judges what flies: stage 1 alone when the capacitor releases no stage.
+        let flown = mission
+            .pointer("/achieves/delta_v_without_release_m_s")
+            .and_then(Value::as_f64)
+            .unwrap_or(cap);
         same(
             case,
-            "Delta-V capability (report check)",
+            "Delta-V flown (report check)",
             num(&check("delta-v-capability"), "/value"),
-            cap,
+            flown,
         );
         same(
             case,
@@ -409,7 +414,8 @@ fn the_success_probability_is_the_monte_carlos_of_the_loaded_stages() {
 
 /// `scenario --check` says what a valid design already shows it will fail: a stack over the
 /// spacecraft volume (14 stages at throttle 0.5 are 0.102 U over), a series string that cannot
-/// release; nothing for the default. `"auto"` sizes only to a stack that fits, so there it is
+/// release; for the baseline its success probability, its wire load and its capacitor's peak
+/// current. `"auto"` sizes only to a stack that fits, so there it is
 /// refused, naming what binds.
 #[test]
 fn scenario_check_names_what_the_design_will_fail() {
@@ -422,7 +428,7 @@ fn scenario_check_names_what_the_design_will_fail() {
             .collect::<Vec<_>>()
     };
     let f = findings(&sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=14"]));
-    assert!(f.len() == 1 && f[0].contains("over the spacecraft volume"), "{f:?}");
+    assert!(f.iter().any(|x| x.contains("over the spacecraft volume")), "{f:?}");
     let e = run(
         &sets("throttle 0.5", &["thruster.throttle=0.5", "stages.count=auto"]),
         &["scenario", "--check"],
@@ -430,6 +436,12 @@ fn scenario_check_names_what_the_design_will_fail() {
     .unwrap_err();
     assert!(e.contains("stages.count") && e.contains("over the spacecraft volume"), "{e}");
     let f = findings(&sets("series", &["staging.wire_topology=series"]));
-    assert!(f.len() == 1 && f[0].contains("series string"), "{f:?}");
-    assert!(findings(&sets("default", &[])).is_empty());
+    assert!(f.iter().any(|x| x.contains("series string")), "{f:?}");
+    // The baseline: what its quick analyses already show the review will fail.
+    let f = findings(&sets("default", &[]));
+    let fails = ["the success check", "the wire-load check", "the capacitor-current check"];
+    assert_eq!(f.len(), fails.len(), "{f:?}");
+    for (x, check) in f.iter().zip(fails) {
+        assert!(x.contains(check), "{x} should name {check}");
+    }
 }

@@ -602,3 +602,74 @@ fn auto_stages_reach_the_success_requirement() {
     }
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+#[test]
+fn one_name_per_time_base_on_the_page() {
+    // Seen: "firing time" meant the mission clock in the escape section (15932 h) and thruster-on
+    // time in the time-domain section (12748 h) of the same page.
+    let dir = temp("timebase");
+    report(&dir, &["--set", "thruster.duty_cycle=0.8"]);
+    let html = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(html.contains("time under averaged thrust, mission clock (staged)"));
+    assert!(html.contains("thruster-on time, all stages"));
+    assert!(!html.contains(">firing time<") && !html.contains(">firing time (staged)<"));
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn a_given_part_must_be_a_part() {
+    // Seen (new user): a 100 V rating on the 6.75 g part cleared the current row for nothing.
+    let dir = temp("part");
+    let sets = [
+        "--set",
+        "staging.capacitor_rated_voltage_v=100",
+        "--set",
+        "staging.capacitor_mass_kg=0.00675",
+        "--set",
+        "staging.capacitor_volume_cm3=5.2",
+    ];
+    let r = report(&dir, &sets);
+    let c = check(&r, "capacitor-part");
+    assert_eq!(c["verdict"], "FAIL", "{c}");
+    assert!(c["value_text"].as_str().unwrap().contains("lighter than any part"), "{c}");
+    // The cross-check row's value is its worst disagreement over its tolerance.
+    let x = check(&r, "cross-check");
+    assert_eq!(x["limit"], 1.0);
+    assert!(f(&x["value"]) <= 1.0 && x["verdict"] == "PASS", "{x}");
+    let _ = std::fs::remove_dir_all(&dir);
+    // The family's own part, and a datasheet rating above the part's short circuit.
+    let dir = temp("part2");
+    let r = report(&dir, &["--set", "staging.capacitor_pulse_current_a=100"]);
+    let c = check(&r, "capacitor-part");
+    assert!(c["value_text"].as_str().unwrap().contains("exceeds its 27 A short circuit"), "{c}");
+    let _ = std::fs::remove_dir_all(&dir);
+}
+
+#[test]
+fn no_release_means_stage_1_alone_everywhere() {
+    // Seen: success 100 % and a capability value above its limit beside "not released".
+    let sets = ["staging.mechanisms_per_stage=4"];
+    let m = &json(&sets, &["mission"])["mission"];
+    assert_eq!(m["success"]["stages"], 1);
+    assert!(f(&m["success"]["probability"]) < 1e-9, "{}", m["success"]);
+    let one = f(&m["achieves"]["delta_v_without_release_m_s"]);
+    assert!(one < 400.0, "{one}");
+}
+
+#[test]
+fn one_stage_success_is_its_lifetimes_tail() {
+    // 250 m/s from one stage of the baseline is a lifetime of 428.54 h: P = Phi(1.4292) = 0.92352.
+    let sets = ["stages.count=1", "mission.target=\"delta-v\"", "mission.delta_v_m_s=250"];
+    let s = &json(&sets, &["mission"])["mission"]["success"];
+    assert!((f(&s["probability"]) - 0.923_52).abs() < 2e-5, "{s}");
+}
+
+#[test]
+fn a_charger_of_nanowatts_is_judged_within_a_century() {
+    // Seen (new user): the horizon of a 1e-9 W charger took more steps than a run may, and the
+    // report said "not evaluated". Its staging takes millennia: judged by what a century gives.
+    let r = json(&["staging.charge_power_w=1e-9"], &["simulate"]);
+    assert_eq!(r["ending"], "time-limit");
+    assert_eq!(f(&r["options"]["max_time_s"]), 100.0 * 365.25 * 86_400.0);
+    assert_eq!(f(&r["last"]["stages_ejected"]), 0.0);
+}

@@ -246,23 +246,27 @@ fn mission(d: &Design, s: &Sections, b: &mut Builder) {
     let Some(m) = b.ran(&s.mission, &names) else { return };
     let a = &m.achieves;
     let need = m.needs.stages_exact.map_or("unreachable".into(), |n| format!("{n} needed"));
+    // What flies: stage 1 alone when the capacitor releases no stage.
+    let flown = a.delta_v_without_release_m_s.unwrap_or(a.delta_v_capability_m_s);
     b.push(
         names[0].0,
         names[0].1,
         if a.reaches_target { Verdict::Pass } else { Verdict::Fail },
-        Some(a.delta_v_capability_m_s),
+        Some(flown),
         Some(m.delta_v_target_m_s),
         "m/s",
-        format!(
-            "{} m/s ({} stages; {need}{})",
-            sig(a.delta_v_capability_m_s, 4),
-            a.stages,
-            if !a.releases_stages && a.stages > 1 {
-                "; the capacitor releases no stage, so only stage 1 flies"
-            } else {
-                ""
+        match a.delta_v_without_release_m_s {
+            Some(one) => format!(
+                "{} m/s: the capacitor releases no stage, so only stage 1 of {} flies ({} m/s if \
+                 they were released; {need})",
+                sig(one, 4),
+                a.stages,
+                sig(a.delta_v_capability_m_s, 4)
+            ),
+            None => {
+                format!("{} m/s ({} stages; {need})", sig(a.delta_v_capability_m_s, 4), a.stages)
             }
-        ),
+        },
         format!(">= {} m/s", sig(m.delta_v_target_m_s, 4)),
         DV_SRC,
     );
@@ -428,7 +432,11 @@ fn simulate(d: &Design, s: &Sections, b: &mut Builder) {
                 None,
                 None,
                 "days",
-                format!("no escape: {}", m.ending.text()),
+                if m.options.max_time_s >= crate::analysis::simulate::MAX_HORIZON_S {
+                    "no escape within 100 years, the longest run the review makes".to_string()
+                } else {
+                    format!("no escape: {}", m.ending.text())
+                },
                 limit,
                 SRC,
             ),
@@ -446,7 +454,8 @@ fn fuse(s: &Sections, b: &mut Builder) {
     const V_SRC: &str =
         "capacitor rated voltage (scenario; thesis 2.4.1: 5.4 V) x derating (scenario)";
     const I_SRC: &str = "transient's peak current vs the rated pulse current (scenario, or C V_R / 2 / (pulse + ESR C): the datasheet convention at the fusing pulse)";
-    const CH_SRC: &str = "charge at the bus power (ideal charger, thesis 2.4.1) within the shortest stage firing time on the mission clock";
+    const PART_SRC: &str = "stored energy at the rated voltage per kg and per litre against 10 Wh/kg and 15 Wh/L (an assumption, above today's EDLC cells); a pulse rating at most the part's short circuit V_R / ESR";
+    const CH_SRC: &str = "charge at the bus power (ideal charger, thesis 2.4.1) within the shortest stage firing time on the mission clock, so that charged while a stage fires it is ready at that stage's end; the time-domain model charges after the stage ends (conservative: its escape time includes the coasting)";
     let ids = [
         ("release", "Capacitor releases the stage (every wire melts)", SRC),
         ("fuse-energy", "Fuse energy margin (available to wires / needed)", EN_SRC),
@@ -454,6 +463,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
         ("capacitor-voltage", "Capacitor charge voltage within its derated rating", V_SRC),
         ("capacitor-current", "Capacitor peak current within its pulse rating", I_SRC),
         ("capacitor-recharge", "Capacitor recharged before the next release is needed", CH_SRC),
+        ("capacitor-part", "The capacitor's given mass, volume and rating are a part's", PART_SRC),
     ];
     let Some(f) = b.ran(&s.fuse, &ids) else { return };
     let limit = "every wire melts within the time limit".to_string();
@@ -570,12 +580,51 @@ fn fuse(s: &Sections, b: &mut Builder) {
         Some(e.shortest_stage_firing_s * hours),
         "h",
         format!(
-            "{} h from empty ({} h recharge after a release)",
+            "{} h from empty ({} h recharge after a release); the time-domain model charges \
+             after each stage ends: {} h of coasting over the stack",
             sig(e.charge_time_from_empty_s * hours, 3),
-            sig(e.recharge_time_s * hours, 3)
+            sig(e.recharge_time_s * hours, 3),
+            sig(e.staging_dead_time_s * hours, 3)
         ),
         format!("<= {} h (shortest stage firing)", sig(e.shortest_stage_firing_s * hours, 4)),
         CH_SRC,
+    );
+    use thermal_fuse::capacitor::{MAX_ENERGY_DENSITY_J_PER_M3, MAX_SPECIFIC_ENERGY_J_PER_KG};
+    let wh_kg = e.specific_energy_j_per_kg / 3600.0;
+    let wh_l = e.energy_density_j_per_m3 / 3.6e6;
+    let mut wrong = Vec::new();
+    if e.specific_energy_j_per_kg > MAX_SPECIFIC_ENERGY_J_PER_KG {
+        wrong.push(format!("{} Wh/kg is lighter than any part", sig(wh_kg, 3)));
+    }
+    if e.energy_density_j_per_m3 > MAX_ENERGY_DENSITY_J_PER_M3 {
+        wrong.push(format!("{} Wh/L is smaller than any part", sig(wh_l, 3)));
+    }
+    if e.pulse_current_rating_a > e.short_circuit_current_a * (1.0 + 1e-12) {
+        wrong.push(format!(
+            "a {} A rating exceeds its {} A short circuit",
+            sig(e.pulse_current_rating_a, 3),
+            sig(e.short_circuit_current_a, 3)
+        ));
+    }
+    b.push(
+        ids[6].0,
+        ids[6].1,
+        if wrong.is_empty() { Verdict::Pass } else { Verdict::Fail },
+        Some(wh_kg),
+        Some(MAX_SPECIFIC_ENERGY_J_PER_KG / 3600.0),
+        "Wh/kg",
+        if wrong.is_empty() {
+            format!(
+                "{} Wh/kg, {} Wh/L at {} V rated",
+                sig(wh_kg, 3),
+                sig(wh_l, 3),
+                sig(e.rated_voltage_v, 3)
+            )
+        } else {
+            format!("not a part: {}", wrong.join("; "))
+        },
+        "<= 10 Wh/kg, <= 15 Wh/L, rating <= V_R / ESR".into(),
+        PART_SRC,
     );
 }
 
@@ -600,29 +649,43 @@ fn eject(d: &Design, s: &Sections, b: &mut Builder) {
     );
     match &e.cross_check {
         Some(c) => {
+            use mechanism::rapier::{SEPARATION_TOLERANCE_REL, TIP_OFF_TOLERANCE_REL};
             let cc = &c.comparison;
+            let abs_tol = c.tip_off_tolerance_abs_deg_s;
+            // Each disagreement over its tolerance: <= 1 agrees. The tip-off agrees by the
+            // relative rule or, near zero, by the absolute one, whichever is met.
+            let sep = cc.separation_velocity_rel_diff.abs() / SEPARATION_TOLERANCE_REL;
+            let tip_rel =
+                cc.tip_off_rel_diff.map_or(f64::INFINITY, |r| r.abs() / TIP_OFF_TOLERANCE_REL);
+            let tip_abs =
+                if abs_tol > 0.0 { cc.tip_off_abs_diff_deg_s / abs_tol } else { f64::INFINITY };
+            let worst = sep.max(tip_rel.min(tip_abs));
             let tip = match cc.tip_off_rel_diff {
-                Some(r) if r.abs() <= mechanism::rapier::TIP_OFF_TOLERANCE_REL => {
-                    format!("tip-off {} %", sig(r * 100.0, 2))
-                }
-                _ => format!(
-                    "tip-off {} deg/s apart per axis (tolerance {} deg/s, 1 % of the {} deg/s \
-                     limit)",
-                    sig(cc.tip_off_abs_diff_deg_s, 2),
-                    sig(c.tip_off_tolerance_abs_deg_s, 2),
-                    sig(d.requirements.tip_off_deg_s, 3)
+                Some(r) => format!(
+                    "tip-off {} % apart ({} vs {} deg/s)",
+                    sig(r * 100.0, 2),
+                    sig(cc.tip_off_deg_s[0], 3),
+                    sig(cc.tip_off_deg_s[1], 3)
                 ),
+                None => {
+                    format!("tip-off {} deg/s apart per axis", sig(cc.tip_off_abs_diff_deg_s, 2))
+                }
             };
             let ok = c.separation_agrees && c.tip_off_agrees;
             b.push(
                 ids[1].0,
                 ids[1].1,
                 if ok { Verdict::Pass } else { Verdict::Warn },
-                Some(cc.separation_velocity_rel_diff),
-                Some(mechanism::rapier::SEPARATION_TOLERANCE_REL),
+                Some(worst),
+                Some(1.0),
                 "",
                 format!("velocity {} %, {tip}", sig(cc.separation_velocity_rel_diff * 100.0, 2)),
-                "engines agree within tolerance".into(),
+                format!(
+                    "disagreement / tolerance <= 1 (velocity 1 %; tip-off 5 %, or {} deg/s per \
+                     axis near zero: 1 % of the {} deg/s limit)",
+                    sig(abs_tol, 2),
+                    sig(d.requirements.tip_off_deg_s, 3)
+                ),
                 XC_SRC,
             );
         }

@@ -267,6 +267,11 @@ pub fn stack_law(stages: &[StageBurn], step_m_s: f64) -> Lattice {
 /// probability while a stage fires without convolving again.
 pub fn probability_with(target: f64, achieved: f64, active: &Lattice, rest: &Lattice) -> f64 {
     let need = target - achieved;
+    if rest.mass.len() == 1 {
+        // Nothing after the active stage: read the active law itself, interpolated (the sum
+        // over its points against a step would be of first order in the step).
+        return rest.mass[0] * active.at_least(need - rest.top_m_s);
+    }
     let h = active.step_m_s;
     active
         .mass
@@ -396,6 +401,9 @@ pub struct BurnInFlight {
     sums: Option<(InFlightSums, InFlightSums)>,
     /// The probability at the start.
     at_start: f64,
+    /// When nothing follows the burn but a known Delta-V: `(Delta-V the burn must give from its
+    /// start, probability of the rest)`; the probability is then a normal tail, exactly.
+    last: Option<(f64, f64)>,
 }
 
 impl BurnInFlight {
@@ -408,15 +416,17 @@ impl BurnInFlight {
         let t0 = burn.fired_s.max(0.0);
         let s0 = if sigma > 0.0 { upper_tail(t0, mean, sigma) } else { 0.0 };
         if !burn.fires() || s0 <= 0.0 {
-            return BurnInFlight { burn: *burn, beyond: 0.0, sums: None, at_start };
+            return BurnInFlight { burn: *burn, beyond: 0.0, sums: None, at_start, last: None };
         }
+        let last = (rest.coarse.mass.len() == 1)
+            .then(|| (target - achieved - rest.coarse.top_m_s, rest.coarse.mass[0]));
         let hi = burn.cap_s.min(mean.max(t0) + TAIL_SIGMAS * sigma);
         let beyond = if burn.cap_s > hi { upper_tail(hi, mean, sigma) } else { 0.0 };
         let sums = (
             InFlightSums::new(burn, h, achieved, target, &rest.coarse, s0),
             InFlightSums::new(burn, 0.5 * h, achieved, target, &rest.fine, s0),
         );
-        BurnInFlight { burn: *burn, beyond, sums: Some(sums), at_start }
+        BurnInFlight { burn: *burn, beyond, sums: Some(sums), at_start, last }
     }
 
     /// The success probability once the burn has reached firing time `fired_s` (s, not before
@@ -436,8 +446,20 @@ impl BurnInFlight {
             let j = ((coarse.top_m_s + 0.5 * coarse.step_m_s - done) / coarse.step_m_s).floor();
             return coarse.value.get(j.max(0.0) as usize).copied().unwrap_or(0.0);
         }
-        let survive = tail - self.beyond;
         let done = b.delta_v(fired_s.min(b.cap_s));
+        if let Some((need, weight)) = self.last {
+            // P(the burn gives `need` | T > now): done already, beyond the full burn, or the
+            // lifetime's tail past the time it takes.
+            return weight
+                * if need <= done {
+                    1.0
+                } else if need > b.delta_v(b.cap_s) {
+                    0.0
+                } else {
+                    upper_tail(b.time_at(need), b.lifetime_s, b.lifetime_sigma_s) / tail
+                };
+        }
+        let survive = tail - self.beyond;
         richardson(coarse.probability(done, survive, tail), fine.probability(done, survive, tail))
     }
 }
@@ -577,6 +599,22 @@ mod tests {
             let p = prepared.probability(t);
             assert!((p - fresh).abs() < 2e-6, "{hours} h: prepared {p} vs fresh {fresh}");
         }
+    }
+
+    #[test]
+    fn one_stage_is_its_lifetimes_normal_tail() {
+        // P(dV >= g(t)) = P(T >= t) for one stage below its full burn (a new user's case:
+        // 250 m/s from 4 kg is T >= 428.54 h, 0.92352).
+        let s = stage(4.0, 500.0 * 3600.0);
+        let e = success(&[s], 250.0);
+        let t = s.time_at(250.0);
+        let exact = upper_tail(t, s.lifetime_s, s.lifetime_sigma_s);
+        assert!((e.probability - exact).abs() < 1e-6, "{e:?} vs {exact}");
+        // In flight, read at 300 h: the lifetime's tail past t given T > 300 h, exactly.
+        let rest = Law::point(0.0, e.step_m_s);
+        let inflight = BurnInFlight::new(&s, 0.0, 250.0, &rest);
+        let cond = exact / upper_tail(300.0 * 3600.0, s.lifetime_s, s.lifetime_sigma_s);
+        assert!((inflight.probability(300.0 * 3600.0) - cond).abs() < 1e-12);
     }
 
     #[test]

@@ -22,6 +22,20 @@ pub const SPECIFIC_ENERGY_J_PER_KG: f64 = 2.4 * 3600.0;
 /// Packaged density of the family's parts, kg/m^3 (1.3 g/cm^3, an assumption).
 pub const PACKAGED_DENSITY_KG_M3: f64 = 1300.0;
 
+/// Highest specific energy a given part may claim, J/kg (10 Wh/kg): above the large EDLC cells
+/// of today (a few Wh/kg) and at the level of lithium-ion capacitors; an assumption that bounds
+/// what a scenario, or a design search, may give as its part's mass.
+pub const MAX_SPECIFIC_ENERGY_J_PER_KG: f64 = 10.0 * 3600.0;
+
+/// Highest energy density a given part may claim, J/m^3 (15 Wh/L), the same kind of bound.
+pub const MAX_ENERGY_DENSITY_J_PER_M3: f64 = 15.0 * 3600.0 * 1000.0;
+
+/// The highest current any part can deliver, its short circuit at the rated voltage,
+/// `V_R / ESR`, A: no pulse rating can exceed it.
+pub fn short_circuit_current_a(rated_voltage_v: f64, esr_ohm: f64) -> f64 {
+    rated_voltage_v / esr_ohm
+}
+
 /// Energy stored at the rated voltage, `C V_R^2 / 2`, J.
 pub fn rated_energy_j(capacitance_f: f64, rated_voltage_v: f64) -> f64 {
     0.5 * capacitance_f * rated_voltage_v * rated_voltage_v

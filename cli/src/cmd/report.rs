@@ -472,8 +472,12 @@ fn write(
         if args.quick { ", quick run" } else { "" },
         html_path.display()
     );
-    let failed: Vec<&str> =
-        sections.iter().filter(|s| s.result.is_err()).map(|s| s.title).collect();
+    // A one-stage design has no degraded-stage decision: its row is N/A, not a failure.
+    let failed: Vec<&str> = sections
+        .iter()
+        .filter(|s| s.result.is_err() && !(s.key == "degrade" && d.stack.count < 2))
+        .map(|s| s.title)
+        .collect();
     if !failed.is_empty() {
         // A design can make an analysis impossible (wires that never fuse cannot be ejected):
         // that is a finding, reported as FAIL rows, not a failure of the report.

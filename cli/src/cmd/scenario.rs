@@ -83,10 +83,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     Ok(())
 }
 
-/// What a valid design already shows it will fail from its quick analyses: a stack that does
-/// not fit the spacecraft (thesis eqs 3.39-3.47), a stack short of the mission Delta-V at mean
-/// lifetimes, a release circuit that cannot release a stage, a capacitor charged beyond its
-/// derated voltage.
+/// What a valid design already shows it will fail from its quick analyses (milliseconds): a
+/// stack that does not fit the spacecraft (thesis eqs 3.39-3.47), a stack short of the mission
+/// Delta-V at mean lifetimes or of the success requirement, a release circuit that cannot
+/// release a stage, wires the static load breaks, a capacitor beyond its ratings or too slow to
+/// recharge, no springs. The separation study and the launch vibration need the full review.
 fn findings(d: &Design) -> Vec<String> {
     let mut out = Vec::new();
     let fit = review::analysis::mission::stack_fit(d, d.stack.count);
@@ -106,23 +107,67 @@ fn findings(d: &Design) -> Vec<String> {
             d.stack.count
         ));
     }
+    let need = d.requirements.success_probability;
+    let p = review::analysis::success::probability_at_start(&d.model_parameters());
+    if p < need {
+        out.push(format!(
+            "the stages reach the mission Delta-V with probability {p:.5} (exact law of the \
+             loaded stages), below the required {need}: the success check fails"
+        ));
+    }
     if let Some(why) = review::analysis::fuse::series_string(&d.fuse_design()) {
         out.push(format!("{why}: simulate, eject and study refuse this design"));
-    } else if let Ok(r) = review::analysis::fuse::releases(d)
-        && let Some(why) = r.why_not
-    {
+        return out;
+    }
+    let quick = review::analysis::fuse::FuseOptions {
+        solver: thermal_fuse::SolverOptions::default(),
+        ..Default::default()
+    };
+    let Ok(f) = review::analysis::fuse::fuse(d, &quick) else { return out };
+    if let Some(why) = &f.release.why_not {
         out.push(format!("the capacitor cannot release a stage: {why} (`stagesim fuse`)"));
     }
-    let r = &d.release;
-    let limit = d.requirements.capacitor_voltage_derating * r.capacitor_rated_voltage_v;
-    if r.charge_voltage_v > limit {
+    let (w, e) = (&f.wire_load, &f.electronics);
+    if f.check.load_margin < 0.0 {
         out.push(format!(
-            "the capacitor is charged to {} V, above {limit:.3} V ({} x its {} V rating): the \
-             capacitor-voltage check fails",
-            r.charge_voltage_v,
-            d.requirements.capacitor_voltage_derating,
-            r.capacitor_rated_voltage_v
+            "the wires hold {:.2} N each with the safety factor, the static load is {:.2} N \
+             ({} governs): the wire-load check fails",
+            f.check.weakest_wire_holding_n / f.options.safety_factor,
+            w.load_per_wire_n,
+            w.governed_by
         ));
+    }
+    if e.charge_voltage_v > e.voltage_limit_v {
+        out.push(format!(
+            "the capacitor is charged to {} V, above {:.3} V ({} x its {} V rating): the \
+             capacitor-voltage check fails",
+            e.charge_voltage_v,
+            e.voltage_limit_v,
+            d.requirements.capacitor_voltage_derating,
+            e.rated_voltage_v
+        ));
+    }
+    if e.peak_current_a > e.pulse_current_rating_a {
+        out.push(format!(
+            "the fusing pulse peaks at {:.2} A, above the capacitor's {:.2} A pulse rating: the \
+             capacitor-current check fails",
+            e.peak_current_a, e.pulse_current_rating_a
+        ));
+    }
+    let charge = e.charge_time_from_empty_s.max(e.recharge_time_s);
+    if charge > e.shortest_stage_firing_s {
+        out.push(format!(
+            "charging the capacitor takes {:.4} h, longer than a stage fires ({:.4} h): the \
+             capacitor-recharge check fails",
+            charge / 3600.0,
+            e.shortest_stage_firing_s / 3600.0
+        ));
+    }
+    if d.springs.per_interface == 0 {
+        out.push(
+            "no ejection springs: eject, study and the vibration model of the stack cannot run"
+                .into(),
+        );
     }
     out
 }

@@ -11,9 +11,10 @@ use std::fmt::Write as _;
 /// Run the time-domain model (the FMU's behaviour) on the design.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Communication step, h (> 0).
-    #[arg(long, default_value_t = 6.0, value_name = "H", allow_negative_numbers = true)]
-    step_h: f64,
+    /// Communication step, h (> 0) [default: 6, or longer when the horizon would take more than
+    /// 200 000 steps].
+    #[arg(long, value_name = "H", allow_negative_numbers = true)]
+    step_h: Option<f64>,
 
     /// Simulated time limit, days (> 0; the run also ends at escape or when no stage is left;
     /// the output says which ended it) [default: the design's horizon, every stage fired to its
@@ -34,7 +35,7 @@ pub struct Args {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let checked = [("--step-h", Some(args.step_h), "h"), ("--max-days", args.max_days, "days")];
+    let checked = [("--step-h", args.step_h, "h"), ("--max-days", args.max_days, "days")];
     for (flag, v, unit) in checked {
         if let Some(v) = v
             && !(v.is_finite() && v > 0.0)
@@ -43,11 +44,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         }
     }
     let d = ctx.design()?;
+    let max_time_s =
+        args.max_days.map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * 86_400.0);
     let options = SimulateOptions {
-        step_s: args.step_h * 3600.0,
-        max_time_s: args
-            .max_days
-            .map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * 86_400.0),
+        step_s: args.step_h.map_or_else(|| simulate::step_for(max_time_s), |h| h * 3600.0),
+        max_time_s,
         lifetime_seed: args.lifetime_seed,
         inputs: args.inputs.clone(),
     };

@@ -146,9 +146,19 @@ pub struct Electronics {
     /// Recharge from the voltage left after a release back to the charge voltage, s.
     pub recharge_time_s: f64,
     /// Shortest firing time of a stage on the mission clock (`min(L, tank) / d`), s: the
-    /// capacitor must be charged again within it, so that the next stage's release is ready when
-    /// that stage ends.
+    /// capacitor must be charged again within it, so that charged while a stage fires it is ready
+    /// when that stage ends.
     pub shortest_stage_firing_s: f64,
+    /// The coasting the staging sequence adds as the time-domain model flies it (it charges only
+    /// once a stage has ended): one charge from empty, a recharge for every later release and a
+    /// fusing pulse per release, s.
+    pub staging_dead_time_s: f64,
+    /// Energy stored at the rated voltage per kg of the part, J/kg.
+    pub specific_energy_j_per_kg: f64,
+    /// Energy stored at the rated voltage per m^3 of the part, J/m^3.
+    pub energy_density_j_per_m3: f64,
+    /// The part's short circuit at its rated voltage, `V_R / ESR`, A.
+    pub short_circuit_current_a: f64,
     /// Mass counted in the propulsion system budget, kg.
     pub mass_kg: f64,
     /// Volume counted in the propulsion system budget, m^3.
@@ -343,6 +353,8 @@ fn electronics(
     };
     let p = &d.propulsion;
     let burn = d.stack.fuel_mass_kg * p.exhaust_velocity_m_s / p.operating_thrust_n;
+    let stored =
+        thermal_fuse::capacitor::rated_energy_j(cap.capacitance_f, r.capacitor_rated_voltage_v);
     Ok(Electronics {
         charge_voltage_v: cap.initial_voltage_v,
         rated_voltage_v: r.capacitor_rated_voltage_v,
@@ -354,6 +366,15 @@ fn electronics(
         charge_time_from_empty_s: charge.time_s,
         recharge_time_s: recharge,
         shortest_stage_firing_s: d.stack.lifetime_s.min(burn) / p.duty_cycle,
+        staging_dead_time_s: charge.time_s
+            + f64::from(d.stack.count.saturating_sub(1)) * recharge
+            + f64::from(d.stack.count) * pulse,
+        specific_energy_j_per_kg: stored / r.capacitor_mass_kg,
+        energy_density_j_per_m3: stored / r.capacitor_volume_m3,
+        short_circuit_current_a: thermal_fuse::capacitor::short_circuit_current_a(
+            r.capacitor_rated_voltage_v,
+            cap.esr_ohm,
+        ),
         mass_kg: r.capacitor_mass_kg,
         volume_m3: r.capacitor_volume_m3,
     })

@@ -29,6 +29,9 @@ pub struct Achieves {
     pub releases_stages: bool,
     /// Why it does not, in words.
     pub release_why_not: Option<String>,
+    /// What the stack delivers when no stage can be released: stage 1 alone (exact rocket
+    /// equation), m/s; `None` when the stages are released.
+    pub delta_v_without_release_m_s: Option<f64>,
     /// Firing time of all stages on the mission clock, `N L / d`, s; a tank that runs dry first
     /// ends its stage sooner (`fuel c / F_avg`).
     pub firing_time_all_stages_s: f64,
@@ -662,6 +665,9 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             reaches_target: cap >= dv && (release.releases || stack.stages == 1),
             releases_stages: release.releases,
             release_why_not: release.why_not.clone(),
+            delta_v_without_release_m_s: (!release.releases && stack.stages > 1)
+                .then(|| exact::delta_v(&stack.with_stages(1), FuelModel::Loaded))
+                .transpose()?,
             firing_time_all_stages_s: f64::from(stack.stages)
                 * stack.lifetime.min(stack.fuel_per_stage / stack.mass_flow()),
         },
@@ -702,7 +708,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             tau_eq11: analytic::firing_time_ratio_with_fuel(&closed, dv)?,
             tau_exact,
         },
-        success: success::success(d)?,
+        // A capacitor that releases no stage leaves stage 1 to fly alone.
+        success: success::success_of(d, if release.releases { d.stack.count } else { 1 })?,
         distribution: distribution(
             &stack,
             dv,

@@ -135,20 +135,37 @@ impl Default for SimulateOptions {
 }
 
 impl SimulateOptions {
-    /// The defaults with the design's own horizon ([`horizon_s`]).
+    /// The defaults with the design's own horizon ([`horizon_s`]) and a step that covers it
+    /// ([`step_for`]).
     pub fn for_design(d: &Design) -> Self {
-        Self { max_time_s: horizon_s(d, &[]), ..Self::default() }
+        let max_time_s = horizon_s(d, &[]);
+        Self { max_time_s, step_s: step_for(max_time_s), ..Self::default() }
     }
+}
+
+/// Most communication steps a run at the default step takes over its horizon.
+pub const DEFAULT_STEPS: f64 = 200_000.0;
+
+/// The default communication step for a run to `max_time_s`: 6 h, or longer when the horizon
+/// would take more than [`DEFAULT_STEPS`] steps (a very slow design), s. The model resolves its
+/// events inside a step, so the step sets only how often the outputs are sampled.
+pub fn step_for(max_time_s: f64) -> f64 {
+    (6.0 * 3600.0_f64).max(max_time_s / DEFAULT_STEPS)
 }
 
 /// How far past the nominal end of the stack a run's horizon reaches (a fraction of it).
 pub const HORIZON_MARGIN: f64 = 0.25;
 
+/// The longest horizon a design gets, s (100 years): a stack whose staging takes longer (a
+/// charger of nanowatts, a duty cycle of 1e-4) is judged by what it does in a century, which
+/// keeps every run bounded in time.
+pub const MAX_HORIZON_S: f64 = 100.0 * 365.25 * 86_400.0;
+
 /// The time limit that lets a run of `d` end by itself (escape or the stack spent), s: every
 /// stage fired to its lifetime plus 4 sigma on the mission clock (`(L + 4 sigma_L) / d`), one
 /// charge from empty and one fuse per stage, plus [`HORIZON_MARGIN`], after the last input
-/// change. A run that reaches it is still flying stages: the limit is never what decides whether
-/// a design escapes.
+/// change, at most [`MAX_HORIZON_S`]. A run that reaches it is still flying stages: below the
+/// cap the limit is never what decides whether a design escapes.
 pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
     let st = &d.stack;
     let r = &d.release;
@@ -156,7 +173,7 @@ pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
     let charge = 0.5 * r.capacitance_f * r.charge_voltage_v.powi(2) / r.charge_power_w;
     let per_stage = life + 1.1 * charge + 10.0;
     let last_input = inputs.iter().map(|c| c.time_s).fold(0.0, f64::max);
-    last_input + (1.0 + HORIZON_MARGIN) * f64::from(st.count) * per_stage
+    (last_input + (1.0 + HORIZON_MARGIN) * f64::from(st.count) * per_stage).min(MAX_HORIZON_S)
 }
 
 /// Most communication steps one run may take (a bounded run: a smaller step or a longer limit

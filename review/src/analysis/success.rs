@@ -23,6 +23,8 @@ use staging::success::Law;
 pub struct Success {
     /// Which model the probability comes from (module docs).
     pub definition: &'static str,
+    /// Stages the probability counts: the design's, or 1 when its capacitor releases none.
+    pub stages: u32,
     /// Mean Delta-V of the stack's exact law, m/s.
     pub delta_v_mean_m_s: f64,
     /// Standard deviation of the stack's exact law, m/s.
@@ -59,7 +61,17 @@ pub const DEFINITION: &str = "exact law of the loaded stages: each fires to its 
 /// # Errors
 /// When paper eqs 14-15 reject the stack.
 pub fn success(d: &Design) -> Result<Success, DesignError> {
-    let p = d.model_parameters();
+    success_of(d, d.stack.count)
+}
+
+/// [`success`] with only the first `flying` stages of the stack able to fire (a capacitor that
+/// releases no stage leaves stage 1 alone: `flying` = 1).
+///
+/// # Errors
+/// When paper eqs 14-15 reject the stack.
+pub fn success_of(d: &Design, flying: u32) -> Result<Success, DesignError> {
+    let mut p = d.model_parameters();
+    p.stage_count = flying.clamp(1, p.stage_count);
     let m0 = p.initial_mass;
     let target = d.mission.delta_v_target_m_s;
     let sigmas = d.mission.success_sigmas;
@@ -76,10 +88,11 @@ pub fn success(d: &Design) -> Result<Success, DesignError> {
     let cutoff_probability = analytic::normal_cdf(sigmas);
     // Paper eqs 14-16 take each stage as it burns (the design's stack unless its tank differs
     // from F L / c).
-    let stack = d.stage_stack().as_burned();
+    let stack = d.stage_stack_with(p.stage_count).as_burned();
     let eq = analytic::delta_v_distribution(&stack, MassAverage::WithFuel)?;
     Ok(Success {
         definition: DEFINITION,
+        stages: p.stage_count,
         delta_v_mean_m_s: mean,
         delta_v_sigma_m_s: sigma,
         delta_v_target_m_s: target,

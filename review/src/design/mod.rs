@@ -488,9 +488,17 @@ impl Design {
             }
             // More stages only add Delta-V: the last count that fits comes closest.
             best = Some((n, p));
+            if n == sc::MAX_STAGES {
+                why_stop = format!("the scenario's limit of {} stages binds", sc::MAX_STAGES);
+            }
         }
         let best = best.map_or("no stage fits at all".to_string(), |(n, p)| {
-            format!("the most that fit, {n}, reach it with probability {p:.4}")
+            let at_mean = staging::exact::delta_v(
+                &self.stage_stack_with(n),
+                staging::exact::FuelModel::Loaded,
+            )
+            .map_or(String::new(), |v| format!(" ({v:.1} m/s at mean lifetimes)"));
+            format!("the most that fit, {n}, reach it with probability {p:.6}{at_mean}")
         });
         Err(DesignError::Invalid(vec![Problem {
             key: "stages.count".into(),

@@ -392,6 +392,13 @@ impl Scenario {
         );
         p.non_negative("requirements.min_clearance_mm", rq.min_clearance_mm, "mm");
         p.fraction("requirements.success_probability", rq.success_probability, false);
+        if rq.success_probability == 1.0 {
+            p.push(
+                "requirements.success_probability",
+                1,
+                "must be below 1: normal stage lifetimes never make success certain".into(),
+            );
+        }
         p.fraction("requirements.capacitor_voltage_derating", rq.capacitor_voltage_derating, false);
         p.range("requirements.handling_load_g", rq.handling_load_g, 0.0, 100.0, "g");
         p.list
