@@ -673,3 +673,19 @@ fn a_charger_of_nanowatts_is_judged_within_a_century() {
     assert_eq!(f(&r["options"]["max_time_s"]), 100.0 * 365.25 * 86_400.0);
     assert_eq!(f(&r["last"]["stages_ejected"]), 0.0);
 }
+
+#[test]
+fn a_study_says_what_its_sample_can_sign() {
+    // Issue 22's statistics: the 99th percentile with its 95 % interval from order statistics,
+    // and the re-contact rate with its upper bound.
+    let r = json(&[], &["study", "--runs", "400"]);
+    let c = &r["confidence"];
+    let [a, b] = [f(&c["tip_off_p99_interval_deg_s"][0]), f(&c["tip_off_p99_interval_deg_s"][1])];
+    let p99 = f(&r["result"]["tip_off_deg_s"]["p99"]);
+    assert!(a <= p99 && p99 <= b, "{a} {p99} {b}");
+    let hits =
+        r["result"]["runs"].as_array().unwrap().iter().filter(|x| x["recontact"] == true).count();
+    let upper = f(&c["recontact_probability_upper"]);
+    assert!(upper > hits as f64 / 400.0 && upper < 1.0, "{upper}");
+    assert_eq!(c["runs_for_percentile_intervals"], 368);
+}

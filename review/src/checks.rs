@@ -715,10 +715,19 @@ fn study(d: &Design, s: &Sections, o: &ReviewOptions, b: &mut Builder) {
             (true, true) => Verdict::Pass,
             (true, false) => Verdict::Warn,
         };
-        let note = if resolved {
-            format!("{n} runs{quick}")
+        let interval = if at_most {
+            st.confidence.tip_off_p99_interval_deg_s
         } else {
-            format!("not resolved: {n} runs{quick}, {PERCENTILE_RUNS} needed")
+            st.confidence.min_clearance_p01_interval_m.map(|[a, b]| [a * 1e3, b * 1e3])
+        };
+        let ci = interval.map_or(
+            format!("; a 95 % interval needs {} runs", st.confidence.runs_for_percentile_intervals),
+            |[a, b]| format!("; 95 % interval {} to {}", sig(a, 3), sig(b, 3)),
+        );
+        let note = if resolved {
+            format!("{n} runs{quick}{ci}")
+        } else {
+            format!("not resolved: {n} runs{quick}, {PERCENTILE_RUNS} needed{ci}")
         };
         let op = if at_most { "<=" } else { ">=" };
         let unit = if at_most { "deg/s" } else { "mm" };
@@ -745,12 +754,14 @@ fn study(d: &Design, s: &Sections, o: &ReviewOptions, b: &mut Builder) {
     } else {
         Verdict::Warn
     };
+    let upper = sig(st.confidence.recontact_probability_upper, 2);
     let note = if hits == 0 && n < RECONTACT_RUNS {
         format!(
-            "0 of {n} runs{quick}: not resolved, {RECONTACT_RUNS} runs needed to bound it below 1 %"
+            "0 of {n} runs{quick}: not resolved, {RECONTACT_RUNS} runs needed to bound it below 1 \
+             %; 95 % upper bound {upper}"
         )
     } else {
-        format!("{hits} of {n} runs{quick}")
+        format!("{hits} of {n} runs{quick}; 95 % upper bound {upper}")
     };
     b.push(
         ids[2].0,

@@ -141,11 +141,23 @@ pub fn print_table(st: &Study) {
         }
         d.print();
     }
+    let c = &st.confidence;
     println!(
-        "re-contact probability: {} ({} of {})",
+        "re-contact probability: {} ({} of {}; 95 % upper bound {})",
         sig(r.recontact_probability, 3),
         r.runs.iter().filter(|x| x.recontact).count(),
-        r.runs.len()
+        r.runs.len(),
+        sig(c.recontact_probability_upper, 3)
+    );
+    let interval = |x: Option<[f64; 2]>, f: f64, unit: &str| {
+        x.map_or(format!("needs {} runs", c.runs_for_percentile_intervals), |[a, b]| {
+            format!("{} to {} {unit}", sig(a * f, 4), sig(b * f, 4))
+        })
+    };
+    println!(
+        "95 % intervals from order statistics: tip-off p99 {}, min clearance p1 {}",
+        interval(c.tip_off_p99_interval_deg_s, 1.0, "deg/s"),
+        interval(c.min_clearance_p01_interval_m, 1e3, "mm")
     );
 }
 
@@ -262,6 +274,7 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         "separation_velocity_m_s": r.separation_velocity_m_s, "tip_off_deg_s": r.tip_off_deg_s,
         "min_clearance_m": r.min_clearance_m, "recontact_probability": r.recontact_probability,
         "release_skew_s": r.skew_s, "release_time_s": r.release_time_s, "timestep_s": r.timestep_s,
+        "confidence": st.confidence,
         "tip_off_drivers": tip_off_drivers(st).iter()
             .map(|(n, rho)| serde_json::json!({"input": n, "spearman_rho": rho}))
             .collect::<Vec<_>>(),

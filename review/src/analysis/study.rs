@@ -79,6 +79,101 @@ pub struct Study {
     pub nominal_release: ReleaseTimes,
     /// Every run and the percentiles.
     pub result: StudyResult,
+    /// What the sample can sign: the percentiles' intervals and the re-contact bound.
+    pub confidence: Confidence,
+}
+
+/// Confidence level of [`Confidence`]'s intervals and bound.
+pub const CONFIDENCE_LEVEL: f64 = 0.95;
+
+/// What a study's sample supports at [`CONFIDENCE_LEVEL`], from the runs alone (no distribution
+/// assumed): the number of runs below a quantile is binomial, so two order statistics bracket
+/// it; the re-contact probability's upper bound is Clopper-Pearson's.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Confidence {
+    /// The two-sided level of the intervals, and the one-sided level of the bound.
+    pub level: f64,
+    /// The 99th percentile of the tip-off rate lies in this interval, deg/s (`None`: too few
+    /// runs for one).
+    pub tip_off_p99_interval_deg_s: Option<[f64; 2]>,
+    /// The 1st percentile of the minimum clearance lies in this interval, m.
+    pub min_clearance_p01_interval_m: Option<[f64; 2]>,
+    /// Upper bound of the re-contact probability.
+    pub recontact_probability_upper: f64,
+    /// Runs that give the 1st and 99th percentiles an interval at this level at all.
+    pub runs_for_percentile_intervals: usize,
+}
+
+impl Confidence {
+    /// The confidence of `r`'s runs (type docs).
+    pub fn of(r: &StudyResult) -> Self {
+        let sorted = |f: fn(&mechanism::study::StudyRun) -> f64| {
+            let mut v: Vec<f64> = r.runs.iter().map(f).collect();
+            v.sort_by(f64::total_cmp);
+            v
+        };
+        let hits = r.runs.iter().filter(|x| x.recontact).count();
+        Confidence {
+            level: CONFIDENCE_LEVEL,
+            tip_off_p99_interval_deg_s: quantile_interval(&sorted(|x| x.tip_off_deg_s), 0.99),
+            min_clearance_p01_interval_m: quantile_interval(&sorted(|x| x.min_clearance_m), 0.01),
+            recontact_probability_upper: binomial_upper(hits, r.runs.len()),
+            runs_for_percentile_intervals: (1..)
+                .find(|&n| 0.99_f64.powi(n) <= 0.5 * (1.0 - CONFIDENCE_LEVEL))
+                .unwrap_or(0) as usize,
+        }
+    }
+}
+
+/// `P(B <= k)` for `B ~ Binomial(n, p)`, summed in log space (any `n`).
+fn binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
+    if p <= 0.0 {
+        return 1.0;
+    }
+    if p >= 1.0 {
+        return if k >= n { 1.0 } else { 0.0 };
+    }
+    let (lp, lq) = (p.ln(), (-p).ln_1p());
+    let mut ln_choose = 0.0;
+    let mut sum = 0.0;
+    for i in 0..=k.min(n) {
+        if i > 0 {
+            ln_choose += ((n - i + 1) as f64).ln() - (i as f64).ln();
+        }
+        sum += (ln_choose + i as f64 * lp + (n - i) as f64 * lq).exp();
+    }
+    sum.min(1.0)
+}
+
+/// The interval `[X_(l), X_(u)]` of sorted `v` that holds the `p` quantile with probability at
+/// least [`CONFIDENCE_LEVEL`], each tail at most half the rest; `None` when `v` is too short.
+pub fn quantile_interval(v: &[f64], p: f64) -> Option<[f64; 2]> {
+    let n = v.len();
+    let tail = 0.5 * (1.0 - CONFIDENCE_LEVEL);
+    // Ranks are 1-based: P(B < l) <= tail for the largest such l, P(B >= u) <= tail for the
+    // smallest such u, where B counts the runs below the quantile.
+    let l = (1..=n).take_while(|&l| binomial_cdf(l - 1, n, p) <= tail).last()?;
+    let u = (1..=n).find(|&u| 1.0 - binomial_cdf(u - 1, n, p) <= tail)?;
+    Some([v[l - 1], v[u - 1]])
+}
+
+/// One-sided upper bound at [`CONFIDENCE_LEVEL`] of a probability seen `k` times in `n`
+/// (Clopper-Pearson: the `p` at which `P(B <= k) = 1 - level`), by bisection.
+pub fn binomial_upper(k: usize, n: usize) -> f64 {
+    if n == 0 || k >= n {
+        return 1.0;
+    }
+    let alpha = 1.0 - CONFIDENCE_LEVEL;
+    let (mut lo, mut hi) = (k as f64 / n as f64, 1.0);
+    for _ in 0..100 {
+        let mid = 0.5 * (lo + hi);
+        if binomial_cdf(k, n, mid) > alpha {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    hi
 }
 
 /// Runs the study; `progress` gets the number of runs done.
@@ -166,5 +261,37 @@ pub fn study(
         fuse,
     };
     let result = run_study(&design, &cfg, progress)?;
-    Ok(Study { options: *o, nominal_release, result })
+    Ok(Study { options: *o, nominal_release, confidence: Confidence::of(&result), result })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn no_re_contact_in_n_runs_bounds_it_by_the_rule_of_three() {
+        // 0 of n: 1 - 0.05^(1/n), about 3 / n; 0 of 300 is just below 1 %.
+        let b = binomial_upper(0, 300);
+        assert!((b - (1.0 - 0.05_f64.powf(1.0 / 300.0))).abs() < 1e-9, "{b}");
+        assert!(b < 0.01);
+        // 5 of 100: Clopper-Pearson's one-sided 95 % bound is 0.1024.
+        assert!((binomial_upper(5, 100) - 0.1024).abs() < 5e-4, "{}", binomial_upper(5, 100));
+    }
+
+    #[test]
+    fn the_percentile_interval_covers_it_as_stated() {
+        let v: Vec<f64> = (1..=1000).map(f64::from).collect();
+        // The median of 1000: ranks 469 and 532 (normal approximation 500 +- 1.96 x 15.8).
+        let [a, b] = quantile_interval(&v, 0.5).unwrap();
+        assert!((a - 469.0).abs() <= 1.0 && (b - 532.0).abs() <= 1.0, "{a} {b}");
+        let cover =
+            binomial_cdf(b as usize - 1, 1000, 0.5) - binomial_cdf(a as usize - 1, 1000, 0.5);
+        assert!(cover >= CONFIDENCE_LEVEL, "{cover}");
+        // The 99th percentile needs 368 runs before its upper order statistic exists
+        // (0.99^368 = 0.0248 <= 2.5 %), as Confidence says.
+        assert!(quantile_interval(&v[..367], 0.99).is_none());
+        assert!(quantile_interval(&v[..368], 0.99).is_some());
+        let runs = (1..).find(|&n| 0.99_f64.powi(n) <= 0.025).unwrap();
+        assert_eq!(runs, 368);
+    }
 }
