@@ -539,7 +539,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
     b.push(
         ids[3].0,
         ids[3].1,
-        if e.charge_voltage_v <= e.voltage_limit_v { Verdict::Pass } else { Verdict::Fail },
+        if e.within_voltage() { Verdict::Pass } else { Verdict::Fail },
         Some(e.charge_voltage_v),
         Some(e.voltage_limit_v),
         "V",
@@ -554,7 +554,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
     b.push(
         ids[4].0,
         ids[4].1,
-        if e.peak_current_a <= e.pulse_current_rating_a { Verdict::Pass } else { Verdict::Fail },
+        if e.within_pulse_rating() { Verdict::Pass } else { Verdict::Fail },
         Some(e.peak_current_a),
         Some(e.pulse_current_rating_a),
         "A",
@@ -571,11 +571,11 @@ fn fuse(s: &Sections, b: &mut Builder) {
         I_SRC,
     );
     let hours = 1.0 / 3600.0;
-    let charge = e.charge_time_from_empty_s.max(e.recharge_time_s);
+    let charge = e.longest_charge_s();
     b.push(
         ids[5].0,
         ids[5].1,
-        if charge <= e.shortest_stage_firing_s { Verdict::Pass } else { Verdict::Fail },
+        if e.recharged_in_time() { Verdict::Pass } else { Verdict::Fail },
         Some(charge * hours),
         Some(e.shortest_stage_firing_s * hours),
         "h",
@@ -589,29 +589,15 @@ fn fuse(s: &Sections, b: &mut Builder) {
         format!("<= {} h (shortest stage firing)", sig(e.shortest_stage_firing_s * hours, 4)),
         CH_SRC,
     );
-    use thermal_fuse::capacitor::{MAX_ENERGY_DENSITY_J_PER_M3, MAX_SPECIFIC_ENERGY_J_PER_KG};
     let wh_kg = e.specific_energy_j_per_kg / 3600.0;
     let wh_l = e.energy_density_j_per_m3 / 3.6e6;
-    let mut wrong = Vec::new();
-    if e.specific_energy_j_per_kg > MAX_SPECIFIC_ENERGY_J_PER_KG {
-        wrong.push(format!("{} Wh/kg is lighter than any part", sig(wh_kg, 3)));
-    }
-    if e.energy_density_j_per_m3 > MAX_ENERGY_DENSITY_J_PER_M3 {
-        wrong.push(format!("{} Wh/L is smaller than any part", sig(wh_l, 3)));
-    }
-    if e.pulse_current_rating_a > e.short_circuit_current_a * (1.0 + 1e-12) {
-        wrong.push(format!(
-            "a {} A rating exceeds its {} A short circuit",
-            sig(e.pulse_current_rating_a, 3),
-            sig(e.short_circuit_current_a, 3)
-        ));
-    }
+    let wrong = e.not_a_part();
     b.push(
         ids[6].0,
         ids[6].1,
         if wrong.is_empty() { Verdict::Pass } else { Verdict::Fail },
         Some(wh_kg),
-        Some(MAX_SPECIFIC_ENERGY_J_PER_KG / 3600.0),
+        Some(thermal_fuse::capacitor::MAX_SPECIFIC_ENERGY_J_PER_KG / 3600.0),
         "Wh/kg",
         if wrong.is_empty() {
             format!(

@@ -337,6 +337,59 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
         "ideal charger (the thesis's ~19 min at 0.05 W implies ~68 % end to end)".to_string(),
     ]);
     t.print();
+    // The capacitor against its ratings and the wires' static load, as the review judges them.
+    let (el, wl) = (&f.electronics, &f.wire_load);
+    let verdict = |ok: bool| if ok { "PASS" } else { "FAIL" }.to_string();
+    let mut t = Table::new(
+        "the capacitor as a part and the wires' static load (the review's rows)",
+        &["check", "value", "limit", "verdict"],
+    );
+    t.row([
+        "charge voltage V".to_string(),
+        sig(el.charge_voltage_v, 4),
+        format!("<= {} ({} V rated)", sig(el.voltage_limit_v, 4), sig(el.rated_voltage_v, 4)),
+        verdict(el.within_voltage()),
+    ]);
+    t.row([
+        format!("peak current A over a {} ms pulse", sig(el.pulse_s * 1e3, 3)),
+        sig(el.peak_current_a, 4),
+        format!("<= {} ({})", sig(el.pulse_current_rating_a, 4), el.pulse_current_rule.text()),
+        verdict(el.within_pulse_rating()),
+    ]);
+    t.row([
+        "charge from empty (recharge) h".to_string(),
+        format!(
+            "{} ({})",
+            sig(el.charge_time_from_empty_s / 3600.0, 3),
+            sig(el.recharge_time_s / 3600.0, 3)
+        ),
+        format!("<= {} (shortest stage firing)", sig(el.shortest_stage_firing_s / 3600.0, 4)),
+        verdict(el.recharged_in_time()),
+    ]);
+    t.row([
+        "part: Wh/kg, Wh/L at the rated voltage".to_string(),
+        format!(
+            "{}, {} ({} g, {} cm^3)",
+            sig(el.specific_energy_j_per_kg / 3600.0, 3),
+            sig(el.energy_density_j_per_m3 / 3.6e6, 3),
+            sig(el.mass_kg * 1e3, 3),
+            sig(el.volume_m3 * 1e6, 3)
+        ),
+        "<= 10, <= 15".to_string(),
+        verdict(el.not_a_part().is_empty()),
+    ]);
+    t.row([
+        format!("static load per wire N ({} governs)", wl.governed_by),
+        format!(
+            "{} = {} spring preload + {} handling",
+            sig(wl.load_per_wire_n, 4),
+            sig(wl.spring_preload_per_wire_n, 3),
+            sig(wl.handling_per_wire_n, 3)
+        ),
+        format!("<= {} held / {}", sig(c.weakest_wire_holding_n, 4), f.options.safety_factor),
+        verdict(c.load_margin >= 0.0),
+    ]);
+    t.print();
     if let Some(why) = &f.release.why_not {
         println!("the stage is not released: {why}");
     }

@@ -137,7 +137,7 @@ fn findings(d: &Design) -> Vec<String> {
             w.governed_by
         ));
     }
-    if e.charge_voltage_v > e.voltage_limit_v {
+    if !e.within_voltage() {
         out.push(format!(
             "the capacitor is charged to {} V, above {:.3} V ({} x its {} V rating): the \
              capacitor-voltage check fails",
@@ -147,21 +147,24 @@ fn findings(d: &Design) -> Vec<String> {
             e.rated_voltage_v
         ));
     }
-    if e.peak_current_a > e.pulse_current_rating_a {
+    if !e.within_pulse_rating() {
         out.push(format!(
             "the fusing pulse peaks at {:.2} A, above the capacitor's {:.2} A pulse rating: the \
              capacitor-current check fails",
             e.peak_current_a, e.pulse_current_rating_a
         ));
     }
-    let charge = e.charge_time_from_empty_s.max(e.recharge_time_s);
-    if charge > e.shortest_stage_firing_s {
+    let charge = e.longest_charge_s();
+    if !e.recharged_in_time() {
         out.push(format!(
             "charging the capacitor takes {:.4} h, longer than a stage fires ({:.4} h): the \
              capacitor-recharge check fails",
             charge / 3600.0,
             e.shortest_stage_firing_s / 3600.0
         ));
+    }
+    for why in e.not_a_part() {
+        out.push(format!("the capacitor is not a part: {why}: the capacitor-part check fails"));
     }
     if d.springs.per_interface == 0 {
         out.push(

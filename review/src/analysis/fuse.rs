@@ -165,6 +165,60 @@ pub struct Electronics {
     pub volume_m3: f64,
 }
 
+impl Electronics {
+    /// Charged at most to the derated voltage.
+    pub fn within_voltage(&self) -> bool {
+        self.charge_voltage_v <= self.voltage_limit_v
+    }
+
+    /// The fusing pulse's peak current within the pulse rating.
+    pub fn within_pulse_rating(&self) -> bool {
+        self.peak_current_a <= self.pulse_current_rating_a
+    }
+
+    /// The longer of the charge from empty and the recharge after a release, s.
+    pub fn longest_charge_s(&self) -> f64 {
+        self.charge_time_from_empty_s.max(self.recharge_time_s)
+    }
+
+    /// Charged within the shortest stage firing.
+    pub fn recharged_in_time(&self) -> bool {
+        self.longest_charge_s() <= self.shortest_stage_firing_s
+    }
+
+    /// Why the given part is not one (empty when it is): lighter or smaller than any part at its
+    /// rated voltage, or rated above its own short circuit (`thermal_fuse::capacitor`).
+    pub fn not_a_part(&self) -> Vec<String> {
+        use thermal_fuse::capacitor::{MAX_ENERGY_DENSITY_J_PER_M3, MAX_SPECIFIC_ENERGY_J_PER_KG};
+        // Four decimals at most, trailing zeros dropped.
+        let short = |x: f64| {
+            let t = format!("{x:.4}");
+            t.trim_end_matches('0').trim_end_matches('.').to_string()
+        };
+        let mut wrong = Vec::new();
+        if self.specific_energy_j_per_kg > MAX_SPECIFIC_ENERGY_J_PER_KG {
+            wrong.push(format!(
+                "{} Wh/kg is lighter than any part",
+                short(self.specific_energy_j_per_kg / 3600.0)
+            ));
+        }
+        if self.energy_density_j_per_m3 > MAX_ENERGY_DENSITY_J_PER_M3 {
+            wrong.push(format!(
+                "{} Wh/L is smaller than any part",
+                short(self.energy_density_j_per_m3 / 3.6e6)
+            ));
+        }
+        if self.pulse_current_rating_a > self.short_circuit_current_a * (1.0 + 1e-12) {
+            wrong.push(format!(
+                "a {} A rating exceeds its {} A short circuit",
+                short(self.pulse_current_rating_a),
+                short(self.short_circuit_current_a)
+            ));
+        }
+        wrong
+    }
+}
+
 /// The fuse analysis.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Fuse {
