@@ -163,15 +163,22 @@ pub const MAX_HORIZON_S: f64 = 100.0 * 365.25 * 86_400.0;
 
 /// The time limit that lets a run of `d` end by itself (escape or the stack spent), s: every
 /// stage fired to its lifetime plus 4 sigma on the mission clock (`(L + 4 sigma_L) / d`), one
-/// charge from empty and one fuse per stage, plus [`HORIZON_MARGIN`], after the last input
-/// change, at most [`MAX_HORIZON_S`]. A run that reaches it is still flying stages: below the
+/// charge from empty (thermal-fuse's, through the ESR) and one fuse per stage, plus
+/// [`HORIZON_MARGIN`], after the last input change, at most [`MAX_HORIZON_S`]. A run that reaches it is still flying stages: below the
 /// cap the limit is never what decides whether a design escapes.
 pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
     let st = &d.stack;
-    let r = &d.release;
     let life = (st.lifetime_s + 4.0 * st.lifetime_sigma_s) / d.propulsion.duty_cycle;
-    let charge = 0.5 * r.capacitance_f * r.charge_voltage_v.powi(2) / r.charge_power_w;
-    let per_stage = life + 1.1 * charge + 10.0;
+    // The charge from empty through the ESR, as the model times it; a fuse takes seconds.
+    let cap = d.fuse_design().capacitor;
+    let source = thermal_fuse::ChargeSource {
+        bus_power_w: d.release.charge_power_w,
+        current_limit_a: None,
+        efficiency: 1.0,
+    };
+    let charge =
+        thermal_fuse::charge(&cap, &source, 0.0, cap.initial_voltage_v).map_or(0.0, |c| c.time_s);
+    let per_stage = life + charge + 10.0;
     let last_input = inputs.iter().map(|c| c.time_s).fold(0.0, f64::max);
     (last_input + (1.0 + HORIZON_MARGIN) * f64::from(st.count) * per_stage).min(MAX_HORIZON_S)
 }

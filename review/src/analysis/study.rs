@@ -125,7 +125,20 @@ impl Confidence {
     }
 }
 
-/// `P(B <= k)` for `B ~ Binomial(n, p)`, summed in log space (any `n`).
+/// The binomial probabilities `P(B = i)`, `i = 0..=k`, for `B ~ Binomial(n, p)`, in log space
+/// (any `n`), one pass.
+fn binomial_pmf(k: usize, n: usize, p: f64) -> impl Iterator<Item = f64> {
+    let (lp, lq) = (p.ln(), (-p).ln_1p());
+    let mut ln_choose = 0.0;
+    (0..=k.min(n)).map(move |i| {
+        if i > 0 {
+            ln_choose += ((n - i + 1) as f64).ln() - (i as f64).ln();
+        }
+        (ln_choose + i as f64 * lp + (n - i) as f64 * lq).exp()
+    })
+}
+
+/// `P(B <= k)` for `B ~ Binomial(n, p)`.
 fn binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
     if p <= 0.0 {
         return 1.0;
@@ -133,27 +146,25 @@ fn binomial_cdf(k: usize, n: usize, p: f64) -> f64 {
     if p >= 1.0 {
         return if k >= n { 1.0 } else { 0.0 };
     }
-    let (lp, lq) = (p.ln(), (-p).ln_1p());
-    let mut ln_choose = 0.0;
-    let mut sum = 0.0;
-    for i in 0..=k.min(n) {
-        if i > 0 {
-            ln_choose += ((n - i + 1) as f64).ln() - (i as f64).ln();
-        }
-        sum += (ln_choose + i as f64 * lp + (n - i) as f64 * lq).exp();
-    }
-    sum.min(1.0)
+    binomial_pmf(k, n, p).sum::<f64>().min(1.0)
 }
 
-/// The interval `[X_(l), X_(u)]` of sorted `v` that holds the `p` quantile with probability at
-/// least [`CONFIDENCE_LEVEL`], each tail at most half the rest; `None` when `v` is too short.
+/// The interval `[X_(l), X_(u)]` of sorted `v` that holds the `p` quantile (0 < p < 1) with
+/// probability at least [`CONFIDENCE_LEVEL`], each tail at most half the rest; `None` when `v`
+/// is too short.
 pub fn quantile_interval(v: &[f64], p: f64) -> Option<[f64; 2]> {
     let n = v.len();
     let tail = 0.5 * (1.0 - CONFIDENCE_LEVEL);
-    // Ranks are 1-based: P(B < l) <= tail for the largest such l, P(B >= u) <= tail for the
-    // smallest such u, where B counts the runs below the quantile.
-    let l = (1..=n).take_while(|&l| binomial_cdf(l - 1, n, p) <= tail).last()?;
-    let u = (1..=n).find(|&u| 1.0 - binomial_cdf(u - 1, n, p) <= tail)?;
+    // cdf[j] = P(B <= j), B the runs below the quantile, in one pass. Ranks are 1-based: the
+    // largest l with P(B < l) <= tail, the smallest u with P(B >= u) <= tail.
+    let cdf: Vec<f64> = binomial_pmf(n, n, p)
+        .scan(0.0, |acc, x| {
+            *acc += x;
+            Some(*acc)
+        })
+        .collect();
+    let l = (1..=n).take_while(|&l| cdf[l - 1] <= tail).last()?;
+    let u = (1..=n).find(|&u| 1.0 - cdf[u - 1] <= tail)?;
     Some([v[l - 1], v[u - 1]])
 }
 
