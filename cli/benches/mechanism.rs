@@ -7,12 +7,16 @@ use std::hint::black_box;
 use std::time::Instant;
 
 use mechanism::study::{StudyConfig, StudyTolerances, run_study};
-use mechanism::{EjectionModel, EjectionSettings, StackDesign};
+use mechanism::{EjectionModel, EjectionSettings, Span, StackDesign};
 
 fn main() {
     let d = StackDesign::default_3u();
-    let settings =
-        EjectionSettings { release_times_s: vec![0.01, 0.012], duration_s: 0.5, sample_every: 0 };
+    let settings = EjectionSettings {
+        release_times_s: vec![0.01, 0.012],
+        duration_s: 0.5,
+        sample_every: 0,
+        span: Span::Full,
+    };
     common::bench(
         "mechanism: MuJoCo ejection, 0.5 s simulated (compile + run)",
         1,
@@ -49,6 +53,7 @@ fn main() {
             cg_offset_sigma_m: 5e-4,
         },
         fuse: None,
+        span: Span::Separation,
     };
     let t = Instant::now();
     let r = run_study(&d, &cfg, &|_| {}).expect("study");

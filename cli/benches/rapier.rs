@@ -7,12 +7,16 @@ mod common;
 use std::hint::black_box;
 
 use mechanism::rapier::RapierEjection;
-use mechanism::{EjectionSettings, StackDesign};
+use mechanism::{EjectionSettings, Span, StackDesign};
 
 fn main() {
     let d = StackDesign::default_3u();
-    let settings =
-        EjectionSettings { release_times_s: vec![0.01, 0.012], duration_s: 0.5, sample_every: 0 };
+    let settings = EjectionSettings {
+        release_times_s: vec![0.01, 0.012],
+        duration_s: 0.5,
+        sample_every: 0,
+        span: Span::Full,
+    };
     common::bench(
         "rapier: ejection 0.5 s simulated",
         1,

@@ -9,6 +9,7 @@
 //! - [`design`]: the stack as plain SI values ([`StackDesign`]).
 //! - [`mjcf`]: MJCF writing (quick-xml) of the ejection and modal models, reading names back.
 //! - [`eject`]: MuJoCo spring ejection with per-wire release times ([`EjectionModel`]).
+//! - [`flight`]: torque-free flight of the separated bodies (the ejection's analytic tail).
 //! - [`rapier`]: the same ejection in rapier3d-f64, compared with MuJoCo ([`rapier::compare`]).
 //! - [`ringdown`]: free vibration of the modal model, first frequency (cross-check of `vibration`).
 //! - [`study`]: seeded parallel Monte Carlo separation study (percentiles, re-contact probability).
@@ -16,11 +17,12 @@
 pub mod design;
 pub mod eject;
 pub mod error;
+pub mod flight;
 pub mod mjcf;
 pub mod rapier;
 pub mod ringdown;
 pub mod study;
 
 pub use design::{BoxBody, InterfaceSpec, SpringSpec, StackDesign};
-pub use eject::{EjectionModel, EjectionResult, EjectionSettings, TrajectorySample};
+pub use eject::{EjectionModel, EjectionResult, EjectionSettings, Span, TrajectorySample};
 pub use error::MechanismError;

@@ -22,7 +22,7 @@ use rayon::prelude::*;
 use thermal_fuse::{FuseStatus, SolverOptions};
 
 use crate::design::{StackDesign, suffix};
-use crate::eject::{EjectionModel, EjectionSettings};
+use crate::eject::{EjectionModel, EjectionSettings, Span};
 use crate::error::{MechanismError, check_positive, check_range};
 use crate::mjcf::EJECTION_TIMESTEP_S;
 
@@ -77,6 +77,9 @@ pub struct StudyConfig {
     /// (`nominal_release_s` and `tolerances.release_sigma_s` are then unused); `None`: the
     /// nominal time plus the given normal scatter.
     pub fuse: Option<FuseRelease>,
+    /// How much of each run MuJoCo steps through ([`Span::Separation`]: the contact phase only,
+    /// the same results within the integrator's error at a fraction of the cost).
+    pub span: Span,
 }
 
 /// One run's inputs and outputs.
@@ -259,6 +262,7 @@ fn one_run(
         release_times_s: release,
         duration_s: cfg.duration_s,
         sample_every: 0,
+        span: cfg.span,
     })?;
     let w = r.stage_tip_off_deg_s;
     Ok(StudyRun {

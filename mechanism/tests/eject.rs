@@ -1,7 +1,7 @@
 //! Spring ejection in MuJoCo against closed forms and conservation laws (VALIDATION.md
 //! "cross-checks with no published number": spring ejection rows).
 
-use mechanism::{EjectionModel, EjectionSettings, StackDesign};
+use mechanism::{EjectionModel, EjectionSettings, Span, StackDesign};
 
 fn reduced_mass(d: &StackDesign, k: usize) -> f64 {
     let m = d.stages[k - 1].mass_kg;
@@ -21,6 +21,7 @@ fn symmetric_release_matches_energy_closed_form() {
             release_times_s: vec![0.01, 0.01],
             duration_s: 0.2,
             sample_every: 0,
+            span: Span::Full,
         })
         .unwrap();
     let mu = reduced_mass(&d, 1);
@@ -102,6 +103,7 @@ fn skewed_release_tip_off_matches_first_order_estimate() {
             release_times_s: vec![0.01, 0.01 + dt],
             duration_s: 0.15,
             sample_every: 0,
+            span: Span::Full,
         })
         .unwrap();
     let st = &d.stages[0];

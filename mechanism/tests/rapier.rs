@@ -3,7 +3,7 @@
 //! the closed form `v_rel = sqrt(2 E / mu)` (0.5 %) and conserves momentum (1e-9 relative).
 
 use mechanism::rapier::{CrossCheck, RapierEjection, RapierResult, compare};
-use mechanism::{EjectionModel, EjectionResult, EjectionSettings, StackDesign};
+use mechanism::{EjectionModel, EjectionResult, EjectionSettings, Span, StackDesign};
 
 fn reduced_mass(d: &StackDesign, k: usize) -> f64 {
     let m = d.stages[k - 1].mass_kg;
@@ -17,7 +17,12 @@ fn both(
     times: &[f64],
     duration_s: f64,
 ) -> (EjectionResult, RapierResult, CrossCheck) {
-    let s = EjectionSettings { release_times_s: times.to_vec(), duration_s, sample_every: 0 };
+    let s = EjectionSettings {
+        release_times_s: times.to_vec(),
+        duration_s,
+        sample_every: 0,
+        span: Span::Full,
+    };
     let mj = EjectionModel::from_design_default(d, k).unwrap().run(&s).unwrap();
     let ra = RapierEjection::from_design_default(d, k).unwrap().run(&s).unwrap();
     let c = compare(&mj, &ra);
@@ -160,7 +165,13 @@ fn rapier_rejects_bad_input() {
     assert!(RapierEjection::from_design_default(&d, 9).is_err());
     let m = RapierEjection::from_design_default(&d, 1).unwrap();
     let bad = |times: Vec<f64>, duration_s| {
-        m.run(&EjectionSettings { release_times_s: times, duration_s, sample_every: 0 }).is_err()
+        m.run(&EjectionSettings {
+            release_times_s: times,
+            duration_s,
+            sample_every: 0,
+            span: Span::Full,
+        })
+        .is_err()
     };
     assert!(bad(vec![0.01], 0.1), "one release time for two wires");
     assert!(bad(vec![0.01, 0.2], 0.1), "release after the span");
@@ -178,8 +189,12 @@ fn rapier_rejects_bad_input() {
 fn substeps_add_energy_one_substep_does_not() {
     use mechanism::rapier::{RAPIER_TIMESTEP_S, RapierSolver};
     let d = StackDesign::default_3u();
-    let s =
-        EjectionSettings { release_times_s: vec![0.01, 0.01], duration_s: 0.1, sample_every: 0 };
+    let s = EjectionSettings {
+        release_times_s: vec![0.01, 0.01],
+        duration_s: 0.1,
+        sample_every: 0,
+        span: Span::Full,
+    };
     let run = |substeps| {
         let solver = RapierSolver { substeps, ..RapierSolver::default() };
         let r = RapierEjection::new(&d, 1, RAPIER_TIMESTEP_S, solver).unwrap().run(&s).unwrap();

@@ -2,7 +2,7 @@
 //! zero tolerances, and skew produces tip-off.
 
 use mechanism::study::{FuseRelease, StudyConfig, StudyTolerances, percentiles, run_study};
-use mechanism::{EjectionModel, EjectionSettings, StackDesign};
+use mechanism::{EjectionModel, EjectionSettings, Span, StackDesign};
 
 fn config(runs: usize, tol: StudyTolerances) -> StudyConfig {
     StudyConfig {
@@ -13,6 +13,7 @@ fn config(runs: usize, tol: StudyTolerances) -> StudyConfig {
         stage: 1,
         tolerances: tol,
         fuse: None,
+        span: Span::Separation,
     }
 }
 
@@ -32,6 +33,7 @@ fn zero_tolerance_study_is_the_nominal_ejection() {
             release_times_s: vec![0.01, 0.01],
             duration_s: 0.12,
             sample_every: 0,
+            span: Span::Separation,
         })
         .unwrap();
     for r in &s.runs {

@@ -14,7 +14,7 @@ use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use mechanism::mjcf::EJECTION_TIMESTEP_S;
 use mechanism::rapier::{CrossCheck, RapierResult};
-use mechanism::{EjectionModel, EjectionResult, EjectionSettings};
+use mechanism::{EjectionModel, EjectionResult, EjectionSettings, Span};
 use review::Design;
 use review::analysis::eject::{self, Eject, EjectOptions};
 
@@ -173,6 +173,7 @@ fn eject_file(d: &Design, o: &EjectOptions, path: &std::path::Path) -> Result<Ej
         release_times_s: release.times_s.clone(),
         duration_s: o.duration_s,
         sample_every: 20,
+        span: Span::Full,
     };
     let result = model.run(&settings).with_context(|| format!("ejection of {}", path.display()))?;
     Ok(Eject {

@@ -11,7 +11,7 @@ use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use mechanism::study::Percentiles;
-use mechanism::{EjectionModel, EjectionSettings};
+use mechanism::{EjectionModel, EjectionSettings, Span};
 use review::analysis::study::{self, ReleaseScatter, Study, StudyOptions};
 use std::fmt::Write as _;
 
@@ -65,6 +65,11 @@ pub struct Args {
     /// Simulated span of each run, s.
     #[arg(long, default_value_t = 0.3, value_name = "S")]
     duration_s: f64,
+    /// Step every run through its whole span in MuJoCo (the welded stack before the release and
+    /// the free flight after separation included) instead of the contact phase only; for checking
+    /// the fast runs, several times slower.
+    #[arg(long)]
+    full_span: bool,
 }
 
 /// Runs the subcommand.
@@ -90,6 +95,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             },
         },
         duration_s: args.duration_s,
+        span: if args.full_span { Span::Full } else { Span::Separation },
     };
     let bar = crate::progress::bar(args.runs as u64, "separation study", "runs", ctx.json);
     let st = study::study(d, &o, &|n| bar.set_position(n as u64)).context("separation study")?;
@@ -323,8 +329,12 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
     };
     let design = d.stack_design()?;
     let m = EjectionModel::from_design(&design, st.options.stage, r.timestep_s)?;
-    let one =
-        m.run(&EjectionSettings { release_times_s: t1, duration_s: duration, sample_every: 10 })?;
+    let one = m.run(&EjectionSettings {
+        release_times_s: t1,
+        duration_s: duration,
+        sample_every: 10,
+        span: Span::Full,
+    })?;
     let side: Vec<(f64, f64)> =
         one.trajectory.iter().map(|p| (p.stage_com_m[0] * 1e3, p.stage_com_m[2] * 1e3)).collect();
     Chart::new(format!("Side view, one run ({what})"), "x (mm)", "z (mm)")

@@ -8,7 +8,7 @@ use crate::design::Design;
 use crate::error::DesignError;
 use mechanism::mjcf::EJECTION_TIMESTEP_S;
 use mechanism::rapier::{self, CrossCheck, RapierEjection, RapierResult, RapierSolver};
-use mechanism::{EjectionModel, EjectionResult, EjectionSettings};
+use mechanism::{EjectionModel, EjectionResult, EjectionSettings, Span};
 use serde::Serialize;
 use thermal_fuse::{FuseStatus, SolverOptions};
 
@@ -166,6 +166,7 @@ pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
             release_times_s: release.times_s.clone(),
             duration_s: o.duration_s,
             sample_every: 20,
+            span: Span::Full,
         };
         let result = EjectionModel::from_design(&design, k, o.timestep_s)?.run(&settings)?;
         let cross_check = if o.cross_check {

@@ -7,6 +7,7 @@
 use super::eject::{ReleaseTimes, release_times};
 use crate::design::Design;
 use crate::error::DesignError;
+use mechanism::Span;
 use mechanism::study::{FuseRelease, StudyConfig, StudyResult, StudyTolerances, run_study};
 use serde::Serialize;
 
@@ -48,11 +49,14 @@ pub struct StudyOptions {
     pub release: ReleaseScatter,
     /// Simulated span of each run, s (at least 50 ms past the nominal release).
     pub duration_s: f64,
+    /// How much of each run MuJoCo steps through (the contact phase by default).
+    pub span: Span,
 }
 
 impl Default for StudyOptions {
     /// 1000 runs, seed 1, stage 1, 5 % rate, 0.1 mm free length, 0.5 mm CG, the fuse transient
-    /// with 2.5 um diameter and 5 mOhm contact scatter, 0.3 s per run.
+    /// with 2.5 um diameter and 5 mOhm contact scatter, 0.3 s per run, MuJoCo through the contact
+    /// phase only.
     fn default() -> Self {
         Self {
             runs: 1000,
@@ -66,6 +70,7 @@ impl Default for StudyOptions {
                 contact_resistance_sigma_ohm: 5e-3,
             },
             duration_s: 0.3,
+            span: Span::Separation,
         }
     }
 }
@@ -270,6 +275,7 @@ pub fn study(
             cg_offset_sigma_m: o.cg_offset_sigma_m,
         },
         fuse,
+        span: o.span,
     };
     let result = run_study(&design, &cfg, progress)?;
     Ok(Study { options: *o, nominal_release, confidence: Confidence::of(&result), result })

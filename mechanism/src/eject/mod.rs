@@ -12,9 +12,19 @@
 //! the same arithmetic as `mj_step`, with no second `mj_forward` for the read-out. MuJoCo's own
 //! geom distance is evaluated on the samples described at
 //! [`EjectionResult::min_clearance_mujoco_m`].
+//!
+//! Before anything is released the welded stack is brought to rest in its static equilibrium
+//! (springs against wires; see `settle`), as the hardware sits after launch.
+//!
+//! [`Span::Separation`] simulates only what needs contact physics: it starts at the first release
+//! (before it nothing moves) and hands the two bodies to their torque-free flight ([`tail`]) once
+//! the springs are free and nothing touches.
+
+mod tail;
 
 use mujoco_rs::prelude::*;
 use mujoco_rs::wrappers::mj_model::MjtObjBase;
+use nalgebra::{DMatrix, DVector};
 use parry3d_f64::math::{Pose, Rotation, Vector};
 use parry3d_f64::shape::Cuboid;
 
@@ -35,6 +45,21 @@ pub const MUJOCO_DISTANCE_NEAR_M: f64 = 0.01;
 /// Farther apart, MuJoCo's geom distance is sampled every this many steps (and at the last one).
 pub const MUJOCO_DISTANCE_EVERY: usize = 10;
 
+/// How much of the span MuJoCo steps through.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+pub enum Span {
+    /// All of it, from t = 0 (the welded stack before the first release included).
+    #[default]
+    Full,
+    /// From the first release (the welded stack is at rest before it) until every spring is free
+    /// and nothing touches,
+    /// then the torque-free flight of the two bodies to the end ([`crate::flight`]), whenever it
+    /// is provably contact-free (else MuJoCo goes on). A model that is not two free bodies in
+    /// empty space (gravity, actuators, damping, other joints) runs to the end in MuJoCo.
+    Separation,
+}
+
 /// What to simulate.
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize))]
@@ -45,6 +70,8 @@ pub struct EjectionSettings {
     pub duration_s: f64,
     /// Keep a trajectory sample every this many steps (0: none).
     pub sample_every: usize,
+    /// How much of it MuJoCo steps through.
+    pub span: Span,
 }
 
 /// One sample of the trajectory (bus frame at t = 0; z is the stack axis).
@@ -96,6 +123,9 @@ pub struct EjectionResult {
     pub clearance_disagreement_m: f64,
     /// Whether stage and lower body touched after the first release.
     pub recontact: bool,
+    /// From this time the bodies flew torque-free, not in MuJoCo, s ([`Span::Separation`]; `None`:
+    /// MuJoCo ran to the end).
+    pub free_flight_from_s: Option<f64>,
     /// Time at which the switch gap grew by more than the plunger travel, s.
     pub switch_close_time_s: Option<f64>,
     /// Time at which the last spring reached its free length, s.
@@ -228,13 +258,42 @@ impl EjectionModel {
         let l0: Vec<f64> = tens.iter().map(|&t| m.tendon_lengthspring()[t][0]).collect();
 
         let mut d = MjData::new(m);
+        settle(m, &mut d);
         d.forward();
         let switch_gap0 = dist3(d.site_xpos()[sw_u], d.site_xpos()[sw_l]);
         let mut order: Vec<usize> = (0..eqs.len()).collect();
         order.sort_by(|a, b| settings.release_times_s[*a].total_cmp(&settings.release_times_s[*b]));
         let t_first = settings.release_times_s[order[0]];
         let t_last = settings.release_times_s[*order.last().unwrap_or(&0)];
-        let steps = (settings.duration_s / dt).round() as usize;
+        let steps_full = (settings.duration_s / dt).round() as usize;
+        // The free-flight tail needs two free bodies in empty space (tail::trees).
+        let spring_sites: Vec<[usize; 2]> = (0..tens.len())
+            .map(|i| {
+                let a = m.tendon_adr()[tens[i]] as usize;
+                [m.wrap_objid()[a] as usize, m.wrap_objid()[a + 1] as usize]
+            })
+            .collect();
+        let mut trees = match settings.span {
+            Span::Full => None,
+            Span::Separation => tail::trees(m, sb, m.body_rootid()[bb] as usize, eqs.len()),
+        };
+        // Start on the step grid of the full span, at the step of the first release.
+        let skip = if trees.is_some() {
+            ((t_first / dt - 0.5).ceil().max(0.0) as usize).min(steps_full)
+        } else {
+            0
+        };
+        if skip > 0 {
+            d.set_time(skip as f64 * dt);
+        }
+        let steps = steps_full - skip;
+        if let Some(t) = &mut trees {
+            let sites: Vec<usize> =
+                spring_sites.iter().flatten().copied().chain([sw_u, sw_l]).collect();
+            tail::set_reach(&d, t, &sites);
+        }
+        let mut retry_at = 0usize;
+        let mut free_flight_from = None;
 
         let spring_energy = |d: &MjData<&MjModel>| -> f64 {
             tens.iter()
@@ -312,7 +371,7 @@ impl EjectionModel {
             // near contact or at a new parry minimum, otherwise every MUJOCO_DISTANCE_EVERY steps.
             if c < MUJOCO_DISTANCE_NEAR_M
                 || c <= min_clear
-                || step % MUJOCO_DISTANCE_EVERY == 0
+                || (skip + step) % MUJOCO_DISTANCE_EVERY == 0
                 || last
                 || c.is_nan()
             {
@@ -356,15 +415,60 @@ impl EjectionModel {
                     Some(e0) => e_drift = e_drift.max((e - e0).abs()),
                 }
             }
-            if settings.sample_every > 0 && step % settings.sample_every == 0 {
-                let zs = quat_z_axis(d.xquat()[sb]);
-                traj.push(TrajectorySample {
-                    t_s: t,
-                    stage_com_m: d.xipos()[sb],
-                    bus_com_m: d.subtree_com()[bb],
-                    stage_tilt_rad: zs[2].clamp(-1.0, 1.0).acos(),
-                    clearance_m: c,
-                });
+            // Hand over to the free flight once nothing pushes or touches and the bodies have
+            // drawn apart by the flight's sampling guard (tail module docs).
+            if let Some(tr) = trees.as_ref().filter(|_| {
+                all_released
+                    && e_spring_now == 0.0
+                    && step >= retry_at
+                    && d.contact().is_empty()
+                    && !last
+            }) {
+                let v_rel = dist3(lin[sb], lin[m.body_rootid()[bb] as usize]);
+                let rate = |b: usize| {
+                    let w = body_omega(&d, b);
+                    (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt()
+                };
+                let margin =
+                    (v_rel + rate(tr[0].root) * tr[0].reach_m + rate(tr[1].root) * tr[1].reach_m)
+                        * crate::flight::FLIGHT_STEP_S;
+                let spring_gap = tens
+                    .iter()
+                    .enumerate()
+                    .map(|(i, &t)| d.ten_length()[t] - l0[i])
+                    .fold(f64::INFINITY, f64::min);
+                if c > margin && spring_gap > margin {
+                    let parts = tail::Parts {
+                        trees: tr,
+                        boxes: [sg, lg],
+                        cuboids: [&cub_s, &cub_l],
+                        springs: spring_sites
+                            .iter()
+                            .zip(&l0)
+                            .map(|(s, l)| ([s[0], s[1]], *l))
+                            .collect(),
+                        switch: ([sw_u, sw_l], switch_gap0, l.plunger_travel_m),
+                        found: (clear_t, switch_t),
+                        sampling: (skip + step + 1, dt, settings.sample_every, skip + steps),
+                    };
+                    let t_end = t + (steps - step) as f64 * dt;
+                    let here = sample(&d, sb, bb, c);
+                    if let Some(o) = tail::fly(&mut d, &parts, t_end) {
+                        free_flight_from = Some(t);
+                        min_clear = min_clear.min(o.min_clearance_m);
+                        clear_t = o.time_to_clear_s;
+                        switch_t = o.switch_close_time_s;
+                        if settings.sample_every > 0 && (skip + step) % settings.sample_every == 0 {
+                            traj.push(here);
+                        }
+                        traj.extend(o.trajectory);
+                        break;
+                    }
+                    retry_at = step + HANDOVER_RETRY_STEPS;
+                }
+            }
+            if settings.sample_every > 0 && (skip + step) % settings.sample_every == 0 {
+                traj.push(sample(&d, sb, bb, c));
             }
             if !last {
                 d.step2();
@@ -377,7 +481,38 @@ impl EjectionModel {
                 expected: "at least one release within the simulated span".into(),
             });
         }
-        // The last loop pass ran `mj_forward` + `mj_subtreeVel` (+ energy) at the final state.
+        if free_flight_from.is_some() {
+            // The flight's end state is in `d`: read it out as the last MuJoCo step would.
+            d.forward();
+            d.subtree_vel();
+            if !energy_in_step {
+                d.energy_vel();
+            }
+            if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
+                return Err(MechanismError::Diverged { time_s: d.time(), engine: "free flight" });
+            }
+            let c = parry3d_f64::query::distance(
+                &pose(d.geom_xpos()[sg], d.xquat()[sb]),
+                &cub_s,
+                &pose(d.geom_xpos()[lg], d.xquat()[lower_body]),
+                &cub_l,
+            )
+            .map(|r| r.distance)
+            .unwrap_or(f64::NAN);
+            let c_mj = d.geom_distance(sg, lg, MUJOCO_DISTANCE_CAP_M, None);
+            min_clear_mj = min_clear_mj.min(c_mj);
+            disagree = disagree
+                .max((c.min(MUJOCO_DISTANCE_CAP_M) - c_mj.min(MUJOCO_DISTANCE_CAP_M)).abs());
+            let e = d.energy()[1] + spring_energy(&d);
+            if let Some(e0) = e_total_after_last {
+                e_drift = e_drift.max((e - e0).abs());
+            }
+            let lin = d.subtree_linvel();
+            let p = [0, 1, 2].map(|a| m_stage * lin[sb][a] + m_bus * lin[bb][a]);
+            p_max = p_max.max((p[0] * p[0] + p[1] * p[1] + p[2] * p[2]).sqrt());
+        }
+        // The last pass (MuJoCo's or the flight's) left `mj_forward` + `mj_subtreeVel` (+ energy)
+        // of the final state in `d`.
         let vs = d.subtree_linvel()[sb];
         let vb = d.subtree_linvel()[bb];
         let rel: Vec<f64> = (0..3).map(|a| vs[a] - vb[a]).collect();
@@ -398,6 +533,7 @@ impl EjectionModel {
             min_clearance_mujoco_m: min_clear_mj,
             clearance_disagreement_m: disagree,
             recontact,
+            free_flight_from_s: free_flight_from,
             switch_close_time_s: switch_t,
             springs_free_time_s: springs_free_t,
             spring_energy_j: e_spring,
@@ -408,6 +544,75 @@ impl EjectionModel {
             bus_mass_kg: m_bus,
             trajectory: traj,
         })
+    }
+}
+
+/// Put the welded stack at rest in its static equilibrium (springs against wires) before
+/// anything is released: Newton's method on the accelerations at rest, `qacc(q) = 0`, with the
+/// Jacobian by finite differences along every degree of freedom and a least-squares step (the
+/// six rigid-body motions of the whole stack change nothing and are left alone). Starting from
+/// the generated pose instead, a stack whose springs or CG are not symmetric would rock, undamped,
+/// about the line through its wires, and the state at release would be set by the phase of a
+/// motion the hardware (with its structural damping) does not have. Returns the iterations.
+fn settle(m: &MjModel, d: &mut MjData<&MjModel>) -> usize {
+    let nv = m.nv() as usize;
+    d.qvel_mut().fill(0.0);
+    let mut q = d.qpos().to_vec();
+    let acc = |d: &mut MjData<&MjModel>, q: &[f64]| -> DVector<f64> {
+        d.qpos_mut().copy_from_slice(q);
+        d.forward();
+        DVector::from_column_slice(d.qacc())
+    };
+    let mut a = acc(d, &q);
+    let start = a.norm();
+    let mut iterations = 0;
+    while iterations < SETTLE_MAX_ITERATIONS && a.norm() > SETTLE_TOLERANCE * start {
+        let mut jac = DMatrix::zeros(nv, nv);
+        let mut e = vec![0.0; nv];
+        for j in 0..nv {
+            let mut qj = q.clone();
+            e[j] = 1.0;
+            m.integrate_pos(&mut qj, &e, SETTLE_PROBE);
+            e[j] = 0.0;
+            jac.set_column(j, &((acc(d, &qj) - &a) / SETTLE_PROBE));
+        }
+        let svd = jac.svd(true, true);
+        let floor = svd.singular_values.max() * 1e-9;
+        let Ok(step) = svd.solve(&(-&a), floor) else { break };
+        m.integrate_pos(&mut q, step.as_slice(), 1.0);
+        a = acc(d, &q);
+        iterations += 1;
+    }
+    d.qpos_mut().copy_from_slice(&q);
+    d.qvel_mut().fill(0.0);
+    d.set_time(0.0);
+    iterations
+}
+
+/// Equilibrium when the accelerations at rest are below this fraction of those of the generated
+/// pose (where the springs push on wires that have not yet taken the load). Newton reaches it
+/// in two iterations on the default stack with tolerances (the finite differences and MuJoCo's
+/// solver floor it near 1e-9); the kinetic energy at release is then below 1e-27 J.
+const SETTLE_TOLERANCE: f64 = 1e-8;
+
+/// At most this many Newton iterations.
+const SETTLE_MAX_ITERATIONS: usize = 6;
+
+/// Finite-difference probe of the Jacobian, m or rad per degree of freedom.
+const SETTLE_PROBE: f64 = 1e-8;
+
+/// After a failed hand-over to the free flight, MuJoCo steps this many times before the next try.
+const HANDOVER_RETRY_STEPS: usize = 50;
+
+/// The trajectory sample of the state in `d` (stage body `sb`, stack root `bb`, clearance `c`).
+fn sample(d: &MjData<&MjModel>, sb: usize, bb: usize, c: f64) -> TrajectorySample {
+    let zs = quat_z_axis(d.xquat()[sb]);
+    TrajectorySample {
+        t_s: d.time(),
+        stage_com_m: d.xipos()[sb],
+        bus_com_m: d.subtree_com()[bb],
+        stage_tilt_rad: zs[2].clamp(-1.0, 1.0).acos(),
+        clearance_m: c,
     }
 }
 
