@@ -218,6 +218,7 @@ fn one_run(
     design: &StackDesign,
     cfg: &StudyConfig,
     index: usize,
+    model: &mut EjectionModel,
 ) -> Result<StudyRun, MechanismError> {
     let mut rng = ChaCha8Rng::seed_from_u64(cfg.seed);
     rng.set_stream(index as u64);
@@ -257,7 +258,7 @@ fn one_run(
     let skew = release.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
         - release.iter().cloned().fold(f64::INFINITY, f64::min);
     let r_times = release.clone();
-    let model = EjectionModel::from_design(&d, cfg.stage, EJECTION_TIMESTEP_S)?;
+    model.retune(&d)?;
     let r = model.run(&EjectionSettings {
         release_times_s: release,
         duration_s: cfg.duration_s,
@@ -351,10 +352,21 @@ pub fn run_study(
 ) -> Result<StudyResult, MechanismError> {
     cfg.validate(design)?;
     let done = AtomicUsize::new(0);
+    // One compiled model per worker, retuned to each run's sample (the same model a compile of
+    // the sample gives, so results do not depend on which worker ran which run).
+    let compile = || EjectionModel::from_design(design, cfg.stage, EJECTION_TIMESTEP_S);
+    compile()?;
     let runs: Vec<StudyRun> = (0..cfg.runs)
         .into_par_iter()
-        .map(|i| {
-            let r = one_run(design, cfg, i);
+        .map_init(compile, |model, i| {
+            let r = match model {
+                Ok(m) => one_run(design, cfg, i, m),
+                Err(e) => Err(MechanismError::Parameter {
+                    name: "study: ejection model".into(),
+                    value: f64::NAN,
+                    expected: format!("a design that compiles ({e})"),
+                }),
+            };
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
             r
         })

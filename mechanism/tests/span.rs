@@ -81,3 +81,60 @@ fn the_spans_differ_far_less_than_halving_the_timestep_moves_them() {
     assert!((fast.kinetic_energy_j - full.kinetic_energy_j).abs() < 1e-6 * full.kinetic_energy_j);
     assert!(fast.momentum_error_rel < 1e-12);
 }
+
+#[test]
+fn a_retuned_model_is_the_compiled_one() {
+    let d0 = StackDesign::default_3u();
+    let mut model = EjectionModel::from_design_default(&d0, 1).unwrap();
+    let settings = EjectionSettings {
+        release_times_s: vec![0.1961, 0.2013],
+        duration_s: 0.3,
+        sample_every: 0,
+        span: Span::Separation,
+    };
+    for (i, (k, l, cg)) in
+        [(1.07, 2e-4, [8e-4, -3e-4]), (0.93, -1e-4, [-5e-4, 6e-4]), (1.0, 0.0, [0.0; 2])]
+            .into_iter()
+            .enumerate()
+    {
+        let mut d = d0.clone();
+        d.interface.springs[i].stiffness_n_per_m *= k;
+        d.interface.springs[(i + 1) % 4].free_length_m += l;
+        d.stages[0].cg_offset_m[0] = cg[0];
+        d.stages[0].cg_offset_m[1] = cg[1];
+        model.retune(&d).unwrap();
+        let a = model.run(&settings).unwrap();
+        let b = EjectionModel::from_design_default(&d, 1).unwrap().run(&settings).unwrap();
+        let close = |x: f64, y: f64| (x - y).abs() <= 1e-12 * (1.0 + x.abs());
+        assert!(
+            close(a.separation_velocity_m_s, b.separation_velocity_m_s),
+            "case {i}: {} vs {} tip {:?} vs {:?} E {} vs {}",
+            a.separation_velocity_m_s,
+            b.separation_velocity_m_s,
+            a.stage_tip_off_deg_s,
+            b.stage_tip_off_deg_s,
+            a.spring_energy_j,
+            b.spring_energy_j
+        );
+        for ax in 0..3 {
+            assert!(
+                close(a.stage_tip_off_deg_s[ax], b.stage_tip_off_deg_s[ax]),
+                "case {i}: {:?} vs {:?}",
+                a.stage_tip_off_deg_s,
+                b.stage_tip_off_deg_s
+            );
+        }
+        assert!(
+            close(a.min_clearance_m, b.min_clearance_m),
+            "case {i}: {} vs {}",
+            a.min_clearance_m,
+            b.min_clearance_m
+        );
+        assert!(close(a.spring_energy_j, b.spring_energy_j), "case {i}");
+    }
+    // Anything a study does not sample needs a new compile.
+    let mut heavier = d0.clone();
+    heavier.stages[0].mass_kg *= 1.1;
+    let e = model.retune(&heavier).unwrap_err().to_string();
+    assert!(e.contains("compile a new model"), "{e}");
+}

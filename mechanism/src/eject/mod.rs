@@ -20,6 +20,7 @@
 //! (before it nothing moves) and hands the two bodies to their torque-free flight ([`tail`]) once
 //! the springs are free and nothing touches.
 
+mod retune;
 mod tail;
 
 use mujoco_rs::prelude::*;
@@ -151,6 +152,8 @@ pub struct EjectionModel {
     model: MjModel,
     layout: EjectionLayout,
     file: String,
+    /// The design it was generated from (`None` for an MJCF text).
+    design: Option<StackDesign>,
 }
 
 impl std::fmt::Debug for EjectionModel {
@@ -180,7 +183,9 @@ impl EjectionModel {
         timestep_s: f64,
     ) -> Result<Self, MechanismError> {
         let xml = ejection_mjcf(design, stage, timestep_s)?;
-        Self::from_mjcf(&xml, "<generated>")
+        let mut m = Self::from_mjcf(&xml, "<generated>")?;
+        m.design = Some(design.clone());
+        Ok(m)
     }
 
     /// The default-timestep model of `stage`.
@@ -192,7 +197,12 @@ impl EjectionModel {
     pub fn from_mjcf(xml: &str, file: &str) -> Result<Self, MechanismError> {
         let layout = read_ejection_layout(xml, file)?;
         let model = load(xml, file)?;
-        Ok(Self { model, layout, file: file.to_string() })
+        Ok(Self { model, layout, file: file.to_string(), design: None })
+    }
+
+    /// The compiled MuJoCo model (read-only).
+    pub fn mj(&self) -> &MjModel {
+        &self.model
     }
 
     /// The elements found.

@@ -274,6 +274,7 @@ pub(super) fn fly(d: &mut MjData<&MjModel>, parts: &Parts<'_>, t_end_s: f64) -> 
     let slack = 0.5 * v_max * FLIGHT_STEP_S;
     let n = ((t_end_s - t0) / FLIGHT_STEP_S).ceil().max(1.0) as usize;
     let time = |i: usize| (t0 + i as f64 * FLIGHT_STEP_S).min(t_end_s);
+    let mut next_look = vec![f64::NEG_INFINITY; sphere_pairs.len()];
     let mut c = Vec::with_capacity(n + 1);
     let mut g = Vec::with_capacity(n + 1);
     for i in 0..=n {
@@ -281,19 +282,31 @@ pub(super) fn fly(d: &mut MjData<&MjModel>, parts: &Parts<'_>, t_end_s: f64) -> 
         let ci = clearance(&p);
         let free =
             springs.iter().all(|(a, b, l0)| (place(&p, a).0 - place(&p, b).0).norm() - l0 > slack);
-        // Any other pair of geoms: their bounding spheres apart, or else their boxes.
-        let apart = sphere_pairs.iter().all(|&(a, b)| {
+        // Any other pair of geoms: their bounding spheres apart, or else their boxes. A pair
+        // found `D` apart cannot touch for `(D - slack) / v_max`: it is not looked at again
+        // before then.
+        let t = time(i);
+        let mut apart = true;
+        for (k, &(a, b)) in sphere_pairs.iter().enumerate() {
+            if t < next_look[k] {
+                continue;
+            }
             let (pa, qa) = place(&p, &(spheres[a].0, spheres[a].1));
             let (pb, qb) = place(&p, &(spheres[b].0, spheres[b].1));
-            (pa - pb).norm() - spheres[a].2 - spheres[b].2 > slack
-                || match (&spheres[a].3, &spheres[b].3) {
-                    (Some(ca), Some(cb)) => {
-                        parry3d_f64::query::distance(&pose(pa, qa), ca, &pose(pb, qb), cb)
-                            .is_ok_and(|r| r.distance > slack)
-                    }
-                    _ => false,
-                }
-        });
+            let mut gap = (pa - pb).norm() - spheres[a].2 - spheres[b].2;
+            if gap <= slack
+                && let (Some(ca), Some(cb)) = (&spheres[a].3, &spheres[b].3)
+            {
+                gap = parry3d_f64::query::distance(&pose(pa, qa), ca, &pose(pb, qb), cb)
+                    .map_or(f64::NAN, |r| r.distance);
+            }
+            // (NaN, from a failed distance query, is not apart either.)
+            if gap.is_nan() || gap <= slack {
+                apart = false;
+                break;
+            }
+            next_look[k] = t + (gap - slack) / v_max;
+        }
         if !(ci > slack && free && apart) {
             return None;
         }
