@@ -314,6 +314,18 @@ impl EjectionModel {
                 })
                 .sum()
         };
+        // parry3d's stage-to-lower-box distance of the state in `d`, and MuJoCo's own beside it.
+        let clearance = |d: &MjData<&MjModel>| -> f64 {
+            let ps = pose(d.geom_xpos()[sg], d.xquat()[sb]);
+            let pl = pose(d.geom_xpos()[lg], d.xquat()[lower_body]);
+            parry3d_f64::query::distance(&ps, &cub_s, &pl, &cub_l).map_or(f64::NAN, |r| r.distance)
+        };
+        let cross_check = |d: &mut MjData<&MjModel>, c: f64, min_mj: &mut f64, apart: &mut f64| {
+            let c_mj = d.geom_distance(sg, lg, MUJOCO_DISTANCE_CAP_M, None);
+            *min_mj = min_mj.min(c_mj);
+            *apart =
+                apart.max((c.min(MUJOCO_DISTANCE_CAP_M) - c_mj.min(MUJOCO_DISTANCE_CAP_M)).abs());
+        };
         // MuJoCo computes `energy` inside the step when the model enables it; otherwise on demand.
         let energy_in_step = m.opt().enableflags & MjtEnableBit::mjENBL_ENERGY as i32 != 0;
         let mut next = 0usize;
@@ -372,11 +384,7 @@ impl EjectionModel {
             if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
                 return Err(MechanismError::Diverged { time_s: t, engine: "MuJoCo" });
             }
-            let ps = pose(d.geom_xpos()[sg], d.xquat()[sb]);
-            let pl = pose(d.geom_xpos()[lg], d.xquat()[lower_body]);
-            let c = parry3d_f64::query::distance(&ps, &cub_s, &pl, &cub_l)
-                .map(|r| r.distance)
-                .unwrap_or(f64::NAN);
+            let c = clearance(&d);
             // MuJoCo's own distance on a subset of the steps (see `MUJOCO_DISTANCE_*`): every step
             // near contact or at a new parry minimum, otherwise every MUJOCO_DISTANCE_EVERY steps.
             if c < MUJOCO_DISTANCE_NEAR_M
@@ -385,10 +393,7 @@ impl EjectionModel {
                 || last
                 || c.is_nan()
             {
-                let c_mj = d.geom_distance(sg, lg, MUJOCO_DISTANCE_CAP_M, None);
-                min_clear_mj = min_clear_mj.min(c_mj);
-                disagree = disagree
-                    .max((c.min(MUJOCO_DISTANCE_CAP_M) - c_mj.min(MUJOCO_DISTANCE_CAP_M)).abs());
+                cross_check(&mut d, c, &mut min_clear_mj, &mut disagree);
             }
             min_clear = min_clear.min(c);
             for (j, dist) in CLEAR_DISTANCES_M.iter().enumerate() {
@@ -501,18 +506,8 @@ impl EjectionModel {
             if !d.qpos().iter().chain(d.qvel()).all(|v| v.is_finite()) {
                 return Err(MechanismError::Diverged { time_s: d.time(), engine: "free flight" });
             }
-            let c = parry3d_f64::query::distance(
-                &pose(d.geom_xpos()[sg], d.xquat()[sb]),
-                &cub_s,
-                &pose(d.geom_xpos()[lg], d.xquat()[lower_body]),
-                &cub_l,
-            )
-            .map(|r| r.distance)
-            .unwrap_or(f64::NAN);
-            let c_mj = d.geom_distance(sg, lg, MUJOCO_DISTANCE_CAP_M, None);
-            min_clear_mj = min_clear_mj.min(c_mj);
-            disagree = disagree
-                .max((c.min(MUJOCO_DISTANCE_CAP_M) - c_mj.min(MUJOCO_DISTANCE_CAP_M)).abs());
+            let c = clearance(&d);
+            cross_check(&mut d, c, &mut min_clear_mj, &mut disagree);
             let e = d.energy()[1] + spring_energy(&d);
             if let Some(e0) = e_total_after_last {
                 e_drift = e_drift.max((e - e0).abs());

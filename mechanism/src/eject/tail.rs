@@ -4,12 +4,13 @@
 //! [`crate::flight`]'s torque-free motion, not thousands of MuJoCo steps.
 //!
 //! The hand-over is checked, not assumed: every distance that could bring a force back (the
-//! stage-to-stack box distance, a bounding-sphere distance between any other pair of their geoms,
+//! stage-to-stack box distance, every other pair of their geoms by bounding spheres or boxes,
 //! every spring's length over its free length) is evaluated on the flight every
 //! [`FLIGHT_STEP_S`], and no point of either body moves faster than `v_max = |v_rel| +
 //! w_max,stage r_stage + w_max,stack r_stack` (`w_max` from the constant rotational energy, `r`
 //! the body's reach from its centre of mass), so a distance larger than `v_max h / 2` at every
-//! sample stays positive in between. When one is not, the flight is refused and MuJoCo goes on.
+//! sample stays positive in between (and a pair `D` apart is not looked at again for
+//! `(D - v_max h / 2) / v_max`). When one is not, the flight is refused and MuJoCo goes on.
 
 use mujoco_rs::prelude::*;
 use nalgebra::{Matrix3, Quaternion, Rotation3, UnitQuaternion, Vector3};
