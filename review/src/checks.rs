@@ -61,6 +61,9 @@ pub struct Check {
     pub limit_text: String,
     /// Where the limit (and the method) comes from.
     pub source: &'static str,
+    /// What would fix a FAIL or WARN row ([`crate::fix`]; `None` until computed).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub fix: Option<crate::fix::Fix>,
 }
 
 /// Significant-digit formatting shared by the check texts.
@@ -105,6 +108,7 @@ impl Builder {
             value_text,
             limit_text,
             source,
+            fix: None,
         });
     }
 

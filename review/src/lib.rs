@@ -12,6 +12,8 @@
 //!   vibration and mechanism.
 //! - [`analysis`]: every analysis as `fn(&Design, &Options) -> Result<TypedResult>`, each result
 //!   `Serialize`; tables, JSON, plots and the report are renderings of these structs.
+//! - [`fix`]: what would fix each FAIL or WARN row: the lightest single scenario change that the
+//!   models show turns it PASS, with the row's value after it and the other rows it moves.
 //!
 //! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
 //! package and design synthesis, call this crate.
@@ -20,6 +22,7 @@ pub mod analysis;
 pub mod checks;
 pub mod design;
 pub mod error;
+pub mod fix;
 pub mod report;
 pub mod scenario;
 

@@ -224,6 +224,12 @@ pub trait Observer: Sync {
 
 /// Runs every analysis of the review on `d` and judges them.
 pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
+    review_sections(d, o, obs, &SECTIONS.map(|s| s.0))
+}
+
+/// The review with only the analyses whose keys are in `only` run (the others are FAIL "not
+/// evaluated" rows): what a search evaluates when it needs some rows.
+pub fn review_sections(d: &Design, o: &ReviewOptions, obs: &dyn Observer, only: &[&str]) -> Review {
     let plan = Plan::new(d, o);
     let mut i = 0;
     let mut timed = |key: &str| {
@@ -237,10 +243,14 @@ pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
     };
     macro_rules! section {
         ($key:literal, $e:expr) => {{
-            let t = timed($key);
-            let out = Outcome::of($e);
-            finish(t, $key, out.error());
-            out
+            if only.contains(&$key) {
+                let t = timed($key);
+                let out = Outcome::of($e);
+                finish(t, $key, out.error());
+                out
+            } else {
+                Outcome::Failed { error: "not run in this partial review".into() }
+            }
         }};
     }
     let mission = section!("mission", mission::mission(d, &plan.mission));

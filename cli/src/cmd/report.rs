@@ -46,6 +46,13 @@ pub struct Args {
     /// WARN (`warn`); without it the exit status only reflects whether the report was written.
     #[arg(long, value_enum, value_name = "VERDICT")]
     fail_on: Option<FailOn>,
+
+    /// Also find, for every FAIL and WARN row, the lightest single scenario change that turns it
+    /// PASS (a `--set section.key=value`, the row's value after it and the other rows it moves),
+    /// by re-running the row's analyses on candidates; in the page, the summary and report.json
+    /// (`fix`). Adds a review per candidate tried: seconds with --quick, about a minute without.
+    #[arg(long)]
+    fix: bool,
 }
 
 /// One section of the page, as rendered.
@@ -377,7 +384,15 @@ fn write(
     let started = Instant::now();
     let options = ReviewOptions { quick: args.quick, seed: args.seed };
     let progress = Progress { seconds: std::sync::Mutex::new(Vec::new()) };
-    let review = review::report::review(d, &options, &progress);
+    let mut review = review::report::review(d, &options, &progress);
+    if args.fix {
+        let bar = crate::progress::bar(0, "what would fix it", "rows", ctx.json);
+        review = review::fix::with_fixes(&ctx.scenario, review, &options, &|done, total| {
+            bar.set_length(total as u64);
+            bar.set_position(done as u64);
+        });
+        bar.finish_and_clear();
+    }
     let plan = Plan::new(d, &options);
     let notes = figures(dir, &review, &plan);
     for n in &notes {
@@ -463,6 +478,14 @@ fn write(
         )?;
     } else {
         report::summary_table(checks).print();
+        let fixes: Vec<String> = checks
+            .iter()
+            .filter_map(|c| c.fix.as_ref().map(|f| format!("  {}: {}", c.id, report::fix_text(f))))
+            .collect();
+        if !fixes.is_empty() {
+            println!("\nWhat would fix it (one change each, from the models)");
+            println!("{}", fixes.join("\n"));
+        }
     }
     let count = |v: Verdict| checks.iter().filter(|c| c.verdict == v).count();
     let (fails, warns) = (count(Verdict::Fail), count(Verdict::Warn));

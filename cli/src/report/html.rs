@@ -96,9 +96,13 @@ pub fn html(
     for c in checks {
         let _ = writeln!(
             h,
-            "<tr><td class=\"{cls}\">{v}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td></tr>",
+            "<tr><td class=\"{cls}\">{v}</td><td>{}</td><td>{}{}</td><td>{}</td><td>{}</td></tr>",
             esc(&c.name),
             esc(&c.value_text),
+            c.fix.as_ref().map_or(String::new(), |f| format!(
+                "<div class=\"fix\">What would fix it: {}</div>",
+                esc(&super::fix_text(f))
+            )),
             esc(&c.limit_text),
             esc(c.source),
             cls = match c.verdict {
@@ -290,6 +294,7 @@ table{border-collapse:collapse;margin:.5em 0}td,th{border:1px solid #ddd;padding
 th{background:#f3f3f3}.pass{background:#d9f2d9;font-weight:bold}.warn{background:#fff2c2;font-weight:bold}\
 .fail{background:#f8d0d0;font-weight:bold}.na{background:#eee;font-weight:bold}.src,.cmd,.more{color:#555}\
 .nums td:last-child{font-variant-numeric:tabular-nums}\
+.fix{margin-top:.3em;font-size:.9em;color:#234;border-left:3px solid #6a8;padding-left:.4em}\
 figure{margin:1.2em 0;max-width:1000px}figure img{width:100%;height:auto;border:1px solid #ddd}\
 figcaption{font-size:.95em;color:#333;margin-top:.3em}.file{color:#888;font-size:.85em}\
 pre{background:#f7f7f7;padding:1em;overflow:auto;font-size:.85em}\

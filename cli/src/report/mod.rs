@@ -42,3 +42,11 @@ pub fn summary_table(checks: &[Check]) -> Table {
     }
     t
 }
+
+/// A row's fix as the page and the summary show it.
+pub fn fix_text(f: &review::fix::Fix) -> String {
+    match f {
+        review::fix::Fix::Change { text, .. } => text.clone(),
+        review::fix::Fix::None { none } => format!("no single change: {none}"),
+    }
+}
