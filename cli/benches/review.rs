@@ -1,7 +1,8 @@
 //! Speed of the design review on the embedded default scenario: the separation study of the
 //! report (1000 runs, thermal-fuse release per run, 0.3 s each) in both spans, and the whole
-//! default report (every analysis and check, no files written). Targets from the design-synthesis
-//! issue: study <= 1 s and report <= 3 s on 2 cores.
+//! default report (every analysis and check, no files written), and the design synthesis on the
+//! default. Targets from the design-synthesis issue: study <= 1 s, report <= 3 s and design <= 60 s
+//! on 2 cores.
 
 mod common;
 
@@ -51,5 +52,18 @@ fn main() {
         "s",
         threads,
         "target <= 3 s [3 samples]",
+    );
+    let scenario = review::Scenario::default_scenario();
+    let s = median(1, || {
+        std::hint::black_box(
+            review::synthesis::synthesize(&scenario, &o, 6, &|_| {}).expect("runs"),
+        );
+    });
+    common::report(
+        "review: design synthesis on the default (stagesim design)",
+        s,
+        "s",
+        threads,
+        "target <= 60 s [1 sample]",
     );
 }

@@ -80,6 +80,9 @@ enum Command {
     Eject(cmd::eject::Args),
     /// Monte Carlo separation study: tolerances, release skew, CG offset; percentiles.
     Study(cmd::study::Args),
+    /// From FAIL to a design that passes: greedy repair with the report's "what would fix it",
+    /// writing the changes as a partial scenario, or naming the checks that still bind.
+    Design(cmd::design::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -104,6 +107,7 @@ fn main() -> std::process::ExitCode {
             Command::Mjcf(args) => cmd::mjcf::run(args, &ctx),
             Command::Eject(args) => cmd::eject::run(args, &ctx),
             Command::Study(args) => cmd::study::run(args, &ctx),
+            Command::Design(args) => cmd::design::run(args, &ctx),
         });
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -50,3 +50,32 @@ fn every_open_row_has_a_fix_and_each_fix_works_through_set() {
     assert!(applied == 2, "the default has fixes to apply");
     let _ = std::fs::remove_dir_all(&root);
 }
+
+#[test]
+fn design_repairs_a_near_miss_and_its_changes_pass_the_gate() {
+    let scenario = concat!(env!("CARGO_MANIFEST_DIR"), "/../review/tests/data/passable.toml");
+    let dir = std::env::temp_dir().join(format!("stagesim-design-{}", std::process::id()));
+    let out = Command::new(env!("CARGO_BIN_EXE_stagesim"))
+        .args(["--scenario", scenario, "--json", "--out"])
+        .arg(&dir)
+        .args(["design", "--quick"])
+        .output()
+        .unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let syn: Value = serde_json::from_slice(&out.stdout).unwrap();
+    assert_eq!(syn["passes"], true, "{}", syn["binding"]);
+    let partial = std::fs::read_to_string(dir.join("design.toml")).unwrap();
+    assert!(partial.contains("mechanisms_per_stage"), "{partial}");
+    assert!(dir.join("report/index.html").exists() && dir.join("design.json").exists());
+    // The changes, given back as --set, pass `report --fail-on fail`.
+    let mut gate = Command::new(env!("CARGO_BIN_EXE_stagesim"));
+    gate.args(["--scenario", scenario]);
+    for c in syn["changes"].as_array().unwrap() {
+        gate.args(["--set", c["set"].as_str().unwrap()]);
+    }
+    let status =
+        gate.arg("--out").arg(dir.join("gate")).args(["report", "--quick", "--fail-on", "fail"]);
+    let out = status.output().unwrap();
+    assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
+    let _ = std::fs::remove_dir_all(&dir);
+}

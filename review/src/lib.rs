@@ -14,6 +14,8 @@
 //!   `Serialize`; tables, JSON, plots and the report are renderings of these structs.
 //! - [`fix`]: what would fix each FAIL or WARN row: the lightest single scenario change that the
 //!   models show turns it PASS, with the row's value after it and the other rows it moves.
+//! - [`synthesis`]: `stagesim design`, greedy repair with those fixes until no FAIL is left, or
+//!   the binding rows.
 //!
 //! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
 //! package and design synthesis, call this crate.
@@ -25,6 +27,7 @@ pub mod error;
 pub mod fix;
 pub mod report;
 pub mod scenario;
+pub mod synthesis;
 
 pub use design::Design;
 pub use error::DesignError;

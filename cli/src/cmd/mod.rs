@@ -1,6 +1,7 @@
 //! One module per subcommand: its clap `Args` and its `run`.
 
 pub mod degrade;
+pub mod design;
 pub mod eject;
 pub mod escape;
 pub mod figure;

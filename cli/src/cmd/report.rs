@@ -53,6 +53,17 @@ pub struct Args {
     /// (`fix`). Adds a review per candidate tried: seconds with --quick, about a minute without.
     #[arg(long)]
     fix: bool,
+
+    /// Print nothing on stdout (a report written for another command).
+    #[arg(skip)]
+    quiet: bool,
+}
+
+impl Args {
+    /// A report with `quick` and `seed`, printing nothing (for `stagesim design`).
+    pub fn plain(quick: bool, seed: u64) -> Self {
+        Self { quick, seed, fail_on: None, fix: false, quiet: true }
+    }
 }
 
 /// One section of the page, as rendered.
@@ -472,7 +483,8 @@ fn write(
     std::fs::write(&html_path, html).with_context(|| format!("writing {}", html_path.display()))?;
 
     let checks = &review.checks;
-    if ctx.json {
+    if args.quiet {
+    } else if ctx.json {
         ctx.print_json(
             &json!({ "checks": checks, "index_html": html_path, "report_json": json_path }),
         )?;

@@ -383,7 +383,13 @@ impl Scenario {
 
         let rq = &self.requirements;
         p.positive("requirements.first_mode_hz", rq.first_mode_hz, "Hz");
-        p.range("requirements.q_factor", rq.q_factor, 0.5, 1000.0, "");
+        p.range(
+            "requirements.q_factor",
+            rq.q_factor,
+            1.0,
+            1000.0,
+            "(Q = 1 / (2 damping ratio), as the vibration model takes it)",
+        );
         p.positive("requirements.tip_off_deg_s", rq.tip_off_deg_s, "deg/s");
         p.non_negative(
             "requirements.min_separation_velocity_m_s",
