@@ -93,8 +93,8 @@ fn after(base: &Review, row: &str, moves: &[String]) -> (usize, usize) {
     (fails, warns)
 }
 
-/// Repair `scenario` (module docs) with at most `max_changes` changes; `progress(text)` after
-/// each round.
+/// Repair `scenario` (module docs) with at most `max_changes` changes; `progress(text)` at the
+/// start of each round and for each accepted change.
 pub fn synthesize(
     scenario: &Scenario,
     o: &ReviewOptions,
@@ -108,6 +108,12 @@ pub fn synthesize(
     let mut current = review(&Design::resolve(&s)?, o, &Quiet);
     let found = loop {
         let now = (count(&current.checks, Verdict::Fail), count(&current.checks, Verdict::Warn));
+        progress(&format!(
+            "round {}: {} FAIL, {} WARN; searching each open row's fix",
+            changes.len() + 1,
+            now.0,
+            now.1
+        ));
         let found = fixes(&s, &current, o, &|_, _| {});
         if now.0 == 0 || changes.len() >= max_changes {
             break found;
@@ -130,7 +136,7 @@ pub fn synthesize(
         s = Scenario::parse(&input, &overrides)?;
         current = review(&Design::resolve(&s)?, o, &Quiet);
         let set_text = set.iter().map(|(k, v)| format!("{k}={v}")).collect::<Vec<_>>().join(" ");
-        progress(&format!("{set_text} (for {row}): {} FAIL, {} WARN", score.0, score.1));
+        progress(&format!("accepted {set_text} (for {row}): {} FAIL, {} WARN", score.0, score.1));
         changes.push(Change { set: set_text, for_row: row, fails: score.0, warns: score.1 });
     };
     for (id, f) in &found {

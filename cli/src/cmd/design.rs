@@ -29,10 +29,10 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     ctx.design()?;
     let o = ReviewOptions { quick: args.quick, seed: args.seed };
     let json = ctx.json;
-    eprintln!("stagesim design: reviewing the input and searching its fixes ...");
+    eprintln!("stagesim design: reviewing the input ...");
     let syn = synthesize(&ctx.scenario, &o, args.max_changes, &|t| {
         if !json {
-            eprintln!("stagesim design: change: {t}");
+            eprintln!("stagesim design: {t}");
         }
     })
     .context("design synthesis")?;
