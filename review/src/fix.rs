@@ -135,7 +135,6 @@ fn stepped(current: &toml::Value, step: Step) -> Option<toml::Value> {
             let p = 10f64.powi(digits);
             Some(toml::Value::Float((v * p).round() / p))
         }
-        (toml::Value::Integer(i), Step::Scale(f)) => Some(toml::Value::Float(*i as f64 * f)),
         (toml::Value::Float(x), Step::Set(v)) => (*x != v).then_some(toml::Value::Float(v)),
         _ => None,
     }

@@ -200,11 +200,6 @@ impl EjectionModel {
         Ok(Self { model, layout, file: file.to_string(), design: None })
     }
 
-    /// The compiled MuJoCo model (read-only).
-    pub fn mj(&self) -> &MjModel {
-        &self.model
-    }
-
     /// The elements found.
     pub fn layout(&self) -> &EjectionLayout {
         &self.layout
@@ -596,8 +591,9 @@ fn settle(m: &MjModel, d: &mut MjData<&MjModel>) -> usize {
 
 /// Equilibrium when the accelerations at rest are below this fraction of those of the generated
 /// pose (where the springs push on wires that have not yet taken the load). Newton reaches it
-/// in two iterations on the default stack with tolerances (the finite differences and MuJoCo's
-/// solver floor it near 1e-9); the kinetic energy at release is then below 1e-27 J.
+/// in two or three iterations on the default stack with tolerances (the finite differences and MuJoCo's
+/// solver floor it near 1e-9). The full span, which steps the welded stack for 0.2 s before the
+/// release, then agrees with the separation span to round-off (`mechanism/tests/span.rs`).
 const SETTLE_TOLERANCE: f64 = 1e-8;
 
 /// At most this many Newton iterations.
