@@ -184,13 +184,17 @@ impl Builder {
         }
     }
 
-    /// FAIL "not evaluated" with the analysis' error.
+    /// FAIL "not evaluated" with the analysis' error (N/A when a partial review skipped it).
     fn not_evaluated<T>(&mut self, id: &str, name: &str, o: &Outcome<T>, src: &'static str) {
-        let why = o.error().unwrap_or("number missing from the analysis");
+        let skipped = matches!(o, Outcome::Skipped);
+        let why = match o {
+            Outcome::Skipped => "not run in this partial review",
+            _ => o.error().unwrap_or("number missing from the analysis"),
+        };
         self.push(
             id,
             name,
-            Verdict::Fail,
+            if skipped { Verdict::NotApplicable } else { Verdict::Fail },
             None,
             None,
             "",
@@ -213,7 +217,7 @@ pub fn checks(d: &Design, s: &Sections, o: &ReviewOptions) -> Vec<Check> {
     degrade(d, s, &mut b);
     simulate(d, s, &mut b);
     fuse(s, &mut b);
-    eject(d, s, &mut b);
+    eject(d, s, o, &mut b);
     study(d, s, o, &mut b);
     modes(d, s, &mut b);
     b.out
@@ -618,7 +622,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
     );
 }
 
-fn eject(d: &Design, s: &Sections, b: &mut Builder) {
+fn eject(d: &Design, s: &Sections, o: &ReviewOptions, b: &mut Builder) {
     const SRC: &str = "MuJoCo ejection; limit from the scenario (deployer practice)";
     const XC_SRC: &str = "rapier3d-f64 on the same design; tolerances 1 % (velocity), 5 % (tip-off) or, for a near-zero tip-off, 1 % of the tip-off limit per axis";
     let ids = [
@@ -679,6 +683,17 @@ fn eject(d: &Design, s: &Sections, b: &mut Builder) {
                 XC_SRC,
             );
         }
+        None if o.screen => b.push(
+            ids[1].0,
+            ids[1].1,
+            Verdict::NotApplicable,
+            None,
+            None,
+            "",
+            "not run in a design search's screening review".into(),
+            String::new(),
+            XC_SRC,
+        ),
         None => b.not_evaluated(ids[1].0, ids[1].1, &s.eject, XC_SRC),
     }
 }

@@ -23,18 +23,37 @@ pub struct ReviewOptions {
     pub quick: bool,
     /// Seed of every Monte Carlo.
     pub seed: u64,
+    /// A design search's screening review ([`crate::synthesis`]): the quick sizes, a 2000-sample
+    /// mission Monte Carlo, no fuse release-skew Monte Carlo, a 64-run separation study (enough to rank designs by their tip-off
+    /// and clearance tails), the nominal ejection to 0.3 s past the release and no cross-checks
+    /// (rapier, MuJoCo ring-down). Never shown as a report.
+    #[serde(skip_serializing_if = "std::ops::Not::not")]
+    pub screen: bool,
 }
 
 impl ReviewOptions {
+    /// The options of a report: full sizes, or the quick ones.
+    pub fn new(quick: bool, seed: u64) -> Self {
+        Self { quick, seed, screen: false }
+    }
     /// Separation-study runs.
     pub fn study_runs(&self) -> usize {
-        if self.quick { 16 } else { 1000 }
+        match (self.screen, self.quick) {
+            (true, _) => 64,
+            (false, true) => 16,
+            (false, false) => 1000,
+        }
+    }
+    /// Samples of the mission's Delta-V Monte Carlo (a cross-check of the exact success
+    /// probability, which the check judges).
+    pub fn mission_samples(&self) -> u64 {
+        if self.screen { 2_000 } else { MissionOptions::default().mc_samples }
     }
     /// Degraded-stage Monte Carlo samples per choice.
     pub fn degrade_samples(&self) -> u64 {
-        if self.quick { 20_000 } else { 200_000 }
+        if self.quick || self.screen { 20_000 } else { 200_000 }
     }
-    /// Fuse release-skew samples.
+    /// Fuse release-skew samples (a screening review runs none).
     pub fn skew_samples(&self) -> usize {
         if self.quick { 100 } else { 2_000 }
     }
@@ -51,6 +70,8 @@ pub enum Outcome<T> {
         /// Why.
         error: String,
     },
+    /// Not run: a partial review ([`review_sections`]) left it out; its rows are N/A.
+    Skipped,
 }
 
 impl<T> Outcome<T> {
@@ -65,14 +86,14 @@ impl<T> Outcome<T> {
     pub fn ok(&self) -> Option<&T> {
         match self {
             Outcome::Ran(v) => Some(v),
-            Outcome::Failed { .. } => None,
+            Outcome::Failed { .. } | Outcome::Skipped => None,
         }
     }
 
     /// Why it did not run, if it did not.
     pub fn error(&self) -> Option<&str> {
         match self {
-            Outcome::Ran(_) => None,
+            Outcome::Ran(_) | Outcome::Skipped => None,
             Outcome::Failed { error } => Some(error),
         }
     }
@@ -190,24 +211,42 @@ impl Plan {
     /// The review's options for every analysis of `d`.
     pub fn new(d: &Design, o: &ReviewOptions) -> Self {
         Plan {
-            mission: MissionOptions { seed: o.seed, ..MissionOptions::default() },
+            mission: MissionOptions {
+                seed: o.seed,
+                mc_samples: o.mission_samples(),
+                ..MissionOptions::default()
+            },
             degrade: DegradeOptions::paper_fig9(o.degrade_samples(), o.seed),
+            // Screening: no traces and no skew Monte Carlo (no check reads them).
             fuse: FuseOptions {
-                skew: Some(SkewOptions {
+                skew: (!o.screen).then_some(SkewOptions {
                     samples: o.skew_samples(),
                     seed: o.seed,
-                    tolerances: thermal_fuse::Tolerances {
-                        diameter_sigma_m: 2.5e-6,
-                        contact_resistance_sigma_ohm: 5e-3,
-                    },
+                    tolerances: d.tolerances.wire,
                 }),
+                solver: thermal_fuse::SolverOptions {
+                    record_traces: !o.screen,
+                    ..FuseOptions::default().solver
+                },
                 ..FuseOptions::default()
             },
             simulate: SimulateOptions::for_design(d),
-            eject: EjectOptions::default(),
+            // Screening: the nominal release and 0.3 s past it (the springs are free within
+            // tens of ms), no rapier cross-check.
+            eject: if o.screen {
+                let release = eject::release_times(d)
+                    .map_or(0.0, |r| r.times_s.iter().copied().fold(0.0, f64::max));
+                EjectOptions {
+                    duration_s: release + 0.3,
+                    cross_check: false,
+                    ..EjectOptions::default()
+                }
+            } else {
+                EjectOptions::default()
+            },
             study: StudyOptions { runs: o.study_runs(), seed: o.seed, ..StudyOptions::default() },
             escape: EscapeOptions::default(),
-            modes: ModesOptions { ring_down: true, ..ModesOptions::default() },
+            modes: ModesOptions { ring_down: !o.screen, ..ModesOptions::default() },
         }
     }
 }
@@ -227,8 +266,8 @@ pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
     review_sections(d, o, obs, &SECTIONS.map(|s| s.0))
 }
 
-/// The review with only the analyses whose keys are in `only` run (the others are FAIL "not
-/// evaluated" rows): what a search evaluates when it needs some rows.
+/// The review with only the analyses whose keys are in `only` run (the others are
+/// [`Outcome::Skipped`], their rows N/A): what a search evaluates when it needs some rows.
 pub fn review_sections(d: &Design, o: &ReviewOptions, obs: &dyn Observer, only: &[&str]) -> Review {
     let plan = Plan::new(d, o);
     let mut i = 0;
@@ -249,7 +288,7 @@ pub fn review_sections(d: &Design, o: &ReviewOptions, obs: &dyn Observer, only: 
                 finish(t, $key, out.error());
                 out
             } else {
-                Outcome::Failed { error: "not run in this partial review".into() }
+                Outcome::Skipped
             }
         }};
     }

@@ -12,7 +12,7 @@ impl Observer for Quiet {}
 #[test]
 fn every_fail_and_warn_row_of_the_default_has_a_fix_that_works() {
     let s = Scenario::default_scenario();
-    let o = ReviewOptions { quick: true, seed: 1 };
+    let o = ReviewOptions::new(true, 1);
     let base = review(&Design::resolve(&s).unwrap(), &o, &Quiet);
     let open: Vec<&str> = base
         .checks

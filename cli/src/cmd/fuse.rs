@@ -16,7 +16,7 @@ use serde_json::json;
 use thermal_fuse::survey::{self, SurveyInputs};
 use thermal_fuse::{
     Capacitor, Design, Environment, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel,
-    Tolerances, Topology, Wire,
+    Topology, Wire,
 };
 
 /// Fuse-wire release: when do the wires of one stage melt, and with what margins?
@@ -79,18 +79,12 @@ pub struct Args {
     /// Required safety factor on the wire load.
     #[arg(long, default_value_t = 1.25)]
     safety_factor: f64,
-    /// Release-skew Monte Carlo samples (0 = none).
+    /// Release-skew Monte Carlo samples (0 = none), with the scenario's `[tolerances]` of the wires.
     #[arg(long, default_value_t = 0, value_name = "N")]
     skew_samples: usize,
     /// Seed of the skew Monte Carlo.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// One-sigma wire diameter tolerance for the skew Monte Carlo, um.
-    #[arg(long, default_value_t = 2.5, value_name = "UM")]
-    diameter_sigma_um: f64,
-    /// One-sigma contact resistance tolerance for the skew Monte Carlo, mOhm.
-    #[arg(long, default_value_t = 5.0, value_name = "MOHM")]
-    contact_sigma_mohm: f64,
 }
 
 /// The stage's fusing circuit from the scenario, with the command-line overrides.
@@ -200,10 +194,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         skew: (args.skew_samples > 0).then_some(SkewOptions {
             samples: args.skew_samples,
             seed: args.seed,
-            tolerances: Tolerances {
-                diameter_sigma_m: args.diameter_sigma_um * 1e-6,
-                contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
-            },
+            tolerances: d.tolerances.wire,
         }),
     };
     let f = fuse::fuse(d, &opts).context("fuse analysis")?;

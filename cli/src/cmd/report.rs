@@ -362,6 +362,7 @@ fn to_value<T: serde::Serialize>(o: &Outcome<T>) -> Result<Value, String> {
     match o {
         Outcome::Ran(v) => serde_json::to_value(v).map_err(|e| e.to_string()),
         Outcome::Failed { error } => Err(error.clone()),
+        Outcome::Skipped => Err("not run".into()),
     }
 }
 
@@ -393,7 +394,7 @@ fn write(
     before: &HashMap<PathBuf, Stamp>,
 ) -> Result<()> {
     let started = Instant::now();
-    let options = ReviewOptions { quick: args.quick, seed: args.seed };
+    let options = ReviewOptions::new(args.quick, args.seed);
     let progress = Progress { seconds: std::sync::Mutex::new(Vec::new()) };
     let mut review = review::report::review(d, &options, &progress);
     if args.fix {

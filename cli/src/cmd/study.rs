@@ -22,7 +22,8 @@ pub enum ReleaseArg {
     /// (--release-sigma-ms).
     Sigma,
     /// A thermal-fuse transient of the scenario's circuit per run (lumped model), every wire's
-    /// diameter and contact resistance sampled (--wire-diameter-sigma-um, --contact-sigma-mohm).
+    /// diameter and contact resistance sampled with the scenario's `[tolerances]` (what
+    /// `stagesim report` runs).
     Fuse,
 }
 
@@ -38,30 +39,14 @@ pub struct Args {
     /// Stage ejected, 1 = outermost.
     #[arg(long, default_value_t = 1, value_name = "K")]
     stage: usize,
-    /// Spring-rate tolerance, percent (1 sigma).
-    #[arg(long, default_value_t = 5.0, value_name = "PCT")]
-    stiffness_sigma_pct: f64,
-    /// Free-length tolerance, mm (1 sigma).
-    #[arg(long, default_value_t = 0.1, value_name = "MM")]
-    free_length_sigma_mm: f64,
-    /// Source of the per-wire release times.
-    #[arg(long, value_enum, default_value_t = ReleaseArg::Sigma)]
+    /// Source of the per-wire release times. The spring, CG and wire tolerances are the
+    /// scenario's `[tolerances]` (e.g. `--set tolerances.cg_offset_sigma_mm=0.2`).
+    #[arg(long, value_enum, default_value_t = ReleaseArg::Fuse)]
     release: ReleaseArg,
     /// With --release sigma: release-time scatter per wire about the scenario circuit's fuse
     /// time, ms (1 sigma).
     #[arg(long, default_value_t = 2.0, value_name = "MS")]
     release_sigma_ms: f64,
-    /// With --release fuse: wire diameter tolerance, um (1 sigma, per wire; the default is the
-    /// `stagesim fuse` skew Monte Carlo's, an assumption, not from the sources).
-    #[arg(long, default_value_t = 2.5, value_name = "UM")]
-    wire_diameter_sigma_um: f64,
-    /// With --release fuse: contact resistance tolerance, mOhm (1 sigma, per wire, about the
-    /// nominal zero, truncated at zero; the `stagesim fuse` default, an assumption).
-    #[arg(long, default_value_t = 5.0, value_name = "MOHM")]
-    contact_sigma_mohm: f64,
-    /// CG offset in x and y, mm (1 sigma).
-    #[arg(long, default_value_t = 0.5, value_name = "MM")]
-    cg_sigma_mm: f64,
     /// Simulated span of each run, s.
     #[arg(long, default_value_t = 0.3, value_name = "S")]
     duration_s: f64,
@@ -84,15 +69,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         runs: args.runs,
         seed: args.seed,
         stage: args.stage,
-        stiffness_rel_sigma: args.stiffness_sigma_pct / 100.0,
-        free_length_sigma_m: args.free_length_sigma_mm * 1e-3,
-        cg_offset_sigma_m: args.cg_sigma_mm * 1e-3,
         release: match args.release {
             ReleaseArg::Sigma => ReleaseScatter::Sigma { sigma_s: args.release_sigma_ms * 1e-3 },
-            ReleaseArg::Fuse => ReleaseScatter::Fuse {
-                diameter_sigma_m: args.wire_diameter_sigma_um * 1e-6,
-                contact_resistance_sigma_ohm: args.contact_sigma_mohm * 1e-3,
-            },
+            ReleaseArg::Fuse => ReleaseScatter::Fuse,
         },
         duration_s: args.duration_s,
         span: if args.full_span { Span::Full } else { Span::Separation },
@@ -121,7 +100,7 @@ pub fn print_table(st: &Study) {
             st.options.seed,
             match st.options.release {
                 ReleaseScatter::Sigma { .. } => "nominal + normal scatter",
-                ReleaseScatter::Fuse { .. } => "thermal-fuse transient per run",
+                ReleaseScatter::Fuse => "thermal-fuse transient per run",
             }
         ),
         &["quantity", "p1", "p50", "p99"],
@@ -312,13 +291,13 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         .duration_s
         .max(st.nominal_release.times_s.iter().copied().fold(0.0, f64::max) + 0.05);
     let (t1, what) = match (st.options.release, r.runs.first()) {
-        (ReleaseScatter::Fuse { .. }, Some(r0)) => {
+        (ReleaseScatter::Fuse, Some(r0)) => {
             (r0.release_times_s.clone(), "release times of study run 0")
         }
         (release, _) => {
             let sigma_s = match release {
                 ReleaseScatter::Sigma { sigma_s } => sigma_s,
-                ReleaseScatter::Fuse { .. } => 0.0,
+                ReleaseScatter::Fuse => 0.0,
             };
             let mut t1 = st.nominal_release.times_s.clone();
             if t1.len() > 1 {

@@ -20,14 +20,9 @@ pub enum ReleaseScatter {
         /// One-sigma scatter, s.
         sigma_s: f64,
     },
-    /// The thermal-fuse transient per run with sampled wires (our tolerances; the sources give
-    /// none).
-    Fuse {
-        /// One-sigma wire diameter, m.
-        diameter_sigma_m: f64,
-        /// One-sigma contact resistance, Ohm.
-        contact_resistance_sigma_ohm: f64,
-    },
+    /// The thermal-fuse transient per run, every wire's diameter and contact resistance sampled
+    /// with the design's tolerances (scenario `[tolerances]`).
+    Fuse,
 }
 
 /// The study's size and tolerances.
@@ -39,13 +34,7 @@ pub struct StudyOptions {
     pub seed: u64,
     /// Stage ejected, 1 = outermost.
     pub stage: usize,
-    /// Spring rate, relative one sigma.
-    pub stiffness_rel_sigma: f64,
-    /// Spring free length, one sigma, m.
-    pub free_length_sigma_m: f64,
-    /// Stage CG offset in x and y, one sigma, m.
-    pub cg_offset_sigma_m: f64,
-    /// Release-time scatter.
+    /// Release-time scatter (the spring, CG and wire tolerances are the design's).
     pub release: ReleaseScatter,
     /// Simulated span of each run, s (at least 50 ms past the nominal release).
     pub duration_s: f64,
@@ -54,21 +43,14 @@ pub struct StudyOptions {
 }
 
 impl Default for StudyOptions {
-    /// 1000 runs, seed 1, stage 1, 5 % rate, 0.1 mm free length, 0.5 mm CG, the fuse transient
-    /// with 2.5 um diameter and 5 mOhm contact scatter, 0.3 s per run, MuJoCo through the contact
-    /// phase only.
+    /// 1000 runs, seed 1, stage 1, the fuse transient per run, 0.3 s per run, MuJoCo through
+    /// the contact phase only.
     fn default() -> Self {
         Self {
             runs: 1000,
             seed: 1,
             stage: 1,
-            stiffness_rel_sigma: 0.05,
-            free_length_sigma_m: 0.1e-3,
-            cg_offset_sigma_m: 0.5e-3,
-            release: ReleaseScatter::Fuse {
-                diameter_sigma_m: 2.5e-6,
-                contact_resistance_sigma_ohm: 5e-3,
-            },
+            release: ReleaseScatter::Fuse,
             duration_s: 0.3,
             span: Span::Separation,
         }
@@ -207,15 +189,7 @@ pub fn study(
         value: value.to_string(),
         accepted: accepted.into(),
     };
-    for (name, v) in [
-        ("spring rate sigma", o.stiffness_rel_sigma),
-        ("free length sigma (m)", o.free_length_sigma_m),
-        ("CG offset sigma (m)", o.cg_offset_sigma_m),
-    ] {
-        if !(v.is_finite() && v >= 0.0) {
-            return Err(bad(name, v, "a finite standard deviation >= 0"));
-        }
-    }
+    let tol = d.tolerances;
     if o.runs == 0 {
         return Err(bad("runs", 0.0, ">= 1"));
     }
@@ -232,32 +206,14 @@ pub fn study(
             }
             (sigma_s, None)
         }
-        ReleaseScatter::Fuse { diameter_sigma_m, contact_resistance_sigma_ohm } => {
+        ReleaseScatter::Fuse => {
             let circuit = d.fuse_design();
-            let d_nom = d.release.wire_diameter_m;
-            if !(diameter_sigma_m.is_finite() && (0.0..=0.25 * d_nom).contains(&diameter_sigma_m)) {
-                return Err(bad(
-                    "wire diameter sigma (m)",
-                    diameter_sigma_m,
-                    &format!("from 0 to 25 % of the wire diameter ({} m)", 0.25 * d_nom),
-                ));
-            }
-            if !(contact_resistance_sigma_ohm.is_finite() && contact_resistance_sigma_ohm >= 0.0) {
-                return Err(bad(
-                    "contact resistance sigma (Ohm)",
-                    contact_resistance_sigma_ohm,
-                    "a finite standard deviation >= 0",
-                ));
-            }
             (
                 0.0,
                 Some(FuseRelease {
                     circuit,
                     options: thermal_fuse::SolverOptions::default(),
-                    tolerances: thermal_fuse::Tolerances {
-                        diameter_sigma_m,
-                        contact_resistance_sigma_ohm,
-                    },
+                    tolerances: tol.wire,
                 }),
             )
         }
@@ -266,13 +222,15 @@ pub fn study(
         runs: o.runs,
         seed: o.seed,
         nominal_release_s: nominal,
-        duration_s: o.duration_s.max(nominal + 0.05),
+        // Room for the sampled wires that fuse later than the nominal one (a thinner or more
+        // resistive wire of the transient per run), and 50 ms of separation after.
+        duration_s: o.duration_s.max(1.5 * nominal + 0.05),
         stage: o.stage,
         tolerances: StudyTolerances {
-            stiffness_rel_sigma: o.stiffness_rel_sigma,
-            free_length_sigma_m: o.free_length_sigma_m,
+            stiffness_rel_sigma: tol.spring_rate_rel_sigma,
+            free_length_sigma_m: tol.spring_free_length_sigma_m,
             release_sigma_s,
-            cg_offset_sigma_m: o.cg_offset_sigma_m,
+            cg_offset_sigma_m: tol.cg_offset_sigma_m,
         },
         fuse,
         span: o.span,

@@ -225,6 +225,19 @@ pub struct Requirements {
     pub handling_load_g: f64,
 }
 
+/// One-sigma hardware tolerances, SI (scenario `[tolerances]`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Tolerances {
+    /// Spring rate, relative (0.05 = 5 %), per spring.
+    pub spring_rate_rel_sigma: f64,
+    /// Spring free length, m, per spring.
+    pub spring_free_length_sigma_m: f64,
+    /// Stage CG offset in x and in y, m.
+    pub cg_offset_sigma_m: f64,
+    /// Fuse-wire diameter and contact resistance, per wire.
+    pub wire: thermal_fuse::Tolerances,
+}
+
 /// The resolved design every analysis takes.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Design {
@@ -246,6 +259,8 @@ pub struct Design {
     pub orbit: Orbit,
     /// The limits.
     pub requirements: Requirements,
+    /// The hardware's tolerances.
+    pub tolerances: Tolerances,
 }
 
 impl Design {
@@ -355,6 +370,15 @@ impl Design {
                 success_probability: s.requirements.success_probability,
                 capacitor_voltage_derating: s.requirements.capacitor_voltage_derating,
                 handling_load_g: s.requirements.handling_load_g,
+            },
+            tolerances: Tolerances {
+                spring_rate_rel_sigma: s.tolerances.spring_rate_sigma_pct / 100.0,
+                spring_free_length_sigma_m: s.tolerances.spring_free_length_sigma_mm * 1e-3,
+                cg_offset_sigma_m: s.tolerances.cg_offset_sigma_mm * 1e-3,
+                wire: thermal_fuse::Tolerances {
+                    diameter_sigma_m: s.tolerances.wire_diameter_sigma_um * 1e-6,
+                    contact_resistance_sigma_ohm: s.tolerances.contact_resistance_sigma_mohm * 1e-3,
+                },
             },
         };
         let (cap, rated) = (s.staging.capacitance_f, s.staging.capacitor_rated_voltage_v);
@@ -720,6 +744,24 @@ impl Design {
                 sp.switch_travel_m,
             ),
         };
+        // The held spring sits in a pocket of the body below it: its seat must fit the lowest
+        // body (named by the scenario's keys, not the mechanism crate's parameters).
+        let seat = sp.free_length_m - sp.preload_compression_m - d.interface.standoff_m;
+        let lowest = h.min(bus_h);
+        if seat > lowest {
+            return Err(DesignError::Invalid(vec![Problem {
+                key: "springs.free_length_mm".into(),
+                value: format!("{}", sp.free_length_m * 1e3),
+                accepted: format!(
+                    "a held spring (free length - preload compression - the {} mm stand-off = {} \
+                     mm) must fit in the pocket of a {} mm body (the lower of the stage height and \
+                     the bus); shorter springs, more preload or taller stages",
+                    d.interface.standoff_m * 1e3,
+                    (seat * 1e3 * 1e3).round() / 1e3,
+                    (lowest * 1e3 * 1e3).round() / 1e3
+                ),
+            }]));
+        }
         d.validate()?;
         Ok(d)
     }

@@ -13,9 +13,11 @@
 
 mod keys;
 mod sized;
+mod space;
 
 pub use keys::{Override, overlay};
 pub use sized::OrAuto;
+pub use space::{Bound, DesignSpace, Kind, Objective, VARIABLES, Variable};
 
 use serde::{Deserialize, Serialize};
 use serde_with::{As, DisplayFromStr};
@@ -47,6 +49,10 @@ pub struct Scenario {
     pub orbit: Orbit,
     /// Limits the design is checked against.
     pub requirements: Requirements,
+    /// Manufacturing and assembly tolerances (one sigma) the separation study samples.
+    pub tolerances: Tolerances,
+    /// What `stagesim design` may change (bounds of the design variables) and minimises.
+    pub design: DesignSpace,
 }
 
 /// Spacecraft-level quantities.
@@ -223,6 +229,24 @@ pub struct Requirements {
     /// Quasi-static acceleration along the stack axis while the spacecraft is handled on the
     /// ground (the stages hanging from their wires), in g.
     pub handling_load_g: f64,
+}
+
+/// One-sigma tolerances of the hardware: what the separation study and the fuse's release-skew
+/// Monte Carlo sample. A designer buys tighter ones (matched springs, balanced stages, sorted
+/// wire), so `stagesim design` may search them within `[design]` bounds.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Tolerances {
+    /// Spring rate, percent of the nominal rate, per spring.
+    pub spring_rate_sigma_pct: f64,
+    /// Spring free length, mm, per spring.
+    pub spring_free_length_sigma_mm: f64,
+    /// Stage CG offset from the stack axis, mm, in x and in y.
+    pub cg_offset_sigma_mm: f64,
+    /// Fuse-wire diameter, um, per wire (it sets each wire's fuse time, so the release skew).
+    pub wire_diameter_sigma_um: f64,
+    /// Fuse-wire contact resistance about the nominal zero, mOhm, per wire (truncated at zero).
+    pub contact_resistance_sigma_mohm: f64,
 }
 
 /// One problem found in a scenario: the key, the value, what is accepted.
@@ -407,6 +431,49 @@ impl Scenario {
         }
         p.fraction("requirements.capacitor_voltage_derating", rq.capacitor_voltage_derating, false);
         p.range("requirements.handling_load_g", rq.handling_load_g, 0.0, 100.0, "g");
+
+        let tl = &self.tolerances;
+        p.range("tolerances.spring_rate_sigma_pct", tl.spring_rate_sigma_pct, 0.0, 30.0, "%");
+        // At most a tenth (a quarter for the wire) of the nominal it scatters, once that nominal
+        // is valid (a bad nominal is its own problem above).
+        for (key, v, base, share, unit, of) in [
+            (
+                "tolerances.spring_free_length_sigma_mm",
+                tl.spring_free_length_sigma_mm,
+                self.springs.free_length_mm,
+                0.1,
+                "mm",
+                "10 % of springs.free_length_mm",
+            ),
+            (
+                "tolerances.cg_offset_sigma_mm",
+                tl.cg_offset_sigma_mm,
+                self.stages.base_side_mm,
+                0.1,
+                "mm",
+                "10 % of stages.base_side_mm",
+            ),
+            (
+                "tolerances.wire_diameter_sigma_um",
+                tl.wire_diameter_sigma_um,
+                self.staging.wire_diameter_mm * 1e3,
+                0.25,
+                "um",
+                "25 % of staging.wire_diameter_mm",
+            ),
+        ] {
+            if base.is_finite() && base > 0.0 {
+                p.range(key, v, 0.0, share * base, &format!("{unit} (at most {of})"));
+            } else {
+                p.non_negative(key, v, unit);
+            }
+        }
+        p.non_negative(
+            "tolerances.contact_resistance_sigma_mohm",
+            tl.contact_resistance_sigma_mohm,
+            "mOhm",
+        );
+        self.design.problems(&mut p);
         p.list
     }
 }

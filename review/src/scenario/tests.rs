@@ -213,3 +213,34 @@ fn every_wire_material_has_its_scenario_name() {
         assert!(back.contains(&format!("wire_material = \"{}\"", m.id())), "{back}");
     }
 }
+
+#[test]
+fn design_bounds_are_checked_against_their_variable() {
+    let p =
+        problems_of(&edited("mechanisms_per_stage = [1, 16]", "mechanisms_per_stage = [0, 17]"));
+    assert_eq!(
+        p,
+        [
+            "`design.mechanisms_per_stage` = [0.0, 17.0]: must be [min, max] whole numbers from 1 to 16, or \"fixed\""
+        ]
+    );
+    let p = problems_of(&edited("capacitance_f = [0.5, 100.0]", "capacitance_f = [10.0, 1.0]"));
+    assert!(p[0].contains("0 < min <= max"), "{p:?}");
+    let p = problems_of(&edited("wire_diameter_mm = [0.08, 1.0]", "wire_diameter_mm = \"free\""));
+    assert!(p[0].contains("or \"fixed\""), "{p:?}");
+    let p = problems_of(&edited("wire_material = [\"ss304\",", "wire_material = [\"steel\","));
+    assert!(p[0].starts_with("`design.wire_material`") && p[0].contains("ti64"), "{p:?}");
+}
+
+#[test]
+fn a_tolerance_is_at_most_a_share_of_its_nominal() {
+    let p = problems_of(&edited("cg_offset_sigma_mm = 0.5", "cg_offset_sigma_mm = 20.0"));
+    assert_eq!(
+        p,
+        [
+            "`tolerances.cg_offset_sigma_mm` = 20: must be from 0 to 10 mm (at most 10 % of stages.base_side_mm)"
+        ]
+    );
+    let p = problems_of(&edited("spring_rate_sigma_pct = 5.0", "spring_rate_sigma_pct = -1.0"));
+    assert!(p[0].starts_with("`tolerances.spring_rate_sigma_pct` = -1"), "{p:?}");
+}
