@@ -42,7 +42,7 @@ fn main() {
         });
         common::report(name, s, "s", threads, &format!("{note} [{n} samples]"));
     }
-    let o = ReviewOptions { quick: false, seed: 1 };
+    let o = ReviewOptions::new(false, 1);
     let s = median(3, || {
         std::hint::black_box(review(&d, &o, &Quiet));
     });
@@ -56,7 +56,12 @@ fn main() {
     let scenario = review::Scenario::default_scenario();
     let s = median(1, || {
         std::hint::black_box(
-            review::synthesis::synthesize(&scenario, &o, 6, &|_| {}).expect("runs"),
+            review::synthesis::synthesize(
+                &scenario,
+                &review::synthesis::SearchOptions::new(o),
+                &|_| {},
+            )
+            .expect("runs"),
         );
     });
     common::report(

@@ -58,7 +58,7 @@ fn design_repairs_a_near_miss_and_its_changes_pass_the_gate() {
     let out = Command::new(env!("CARGO_BIN_EXE_stagesim"))
         .args(["--scenario", scenario, "--json", "--out"])
         .arg(&dir)
-        .args(["design", "--quick"])
+        .args(["design", "--quick", "--particles", "8", "--iterations", "6"])
         .output()
         .unwrap();
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
@@ -71,7 +71,7 @@ fn design_repairs_a_near_miss_and_its_changes_pass_the_gate() {
     let mut gate = Command::new(env!("CARGO_BIN_EXE_stagesim"));
     gate.args(["--scenario", scenario]);
     for c in syn["changes"].as_array().unwrap() {
-        gate.args(["--set", c["set"].as_str().unwrap()]);
+        gate.args(["--set", &format!("{}={}", c["key"].as_str().unwrap(), c["to"])]);
     }
     let status =
         gate.arg("--out").arg(dir.join("gate")).args(["report", "--quick", "--fail-on", "fail"]);

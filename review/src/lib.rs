@@ -14,11 +14,12 @@
 //!   `Serialize`; tables, JSON, plots and the report are renderings of these structs.
 //! - [`fix`]: what would fix each FAIL or WARN row: the lightest single scenario change that the
 //!   models show turns it PASS, with the row's value after it and the other rows it moves.
-//! - [`synthesis`]: `stagesim design`, greedy repair with those fixes until no FAIL is left, or
-//!   the binding rows.
+//! - [`synthesis`]: `stagesim design`, the lightest design within the scenario's `[design]`
+//!   bounds that passes every check (particle swarm and pattern search on a screening review,
+//!   full review of the candidates), or the binding rows and the bounds to relax.
 //!
 //! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
-//! package and design synthesis, call this crate.
+//! package, call this crate.
 
 pub mod analysis;
 pub mod checks;

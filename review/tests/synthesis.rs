@@ -1,22 +1,47 @@
-//! Design synthesis (`review::synthesis`): a design one change from passing is repaired to no
-//! FAIL, with the change as a partial scenario; a mass budget no design can meet ends with the
-//! binding rows named, with values and limits.
+//! Design synthesis (`review::synthesis`): within the `[design]` bounds of a near miss the search
+//! finds a lighter design that passes, changing only free variables and staying inside their
+//! bounds; with a bound too tight it names the binding row and the bound to relax; with a mass
+//! budget no design meets it names the binding rows with values and limits.
 
 use review::checks::Verdict;
 use review::report::{Observer, ReviewOptions, review};
-use review::synthesis::synthesize;
+use review::synthesis::{SearchOptions, Synthesis, synthesize};
 use review::{Design, Scenario};
 
 struct Quiet;
 impl Observer for Quiet {}
 
 const PASSABLE: &str = include_str!("data/passable.toml");
-const QUICK: ReviewOptions = ReviewOptions { quick: true, seed: 1 };
+
+fn search(text: &str) -> (Scenario, Synthesis) {
+    let s = Scenario::from_toml(text).unwrap();
+    let o = SearchOptions {
+        particles: 8,
+        iterations: 6,
+        verify: 2,
+        ..SearchOptions::new(ReviewOptions::new(true, 1))
+    };
+    let syn = synthesize(&s, &o, &|_| {}).unwrap();
+    (s, syn)
+}
+
+/// The partial scenario laid over the input.
+fn laid_over(input: &Scenario, partial: &str) -> Scenario {
+    let mut table: toml::Table = toml::from_str(&input.to_toml()).unwrap();
+    let partial: toml::Table = toml::from_str(partial).unwrap();
+    for (section, keys) in partial {
+        let t = table.get_mut(&section).unwrap().as_table_mut().unwrap();
+        for (k, v) in keys.as_table().unwrap() {
+            t.insert(k.clone(), v.clone());
+        }
+    }
+    Scenario::from_toml(&toml::to_string(&table).unwrap()).unwrap()
+}
 
 #[test]
-fn a_design_one_change_from_passing_is_repaired() {
-    let s = Scenario::from_toml(PASSABLE).unwrap();
-    let before = review(&Design::resolve(&s).unwrap(), &QUICK, &Quiet);
+fn a_near_miss_becomes_the_lightest_passing_design_within_its_bounds() {
+    let (s, syn) = search(PASSABLE);
+    let before = review(&Design::resolve(&s).unwrap(), &ReviewOptions::new(true, 1), &Quiet);
     let fails: Vec<&str> = before
         .checks
         .iter()
@@ -24,34 +49,67 @@ fn a_design_one_change_from_passing_is_repaired() {
         .map(|c| c.id.as_str())
         .collect();
     assert_eq!(fails, ["random-vibration"]);
-    let syn = synthesize(&s, &QUICK, 6, &|_| {}).unwrap();
     assert!(syn.passes, "{:?}", syn.binding);
-    assert_eq!(syn.changes.len(), 1, "{:?}", syn.changes);
-    assert!(
-        syn.partial_toml.contains("[staging]") && syn.partial_toml.contains("mechanisms_per_stage")
+    assert_eq!(
+        syn.free,
+        ["design.mechanisms_per_stage", "design.wire_diameter_mm", "design.capacitance_f"]
     );
-    // The partial scenario laid over the input is the design: reviewed again, nothing FAILs.
-    let text = format!("{}\n", s.to_toml());
-    let mut table: toml::Table = toml::from_str(&text).unwrap();
-    let partial: toml::Table = toml::from_str(&syn.partial_toml).unwrap();
-    for (section, keys) in partial {
-        let t = table.get_mut(&section).unwrap().as_table_mut().unwrap();
-        for (k, v) in keys.as_table().unwrap() {
-            t.insert(k.clone(), v.clone());
-        }
+    // Only free keys change, each within its bound.
+    for c in &syn.changes {
+        let v = c.to.as_float().or_else(|| c.to.as_integer().map(|i| i as f64)).unwrap();
+        let (lo, hi) = match c.key.as_str() {
+            "staging.mechanisms_per_stage" => (1.0, 16.0),
+            "staging.wire_diameter_mm" => (0.1, 0.4),
+            "staging.capacitance_f" => (1.0, 40.0),
+            k => panic!("{k} is fixed but changed"),
+        };
+        assert!((lo..=hi).contains(&v), "{} = {v}", c.key);
     }
-    let after = Scenario::from_toml(&toml::to_string(&table).unwrap()).unwrap();
-    let r = review(&Design::resolve(&after).unwrap(), &QUICK, &Quiet);
+    // Lighter than the input (its capacitor was larger than the wires need), and the partial
+    // scenario over the input is the design: reviewed again, nothing FAILs, same mass.
+    let [was, now] = syn.objective_values.map(Option::unwrap);
+    assert!(now < was, "{now} kg vs {was} kg");
+    let r = review(
+        &Design::resolve(&laid_over(&s, &syn.partial_toml)).unwrap(),
+        &ReviewOptions::new(true, 1),
+        &Quiet,
+    );
     assert!(r.checks.iter().all(|c| c.verdict != Verdict::Fail));
+    let mass = r.checks.iter().find(|c| c.id == "stack-mass").unwrap().value.unwrap();
+    assert!((mass - now).abs() < 1e-12, "{mass} vs {now}");
+    assert!(syn.relax.is_empty());
+}
+
+#[test]
+fn a_bound_too_tight_names_the_binding_row_and_the_bound_to_relax() {
+    // Six mechanisms at most, the wire and the capacitor as given: the random-vibration row
+    // binds; one more mechanism is what it needs.
+    let text = PASSABLE
+        .replace("mechanisms_per_stage = [1, 16]", "mechanisms_per_stage = [1, 6]")
+        .replace("wire_diameter_mm = [0.1, 0.4]", "wire_diameter_mm = \"fixed\"")
+        .replace("capacitance_f = [1.0, 40.0]", "capacitance_f = \"fixed\"");
+    let (_, syn) = search(&text);
+    assert!(!syn.passes);
+    let rv = syn.binding.iter().find(|b| b.id == "random-vibration").expect("it binds");
+    assert!(rv.value_text.contains("MoS") && rv.limit_text.contains("MoS"), "{rv:?}");
+    let relax = syn.relax.first().expect("a bound to relax");
+    assert_eq!((relax.bound.as_str(), relax.end), ("design.mechanisms_per_stage", "max"));
+    assert_eq!((relax.now.as_integer(), relax.to.as_integer()), (Some(6), Some(7)));
+    assert!(relax.violation[1] < relax.violation[0], "{relax:?}");
 }
 
 #[test]
 fn a_mass_budget_too_small_names_the_binding_rows() {
-    let text = format!("{PASSABLE}\n[spacecraft]\ninitial_mass_kg = 0.5\n");
-    let s = Scenario::from_toml(&text).unwrap();
-    let syn = synthesize(&s, &QUICK, 4, &|_| {}).unwrap();
+    let (_, syn) = search(&format!("{PASSABLE}\n[spacecraft]\ninitial_mass_kg = 0.5\n"));
     assert!(!syn.passes);
     let mass = syn.binding.iter().find(|b| b.id == "stack-mass").expect("the mass binds");
     assert!(mass.value_text.contains("kg") && mass.limit_text.contains("kg"), "{mass:?}");
-    assert!(mass.fix.is_some(), "the binding row says why no change frees it");
+}
+
+#[test]
+fn the_same_seed_gives_the_same_design() {
+    let (_, a) = search(PASSABLE);
+    let (_, b) = search(PASSABLE);
+    assert_eq!(a.partial_toml, b.partial_toml);
+    assert_eq!(a.evaluations, b.evaluations);
 }

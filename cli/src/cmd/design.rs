@@ -1,36 +1,77 @@
-//! `stagesim design`: from a design that FAILs to one that passes, by the review's own models
-//! (`review::synthesis`: greedy repair with the "what would fix it" search). Prints each accepted
-//! change, the design as a partial scenario and what still binds; with `--out DIR` writes
-//! `DIR/design.toml` (only what differs from the input), `DIR/design.json` and the design's full
-//! report in `DIR/report/`.
+//! `stagesim design`: the lightest (or smallest) design within the scenario's `[design]` bounds
+//! that passes every check of the review (`review::synthesis`). Prints the changes, the objective
+//! before and after, and, when nothing passes, the binding rows and the bounds to relax; with
+//! `--out DIR` writes `DIR/design.toml` (only what differs from the input), `DIR/design.json` and
+//! the design's full report in `DIR/report/`.
 
 use anyhow::{Context as _, Result};
 
 use crate::context::Context;
 use review::report::ReviewOptions;
-use review::synthesis::synthesize;
+use review::scenario::{Objective, Override, Scenario};
+use review::synthesis::{SearchOptions, synthesize};
+
+/// What the search minimises.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
+pub enum ObjectiveArg {
+    /// The propulsion system's mass (the report's stack-mass row).
+    Mass,
+    /// The propulsion system's volume (the report's stack-volume row).
+    Volume,
+}
 
 /// Design synthesis.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Small Monte Carlo sizes: a quick look (the separation-study rows cannot PASS on 16 runs).
+    /// Small Monte Carlo sizes in the final review: a quick look (the separation-study rows
+    /// cannot PASS on 16 runs, so a quick search ends WARN there at best).
     #[arg(long)]
     quick: bool,
-    /// Seed of every Monte Carlo.
+    /// Seed of every Monte Carlo and of the swarm.
     #[arg(long, default_value_t = 1)]
     seed: u64,
-    /// At most this many changes to the input.
-    #[arg(long, default_value_t = 6, value_name = "N")]
-    max_changes: usize,
+    /// What to minimise (default: the scenario's `design.objective`; this flag sets that key).
+    #[arg(long, value_enum)]
+    objective: Option<ObjectiveArg>,
+    /// Particles of the swarm.
+    #[arg(long, default_value_t = 24, value_name = "N")]
+    particles: usize,
+    /// Iterations of the swarm (each screens one design per particle).
+    #[arg(long, default_value_t = 30, value_name = "N")]
+    iterations: u64,
+    /// Swarms at most, each with the next seed, until one finds a design that passes the
+    /// screening.
+    #[arg(long, default_value_t = 8, value_name = "N")]
+    restarts: usize,
+    /// Designs that pass the screening given the full review, lightest first, before the
+    /// search gives up.
+    #[arg(long, default_value_t = 4, value_name = "N")]
+    verify: usize,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     ctx.design()?;
-    let o = ReviewOptions { quick: args.quick, seed: args.seed };
+    let mut scenario = ctx.scenario.clone();
+    let mut overrides = ctx.overrides.clone();
+    if let Some(obj) = args.objective {
+        let id = match obj {
+            ObjectiveArg::Mass => Objective::Mass.id(),
+            ObjectiveArg::Volume => Objective::Volume.id(),
+        };
+        let ov: Override = format!("design.objective={id}").parse()?;
+        scenario = Scenario::parse(&scenario.to_toml(), std::slice::from_ref(&ov))?;
+        overrides.push(ov);
+    }
+    let o = SearchOptions {
+        review: ReviewOptions::new(args.quick, args.seed),
+        particles: args.particles,
+        iterations: args.iterations,
+        restarts: args.restarts,
+        verify: args.verify,
+    };
     let json = ctx.json;
-    eprintln!("stagesim design: reviewing the input ...");
-    let syn = synthesize(&ctx.scenario, &o, args.max_changes, &|t| {
+    let syn = synthesize(&scenario, &o, &|t| {
         if !json {
             eprintln!("stagesim design: {t}");
         }
@@ -39,33 +80,11 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if json {
         ctx.print_json(&syn)?;
     } else {
-        if syn.changes.is_empty() {
-            println!("No change accepted.");
-        } else {
-            println!("Changes (in order; each left fewer FAIL rows):");
-            for c in &syn.changes {
-                println!(
-                    "  --set {}   (for {}; then {} FAIL, {} WARN)",
-                    c.set, c.for_row, c.fails, c.warns
-                );
-            }
-            println!("\nThe design as a partial scenario over the input:\n{}", syn.partial_toml);
-        }
-        if syn.passes {
-            println!(
-                "PASS: no check FAILs on this design (`stagesim report --fail-on fail` exits 0)."
-            );
-        } else {
-            println!("Still FAIL ({} rows bind):", syn.binding.len());
-            for b in &syn.binding {
-                let why = b.fix.as_ref().map_or(String::new(), crate::report::fix_text);
-                println!("  {}: {} vs {}\n    {why}", b.id, b.value_text, b.limit_text);
-            }
-        }
+        print_summary(&syn);
     }
     if let Some(dir) = ctx.out_dir()? {
         let header = format!(
-            "# stagesim design: the changes to {} that the search accepted ({}).\n",
+            "# stagesim design: what differs from {} in the design found ({}).\n",
             ctx.scenario_name(),
             if syn.passes { "no check FAILs" } else { "some checks still FAIL: see design.json" }
         );
@@ -76,9 +95,8 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         std::fs::write(&json_path, serde_json::to_string_pretty(&syn)?)
             .with_context(|| format!("writing {}", json_path.display()))?;
         // The design's full report: the input with the changes as overrides.
-        let mut overrides = ctx.overrides.clone();
         for c in &syn.changes {
-            overrides.push(c.set.parse().context("a synthesis change")?);
+            overrides.push(format!("{}={}", c.key, c.to).parse().context("a synthesis change")?);
         }
         let report_ctx = Context::new(
             ctx.scenario_path.as_deref(),
@@ -100,4 +118,47 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         }
     }
     Ok(())
+}
+
+fn print_summary(syn: &review::synthesis::Synthesis) {
+    let num = |v: Option<f64>| {
+        v.map_or("-".to_string(), |x| format!("{}", review::synthesis::space::round3(x)))
+    };
+    println!(
+        "Objective: propulsion system {} {} -> {} {} ({} free variables; {} designs screened, {} full reviews)",
+        syn.objective.id(),
+        num(syn.objective_values[0]),
+        num(syn.objective_values[1]),
+        syn.objective_unit,
+        syn.free.len(),
+        syn.evaluations,
+        syn.full_reviews
+    );
+    if syn.changes.is_empty() {
+        println!("No change to the input.");
+    } else {
+        println!("Changes to the input:");
+        for c in &syn.changes {
+            println!("  {} = {}   (was {})", c.key, c.to, c.from);
+        }
+    }
+    if syn.passes {
+        println!("PASS: no check FAILs on this design (`stagesim report --fail-on fail` exits 0).");
+        return;
+    }
+    println!("No design found that passes; on the closest, {} rows FAIL:", syn.binding.len());
+    for b in &syn.binding {
+        println!("  {}: {} (limit {})", b.id, b.value_text, b.limit_text);
+    }
+    if syn.relax.is_empty() {
+        println!("No single bound it sits on helps when relaxed one step.");
+    } else {
+        println!("Bounds to relax (one step past each, screened):");
+        for r in &syn.relax {
+            println!(
+                "  {} {} {} -> {}: violation {:.3} -> {:.3}, FAIL rows {} -> {}",
+                r.bound, r.end, r.now, r.to, r.violation[0], r.violation[1], r.fails[0], r.fails[1]
+            );
+        }
+    }
 }
