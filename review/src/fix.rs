@@ -98,6 +98,14 @@ const MORE_CHARGE_POWER: Knob = Knob {
 };
 const STIFFER_SPRINGS: Knob =
     Knob { key: "springs.stiffness_n_per_m", steps: &[Step::Scale(1.5), Step::Scale(2.0)] };
+const SOFTER_SPRINGS: Knob = Knob {
+    key: "springs.stiffness_n_per_m",
+    steps: &[Step::Scale(0.5), Step::Scale(0.25), Step::Scale(0.125)],
+};
+const TIGHTER_CG: Knob =
+    Knob { key: "tolerances.cg_offset_sigma_mm", steps: &[Step::Scale(0.5), Step::Scale(0.2)] };
+const MATCHED_SPRINGS: Knob =
+    Knob { key: "tolerances.spring_rate_sigma_pct", steps: &[Step::Scale(0.5), Step::Scale(0.2)] };
 
 /// The analyses a check reads and the keys that move it (module docs).
 fn knobs(id: &str) -> Option<(&'static [&'static str], &'static [Knob])> {
@@ -113,8 +121,14 @@ fn knobs(id: &str) -> Option<(&'static [&'static str], &'static [Knob])> {
         "capacitor-recharge" => (&["fuse"], &[MORE_CHARGE_POWER]),
         "fuse-release" | "fuse-energy" => (&["fuse"], &[MORE_CAPACITANCE, HIGHER_CHARGE]),
         "separation-velocity" => (&["eject"], &[STIFFER_SPRINGS]),
-        "tip-off-p99" | "clearance-p01" | "recontact" => {
-            (&["study"], &[MORE_MECHANISMS, STIFFER_SPRINGS, LESS_PRELOAD])
+        // A softer push tips the stage less (the impulse mismatch scales with the force);
+        // matched springs and a balanced stage remove the mismatch itself.
+        "tip-off-p99" => (
+            &["study"],
+            &[SOFTER_SPRINGS, LESS_PRELOAD, MATCHED_SPRINGS, TIGHTER_CG, MORE_MECHANISMS],
+        ),
+        "clearance-p01" | "recontact" => {
+            (&["study"], &[MORE_MECHANISMS, STIFFER_SPRINGS, LESS_PRELOAD, MATCHED_SPRINGS])
         }
         "first-mode-fixed" | "first-mode-free" | "first-mode-bus" | "random-vibration" => {
             (&["modes"], &[MORE_MECHANISMS, SHORTER_WIRE, THICKER_WIRE])
