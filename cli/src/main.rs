@@ -80,8 +80,10 @@ enum Command {
     Eject(cmd::eject::Args),
     /// Monte Carlo separation study: tolerances, release skew, CG offset; percentiles.
     Study(cmd::study::Args),
-    /// From FAIL to a design that passes: greedy repair with the report's "what would fix it",
-    /// writing the changes as a partial scenario, or naming the checks that still bind.
+    /// From FAIL to a design that passes: the lightest (or smallest) design within the
+    /// scenario's `[design]` bounds that passes every check of the report (particle swarm and
+    /// pattern search), written as a partial scenario with its report; or the checks that bind
+    /// and the bounds to relax.
     Design(cmd::design::Args),
 }
 

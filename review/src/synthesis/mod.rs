@@ -251,7 +251,15 @@ pub fn synthesize(
         1.0
     };
     let unit = if objective == Objective::Mass { "kg" } else { "U" };
+    // Say the best so far when it changes.
+    let last = std::sync::Mutex::new(f64::NAN);
     let say = |n: usize, p: &Point| {
+        let score = p.merit.score(reference);
+        let mut l = last.lock().unwrap_or_else(|e| e.into_inner());
+        if *l == score {
+            return;
+        }
+        *l = score;
         progress(&format!(
             "{n} designs screened; best so far: {} {unit}, {} FAIL rows (violation {:.3})",
             sig3(p.merit.objective),
