@@ -13,6 +13,7 @@ use crate::analysis::study::{self, Study, StudyOptions};
 use crate::checks::{self, Check};
 use crate::design::Design;
 use crate::error::DesignError;
+use mechanism::Span;
 use serde::Serialize;
 
 /// How big the Monte Carlo runs are.
@@ -24,9 +25,10 @@ pub struct ReviewOptions {
     /// Seed of every Monte Carlo.
     pub seed: u64,
     /// A design search's screening review ([`crate::synthesis`]): the quick sizes, a 2000-sample
-    /// mission Monte Carlo, no fuse release-skew Monte Carlo, a 64-run separation study (enough to rank designs by their tip-off
-    /// and clearance tails), the nominal ejection to 0.3 s past the release and no cross-checks
-    /// (rapier, MuJoCo ring-down). Never shown as a report.
+    /// mission Monte Carlo, no fuse release-skew Monte Carlo, a 64-run separation study (enough
+    /// to rank designs by their tip-off and clearance tails), the nominal ejection through its
+    /// contact phase only and no cross-checks (rapier, MuJoCo ring-down). Never shown as a
+    /// report.
     #[serde(skip_serializing_if = "std::ops::Not::not")]
     pub screen: bool,
 }
@@ -231,13 +233,10 @@ impl Plan {
                 ..FuseOptions::default()
             },
             simulate: SimulateOptions::for_design(d),
-            // Screening: the nominal release and 0.3 s past it (the springs are free within
-            // tens of ms), no rapier cross-check.
+            // Screening: MuJoCo through the contact phase only, no rapier cross-check.
             eject: if o.screen {
-                let release = eject::release_times(d)
-                    .map_or(0.0, |r| r.times_s.iter().copied().fold(0.0, f64::max));
                 EjectOptions {
-                    duration_s: release + 0.3,
+                    span: Span::Separation,
                     cross_check: false,
                     ..EjectOptions::default()
                 }

@@ -113,3 +113,23 @@ fn the_same_seed_gives_the_same_design() {
     assert_eq!(a.partial_toml, b.partial_toml);
     assert_eq!(a.evaluations, b.evaluations);
 }
+
+#[test]
+fn the_screened_ejection_reads_the_reports_separation_velocity() {
+    // The screening steps MuJoCo through the contact phase only; the row it judges must read
+    // what the report's full span reads, or the search would pass designs the report fails.
+    use review::analysis::eject::{EjectOptions, eject};
+    let d = Design::resolve(&Scenario::default_scenario()).unwrap();
+    let full = eject(&d, &EjectOptions::default()).unwrap();
+    let screened = eject(
+        &d,
+        &EjectOptions {
+            span: mechanism::Span::Separation,
+            cross_check: false,
+            ..Default::default()
+        },
+    )
+    .unwrap();
+    let v = |e: &review::analysis::eject::Eject| e.ejections[0].result.separation_velocity_m_s;
+    assert!((v(&full) - v(&screened)).abs() <= 1e-9 * v(&full), "{} vs {}", v(&full), v(&screened));
+}

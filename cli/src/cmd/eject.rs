@@ -121,6 +121,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         timestep_s: args.timestep_s,
         cg_offset_x_m: args.cg_offset_x_mm * 1e-3,
         cross_check: !args.no_cross_check && args.mjcf.is_none(),
+        span: mechanism::Span::Full,
     };
     let e = match &args.mjcf {
         None if o.stages.len() > 1 => eject_stages(d, &o, ctx.json)?,

@@ -72,6 +72,11 @@ pub struct EjectOptions {
     pub cg_offset_x_m: f64,
     /// Run the rapier3d cross-check.
     pub cross_check: bool,
+    /// How much of the run MuJoCo steps through: the whole span (the report's figures), or
+    /// from the first release until the bodies fly free, the rest torque-free (the same
+    /// separation velocity and tip-off within 1e-9, `mechanism/tests/span.rs`; what a design
+    /// search screens with).
+    pub span: Span,
 }
 
 impl Default for EjectOptions {
@@ -84,6 +89,7 @@ impl Default for EjectOptions {
             timestep_s: EJECTION_TIMESTEP_S,
             cg_offset_x_m: 0.0,
             cross_check: true,
+            span: Span::Full,
         }
     }
 }
@@ -166,7 +172,7 @@ pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
             release_times_s: release.times_s.clone(),
             duration_s: o.duration_s,
             sample_every: 20,
-            span: Span::Full,
+            span: o.span,
         };
         let result = EjectionModel::from_design(&design, k, o.timestep_s)?.run(&settings)?;
         let cross_check = if o.cross_check {

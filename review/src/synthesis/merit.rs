@@ -36,11 +36,6 @@ pub fn unscreened_row() -> f64 {
 /// The screening's margin on the study's percentile rows (module docs).
 pub const TAIL_MARGIN: f64 = 0.2;
 
-/// The screening's margin on the nominal separation velocity: its ejection ends 0.3 s after
-/// the release where the report's runs 4 s, and the two read the velocity up to a few tenths of
-/// a percent apart (0.04996 vs 0.05 m/s seen on a default search).
-pub const VELOCITY_MARGIN: f64 = 0.05;
-
 /// A FAIL row's weight for a value `v` against a limit `l`.
 fn gap_weight(v: f64, l: f64) -> f64 {
     let scale = if l == 0.0 { 1.0 } else { l.abs() };
@@ -66,9 +61,6 @@ pub fn screened_row_violation(c: &Check) -> f64 {
         }
         ("clearance-p01", Some(v), Some(l)) => {
             Some((v, l * (1.0 + TAIL_MARGIN), v < l * (1.0 + TAIL_MARGIN)))
-        }
-        ("separation-velocity", Some(v), Some(l)) => {
-            Some((v, l * (1.0 + VELOCITY_MARGIN), v < l * (1.0 + VELOCITY_MARGIN)))
         }
         _ => None,
     };

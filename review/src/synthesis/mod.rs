@@ -269,7 +269,6 @@ pub fn synthesize(
     };
     let archive = Archive::new(&screener, reference, &say);
     let start = space.encode(scenario);
-    let found = |a: &Archive<'_>| a.points().iter().any(|p| p.merit.fails == 0 && p.merit.complete);
     if !space.free.is_empty() {
         for restart in 0..o.restarts {
             progress(&format!(
@@ -297,11 +296,11 @@ pub fn synthesize(
                 let b = b.x.clone();
                 search::polish(&space, &archive, &b, 16, 0.01);
             }
-            if found(&archive) {
+            if archive.has_pass() {
                 break;
             }
         }
-        if !found(&archive) {
+        if !archive.has_pass() {
             progress("pattern search from the input");
             search::polish(&space, &archive, &start, 16, 0.01);
         }
@@ -318,12 +317,12 @@ pub fn synthesize(
     let mut closest: Option<(f64, Vec<Override>, Review)> = None;
     let table: toml::Table = toml::from_str(&input).unwrap_or_default();
     for p in feasible {
+        if full_reviews >= o.verify {
+            break;
+        }
         let ov = tidy(&screener, &table, space.decode(&p.x), p.merit);
         if !seen.insert(ov.iter().map(ToString::to_string).collect::<Vec<_>>().join(" ")) {
             continue;
-        }
-        if full_reviews >= o.verify {
-            break;
         }
         progress(&format!(
             "full review of a screened pass ({} {unit}), {} of at most {}",

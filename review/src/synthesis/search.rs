@@ -83,6 +83,15 @@ impl<'a> Archive<'a> {
         self.points.lock().unwrap_or_else(|e| e.into_inner()).len()
     }
 
+    /// Whether some point passed a complete screening.
+    pub fn has_pass(&self) -> bool {
+        self.points
+            .lock()
+            .unwrap_or_else(|e| e.into_inner())
+            .iter()
+            .any(|p| p.merit.fails == 0 && p.merit.complete)
+    }
+
     /// Every point evaluated, in the order screened.
     pub fn points(&self) -> Vec<Point> {
         self.points.lock().unwrap_or_else(|e| e.into_inner()).clone()
