@@ -373,7 +373,7 @@ pub struct Unit {
 }
 
 /// The unit definitions, in `<UnitDefinitions>` order.
-pub static UNITS: [Unit; 14] = [
+pub static UNITS: [Unit; 18] = [
     Unit { name: "kg", base: [1, 0, 0, 0], display: &[("g", 1e3)] },
     Unit { name: "s", base: [0, 0, 1, 0], display: &[("h", 1.0 / 3600.0), ("d", 1.0 / 86_400.0)] },
     Unit { name: "m", base: [0, 1, 0, 0], display: &[("km", 1e-3), ("mm", 1e3)] },
@@ -388,6 +388,14 @@ pub static UNITS: [Unit; 14] = [
     Unit { name: "m3/s2", base: [0, 3, -2, 0], display: &[] },
     Unit { name: "rad", base: [0, 0, 0, 0], display: &[("deg", 180.0 / std::f64::consts::PI)] },
     Unit { name: "J/kg", base: [0, 2, -2, 0], display: &[] },
+    Unit { name: "J", base: [1, 2, -2, 0], display: &[("mJ", 1e3)] },
+    Unit { name: "N.m.s", base: [1, 2, -1, 0], display: &[] },
+    Unit { name: "kg.m2", base: [1, 2, 0, 0], display: &[] },
+    Unit {
+        name: "rad/s",
+        base: [0, 0, -1, 0],
+        display: &[("deg/s", 180.0 / std::f64::consts::PI)],
+    },
 ];
 
 fn b(v: bool) -> f64 {
@@ -410,7 +418,8 @@ const D: Variability = Variability::Discrete;
 
 /// The variable table, in modelDescription.xml order (its 1-based position is the index that
 /// `<ModelStructure>` refers to). Value references: parameters 1.., inputs 100.., outputs 200..;
-/// new rows take new value references (the two staging rows added for issue 13 are 27 and 28).
+/// new rows take new value references (the two staging rows added for issue 13 are 27 and 28;
+/// issue 23's power, geometry and ejection rows are 29-35, 104 and 221-231).
 pub static VARIABLES: &[Variable] = &[
     // --- parameters -------------------------------------------------------------------------
     real(1, "spacecraft.initialMass")
@@ -573,6 +582,52 @@ pub static VARIABLES: &[Variable] = &[
             |p| index_of(&Pointing::ALL, p.orbit_pointing),
             |p, v| p.orbit_pointing = item(&Pointing::ALL, v),
         ),
+    real(29, "thruster.efficiency")
+        .positive()
+        .max(1.0)
+        .nominal(0.5)
+        .describe("Jet power F c / 2 over the thrusters' electrical input power (default 0.5: an assumption for electrospray emitters, not in the source papers)")
+        .param(|p| p.thruster_efficiency, |p, v| p.thruster_efficiency = v),
+    real(30, "power.ppuEfficiency")
+        .positive()
+        .max(1.0)
+        .nominal(0.92)
+        .describe("Thrusters' input power over the PPU's bus draw (default 0.92: the margins paper's typical down-converter)")
+        .param(|p| p.ppu_efficiency, |p, v| p.ppu_efficiency = v),
+    real(31, "stack.baseSide")
+        .unit("m")
+        .display("mm")
+        .positive()
+        .nominal(0.1)
+        .describe("Side of the square footprint of the bus and the stages (the mechanism model's boxes)")
+        .param(|p| p.base_side, |p, v| p.base_side = v),
+    real(32, "bus.height")
+        .unit("m")
+        .display("mm")
+        .positive()
+        .nominal(0.14)
+        .describe("Height of the bus box along the stack axis z (the bus's outer face is z = 0)")
+        .param(|p| p.bus_height, |p, v| p.bus_height = v),
+    real(33, "stage.height")
+        .unit("m")
+        .display("mm")
+        .positive()
+        .nominal(0.02)
+        .describe("Height of one stage box along z; the stages stack outwards from the bus, stage 1 outermost")
+        .param(|p| p.stage_height, |p, v| p.stage_height = v),
+    real(34, "ejection.separationEnergy")
+        .unit("J")
+        .display("mJ")
+        .min(0.0)
+        .nominal(0.01)
+        .describe("Kinetic energy of the relative motion an ejection gives (reduced mass x v_rel^2 / 2), from stagesim's mechanism analysis of the design; 0 = not given")
+        .param(|p| p.separation_energy, |p, v| p.separation_energy = v),
+    real(35, "ejection.angularImpulse")
+        .unit("N.m.s")
+        .min(0.0)
+        .nominal(1e-5)
+        .describe("Angular momentum an ejection gives the rest of the spacecraft about a lateral axis, from stagesim's mechanism analysis; 0 = not given")
+        .param(|p| p.angular_impulse, |p, v| p.angular_impulse = v),
     // --- calculated parameter -------------------------------------------------------------------
     real(26, "staging.fuseTime")
         .unit("s")
@@ -589,7 +644,7 @@ pub static VARIABLES: &[Variable] = &[
     real(101, "thrustFactor")
         .min(0.0)
         .max(1.0)
-        .describe("Degradation of the active stage: thrust zeta F (paper section V.A)")
+        .describe("Degradation of the stage now firing: thrust zeta F (paper section V.A). It applies to whichever stage fires: restore it to 1 when activeStage changes (stagesEjected and ejection.time tell), or the next stage fires degraded too; under immediateEject a value held below 1 ejects every later stage at once")
         .input(C, |i| i.thrust_factor, |i, v| i.thrust_factor = v),
     boolean(102, "thrustEnable")
         .describe("false = missed-thrust period: no thrust, no lifetime consumed")
@@ -597,6 +652,12 @@ pub static VARIABLES: &[Variable] = &[
     boolean(103, "ejectCommand")
         .describe("A rising edge ejects the active stage (charging starts at once)")
         .input(D, |i| b(i.eject_command), |i, v| i.eject_command = v != 0.0),
+    real(104, "power.available")
+        .unit("W")
+        .min(0.0)
+        .nominal(10.0)
+        .describe("Bus power propulsion may draw now. Below power.demand at full thrust, thrust, mass flow and lifetime use fall in proportion; the charger draws at most this. The start value 1e9 W never limits")
+        .input(C, |i| i.power_available, |i, v| i.power_available = v),
     // --- outputs --------------------------------------------------------------------------------
     real(200, "mass").unit("kg").min(0.0).nominal(4.0).describe("Spacecraft mass").output(C, |o| o.mass),
     real(201, "fuelMass")
@@ -679,7 +740,7 @@ pub static VARIABLES: &[Variable] = &[
         .display("h")
         .min(0.0)
         .nominal(1.8e6)
-        .describe("Hold-and-eject firing time still to go for the degraded stage (paper eq 22); 0 when no hold is active")
+        .describe("While the active stage fires degraded (0 < thrustFactor < 1): under holdAndEject the firing time left before it is ejected (paper eq 22); under the other policies the hold eq 22 would ask from now (advice only, no hold is applied). 0 otherwise")
         .output(C, |o| o.hold_time_required),
     real(215, "orbit.r")
         .unit("m")
@@ -712,6 +773,76 @@ pub static VARIABLES: &[Variable] = &[
     boolean(220, "orbit.escaped")
         .describe("The specific energy has reached zero")
         .output(D, |o| b(o.orbit_escaped)),
+    real(221, "power.demand")
+        .unit("W")
+        .min(0.0)
+        .nominal(7.0)
+        .describe("Bus power propulsion draws now: thrust x c / (2 thruster.efficiency power.ppuEfficiency) while firing, the charger while charging; never above power.available")
+        .output(C, |o| o.power_demand),
+    real(222, "thrust.radial")
+        .unit("N")
+        .display("mN")
+        .nominal(6.4e-4)
+        .describe("Thrust along r-hat of the orbit frame, from orbit.pointing (0 with the orbit off)")
+        .output(C, |o| o.thrust_radial),
+    real(223, "thrust.tangential")
+        .unit("N")
+        .display("mN")
+        .nominal(6.4e-4)
+        .describe("Thrust along theta-hat of the orbit frame, from orbit.pointing (all of it with the orbit off)")
+        .output(C, |o| o.thrust_tangential),
+    real(224, "thrust.bodyZ")
+        .unit("N")
+        .display("mN")
+        .max(0.0)
+        .nominal(6.4e-4)
+        .describe("Thrust along the body's stack axis z: -thrust, as the outermost stage's thrusters exhaust outwards (+z) and push towards the bus (no x, y components)")
+        .output(C, |o| o.thrust_body_z),
+    real(225, "centerOfMass.z")
+        .unit("m")
+        .display("mm")
+        .min(0.0)
+        .nominal(0.1)
+        .describe("Centre of mass on the stack axis z from the bus's outer face (bus and attached stages as uniform boxes)")
+        .output(C, |o| o.center_of_mass_z),
+    real(226, "inertia.xx")
+        .unit("kg.m2")
+        .min(0.0)
+        .nominal(0.03)
+        .describe("Moment of inertia about the body x axis through the centre of mass")
+        .output(C, |o| o.inertia[0]),
+    real(227, "inertia.yy")
+        .unit("kg.m2")
+        .min(0.0)
+        .nominal(0.03)
+        .describe("Moment of inertia about the body y axis through the centre of mass")
+        .output(C, |o| o.inertia[1]),
+    real(228, "inertia.zz")
+        .unit("kg.m2")
+        .min(0.0)
+        .nominal(0.007)
+        .describe("Moment of inertia about the stack axis z through the centre of mass")
+        .output(C, |o| o.inertia[2]),
+    real(229, "ejection.time")
+        .unit("s")
+        .display("d")
+        .min(0.0)
+        .nominal(1.8e6)
+        .describe("Release time of the last ejection (0 before the first)")
+        .output(D, |o| o.ejection_time),
+    real(230, "ejection.busDeltaV")
+        .unit("m/s")
+        .min(0.0)
+        .nominal(0.01)
+        .describe("Velocity change the last ejection gave the rest of the spacecraft, along -z: sqrt(2 E mu) / M with E = ejection.separationEnergy (momentum conservation)")
+        .output(D, |o| o.ejection_bus_delta_v),
+    real(231, "ejection.busTipOffRate")
+        .unit("rad/s")
+        .display("deg/s")
+        .min(0.0)
+        .nominal(1e-3)
+        .describe("Angular rate the last ejection gave the rest of the spacecraft: ejection.angularImpulse / inertia.xx after the release")
+        .output(D, |o| o.ejection_bus_tip_off_rate),
 ];
 
 /// The parameters `staging.fuseTime` is computed from (the circuit `staging::model::Circuit`

@@ -108,6 +108,9 @@ pub struct StudyRun {
     pub separation_velocity_m_s: f64,
     /// Magnitude of the stage's angular velocity, deg/s.
     pub tip_off_deg_s: f64,
+    /// Magnitude of the angular velocity the rest of the stack (the bus side) is left with,
+    /// deg/s: what the spacecraft's attitude control must absorb.
+    pub bus_tip_off_deg_s: f64,
     /// Minimum clearance, m.
     pub min_clearance_m: f64,
     /// Whether the stage touched the stack again.
@@ -138,6 +141,8 @@ pub struct StudyResult {
     pub separation_velocity_m_s: Percentiles,
     /// Tip-off rate magnitude, deg/s.
     pub tip_off_deg_s: Percentiles,
+    /// Angular rate magnitude of the rest of the stack, deg/s.
+    pub bus_tip_off_deg_s: Percentiles,
     /// Minimum clearance, m.
     pub min_clearance_m: Percentiles,
     /// Fraction of runs with re-contact.
@@ -266,6 +271,7 @@ fn one_run(
         span: cfg.span,
     })?;
     let w = r.stage_tip_off_deg_s;
+    let b = r.bus_tip_off_deg_s;
     Ok(StudyRun {
         index,
         skew_s: skew,
@@ -289,6 +295,7 @@ fn one_run(
         spring_free_lengths_m: d.interface.springs.iter().map(|s| s.free_length_m).collect(),
         separation_velocity_m_s: r.separation_velocity_m_s,
         tip_off_deg_s: (w[0] * w[0] + w[1] * w[1] + w[2] * w[2]).sqrt(),
+        bus_tip_off_deg_s: (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]).sqrt(),
         min_clearance_m: r.min_clearance_m,
         recontact: r.recontact,
         switch_close_time_s: r.switch_close_time_s,
@@ -375,6 +382,7 @@ pub fn run_study(
     Ok(StudyResult {
         separation_velocity_m_s: percentiles(&col(&|r| r.separation_velocity_m_s)),
         tip_off_deg_s: percentiles(&col(&|r| r.tip_off_deg_s)),
+        bus_tip_off_deg_s: percentiles(&col(&|r| r.bus_tip_off_deg_s)),
         min_clearance_m: percentiles(&col(&|r| r.min_clearance_m)),
         recontact_probability: runs.iter().filter(|r| r.recontact).count() as f64
             / runs.len() as f64,

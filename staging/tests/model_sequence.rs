@@ -175,7 +175,7 @@ fn clone_continues_identically() {
 #[test]
 fn bad_parameters_and_inputs_are_rejected_with_messages() {
     let bad = [
-        (Parameters { stage_count: 0, ..Parameters::baseline() }, "stage.count", "1..=1000"),
+        (Parameters { stage_count: 0, ..Parameters::baseline() }, "stage.count", "1..=100"),
         (Parameters { thrust: f64::NAN, ..Parameters::baseline() }, "thruster.thrust", "(0, inf)"),
         (Parameters { duty_cycle: 1.5, ..Parameters::baseline() }, "thruster.dutyCycle", "(0, 1]"),
         (

@@ -195,3 +195,60 @@ pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
     }
     Ok(Eject { options: o.clone(), release, ejections, assumptions: ASSUMPTIONS })
 }
+
+/// The mechanism's results the FMU takes as parameters (`ejection.separationEnergy`,
+/// `ejection.angularImpulse`; the FMU does not link MuJoCo), from the nominal ejection of stage 1
+/// and the separation study of the design.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FmuEjection {
+    /// `ejection.separationEnergy`: `mu v_rel^2 / 2` of the nominal ejection, with `mu` the
+    /// reduced mass of the stage and the rest of the stack and `v_rel` their relative speed, J.
+    pub separation_energy_j: f64,
+    /// `ejection.angularImpulse`: the study's 99th-percentile angular rate of the rest of the
+    /// stack (the percentile the tip-off check reads) times its lateral inertia, N m s.
+    pub angular_impulse_n_m_s: f64,
+    /// The nominal relative speed, m/s.
+    pub relative_speed_m_s: f64,
+    /// The study's 99th-percentile angular rate of the rest of the stack, deg/s.
+    pub bus_tip_off_p99_deg_s: f64,
+    /// Lateral inertia of the rest of the stack about its centre of mass, kg m^2 (the FMU's
+    /// `inertia.xx` after the first release).
+    pub rest_lateral_inertia_kg_m2: f64,
+}
+
+/// The FMU's ejection parameters from `nominal` (an ejection of stage 1 of `d`, as [`eject`]
+/// runs it) and `study` (the separation study of `d`).
+///
+/// # Errors
+/// [`DesignError::Option`] (`stage`) when `nominal` is not stage 1's ejection.
+pub fn fmu_ejection(
+    d: &Design,
+    nominal: &Eject,
+    study: &mechanism::study::StudyResult,
+) -> Result<FmuEjection, DesignError> {
+    let first =
+        nominal.ejections.iter().find(|e| e.stage == 1).ok_or_else(|| DesignError::Option {
+            name: "stage",
+            value: format!("{:?}", nominal.options.stages),
+            accepted: "an ejection of stage 1 (the full stack's)".into(),
+        })?;
+    let p = d.model_parameters();
+    let stage = d.stack.stage_wet_mass_kg;
+    let rest = d.spacecraft.initial_mass_kg - stage;
+    let mu = stage * rest / (stage + rest);
+    let v = first.result.relative_speed_m_s;
+    let lateral = staging::model::mass::MassProperties::of(
+        &p,
+        p.stage_count.saturating_sub(1),
+        p.stage_fuel_mass,
+    )
+    .inertia[0];
+    let rate = study.bus_tip_off_deg_s.p99;
+    Ok(FmuEjection {
+        separation_energy_j: 0.5 * mu * v * v,
+        angular_impulse_n_m_s: rate.to_radians() * lateral,
+        relative_speed_m_s: v,
+        bus_tip_off_p99_deg_s: rate,
+        rest_lateral_inertia_kg_m2: lateral,
+    })
+}

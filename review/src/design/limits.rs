@@ -6,18 +6,9 @@ use super::Design;
 use crate::error::DesignError;
 use crate::scenario::Problem;
 
-/// Earth's equatorial radius, m (WGS 84).
-pub const EARTH_RADIUS_M: f64 = 6_378_137.0;
-
-/// Lowest initial orbit accepted around Earth: 100 km above the equatorial radius (the Karman
-/// line; below it the planar two-body model without drag means nothing).
-pub const EARTH_MIN_ORBIT_RADIUS_M: f64 = EARTH_RADIUS_M + 100e3;
-
-/// Shortest period of the initial circular orbit accepted, s (one hour). The lowest orbit around
-/// a body of mean density rho has the period `sqrt(3 pi / (G rho))`: 1.4 h for the Earth, the
-/// densest planet, so a shorter period lies inside any planet; and each simulated day of such
-/// an orbit costs the integrators millions of steps.
-pub const MIN_ORBIT_PERIOD_S: f64 = 3600.0;
+/// The orbit limits, shared with the time-domain model and so the FMU (one source of limits).
+pub use staging::model::limits::{EARTH_MIN_ORBIT_RADIUS_M, EARTH_RADIUS_M, MIN_ORBIT_PERIOD_S};
+use staging::model::limits::{OrbitLimit, circular_period, orbit_limit};
 
 /// Largest lifetime spread accepted, as a fraction of the mean lifetime: the normal lifetime
 /// model (paper section IV.B) puts `Phi(-mean / sigma)` of the stages at a negative lifetime,
@@ -28,10 +19,8 @@ pub use staging::model::MAX_LIFETIME_SIGMA_FRACTION;
 /// Checks the resolved design; every problem found is reported at once.
 pub(super) fn check(d: &Design) -> Result<(), DesignError> {
     let mut problems = Vec::new();
-    let mu_earth = staging::trajectory::MU_EARTH;
-    let earth = (d.orbit.mu_m3_s2 / mu_earth - 1.0).abs() < 1e-3;
-    if earth && d.orbit.initial_radius_m < EARTH_MIN_ORBIT_RADIUS_M {
-        problems.push(Problem {
+    match orbit_limit(d.orbit.mu_m3_s2, d.orbit.initial_radius_m) {
+        Some(OrbitLimit::BelowEarthMinimum) => problems.push(Problem {
             key: "orbit.initial_radius_km".into(),
             value: format!("{}", d.orbit.initial_radius_m / 1e3),
             accepted: format!(
@@ -40,23 +29,19 @@ pub(super) fn check(d: &Design) -> Result<(), DesignError> {
                 EARTH_MIN_ORBIT_RADIUS_M / 1e3,
                 EARTH_RADIUS_M / 1e3
             ),
-        });
-    }
-    let period =
-        std::f64::consts::TAU * (d.orbit.initial_radius_m.powi(3) / d.orbit.mu_m3_s2).sqrt();
-    if period < MIN_ORBIT_PERIOD_S
-        && !(earth && problems.iter().any(|p| p.key.starts_with("orbit")))
-    {
-        problems.push(Problem {
+        }),
+        Some(OrbitLimit::PeriodTooShort) => problems.push(Problem {
             key: "orbit.initial_radius_km".into(),
             value: format!("{}", d.orbit.initial_radius_m / 1e3),
             accepted: format!(
                 "a circular orbit of period at least {MIN_ORBIT_PERIOD_S} s (1 h) with \
-                 orbit.mu_m3_s2 = {}; this one takes {period:.4} s: a period below an hour lies \
+                 orbit.mu_m3_s2 = {}; this one takes {:.4} s: a period below an hour lies \
                  inside any planet (1.4 h at the surface of the Earth, the densest planet)",
-                d.orbit.mu_m3_s2
+                d.orbit.mu_m3_s2,
+                circular_period(d.orbit.mu_m3_s2, d.orbit.initial_radius_m)
             ),
-        });
+        }),
+        None => {}
     }
     let (mean_h, sigma_h) = (d.stack.lifetime_s / 3600.0, d.stack.lifetime_sigma_s / 3600.0);
     if sigma_h > MAX_LIFETIME_SIGMA_FRACTION * mean_h {

@@ -89,6 +89,13 @@ pub struct Propulsion {
     pub specific_impulse_s: f64,
     /// Exhaust velocity `c = Isp g0`, m/s (paper eq 4).
     pub exhaust_velocity_m_s: f64,
+    /// Jet power over the thrusters' input power, (0, 1].
+    pub thruster_efficiency: f64,
+    /// Thruster input power over the PPU's bus draw, (0, 1].
+    pub ppu_efficiency: f64,
+    /// Bus power the thrusters draw at the average thrust, `F throttle d c / (2 eta_t eta_ppu)`,
+    /// W: what `power.available` must cover for the thrust to be met.
+    pub bus_power_w: f64,
 }
 
 /// The stack of identical stages, as the scenario gives it (or as its rules size it).
@@ -283,6 +290,9 @@ impl Design {
             average_thrust_n: operating * th.duty_cycle,
             specific_impulse_s: th.specific_impulse_s,
             exhaust_velocity_m_s: c,
+            thruster_efficiency: th.efficiency,
+            ppu_efficiency: th.ppu_efficiency,
+            bus_power_w: operating * th.duty_cycle * c / (2.0 * th.efficiency * th.ppu_efficiency),
         };
         let st = &s.stages;
         let lifetime_s = st.lifetime_h * HOUR_S;
@@ -605,7 +615,22 @@ impl Design {
             orbit_mu: self.orbit.mu_m3_s2,
             orbit_initial_radius: self.orbit.initial_radius_m,
             orbit_pointing: self.orbit.pointing,
+            thruster_efficiency: self.propulsion.thruster_efficiency,
+            ppu_efficiency: self.propulsion.ppu_efficiency,
+            base_side: self.stack.base_side_m,
+            bus_height: self.bus_height_m(),
+            stage_height: self.stack.stage_height_m,
+            // The mechanism's results are not part of the resolution (they need MuJoCo):
+            // `analysis::eject::fmu_ejection` supplies them where an FMU runs the design.
+            separation_energy: 0.0,
+            angular_impulse: 0.0,
         }
+    }
+
+    /// Height of the bus box: what the stages leave of the form factor's height (a 1 U cube per
+    /// 0.1 m, as CubeSats are specified), m; not positive when the stages fill the envelope.
+    pub fn bus_height_m(&self) -> f64 {
+        self.spacecraft.volume_u * 0.1 - f64::from(self.stack.count) * self.stack.stage_height_m
     }
 
     /// The FMU's parameter start values for this design, by FMI variable name (the table of
@@ -652,6 +677,13 @@ impl Design {
                 "orbit.pointing",
                 item(staging::model::Pointing::ALL.iter().position(|&x| x == p.orbit_pointing)),
             ),
+            ("thruster.efficiency", Real(p.thruster_efficiency)),
+            ("power.ppuEfficiency", Real(p.ppu_efficiency)),
+            ("stack.baseSide", Real(p.base_side)),
+            ("bus.height", Real(p.bus_height)),
+            ("stage.height", Real(p.stage_height)),
+            ("ejection.separationEnergy", Real(p.separation_energy)),
+            ("ejection.angularImpulse", Real(p.angular_impulse)),
         ]
     }
 
@@ -704,9 +736,8 @@ impl Design {
         let n = self.stack.count as usize;
         let side = self.stack.base_side_m;
         let h = self.stack.stage_height_m;
-        // The form factor's height: a 1 U cube per 0.1 m, as CubeSats are specified.
         let envelope_h = self.spacecraft.volume_u * 0.1;
-        let bus_h = envelope_h - n as f64 * h;
+        let bus_h = self.bus_height_m();
         if bus_h <= 0.0 {
             return Err(DesignError::Invalid(vec![Problem {
                 key: "stages.height_mm".into(),

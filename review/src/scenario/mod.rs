@@ -101,6 +101,24 @@ pub struct Thruster {
     pub duty_cycle: f64,
     /// Commanded throttle, 0..1.
     pub throttle: f64,
+    /// Jet power `F c / 2` over the thrusters' electrical input power, (0, 1]; what the power
+    /// the FMU's `power.available` must cover follows from it. Not in the source papers: the
+    /// default 0.5 is an assumption for ionic-liquid electrospray emitters.
+    #[serde(default = "default_thruster_efficiency")]
+    pub efficiency: f64,
+    /// The thrusters' input power over what the PPU draws from the bus, (0, 1]. Default 0.92:
+    /// the margins paper's typical high-voltage down-converter efficiency (a peak value, taken
+    /// for the whole PPU: an assumption).
+    #[serde(default = "default_ppu_efficiency")]
+    pub ppu_efficiency: f64,
+}
+
+fn default_thruster_efficiency() -> f64 {
+    staging::model::Parameters::baseline().thruster_efficiency
+}
+
+fn default_ppu_efficiency() -> f64 {
+    staging::model::Parameters::baseline().ppu_efficiency
 }
 
 /// The mission target.
@@ -352,6 +370,8 @@ impl Scenario {
         p.positive("thruster.thrust_mn", th.thrust_mn, "mN");
         p.positive("thruster.specific_impulse_s", th.specific_impulse_s, "s");
         p.fraction("thruster.duty_cycle", th.duty_cycle, false);
+        p.fraction("thruster.efficiency", th.efficiency, false);
+        p.fraction("thruster.ppu_efficiency", th.ppu_efficiency, false);
         p.fraction("thruster.throttle", th.throttle, false);
 
         let mi = &self.mission;
@@ -478,9 +498,9 @@ impl Scenario {
     }
 }
 
-/// Most stages a scenario may ask for (the time-domain model accepts more; the review's
-/// per-stage analyses are sized for stacks a CubeSat can carry).
-pub const MAX_STAGES: u32 = 100;
+/// Most stages a scenario may ask for: the time-domain model's and the FMU's limit, one value
+/// (a CubeSat carries far fewer; the review's per-stage analyses are sized for it).
+pub use staging::model::MAX_STAGES;
 
 /// Accumulates problems; every check states the accepted range in words.
 #[derive(Default)]

@@ -46,22 +46,46 @@ pub struct Inputs {
     pub thrust_enable: bool,
     /// `ejectCommand`: a rising edge ejects the active stage (it starts charging at once).
     pub eject_command: bool,
+    /// `power.available`: bus power propulsion may draw now, W (thrusters, PPU losses and the
+    /// capacitor's charger). Below the demand the thrust falls in proportion (the thrusters run
+    /// at their operating point for the fraction of time the power covers, so lifetime and fuel
+    /// go with the thrust), and the charger draws at most this. [`UNLIMITED_POWER_W`] by default.
+    pub power_available: f64,
 }
+
+/// The default `power.available`, W: far above what any CubeSat propulsion draws, so power never
+/// limits (every result is then the unlimited model's, bit for bit).
+pub const UNLIMITED_POWER_W: f64 = 1.0e9;
 
 impl Default for Inputs {
     /// Full throttle, no degradation, thrust enabled, no eject command.
     fn default() -> Self {
-        Inputs { throttle: 1.0, thrust_factor: 1.0, thrust_enable: true, eject_command: false }
+        Inputs {
+            throttle: 1.0,
+            thrust_factor: 1.0,
+            thrust_enable: true,
+            eject_command: false,
+            power_available: UNLIMITED_POWER_W,
+        }
     }
 }
 
 impl Inputs {
-    /// Checks `throttle` and `thrustFactor` are finite and in 0..=1.
+    /// Checks `throttle` and `thrustFactor` are finite and in 0..=1, `power.available` finite
+    /// and >= 0.
     pub fn validate(&self) -> Result<(), ModelError> {
         for (name, v) in [("throttle", self.throttle), ("thrustFactor", self.thrust_factor)] {
             if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
                 return Err(ModelError::Input { name, value: v, range: "[0, 1]" });
             }
+        }
+        let v = self.power_available;
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(ModelError::Input {
+                name: "power.available",
+                value: v,
+                range: "[0, inf) W, finite",
+            });
         }
         Ok(())
     }
@@ -117,6 +141,30 @@ pub struct Outputs {
     pub orbit_specific_energy: f64,
     /// `orbit.escaped`: the specific energy has reached zero.
     pub orbit_escaped: bool,
+    /// `power.demand`: bus power propulsion draws now (thrusters over their and the PPU's
+    /// efficiency, or the charger), W; never above `power.available`.
+    pub power_demand: f64,
+    /// `thrust.radial`: thrust along r-hat of the orbit frame, N (the pointing law's direction).
+    pub thrust_radial: f64,
+    /// `thrust.tangential`: thrust along theta-hat of the orbit frame, N.
+    pub thrust_tangential: f64,
+    /// `thrust.bodyZ`: thrust along the body's stack axis z, N: negative, as the thrusters of the
+    /// outermost stage exhaust outwards (+z) and push the spacecraft towards the bus.
+    pub thrust_body_z: f64,
+    /// `centerOfMass.z`: centre of mass on the stack axis from the bus's outer face, m.
+    pub center_of_mass_z: f64,
+    /// `inertia.xx`, `inertia.yy`, `inertia.zz`: moments of inertia about the body axes through
+    /// the centre of mass, kg m^2 (bus and stages as uniform boxes, the active stage's fuel spread
+    /// through its box).
+    pub inertia: [f64; 3],
+    /// `ejection.time`: release time of the last ejection, s (0 before the first).
+    pub ejection_time: f64,
+    /// `ejection.busDeltaV`: velocity change the last ejection gave the remaining spacecraft,
+    /// m/s, along -z (momentum conservation from `ejection.separationEnergy`).
+    pub ejection_bus_delta_v: f64,
+    /// `ejection.busTipOffRate`: angular rate the last ejection gave the remaining spacecraft,
+    /// rad/s (`ejection.angularImpulse` over its lateral inertia).
+    pub ejection_bus_tip_off_rate: f64,
 }
 
 /// What happened inside one `step` (counts and the times of the last events), no allocation.

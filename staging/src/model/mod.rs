@@ -25,6 +25,8 @@
 pub mod circuit;
 pub mod error;
 pub mod io;
+pub mod limits;
+pub mod mass;
 pub mod orbit;
 pub mod params;
 pub mod policy;
@@ -51,7 +53,7 @@ use rand_distr::{Distribution, StandardNormal};
 use std::cell::RefCell;
 
 /// Version of the [`Model::save_state`] word layout; bump on any change to it.
-pub const STATE_VERSION: u32 = 1;
+pub const STATE_VERSION: u32 = 2;
 
 /// Most internal events one `step` may resolve (each stage gives at most four).
 const MAX_EVENTS_PER_STEP: u32 = 8 * MAX_STAGES + 16;
@@ -78,8 +80,25 @@ struct Segment {
     flow: f64,
     /// Lifetime consumed per second of time (the duty cycle, or 0).
     life_rate: f64,
-    /// Capacitor voltage at the start of the segment, V.
+    /// Capacitor voltage at the start of the segment (of the charge, while charging), V.
     voltage: f64,
+    /// Fraction of the charge's energy delivered at the start of the segment, 0..=1.
+    charge: f64,
+    /// Bus power drawn, W (`power.demand`).
+    power: f64,
+}
+
+/// What the inputs give in the current state.
+#[derive(Debug, Clone, Copy, PartialEq)]
+struct Rates {
+    /// Thrust, N.
+    thrust: f64,
+    /// Lifetime consumed per second of time.
+    life_rate: f64,
+    /// Bus power drawn, W.
+    power: f64,
+    /// Charger power over `staging.chargePower` while charging (0..=1), else 0.
+    charge_speed: f64,
 }
 
 /// The staged-propulsion model: parameters, state, and the embedded orbit. `Clone` is a full,
@@ -102,8 +121,13 @@ pub struct Model {
     stage: u32,
     ejected: u32,
     seg: Segment,
-    /// End of the current charging or fusing phase, s.
+    /// End of the current charging phase at the current charger power, or of the fusing, s.
     phase_end: f64,
+    /// Duration of the current charge at the full `staging.chargePower`, s.
+    charge_span: f64,
+    /// The last ejection: release time (s), the bus velocity change (m/s) and tip-off rate
+    /// (rad/s) it gave; zeros before the first.
+    last_ejection: [f64; 3],
     /// Thrust factor at which the hold-and-eject decision for the active stage was made.
     hold_zeta: Option<f64>,
     orbit: Option<Orbit>,
@@ -193,8 +217,12 @@ impl Model {
                 flow: 0.0,
                 life_rate: 0.0,
                 voltage: 0.0,
+                charge: 0.0,
+                power: 0.0,
             },
             phase_end: f64::INFINITY,
+            charge_span: 0.0,
+            last_ejection: [0.0; 3],
             hold_zeta: None,
             orbit_now: [0.0; 5],
             orbit,
@@ -415,7 +443,19 @@ impl Model {
             orbit_vtheta: 0.0,
             orbit_specific_energy: 0.0,
             orbit_escaped: false,
+            power_demand: now.power,
+            thrust_radial: 0.0,
+            thrust_tangential: now.thrust,
+            thrust_body_z: -now.thrust,
+            center_of_mass_z: 0.0,
+            inertia: [0.0; 3],
+            ejection_time: self.last_ejection[0],
+            ejection_bus_delta_v: self.last_ejection[1],
+            ejection_bus_tip_off_rate: self.last_ejection[2],
         };
+        let props = self.mass_properties(now.fuel);
+        o.center_of_mass_z = props.center_of_mass_z;
+        o.inertia = props.inertia;
         let t = self.t;
         if let Some(orbit) = self.orbit.as_ref() {
             let y = self.orbit_now;
@@ -425,8 +465,19 @@ impl Model {
             o.orbit_vtheta = y[3];
             o.orbit_specific_energy = crate::trajectory::dynamics::specific_energy(orbit.mu(), &y);
             o.orbit_escaped = orbit.escape_time().is_some_and(|te| te <= t);
+            let [radial, tangential] = self.p.orbit_pointing.direction(&y);
+            o.thrust_radial = now.thrust * radial;
+            o.thrust_tangential = now.thrust * tangential;
         }
         o
+    }
+
+    /// Mass properties of what is attached now: the bus and the stages not yet released, the
+    /// active one holding `active_fuel` kg.
+    fn mass_properties(&self, active_fuel: f64) -> mass::MassProperties {
+        let attached = self.p.stage_count - self.stage;
+        let active_fuel = if self.state == StagingState::Exhausted { 0.0 } else { active_fuel };
+        mass::MassProperties::of(&self.p, attached, active_fuel.max(0.0))
     }
 
     /// The model's dynamic state as 64-bit words (f64 bits, counts, 0/1 flags): everything that
@@ -442,7 +493,7 @@ impl Model {
         reals(&mut w, &self.planned);
         reals(&mut w, &self.fired);
         let i = &self.inputs;
-        reals(&mut w, &[i.throttle, i.thrust_factor]);
+        reals(&mut w, &[i.throttle, i.thrust_factor, i.power_available]);
         w.extend([u64::from(i.thrust_enable), u64::from(i.eject_command)]);
         w.push(self.t.to_bits());
         w.push(StagingState::ALL.iter().position(|s| *s == self.state).unwrap_or(0) as u64);
@@ -461,9 +512,13 @@ impl Model {
                 s.flow,
                 s.life_rate,
                 s.voltage,
+                s.charge,
+                s.power,
                 self.phase_end,
+                self.charge_span,
             ],
         );
+        reals(&mut w, &self.last_ejection);
         w.push(u64::from(self.hold_zeta.is_some()));
         w.push(self.hold_zeta.unwrap_or(0.0).to_bits());
         reals(&mut w, &self.orbit_now);
@@ -511,9 +566,11 @@ impl Model {
         for x in self.planned.iter_mut().chain(self.fired.iter_mut()) {
             *x = real(w)?;
         }
+        let (throttle, thrust_factor, power_available) = (real(w)?, real(w)?, real(w)?);
         self.inputs = Inputs {
-            throttle: real(w)?,
-            thrust_factor: real(w)?,
+            throttle,
+            thrust_factor,
+            power_available,
             thrust_enable: flag(w)?,
             eject_command: flag(w)?,
         };
@@ -526,14 +583,45 @@ impl Model {
         if self.ejected > n || (exhausted && self.stage != n) || (!exhausted && self.stage >= n) {
             return None;
         }
-        let mut seg = [0.0; 11];
+        let mut seg = [0.0; 14];
         for x in &mut seg {
             *x = real(w)?;
         }
-        let [t, mass, fuel, fire, total_fire, delta_v, thrust, flow, life_rate, voltage, end] = seg;
-        self.seg =
-            Segment { t, mass, fuel, fire, total_fire, delta_v, thrust, flow, life_rate, voltage };
+        let [
+            t,
+            mass,
+            fuel,
+            fire,
+            total_fire,
+            delta_v,
+            thrust,
+            flow,
+            life_rate,
+            voltage,
+            charge,
+            power,
+            end,
+            span,
+        ] = seg;
+        self.seg = Segment {
+            t,
+            mass,
+            fuel,
+            fire,
+            total_fire,
+            delta_v,
+            thrust,
+            flow,
+            life_rate,
+            voltage,
+            charge,
+            power,
+        };
         self.phase_end = end;
+        self.charge_span = span;
+        for x in &mut self.last_ejection {
+            *x = real(w)?;
+        }
         let held = flag(w)?;
         let zeta = real(w)?;
         self.hold_zeta = held.then_some(zeta);
@@ -658,34 +746,81 @@ impl Model {
         match self.state {
             StagingState::Charging => {
                 let v1 = self.p.charge_voltage;
-                let span = self.phase_end - self.seg.t;
-                let f =
-                    if span > 0.0 { ((self.t - self.seg.t) / span).clamp(0.0, 1.0) } else { 1.0 };
+                let f = self.charge_done(self.t);
                 (v0 * v0 + (v1 * v1 - v0 * v0) * f).sqrt()
             }
             _ => v0,
         }
     }
 
-    /// Thrust (N) and lifetime rate the inputs give in the current state.
-    fn rates(&self, fuel: f64) -> (f64, f64) {
-        let on = self.state == StagingState::Firing
-            && self.inputs.thrust_enable
-            && self.inputs.throttle > 0.0;
-        if !on {
-            return (0.0, 0.0);
+    /// Fraction of the charge's energy delivered at time `t` of the current segment (charging):
+    /// linear from the segment's start to the charge's end at the charger power in force (the
+    /// stored energy grows at the constant power), so the capacitor voltage is exact whatever
+    /// the communication step and however the power changes.
+    fn charge_done(&self, t: f64) -> f64 {
+        let s = &self.seg;
+        let span = self.phase_end - s.t;
+        if span > 0.0 {
+            (s.charge + (1.0 - s.charge) * ((t - s.t) / span)).clamp(0.0, 1.0)
+        } else {
+            1.0
         }
-        let f =
-            self.p.thrust * self.inputs.throttle * self.inputs.thrust_factor * self.p.duty_cycle;
-        (if fuel > 0.0 { f } else { 0.0 }, self.p.duty_cycle)
+    }
+
+    /// What the inputs give in the current state, `fuel` kg left in the active stage.
+    ///
+    /// Firing: the thrust `F throttle zeta duty` needs the bus power `P = F c / (2 eta_t eta_ppu)`
+    /// (jet power over the thrusters' and the PPU's efficiencies); with less available, the
+    /// thrusters run at their operating point the fraction `P_avail / P` of the time, so thrust,
+    /// mass flow and lifetime use fall by that fraction (Isp fixed, as for the duty cycle).
+    /// Charging: the charger draws `min(staging.chargePower, P_avail)`.
+    fn rates(&self, fuel: f64) -> Rates {
+        let idle = Rates { thrust: 0.0, life_rate: 0.0, power: 0.0, charge_speed: 0.0 };
+        let available = self.inputs.power_available;
+        match self.state {
+            StagingState::Firing => {
+                if !(self.inputs.thrust_enable && self.inputs.throttle > 0.0) {
+                    return idle;
+                }
+                let f = self.p.thrust
+                    * self.inputs.throttle
+                    * self.inputs.thrust_factor
+                    * self.p.duty_cycle;
+                let f = if fuel > 0.0 { f } else { 0.0 };
+                let demand =
+                    f * self.c / (2.0 * self.p.thruster_efficiency * self.p.ppu_efficiency);
+                if demand > available {
+                    let k = available / demand;
+                    Rates {
+                        thrust: f * k,
+                        life_rate: self.p.duty_cycle * k,
+                        power: available,
+                        charge_speed: 0.0,
+                    }
+                } else {
+                    Rates {
+                        thrust: f,
+                        life_rate: self.p.duty_cycle,
+                        power: demand,
+                        charge_speed: 0.0,
+                    }
+                }
+            }
+            StagingState::Charging if self.charge_span > 0.0 => {
+                let power = self.p.charge_power.min(available);
+                Rates { power, charge_speed: power / self.p.charge_power, ..idle }
+            }
+            _ => idle,
+        }
     }
 
     /// Restarts the closed-form segment at the current time with rates from the inputs, unless
     /// they are unchanged (so holding the same inputs never perturbs the solution). The orbit is
     /// restarted when its thrust changes or, with `mass_jump`, when a stage was dropped.
     fn rebase_if_changed(&mut self, mass_jump: bool) -> Result<(), ModelError> {
-        let (thrust, life_rate) = self.rates(self.now().fuel);
-        if !mass_jump && thrust == self.seg.thrust && life_rate == self.seg.life_rate {
+        let r = self.rates(self.now().fuel);
+        let s = &self.seg;
+        if !mass_jump && r.thrust == s.thrust && r.life_rate == s.life_rate && r.power == s.power {
             return Ok(());
         }
         self.rebase_with(mass_jump)
@@ -699,10 +834,23 @@ impl Model {
     fn rebase_with(&mut self, mass_jump: bool) -> Result<(), ModelError> {
         let mut s = self.now();
         s.t = self.t;
-        let (thrust, life_rate) = self.rates(s.fuel);
+        let r = self.rates(s.fuel);
+        let thrust = r.thrust;
         s.thrust = thrust;
         s.flow = thrust / self.c;
-        s.life_rate = life_rate;
+        s.life_rate = r.life_rate;
+        s.power = r.power;
+        if self.state == StagingState::Charging {
+            // The charge goes on from what is delivered, at the charger power now in force.
+            s.charge = self.charge_done(self.t);
+            self.phase_end = if s.charge >= 1.0 || self.charge_span <= 0.0 {
+                self.t
+            } else if r.charge_speed > 0.0 {
+                self.t + (1.0 - s.charge) * self.charge_span / r.charge_speed
+            } else {
+                f64::INFINITY
+            };
+        }
         self.seg = s;
         if let Some(orbit) = self.orbit.as_mut()
             && (mass_jump || orbit.thrust() != thrust)
@@ -754,6 +902,7 @@ impl Model {
             StagingState::Fusing => {
                 let now = self.now();
                 let dropped = self.p.stage_dry_mass + now.fuel.max(0.0);
+                let rest = now.mass - dropped;
                 self.seg = Segment {
                     mass: now.mass - dropped,
                     fuel: self.p.stage_fuel_mass,
@@ -764,6 +913,9 @@ impl Model {
                 self.ejected += 1;
                 self.stage += 1;
                 self.hold_zeta = None;
+                let lateral = self.mass_properties(self.p.stage_fuel_mass).inertia[0];
+                let (dv, rate) = mass::ejection_kick(&self.p, dropped, rest, lateral);
+                self.last_ejection = [self.t, dv, rate];
                 report.stages_released += 1;
                 report.last_release_time = Some(self.t);
                 self.phase_end = f64::INFINITY;
@@ -828,16 +980,18 @@ impl Model {
             now.fuel = 0.0;
         }
         self.fired[i] = now.fire;
+        now.charge = 0.0;
         self.seg = now;
         self.state = StagingState::Charging;
-        let charge = if self.seg.voltage <= 0.0 {
+        self.charge_span = if self.seg.voltage <= 0.0 {
             self.circuit.charge_time_from_empty
         } else if self.seg.voltage < self.p.charge_voltage {
             self.circuit.recharge_time
         } else {
             0.0
         };
-        self.phase_end = self.t + charge;
-        self.rebase()
+        // The charge's end at the full charger power; `rebase` sets it for the power in force.
+        self.phase_end = self.t + self.charge_span;
+        self.rebase_with(false)
     }
 }

@@ -6,8 +6,7 @@ use thermal_fuse::{Material, Topology};
 use super::error::ModelError;
 use crate::analytic::{G0, HOUR, StageStack};
 
-/// Largest stage count the model accepts (lifetimes and firing times are kept per stage).
-pub const MAX_STAGES: u32 = 1000;
+pub use super::limits::MAX_STAGES;
 
 /// When the active stage is ejected (paper sections II and V.A, thesis section 3.3.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
@@ -184,6 +183,30 @@ pub struct Parameters {
     pub orbit_initial_radius: f64,
     /// `orbit.pointing`.
     pub orbit_pointing: Pointing,
+    /// `thruster.efficiency`: jet power `F c / 2` over the thrusters' electrical input power,
+    /// (0, 1]. Not in the source papers: 0.5 is an assumption for ionic-liquid electrospray
+    /// emitters.
+    pub thruster_efficiency: f64,
+    /// `power.ppuEfficiency`: thrusters' input power over what the power-processing unit draws
+    /// from the bus, (0, 1]; 0.92, the margins paper's typical high-voltage down-converter
+    /// efficiency (a peak value: an assumption for the PPU as a whole).
+    pub ppu_efficiency: f64,
+    /// `stack.baseSide`: side of the square footprint of the bus and the stages, m (the boxes of
+    /// the mechanism model; the mass properties are theirs).
+    pub base_side: f64,
+    /// `bus.height`: height of the bus box along the stack axis, m.
+    pub bus_height: f64,
+    /// `stage.height`: height of one stage box along the stack axis, m.
+    pub stage_height: f64,
+    /// `ejection.separationEnergy`: kinetic energy of the relative motion one ejection gives,
+    /// `mu v_rel^2 / 2` with the reduced mass `mu` of stage and rest, J: from the mechanism
+    /// analysis (`stagesim eject`) of the design; 0 = not given (the bus velocity change then
+    /// reads 0).
+    pub separation_energy: f64,
+    /// `ejection.angularImpulse`: angular momentum one ejection gives the remaining spacecraft
+    /// about a lateral axis through its centre of mass, N m s: from the mechanism analysis
+    /// (tip-off rate times lateral inertia); 0 = not given.
+    pub angular_impulse: f64,
 }
 
 impl Default for Parameters {
@@ -191,6 +214,21 @@ impl Default for Parameters {
         Self::baseline()
     }
 }
+
+/// Footprint side of the default scenario's stack, m (1 U).
+pub const BASELINE_BASE_SIDE_M: f64 = 0.1;
+/// Stage height of the default scenario, m (its resolved `stages.height_mm`).
+pub const BASELINE_STAGE_HEIGHT_M: f64 = 19.98e-3;
+/// Height of the default scenario's 3 U envelope, m (`volume_u * 0.1`, as the scenario rounds it).
+pub const BASELINE_ENVELOPE_M: f64 = 3.0 * 0.1;
+/// Separation energy of the default scenario's first ejection, J: `stagesim eject` on it (the
+/// MuJoCo run, `mu v_rel^2 / 2`; the four springs store 4 x 500 N/m x (6 mm)^2 / 2 = 0.036 J);
+/// review's tests (`review/tests/fmu_ejection.rs`) recompute it and hold this value to it.
+pub const BASELINE_SEPARATION_ENERGY_J: f64 = 0.035_999_611_327_793_18;
+/// Angular impulse of the default scenario's first ejection on the rest of the stack, N m s: the
+/// separation study's 99th-percentile rate of the rest (4.13 deg/s) times its lateral inertia
+/// (`review::analysis::eject::fmu_ejection`; review's tests recompute it).
+pub const BASELINE_ANGULAR_IMPULSE_N_M_S: f64 = 0.001_957_796_094_703_411_7;
 
 /// Range check helper: `lo <= v <= hi` (or strict ends), finite.
 fn check(name: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ModelError> {
@@ -203,7 +241,9 @@ impl Parameters {
     /// fire to lifetime, target = GEO escape Delta-V (paper eq 27 with angular pointing:
     /// 2695 m/s), 3 sigma; 4 F / 0.2 Ohm capacitor charged to 4.4 V at 0.05 W (thesis Fig 2-13);
     /// SS304 wires 0.203 mm x 6.35 mm, 2 per stage in parallel, no harness resistance; orbit off,
-    /// GEO radius, angular pointing.
+    /// GEO radius, angular pointing; thruster efficiency 0.5 (assumption), PPU 0.92 (margins
+    /// paper); the default scenario's 100 mm x 19.98 mm stages on the bus that fills the rest of
+    /// the 3 U envelope, and its ejection as `stagesim eject` computes it.
     pub fn baseline() -> Self {
         let s = StageStack::baseline();
         Parameters {
@@ -234,6 +274,13 @@ impl Parameters {
             orbit_mu: crate::trajectory::MU_EARTH,
             orbit_initial_radius: crate::trajectory::R_GEO,
             orbit_pointing: Pointing::Angular,
+            thruster_efficiency: 0.5,
+            ppu_efficiency: 0.92,
+            base_side: BASELINE_BASE_SIDE_M,
+            bus_height: BASELINE_ENVELOPE_M - f64::from(s.stages) * BASELINE_STAGE_HEIGHT_M,
+            stage_height: BASELINE_STAGE_HEIGHT_M,
+            separation_energy: BASELINE_SEPARATION_ENERGY_J,
+            angular_impulse: BASELINE_ANGULAR_IMPULSE_N_M_S,
         }
     }
 
@@ -272,7 +319,7 @@ impl Parameters {
             return Err(ModelError::Parameter {
                 name: "stage.count",
                 value: f64::from(p.stage_count),
-                range: "1..=1000",
+                range: "1..=100",
             });
         }
         check("stage.dryMass", p.stage_dry_mass, p.stage_dry_mass > 0.0, "(0, inf) kg")?;
@@ -325,6 +372,31 @@ impl Parameters {
             p.harness_resistance >= 0.0,
             "[0, inf) Ohm",
         )?;
+        for (name, v) in [
+            ("thruster.efficiency", p.thruster_efficiency),
+            ("power.ppuEfficiency", p.ppu_efficiency),
+        ] {
+            check(name, v, v > 0.0 && v <= 1.0, "(0, 1]")?;
+        }
+        for (name, v) in [
+            ("stack.baseSide", p.base_side),
+            ("bus.height", p.bus_height),
+            ("stage.height", p.stage_height),
+        ] {
+            check(name, v, v > 0.0, "(0, inf) m")?;
+        }
+        check(
+            "ejection.separationEnergy",
+            p.separation_energy,
+            p.separation_energy >= 0.0,
+            "[0, inf) J",
+        )?;
+        check(
+            "ejection.angularImpulse",
+            p.angular_impulse,
+            p.angular_impulse >= 0.0,
+            "[0, inf) N m s",
+        )?;
         Ok(())
     }
 
@@ -338,6 +410,14 @@ impl Parameters {
                 name: "spacecraft.initialMass",
                 value: p.initial_mass,
                 range: "greater than stage.count x (stage.dryMass + stage.fuelMass)",
+            });
+        }
+        // The initial orbit: the scenario's limits, one source (`super::limits`).
+        if let Some(limit) = super::limits::orbit_limit(p.orbit_mu, p.orbit_initial_radius) {
+            return Err(ModelError::Parameter {
+                name: "orbit.initialRadius",
+                value: p.orbit_initial_radius,
+                range: limit.accepted(),
             });
         }
         // The normal lifetime model needs sigma well below the mean (0.13 % of draws negative at
