@@ -85,6 +85,9 @@ enum Command {
     /// pattern search), written as a partial scenario with its report; or the checks that bind
     /// and the bounds to relax.
     Design(cmd::design::Args),
+    /// The design packaged for a system simulator: an SSP 1.0 archive with the FMU (the design's
+    /// values as its start values), a SystemStructure.ssd and a .ssv of every parameter.
+    Ssp(cmd::ssp::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -110,6 +113,7 @@ fn main() -> std::process::ExitCode {
             Command::Eject(args) => cmd::eject::run(args, &ctx),
             Command::Study(args) => cmd::study::run(args, &ctx),
             Command::Design(args) => cmd::design::run(args, &ctx),
+            Command::Ssp(args) => cmd::ssp::run(args, &ctx),
         });
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

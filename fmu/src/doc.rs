@@ -3,7 +3,8 @@
 //! enumerations, and the staging sequence the model follows.
 
 use crate::vars::{ENUM_TYPES, Kind, VARIABLES};
-use crate::xml::{MODEL_IDENTIFIER, guid, start_value};
+use crate::xml::{MODEL_IDENTIFIER, guid_for, start_value_in};
+use staging::model::Parameters;
 use std::fmt::Write as _;
 
 /// Escapes `&`, `<`, `>` and `"` for HTML text and attributes.
@@ -16,8 +17,13 @@ fn opt(v: Option<f64>) -> String {
         .unwrap_or_default()
 }
 
-/// The HTML page.
+/// The HTML page of the baseline FMU.
 pub fn documentation_html() -> String {
+    documentation_html_for(&crate::vars::default_parameters())
+}
+
+/// The HTML page of an FMU whose parameters start at `p` ([`crate::start`]).
+pub fn documentation_html_for(p: &Parameters) -> String {
     let mut h = String::new();
     let _ = write!(
         h,
@@ -38,13 +44,33 @@ eqs 3.77-3.86).</li>\n\
 <code>staging.fuseTime</code> (thermal-fuse model).</li>\n\
 <li>Release: the stage's dry mass <b>and its unburnt fuel</b> leave; the next stage fires. With no stage left the \
 state is <b>exhausted</b>.</li>\n</ol>\n\
+<h2>In a spacecraft simulation</h2>\n<ul>\n\
+<li><b>Power</b>: <code>power.available</code> is what the bus gives propulsion. The thrusters need \
+<code>thrust &times; c / (2 thruster.efficiency power.ppuEfficiency)</code>; with less, they fire that fraction of the \
+time, so thrust, mass flow and lifetime use fall in proportion (each stage's impulse is kept, it takes longer). The \
+charger draws at most <code>power.available</code> (it waits at 0). <code>power.demand</code> and \
+<code>power.energyDrawn</code> are what propulsion draws, never more than is available. The start value (1e9 W) \
+never limits.</li>\n\
+<li><b>Thrust vector</b>: <code>thrust.radial</code> and <code>thrust.tangential</code> in the orbit frame from the \
+pointing law, <code>thrust.bodyZ</code> along the stack axis (negative: towards the bus).</li>\n\
+<li><b>Mass properties</b>: <code>centerOfMass.z</code> and <code>inertia.*</code> of the bus and the attached stages \
+as uniform boxes (<code>stack.baseSide</code>, <code>bus.height</code>, <code>stage.height</code>), z from the bus's \
+outer face.</li>\n\
+<li><b>Ejections</b>: at each release <code>stagesEjected</code> counts up and <code>ejection.time</code>, \
+<code>ejection.busDeltaV</code> and <code>ejection.busTipOffRate</code> give the kick to the rest of the \
+spacecraft, from the mechanism results <code>ejection.separationEnergy</code> and \
+<code>ejection.angularImpulse</code> (stagesim's MuJoCo analysis of the design; <code>stagesim ssp</code> fills \
+them in).</li>\n\
+<li><b>thrustFactor</b> describes whichever stage fires: restore it to 1 when <code>activeStage</code> changes, \
+or the next stage fires degraded too. Under <code>immediateEject</code> a factor held below 1 ejects every later \
+stage at once.</li>\n</ul>\n\
 <p>Every event is resolved at its exact time inside <code>fmi2DoStep</code>, so results do not depend on the \
 communication step size. With <code>orbit.enabled</code> a planar two-body orbit is integrated (angular or velocity \
 pointing) and <code>orbit.escaped</code> turns true when the specific energy reaches zero. FMU states can be saved, \
 restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>Variables</h2>\n<table>\n\
 <tr><th>name</th><th>vr</th><th>causality</th><th>type</th><th>unit (display)</th><th>min</th><th>max</th>\
 <th>start</th><th>description</th></tr>\n",
-        esc(&guid())
+        esc(&guid_for(p))
     );
     for v in VARIABLES {
         let ty = match v.kind {
@@ -66,21 +92,39 @@ restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>V
             esc(&unit),
             opt(v.min),
             opt(v.max),
-            opt(start_value(v)),
+            opt(start_value_in(v, p)),
             esc(v.description)
         );
     }
     h.push_str("</table>\n<h2>Enumerations</h2>\n");
-    h.push_str(
+    // The four enumeration parameters' start values, by item name.
+    let item = |name: &str| {
+        VARIABLES
+            .iter()
+            .find(|v| v.name == name)
+            .and_then(|v| match v.kind {
+                Kind::Enumeration(e) => start_value_in(v, p)
+                    .and_then(|x| e.items().nth((x as usize).saturating_sub(1)))
+                    .map(|i| i.0),
+                _ => None,
+            })
+            .unwrap_or("?")
+    };
+    let _ = writeln!(
+        h,
         "<p>Importers without FMI 2.0 Enumeration support (libcosim, for one, warns and ignores \
          them) leave these variables at their start values: the staging policy \
-         (<code>fireToLifetime</code>), the wire material (<code>ss304</code>), the wire topology \
-         (<code>parallel</code>) and the pointing law (<code>angular</code>) stay at the defaults \
-         below, and the <code>stagingState</code> output cannot be read there (its phases still \
-         show in <code>capacitorVoltage</code>, <code>thrust</code> and \
-         <code>stagesEjected</code>). In such a tool these four parameters cannot be changed; \
-         run another policy, material, topology or pointing law in an importer with Enumeration \
-         support (fmpy, OMSimulator, Simulink, Dymola).</p>\n",
+         (<code>{}</code>), the wire material (<code>{}</code>), the wire topology \
+         (<code>{}</code>) and the pointing law (<code>{}</code>), and the \
+         <code>stagingState</code> output cannot be read there (its phases still show in \
+         <code>capacitorVoltage</code>, <code>thrust</code> and <code>stagesEjected</code>). To \
+         run other values there, package the design with <code>stagesim ssp</code>: that FMU \
+         carries the design's values as its start values (<code>resources/start-values.txt</code>, \
+         read by fmi2Instantiate, and modelDescription.xml), so they hold in every importer.</p>",
+        item("staging.policy"),
+        item("staging.wireMaterial"),
+        item("staging.wireTopology"),
+        item("orbit.pointing")
     );
     for e in ENUM_TYPES {
         let _ = writeln!(h, "<h3>{}</h3>\n<p>{}</p>\n<ol>", esc(e.name), esc(e.description));

@@ -13,6 +13,7 @@ use crate::ffi::fmi2Status;
 use crate::log::{Category, Logger};
 use crate::sim::{Sim, SimError, kind_matches};
 use crate::vars::{self, Causality, Kind};
+use staging::model::Parameters;
 
 /// The state-machine states of the standard's Co-Simulation interface.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -276,6 +277,9 @@ pub struct Instance {
     snapshots: Vec<*mut Snapshot>,
     /// `fmi2SetupExperiment`'s stopTime when stopTimeDefined: fmi2DoStep refuses to go past it.
     stop_time: Option<f64>,
+    /// The parameters' start values (the defaults, or those in the FMU's resources), which
+    /// `fmi2Reset` returns to.
+    starts: Parameters,
 }
 
 /// Result of an FMI operation: `Err` carries the message logged with fmi2Error.
@@ -309,14 +313,16 @@ impl ValueType {
 }
 
 impl Instance {
-    /// A new instance in the instantiated state with default parameters and inputs.
-    pub fn new(log: Logger) -> Instance {
+    /// A new instance in the instantiated state with parameters `starts` (the FMU's start
+    /// values) and default inputs.
+    pub fn new(log: Logger, starts: Parameters) -> Instance {
         Instance {
             log,
             state: State::Instantiated,
-            sim: Sim::new(),
+            sim: Sim::starting_at(starts),
             snapshots: Vec::new(),
             stop_time: None,
+            starts,
         }
     }
 
@@ -456,9 +462,10 @@ impl Instance {
         Ok(())
     }
 
-    /// `fmi2Reset`: back to the state right after instantiation (default parameters and inputs).
+    /// `fmi2Reset`: back to the state right after instantiation (start parameters, default
+    /// inputs).
     pub fn reset(&mut self) {
-        self.sim = Sim::new();
+        self.sim = Sim::starting_at(self.starts);
         self.state = State::Instantiated;
         self.stop_time = None;
     }
@@ -594,7 +601,7 @@ mod tests {
     use super::*;
 
     fn instance() -> Instance {
-        Instance::new(Logger::new(None, std::ptr::null_mut(), "test"))
+        Instance::new(Logger::new(None, std::ptr::null_mut(), "test"), vars::default_parameters())
     }
 
     /// vr of the variable `name`.

@@ -8,7 +8,9 @@
 //!   causality, units, ranges, descriptions, enumerations) and how each variable is read and written;
 //! - [`sim`]: parameters, inputs and the model, with the versioned byte form of a state;
 //! - [`instance`]: the Co-Simulation state machine; [`log`]: messages to the importer's logger;
-//! - [`xml`]: modelDescription.xml and the GUID, both from the table.
+//! - [`xml`]: modelDescription.xml and the GUID, both from the table;
+//! - [`start`]: start values carried in `resources/` (an FMU packaged for a design);
+//!   [`ssp`]: the SSP 1.0 system structure and parameter set that package it.
 //!
 //! The exported symbols are exactly the FMI 2.0 common and Co-Simulation functions (`fmi2*`);
 //! the unsupported optional ones (directional derivatives, input/output derivatives, asynchronous
@@ -20,6 +22,8 @@ pub mod ffi;
 pub mod instance;
 pub mod log;
 pub mod sim;
+pub mod ssp;
+pub mod start;
 pub mod vars;
 pub mod xml;
 
@@ -40,13 +44,39 @@ pub fn model_description_xml() -> Result<String, String> {
     let escape = sim::baseline_escape_time()
         .map_err(|e| format!("running the baseline escape: {e}"))?
         .ok_or("the baseline does not escape within ten years")?;
+    xml::model_description(default_experiment(escape), &xml::generation_time())
+        .map_err(|e| format!("writing modelDescription.xml: {e}"))
+}
+
+/// The default experiment ending at `end` s rounded up to a whole day, at the default step.
+pub fn default_experiment(end: f64) -> xml::DefaultExperiment {
     let day = 86_400.0;
-    let experiment = xml::DefaultExperiment {
+    xml::DefaultExperiment {
         start: 0.0,
-        stop: (escape / day).ceil() * day,
+        stop: ((end / day).ceil() * day).max(day),
         step: xml::DEFAULT_STEP_SIZE,
-    };
-    xml::model_description(experiment).map_err(|e| format!("writing modelDescription.xml: {e}"))
+    }
+}
+
+/// modelDescription.xml of the FMU packaged for parameters `p` (`stagesim ssp`), with its
+/// default experiment: `p` as start values ([`start`]), the design's run to its escape or,
+/// without one, to its last release (rounded up to a whole day). `design` says what it holds.
+///
+/// # Errors
+/// When the model refuses `p`, the run ends neither way within ten years, or the XML cannot be
+/// written.
+pub fn model_description_xml_for(
+    p: &staging::model::Parameters,
+    design: &str,
+) -> Result<(String, xml::DefaultExperiment), String> {
+    let (end, _) = sim::run_end(p)
+        .map_err(|e| format!("running the design: {e}"))?
+        .ok_or("the design neither escapes nor spends its stack within ten years")?;
+    let experiment = default_experiment(end);
+    let provenance = xml::Provenance { generated: xml::generation_time(), design: design.into() };
+    let text = xml::model_description_for(p, experiment, &provenance)
+        .map_err(|e| format!("writing modelDescription.xml: {e}"))?;
+    Ok((text, experiment))
 }
 
 /// Addresses of the live instances: inserted by [`fmi2Instantiate`], removed by
@@ -209,7 +239,7 @@ pub unsafe extern "C" fn fmi2Instantiate(
     instance_name: fmi2String,
     fmu_type: c_int,
     fmu_guid: fmi2String,
-    _fmu_resource_location: fmi2String,
+    fmu_resource_location: fmi2String,
     functions: *const fmi2CallbackFunctions,
     _visible: fmi2Boolean,
     logging_on: fmi2Boolean,
@@ -240,11 +270,18 @@ pub unsafe extern "C" fn fmi2Instantiate(
             Ok(g) => g,
             Err(m) => return fail(m),
         };
-        let ours = xml::guid();
+        // An FMU packaged for a design carries its start values in resources/ (`start`).
+        // SAFETY: FMI contract (NULL is accepted: no resources).
+        let location = unsafe { text(fmu_resource_location, "fmuResourceLocation") }.ok();
+        let starts = match start::load(location.as_deref()) {
+            Ok(s) => s,
+            Err(m) => return fail(m),
+        };
+        let ours = starts.as_ref().map_or_else(xml::guid, xml::guid_for);
         if guid != ours {
             return fail(format!("fmuGUID = {guid} does not match this FMU's GUID {ours}"));
         }
-        let mut inst = Instance::new(logger);
+        let mut inst = Instance::new(logger, starts.unwrap_or_else(vars::default_parameters));
         if logging_on != FMI2_FALSE {
             let _ = inst.set_debug_logging(true, &[]);
         }

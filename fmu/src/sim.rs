@@ -58,8 +58,14 @@ pub const FORMAT_VERSION: u32 = 2;
 impl Sim {
     /// Default parameters ([`vars::default_parameters`]) and inputs, no model yet, start time 0.
     pub fn new() -> Sim {
+        Sim::starting_at(vars::default_parameters())
+    }
+
+    /// Parameters `params` (the FMU's start values, [`crate::start`]), default inputs, no model
+    /// yet, start time 0.
+    pub fn starting_at(params: Parameters) -> Sim {
         Sim {
-            params: vars::default_parameters(),
+            params,
             inputs: Inputs::default(),
             model: None,
             start_time: 0.0,
@@ -388,12 +394,25 @@ impl<'a> Reader<'a> {
 /// default parameters run in one-day steps until `orbit.escaped`, the model resolving the escape
 /// instant inside the step. `None` if it does not escape within ten years.
 pub fn baseline_escape_time() -> Result<Option<f64>, SimError> {
-    let mut sim = Sim::new();
+    Ok(run_end(&vars::default_parameters())?.and_then(|(t, escaped)| escaped.then_some(t)))
+}
+
+/// How a run of `p` at the default inputs ends, within ten years: `(time, true)` at its escape,
+/// `(time, false)` when the stack is spent first; `None` when neither happens.
+///
+/// # Errors
+/// When the model refuses `p` or fails to step.
+pub fn run_end(p: &Parameters) -> Result<Option<(f64, bool)>, SimError> {
+    let mut sim = Sim::starting_at(*p);
     let day = 86_400.0;
     for _ in 0..3650 {
         let report = sim.step(day)?;
         if let Some(t) = report.escape_time {
-            return Ok(Some(t));
+            return Ok(Some((t, true)));
+        }
+        // Once the stack is spent nothing thrusts: no escape can follow.
+        if let Some(t) = report.exhausted_time {
+            return Ok(Some((t, false)));
         }
     }
     Ok(None)

@@ -419,7 +419,7 @@ const D: Variability = Variability::Discrete;
 /// The variable table, in modelDescription.xml order (its 1-based position is the index that
 /// `<ModelStructure>` refers to). Value references: parameters 1.., inputs 100.., outputs 200..;
 /// new rows take new value references (the two staging rows added for issue 13 are 27 and 28;
-/// issue 23's power, geometry and ejection rows are 29-35, 104 and 221-231).
+/// issue 23's power, geometry and ejection rows are 29-35, 104 and 221-232).
 pub static VARIABLES: &[Variable] = &[
     // --- parameters -------------------------------------------------------------------------
     real(1, "spacecraft.initialMass")
@@ -779,6 +779,12 @@ pub static VARIABLES: &[Variable] = &[
         .nominal(7.0)
         .describe("Bus power propulsion draws now: thrust x c / (2 thruster.efficiency power.ppuEfficiency) while firing, the charger while charging; never above power.available")
         .output(C, |o| o.power_demand),
+    real(232, "power.energyDrawn")
+        .unit("J")
+        .min(0.0)
+        .nominal(1.0e8)
+        .describe("Bus energy propulsion has drawn since the start: the integral of power.demand, for a power model's energy books")
+        .output(C, |o| o.power_energy),
     real(222, "thrust.radial")
         .unit("N")
         .display("mN")

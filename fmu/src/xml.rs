@@ -9,7 +9,7 @@ use crate::vars::{
 };
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, Event};
-use staging::model::Inputs;
+use staging::model::{Inputs, Parameters};
 use std::fmt::Write as _;
 use std::io;
 
@@ -22,15 +22,21 @@ pub const DEFAULT_STEP_SIZE: f64 = 3600.0;
 
 /// The start value of a row as the XML writes it (`None` for outputs and calculated values).
 pub fn start_value(var: &Variable) -> Option<f64> {
+    start_value_in(var, &default_parameters())
+}
+
+/// The start value of a row for an FMU whose parameters start at `p` (see [`crate::start`]).
+pub fn start_value_in(var: &Variable, p: &Parameters) -> Option<f64> {
     match var.access {
-        Access::Param { get, .. } => Some(get(&default_parameters())),
+        Access::Param { get, .. } => Some(get(p)),
         Access::Input { get, .. } => Some(get(&Inputs::default())),
         Access::FuseTime | Access::Output(_) => None,
     }
 }
 
-/// The table in a canonical text form: everything an importer can see of the interface.
-fn canonical_table() -> String {
+/// The table in a canonical text form, with the start values of `p`: everything an importer
+/// can see of the interface.
+fn canonical_table(p: &Parameters) -> String {
     let mut s = String::new();
     for v in VARIABLES {
         let _ = write!(
@@ -44,7 +50,7 @@ fn canonical_table() -> String {
             v.unit,
             v.min,
             v.max,
-            start_value(v),
+            start_value_in(v, p),
             match v.kind {
                 Kind::Enumeration(e) => Some((e.name, e.items().map(|i| i.0).collect::<Vec<_>>())),
                 _ => None,
@@ -59,11 +65,45 @@ fn canonical_table() -> String {
 /// the table took most of an instantiation).
 pub fn guid() -> String {
     static GUID: std::sync::OnceLock<String> = std::sync::OnceLock::new();
-    GUID.get_or_init(|| {
-        let name = format!("{MODEL_IDENTIFIER}:{}", canonical_table());
-        format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, name.as_bytes()))
-    })
-    .clone()
+    GUID.get_or_init(|| guid_for(&default_parameters())).clone()
+}
+
+/// The GUID of an FMU whose parameters start at `p` ([`crate::start`]): start values are part
+/// of what an importer reads, so an FMU packaged for another design has another GUID, and
+/// `fmi2Instantiate` recomputes it from the start values it loads.
+pub fn guid_for(p: &Parameters) -> String {
+    let name = format!("{MODEL_IDENTIFIER}:{}", canonical_table(p));
+    format!("{{{}}}", uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_OID, name.as_bytes()))
+}
+
+/// What modelDescription.xml says about where it comes from, besides the table.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Provenance {
+    /// `generationDateAndTime`: when the file was written, UTC, `YYYY-MM-DDThh:mm:ssZ`.
+    pub generated: String,
+    /// What the FMU holds, for its `description` (the baseline, or the reviewed design).
+    pub design: String,
+}
+
+/// Now, or `SOURCE_DATE_EPOCH` when set (reproducible packages), as `generationDateAndTime`
+/// writes it: `YYYY-MM-DDThh:mm:ssZ`.
+pub fn generation_time() -> String {
+    use time::OffsetDateTime;
+    let t = std::env::var("SOURCE_DATE_EPOCH")
+        .ok()
+        .and_then(|s| s.trim().parse::<i64>().ok())
+        .and_then(|s| OffsetDateTime::from_unix_timestamp(s).ok())
+        .unwrap_or_else(OffsetDateTime::now_utc);
+    let t = t.replace_nanosecond(0).unwrap_or(t);
+    t.format(&time::format_description::well_known::Rfc3339)
+        .unwrap_or_else(|_| "1970-01-01T00:00:00Z".into())
+}
+
+/// `version`: the crate's version with the first eight hex digits of the GUID as build
+/// metadata (`0.2.0+1a2b3c4d`), so it changes whenever the interface or the start values do.
+pub fn version_for(guid: &str) -> String {
+    let hex: String = guid.chars().filter(char::is_ascii_hexdigit).take(8).collect();
+    format!("{}+{hex}", env!("CARGO_PKG_VERSION"))
 }
 
 /// The default experiment `(start, stop, step)` in s.
@@ -83,24 +123,44 @@ fn real(v: f64) -> String {
     crate::vars::real_text(v)
 }
 
-/// modelDescription.xml for the given default experiment.
-pub fn model_description(experiment: DefaultExperiment) -> io::Result<String> {
+/// modelDescription.xml of the baseline FMU for the given default experiment.
+pub fn model_description(experiment: DefaultExperiment, generated: &str) -> io::Result<String> {
+    let provenance = Provenance {
+        generated: generated.to_string(),
+        design: "the paper's Table 1 baseline with its orbit (GEO escape)".into(),
+    };
+    model_description_for(&default_parameters(), experiment, &provenance)
+}
+
+/// modelDescription.xml of an FMU whose parameters start at `p` ([`crate::start`]).
+pub fn model_description_for(
+    p: &Parameters,
+    experiment: DefaultExperiment,
+    provenance: &Provenance,
+) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let guid = guid();
+    let guid = guid_for(p);
+    let version = version_for(&guid);
     let tool = format!("stagesim fmu {}", env!("CARGO_PKG_VERSION"));
+    let description = format!(
+        "Stage-based electrospray propulsion: staged firing, capacitor-fused stage release, \
+         staging policies, Delta-V and success predictions, power-limited thrust, mass \
+         properties, optional planar orbit (paper, thesis). Start values: {}",
+        provenance.design
+    );
     w.create_element("fmiModelDescription")
         .with_attributes([
             ("fmiVersion", "2.0"),
             ("modelName", MODEL_IDENTIFIER),
             ("guid", guid.as_str()),
-            (
-                "description",
-                "Stage-based electrospray propulsion: staged firing, capacitor-fused stage release, \
-                 staging policies, Delta-V and success predictions, optional planar orbit (paper, thesis)",
-            ),
+            ("description", description.as_str()),
+            ("author", env!("CARGO_PKG_AUTHORS")),
+            ("version", version.as_str()),
+            ("copyright", concat!("Copyright the ", env!("CARGO_PKG_AUTHORS"))),
+            ("license", env!("CARGO_PKG_LICENSE")),
             ("generationTool", tool.as_str()),
-            ("version", env!("CARGO_PKG_VERSION")),
+            ("generationDateAndTime", provenance.generated.as_str()),
             ("variableNamingConvention", "structured"),
             ("numberOfEventIndicators", "0"),
         ])
@@ -139,7 +199,7 @@ pub fn model_description(experiment: DefaultExperiment) -> io::Result<String> {
                 .write_empty()?;
             w.create_element("ModelVariables").write_inner_content(|w| {
                 for v in VARIABLES {
-                    write_variable(w, v)?;
+                    write_variable(w, v, p)?;
                 }
                 Ok(())
             })?;
@@ -204,7 +264,7 @@ fn write_types(w: &mut Writer<Vec<u8>>) -> io::Result<()> {
     Ok(())
 }
 
-fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
+fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable, p: &Parameters) -> io::Result<()> {
     let vr = v.vr.to_string();
     let mut sv = w.create_element("ScalarVariable").with_attributes([
         ("name", v.name),
@@ -220,7 +280,7 @@ fn write_variable(w: &mut Writer<Vec<u8>>, v: &Variable) -> io::Result<()> {
         }
         Causality::Input => {}
     }
-    let start = start_value(v);
+    let start = start_value_in(v, p);
     sv.write_inner_content(|w| {
         let mut attrs: Vec<(&str, String)> = Vec::new();
         let element = match v.kind {

@@ -133,3 +133,43 @@ fn bounds_are_short_and_exact() {
     let e = fmu::vars::check(thrust, -1e-300).unwrap_err();
     assert!(e.contains("= -1e-300 N"), "{e}");
 }
+
+/// Issue 23: the provenance attributes, and an FMU packaged for another design (`stagesim ssp`)
+/// declares that design's start values under its own GUID, which the start-values file it carries
+/// reproduces.
+#[test]
+fn metadata_and_a_design_specific_description() {
+    let xml = fmu::model_description_xml().expect("model description");
+    let md = fmi_schema::fmi2::Fmi2ModelDescription::from_str(&xml).expect("fmi-schema parses it");
+    assert_eq!(md.author.as_deref(), Some(env!("CARGO_PKG_AUTHORS")));
+    assert_eq!(md.license.as_deref(), Some(env!("CARGO_PKG_LICENSE")));
+    let guid = fmu::xml::guid();
+    assert_eq!(md.version.as_deref(), Some(fmu::xml::version_for(&guid).as_str()));
+    assert!(md.version.as_deref().unwrap().starts_with(env!("CARGO_PKG_VERSION")));
+    let when = md.generation_date_and_time.expect("generationDateAndTime");
+    // YYYY-MM-DDThh:mm:ssZ
+    assert_eq!(when.len(), 20, "{when}");
+    assert!(when.ends_with('Z') && &when[4..5] == "-" && &when[10..11] == "T", "{when}");
+
+    let p = staging::model::Parameters {
+        policy: staging::model::Policy::HoldAndEject,
+        stage_count: 6,
+        ..fmu::vars::default_parameters()
+    };
+    let (text, experiment) = fmu::model_description_xml_for(&p, "a test design").unwrap();
+    let other = fmi_schema::fmi2::Fmi2ModelDescription::from_str(&text).unwrap();
+    assert_ne!(other.guid, guid);
+    assert_eq!(other.guid, fmu::xml::guid_for(&p));
+    assert_eq!(fmu::xml::guid_for(&fmu::start::parse(&fmu::start::write(&p)).unwrap()), other.guid);
+    assert!(text.contains("a test design"));
+    let start = |name: &str| {
+        let at = text.find(&format!("name=\"{name}\"")).unwrap();
+        let tail = &text[at..];
+        let s = tail.find("start=\"").unwrap() + 7;
+        tail[s..s + tail[s..].find('"').unwrap()].to_string()
+    };
+    assert_eq!(start("staging.policy"), "3");
+    assert_eq!(start("stage.count"), "6");
+    // Six stages escape sooner or not at all; either way the experiment ends within the run.
+    assert!(experiment.stop > 0.0 && experiment.stop <= 3650.0 * 86_400.0);
+}

@@ -145,6 +145,10 @@ fn power_drawn_never_exceeds_power_available_and_the_energy_books_close() {
         m.step(t, dt).unwrap();
     }
     assert!(drawn <= given && drawn > 0.5 * given, "drew {drawn} J of {given} J");
+    // The model's own integral is exact: below the sum of step-start powers, which misses the
+    // drops at the events inside a step (a stage's end, a charge's end), by little.
+    let e = m.outputs().power_energy;
+    assert!(e <= drawn && e >= (1.0 - 1e-3) * drawn, "energyDrawn {e} J, summed {drawn} J");
 }
 
 #[test]

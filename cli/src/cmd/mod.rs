@@ -13,4 +13,5 @@ pub mod nea;
 pub mod report;
 pub mod scenario;
 pub mod simulate;
+pub mod ssp;
 pub mod study;

@@ -252,3 +252,26 @@ pub fn fmu_ejection(
         rest_lateral_inertia_kg_m2: lateral,
     })
 }
+
+/// The FMU's parameters for `d` (`stagesim ssp`): [`Design::model_parameters`] with the
+/// mechanism's ejection results filled in, from the nominal ejection of stage 1 (MuJoCo through
+/// the contact phase) and the separation study as the report runs it. `progress` gets the
+/// study's finished runs.
+///
+/// # Errors
+/// What [`eject`] and the study return for `d`.
+pub fn fmu_design(
+    d: &Design,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<(staging::model::Parameters, FmuEjection), DesignError> {
+    let o = EjectOptions { cross_check: false, span: Span::Separation, ..EjectOptions::default() };
+    let nominal = eject(d, &o)?;
+    let study = super::study::study(d, &super::study::StudyOptions::default(), progress)?;
+    let e = fmu_ejection(d, &nominal, &study.result)?;
+    let p = staging::model::Parameters {
+        separation_energy: e.separation_energy_j,
+        angular_impulse: e.angular_impulse_n_m_s,
+        ..d.model_parameters()
+    };
+    Ok((p, e))
+}

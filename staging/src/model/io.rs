@@ -144,6 +144,9 @@ pub struct Outputs {
     /// `power.demand`: bus power propulsion draws now (thrusters over their and the PPU's
     /// efficiency, or the charger), W; never above `power.available`.
     pub power_demand: f64,
+    /// `power.energyDrawn`: bus energy propulsion has drawn since t = 0, J (the integral of
+    /// `power.demand`, exact between communication points).
+    pub power_energy: f64,
     /// `thrust.radial`: thrust along r-hat of the orbit frame, N (the pointing law's direction).
     pub thrust_radial: f64,
     /// `thrust.tangential`: thrust along theta-hat of the orbit frame, N.

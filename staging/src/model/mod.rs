@@ -86,6 +86,8 @@ struct Segment {
     charge: f64,
     /// Bus power drawn, W (`power.demand`).
     power: f64,
+    /// Bus energy drawn since t = 0, J (`power.energyDrawn`).
+    energy: f64,
 }
 
 /// What the inputs give in the current state.
@@ -219,6 +221,7 @@ impl Model {
                 voltage: 0.0,
                 charge: 0.0,
                 power: 0.0,
+                energy: 0.0,
             },
             phase_end: f64::INFINITY,
             charge_span: 0.0,
@@ -444,6 +447,7 @@ impl Model {
             orbit_specific_energy: 0.0,
             orbit_escaped: false,
             power_demand: now.power,
+            power_energy: now.energy,
             thrust_radial: 0.0,
             thrust_tangential: now.thrust,
             thrust_body_z: -now.thrust,
@@ -514,6 +518,7 @@ impl Model {
                 s.voltage,
                 s.charge,
                 s.power,
+                s.energy,
                 self.phase_end,
                 self.charge_span,
             ],
@@ -583,7 +588,7 @@ impl Model {
         if self.ejected > n || (exhausted && self.stage != n) || (!exhausted && self.stage >= n) {
             return None;
         }
-        let mut seg = [0.0; 14];
+        let mut seg = [0.0; 15];
         for x in &mut seg {
             *x = real(w)?;
         }
@@ -600,6 +605,7 @@ impl Model {
             voltage,
             charge,
             power,
+            energy,
             end,
             span,
         ] = seg;
@@ -616,6 +622,7 @@ impl Model {
             voltage,
             charge,
             power,
+            energy,
         };
         self.phase_end = end;
         self.charge_span = span;
@@ -734,6 +741,7 @@ impl Model {
             fire: s.fire + fire,
             total_fire: s.total_fire + fire,
             delta_v,
+            energy: s.energy + s.power * tau,
             ..*s
         }
     }
