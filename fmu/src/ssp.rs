@@ -9,7 +9,7 @@
 //! `stagingState` output has no connector.
 
 use crate::vars::{Access, Causality, Kind, VARIABLES, Variable, real_text};
-use crate::xml::DefaultExperiment;
+use crate::xml::{DefaultExperiment, finish};
 use quick_xml::Writer;
 use quick_xml::events::{BytesDecl, BytesText, Event};
 use staging::model::Parameters;
@@ -35,13 +35,6 @@ fn ssc_type(v: &Variable) -> Option<&'static str> {
         Kind::Boolean => Some("Boolean"),
         Kind::Enumeration(_) => None,
     }
-}
-
-fn finish(w: Writer<Vec<u8>>) -> io::Result<String> {
-    let mut text = String::from_utf8(w.into_inner())
-        .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
-    text.push('\n');
-    Ok(text)
 }
 
 /// `SystemStructure.ssd`: the system `name` with the FMU as component [`COMPONENT`] (every

@@ -205,6 +205,11 @@ pub fn model_description_for(
             })?;
             write_structure(w)
         })?;
+    finish(w)
+}
+
+/// The written document as text, ending in a newline.
+pub(crate) fn finish(w: Writer<Vec<u8>>) -> io::Result<String> {
     let mut text = String::from_utf8(w.into_inner())
         .map_err(|e| io::Error::new(io::ErrorKind::InvalidData, e))?;
     text.push('\n');

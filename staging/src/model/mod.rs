@@ -90,6 +90,64 @@ struct Segment {
     energy: f64,
 }
 
+impl Segment {
+    /// Number of words of [`Segment::words`].
+    const WORDS: usize = 13;
+
+    /// The fields in saved-state order.
+    fn words(&self) -> [f64; Self::WORDS] {
+        [
+            self.t,
+            self.mass,
+            self.fuel,
+            self.fire,
+            self.total_fire,
+            self.delta_v,
+            self.thrust,
+            self.flow,
+            self.life_rate,
+            self.voltage,
+            self.charge,
+            self.power,
+            self.energy,
+        ]
+    }
+
+    /// The segment [`Segment::words`] wrote.
+    fn from_words(w: [f64; Self::WORDS]) -> Segment {
+        let [
+            t,
+            mass,
+            fuel,
+            fire,
+            total_fire,
+            delta_v,
+            thrust,
+            flow,
+            life_rate,
+            voltage,
+            charge,
+            power,
+            energy,
+        ] = w;
+        Segment {
+            t,
+            mass,
+            fuel,
+            fire,
+            total_fire,
+            delta_v,
+            thrust,
+            flow,
+            life_rate,
+            voltage,
+            charge,
+            power,
+            energy,
+        }
+    }
+}
+
 /// What the inputs give in the current state.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Rates {
@@ -503,26 +561,8 @@ impl Model {
         w.push(StagingState::ALL.iter().position(|s| *s == self.state).unwrap_or(0) as u64);
         w.extend([u64::from(self.stage), u64::from(self.ejected)]);
         let s = &self.seg;
-        reals(
-            &mut w,
-            &[
-                s.t,
-                s.mass,
-                s.fuel,
-                s.fire,
-                s.total_fire,
-                s.delta_v,
-                s.thrust,
-                s.flow,
-                s.life_rate,
-                s.voltage,
-                s.charge,
-                s.power,
-                s.energy,
-                self.phase_end,
-                self.charge_span,
-            ],
-        );
+        reals(&mut w, &s.words());
+        reals(&mut w, &[self.phase_end, self.charge_span]);
         reals(&mut w, &self.last_ejection);
         w.push(u64::from(self.hold_zeta.is_some()));
         w.push(self.hold_zeta.unwrap_or(0.0).to_bits());
@@ -588,42 +628,12 @@ impl Model {
         if self.ejected > n || (exhausted && self.stage != n) || (!exhausted && self.stage >= n) {
             return None;
         }
-        let mut seg = [0.0; 15];
+        let mut seg = [0.0; Segment::WORDS];
         for x in &mut seg {
             *x = real(w)?;
         }
-        let [
-            t,
-            mass,
-            fuel,
-            fire,
-            total_fire,
-            delta_v,
-            thrust,
-            flow,
-            life_rate,
-            voltage,
-            charge,
-            power,
-            energy,
-            end,
-            span,
-        ] = seg;
-        self.seg = Segment {
-            t,
-            mass,
-            fuel,
-            fire,
-            total_fire,
-            delta_v,
-            thrust,
-            flow,
-            life_rate,
-            voltage,
-            charge,
-            power,
-            energy,
-        };
+        self.seg = Segment::from_words(seg);
+        let (end, span) = (real(w)?, real(w)?);
         self.phase_end = end;
         self.charge_span = span;
         for x in &mut self.last_ejection {
