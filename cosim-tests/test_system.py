@@ -278,3 +278,63 @@ def test_the_archives_fmu_reads_its_start_values_and_refuses_a_bad_file(design_f
     with pytest.raises(Exception):
         bad.instantiate(callbacks=capturing_callbacks(messages))
     assert any("start-values.txt line" in m and "stage.count" in m for _, _, m in messages), messages
+
+
+def test_the_archives_fmu_validates_and_its_state_round_trips_with_limited_power(design_fmu, tmp_path):
+    from fmpy import extract
+    from fmpy.validation import validate_fmu
+
+    assert validate_fmu(design_fmu) == []
+    md = read_model_description(design_fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    outputs = [v.name for v in md.modelVariables if v.causality == "output" and v.type == "Real"]
+    unzip = extract(design_fmu, unzipdir=str(tmp_path / "fmu"))
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="state")
+    s.instantiate()
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.exitInitializationMode()
+    t = 0.0
+    # 3 W, below the thrusters' 6.8 W: thrust and lifetime use at 44 %; past the first release.
+    s.setReal([vr["power.available"]], [3.0])
+    for _ in range(50):
+        s.doStep(t, DAY)
+        t += DAY
+    assert s.getInteger([vr["stagesEjected"]])[0] >= 1
+    assert s.getReal([vr["power.demand"]])[0] <= 3.0
+    data = s.serializeFMUstate(s.getFMUstate())
+
+    def rest():
+        u = t
+        for _ in range(10):
+            s.doStep(u, DAY)
+            u += DAY
+        return s.getReal([vr[n] for n in outputs])
+
+    first = rest()
+    s.setFMUstate(s.deSerializeFMUstate(data))
+    assert rest() == first
+    s.terminate()
+    s.freeInstance()
+
+
+def test_an_orbit_inside_the_earth_is_refused_at_initialization(design_fmu, tmp_path):
+    """The FMU refuses what the scenario refuses (one set of limits), with the reason logged."""
+    from fmpy import extract
+    from test_fmu import capturing_callbacks
+
+    md = read_model_description(design_fmu)
+    vr = {v.name: v.valueReference for v in md.modelVariables}
+    unzip = extract(design_fmu, unzipdir=str(tmp_path / "fmu"))
+    messages = []
+    s = FMU2Slave(guid=md.guid, unzipDirectory=unzip,
+                  modelIdentifier=md.coSimulation.modelIdentifier, instanceName="low")
+    s.instantiate(callbacks=capturing_callbacks(messages))
+    s.setupExperiment(startTime=0.0)
+    s.enterInitializationMode()
+    s.setReal([vr["orbit.initialRadius"]], [6_400e3])
+    with pytest.raises(Exception):
+        s.exitInitializationMode()
+    assert any("orbit.initialRadius" in m and "6478137 m" in m for _, _, m in messages), messages
+    s.freeInstance()
