@@ -26,8 +26,9 @@ pub struct Args {
     #[arg(long, default_value_t = 0)]
     lifetime_seed: u64,
 
-    /// Change an input at a time, e.g. `--input 100h:thrustFactor=0.75` (repeatable; TIME in s,
-    /// h or d; NAME throttle | thrustFactor | thrustEnable | ejectCommand, the FMU's inputs).
+    /// Change an input at a time, e.g. `--input 100h:thrustFactor=0.75` or
+    /// `--input 0:power.available=3` (repeatable; TIME in s, h or d; NAME throttle | thrustFactor
+    /// | thrustEnable | ejectCommand | power.available (W), the FMU's inputs).
     /// The throttle is relative to the design's operating thrust (thrust_mn x throttle).
     #[arg(long = "input", value_name = "TIME:NAME=VALUE")]
     inputs: Vec<InputChange>,
@@ -98,6 +99,8 @@ pub fn print_table(sim: &Simulation) {
             "%",
         ])
         .row(["mass at the end of the run", &sig(sim.last.mass_kg, 5), "kg"])
+        .row(["bus power to propulsion at t = 0", &sig(sim.initial.power_demand_w, 4), "W"])
+        .row(["bus energy drawn by the end", &sig(sim.last.power_energy_drawn_j / 3.6e6, 5), "kWh"])
         .row([
             "thruster-on time by then, all stages",
             &sig(sim.last.total_firing_time_s / 3600.0, 5),
@@ -113,12 +116,12 @@ pub fn write_outputs(dir: &std::path::Path, sim: &Simulation) -> Result<()> {
     let (samples, target) = (&sim.samples, sim.delta_v_target_m_s);
     let mut csv = String::from(
         "time_h,mass_kg,fuel_kg,delta_v_m_s,delta_v_capacity_m_s,active_stage,stages_ejected,\
-         staging_state,orbit_r_km,specific_energy_j_per_kg\n",
+         staging_state,orbit_r_km,specific_energy_j_per_kg,power_demand_w,energy_drawn_j\n",
     );
     for s in samples {
         let _ = writeln!(
             csv,
-            "{},{},{},{},{},{},{},{},{},{}",
+            "{},{},{},{},{},{},{},{},{},{},{},{}",
             s.time_s / 3600.0,
             s.mass_kg,
             s.fuel_mass_kg,
@@ -128,7 +131,9 @@ pub fn write_outputs(dir: &std::path::Path, sim: &Simulation) -> Result<()> {
             s.stages_ejected,
             s.staging_state,
             s.orbit_r_m / 1e3,
-            s.orbit_specific_energy_j_per_kg
+            s.orbit_specific_energy_j_per_kg,
+            s.power_demand_w,
+            s.power_energy_drawn_j
         );
     }
     let path = dir.join("simulate_timeseries.csv");

@@ -1,7 +1,7 @@
 //! The time-domain model the FMU exports ([`staging::model`]), run on the design at a fixed
 //! communication step as a system simulator would drive it, with an optional schedule of input
-//! changes (throttle, thrustFactor, thrustEnable, ejectCommand) so that the staging policies can
-//! be compared without an FMI importer.
+//! changes (throttle, thrustFactor, thrustEnable, ejectCommand, power.available) so that the
+//! staging policies and a power budget can be tried without an FMI importer.
 
 use crate::design::Design;
 use crate::error::DesignError;
@@ -22,6 +22,8 @@ pub enum InputName {
     ThrustEnable,
     /// `ejectCommand`: a rising edge ejects the active stage.
     EjectCommand,
+    /// `power.available`, W: bus power for propulsion.
+    PowerAvailable,
 }
 
 impl InputName {
@@ -32,6 +34,7 @@ impl InputName {
             InputName::ThrustFactor => "thrustFactor",
             InputName::ThrustEnable => "thrustEnable",
             InputName::EjectCommand => "ejectCommand",
+            InputName::PowerAvailable => "power.available",
         }
     }
 }
@@ -51,7 +54,8 @@ pub struct InputChange {
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 #[error(
     "--input {given:?}: {why}; expected TIME:NAME=VALUE with TIME in s, h or d (e.g. 100h), NAME \
-     one of throttle, thrustFactor, thrustEnable, ejectCommand, e.g. 100h:thrustFactor=0.75"
+     one of throttle, thrustFactor, thrustEnable, ejectCommand (0 to 1) and power.available (W, \
+     >= 0), e.g. 100h:thrustFactor=0.75 or 0:power.available=3"
 )]
 pub struct InputChangeError {
     /// The argument as given.
@@ -83,6 +87,7 @@ impl FromStr for InputChange {
             "thrustFactor" | "thrust_factor" => InputName::ThrustFactor,
             "thrustEnable" | "thrust_enable" => InputName::ThrustEnable,
             "ejectCommand" | "eject_command" => InputName::EjectCommand,
+            "power.available" | "power_available" => InputName::PowerAvailable,
             _ => return Err(err("unknown input name")),
         };
         let value: f64 = match value.trim() {
@@ -90,6 +95,12 @@ impl FromStr for InputChange {
             "false" => 0.0,
             v => v.parse().map_err(|_| err("the value is not a number"))?,
         };
+        if input == InputName::PowerAvailable {
+            if !(value.is_finite() && value >= 0.0) {
+                return Err(err("power.available must be a finite power >= 0 W"));
+            }
+            return Ok(InputChange { time_s: t * scale, input, value });
+        }
         let bounded = matches!(input, InputName::Throttle | InputName::ThrustFactor);
         if !(value.is_finite() && (0.0..=1.0).contains(&value))
             || (!bounded && value != 0.0 && value != 1.0)
@@ -164,7 +175,9 @@ pub const MAX_HORIZON_S: f64 = 100.0 * 365.25 * 86_400.0;
 /// The time limit that lets a run of `d` end by itself (escape or the stack spent), s: every
 /// stage fired to its lifetime plus 4 sigma on the mission clock (`(L + 4 sigma_L) / d`), one
 /// charge from empty (thermal-fuse's, through the ESR) and one fuse per stage, plus
-/// [`HORIZON_MARGIN`], after the last input change, at most [`MAX_HORIZON_S`]. A run that reaches it is still flying stages: below the
+/// [`HORIZON_MARGIN`], after the last input change, at most [`MAX_HORIZON_S`]; stretched by the
+/// thrusters' bus power over the least `power.available` an input change gives (the thrusters
+/// then fire that fraction of the time). A run that reaches it is still flying stages: below the
 /// cap the limit is never what decides whether a design escapes.
 pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
     let st = &d.stack;
@@ -178,7 +191,14 @@ pub fn horizon_s(d: &Design, inputs: &[InputChange]) -> f64 {
     };
     let charge =
         thermal_fuse::charge(&cap, &source, 0.0, cap.initial_voltage_v).map_or(0.0, |c| c.time_s);
-    let per_stage = life + charge + 10.0;
+    let least_power = inputs
+        .iter()
+        .filter(|c| c.input == InputName::PowerAvailable)
+        .map(|c| c.value)
+        .fold(f64::INFINITY, f64::min);
+    let stretch = (d.propulsion.bus_power_w / least_power).max(1.0);
+    let charge_stretch = (d.release.charge_power_w / least_power).max(1.0);
+    let per_stage = life * stretch + charge * charge_stretch + 10.0;
     let last_input = inputs.iter().map(|c| c.time_s).fold(0.0, f64::max);
     (last_input + (1.0 + HORIZON_MARGIN) * f64::from(st.count) * per_stage).min(MAX_HORIZON_S)
 }
@@ -218,6 +238,10 @@ pub struct Snapshot {
     pub orbit_specific_energy_j_per_kg: f64,
     /// `orbit.escaped`.
     pub orbit_escaped: bool,
+    /// `power.demand`: bus power propulsion draws, W.
+    pub power_demand_w: f64,
+    /// `power.energyDrawn`: bus energy drawn since the start, J.
+    pub power_energy_drawn_j: f64,
 }
 
 impl Snapshot {
@@ -236,6 +260,8 @@ impl Snapshot {
             staging_state: o.staging_state.id(),
             orbit_r_m: o.orbit_r,
             orbit_specific_energy_j_per_kg: o.orbit_specific_energy,
+            power_demand_w: o.power_demand,
+            power_energy_drawn_j: o.power_energy,
             orbit_escaped: o.orbit_escaped,
         }
     }
@@ -311,6 +337,7 @@ fn apply(inputs: &mut Inputs, c: &InputChange) {
         InputName::ThrustFactor => inputs.thrust_factor = c.value,
         InputName::ThrustEnable => inputs.thrust_enable = c.value != 0.0,
         InputName::EjectCommand => inputs.eject_command = c.value != 0.0,
+        InputName::PowerAvailable => inputs.power_available = c.value,
     }
 }
 
@@ -441,7 +468,10 @@ mod tests {
         assert_eq!((c.time_s, c.value), (172_800.0, 0.0));
         let c: InputChange = "30:ejectCommand=1".parse().unwrap();
         assert_eq!(c.time_s, 30.0);
+        let c: InputChange = "1d:power.available=3.5".parse().unwrap();
+        assert_eq!((c.time_s, c.input, c.value), (86_400.0, InputName::PowerAvailable, 3.5));
         for bad in [
+            "1h:power.available=-1",
             "100h",
             "100h:throttle",
             "x:throttle=1",
@@ -453,6 +483,24 @@ mod tests {
             let e = bad.parse::<InputChange>().unwrap_err().to_string();
             assert!(e.contains("expected TIME:NAME=VALUE"), "{bad}: {e}");
         }
+    }
+
+    #[test]
+    fn half_the_thrusters_power_halves_the_thrust_and_delays_the_escape() {
+        let d = Design::default_design();
+        let base = SimulateOptions { max_time_s: 800.0 * 86_400.0, ..SimulateOptions::default() };
+        let full = simulate(&d, &base).unwrap();
+        let half_w = d.propulsion.bus_power_w / 2.0;
+        let change = InputChange { time_s: 0.0, input: InputName::PowerAvailable, value: half_w };
+        let half = simulate(&d, &SimulateOptions { inputs: vec![change], ..base }).unwrap();
+        assert!(half.initial.power_demand_w <= half_w && half.initial.power_demand_w > 0.0);
+        assert!((half.initial.thrust_n - full.initial.thrust_n / 2.0).abs() < 1e-15);
+        // The escape comes later, and at the lower acceleration takes a little more Delta-V
+        // (a slower spiral is closer to the circular-orbit speed), so more energy.
+        assert_eq!((full.ending, half.ending), (Ending::Escape, Ending::Escape));
+        assert!(half.last.time_s > 1.9 * full.last.time_s);
+        assert!(half.last.delta_v_m_s >= full.last.delta_v_m_s);
+        assert!(half.last.power_energy_drawn_j >= full.last.power_energy_drawn_j);
     }
 
     #[test]
