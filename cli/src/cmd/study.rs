@@ -110,6 +110,7 @@ pub fn print_table(st: &Study) {
     };
     row(&mut t, "separation velocity (m/s)", &r.separation_velocity_m_s, 1.0);
     row(&mut t, "tip-off rate (deg/s)", &r.tip_off_deg_s, 1.0);
+    row(&mut t, "rest of the stack's rate (deg/s)", &r.bus_tip_off_deg_s, 1.0);
     row(&mut t, "min clearance (mm)", &r.min_clearance_m, 1e3);
     row(&mut t, "release skew (ms)", &r.skew_s, 1e3);
     row(&mut t, "stage release time (ms)", &r.release_time_s, 1e3);
