@@ -129,6 +129,30 @@ def standalone(design_fmu):
             "first": first, "deltaV": res["deltaV"][-1]}
 
 
+def test_the_archive_is_valid_ssp_1_0(ssp, design_fmu, tmp_path):
+    """FMPy's SSP reader validates the .ssd and the .ssv against the SSP 1.0 schemas."""
+    from fmpy.ssp.ssd import read_ssd, read_ssv
+
+    ssd = read_ssd(ssp, validate=True)
+    (component,) = ssd.system.elements
+    assert component.name == "propulsion" and component.source == "resources/StagedPropulsion.fmu"
+    md = read_model_description(design_fmu)
+    io = {v.name for v in md.modelVariables if v.causality in ("input", "output") and v.type != "Enumeration"}
+    assert {c.name for c in component.connectors} == io
+    zipfile.ZipFile(ssp).extractall(tmp_path)
+    ps = read_ssv(str(tmp_path / "resources/StagedPropulsion.ssv"), validate=True)
+    params = {v.name: v for v in md.modelVariables if v.causality == "parameter"}
+    listed = {p.name for p in ps.parameters}
+    assert listed == {n for n, v in params.items() if v.type != "Enumeration"}
+    # Every value in the set is the FMU's start value (one design, one set of numbers).
+    def number(x):
+        text = str(x)
+        return {"true": 1.0, "false": 0.0}[text] if text in ("true", "false") else float(text)
+
+    for p in ps.parameters:
+        assert number(p.value) == pytest.approx(number(params[p.name].start), rel=1e-15), p.name
+
+
 def test_the_archive_runs_in_libcosim_as_fmpy_runs_its_fmu(ssp, design_fmu, standalone):
     ex = CosimExecution.from_ssp_file(ssp_path=ssp)
     obs = CosimObserver.create_last_value()
