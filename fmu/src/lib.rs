@@ -50,7 +50,7 @@ pub fn model_description_xml() -> Result<String, String> {
 
 /// The default experiment ending at `end` s rounded up to a whole day, at the default step.
 pub fn default_experiment(end: f64) -> xml::DefaultExperiment {
-    let day = 86_400.0;
+    let day = staging::constants::DAY;
     xml::DefaultExperiment {
         start: 0.0,
         stop: ((end / day).ceil() * day).max(day),

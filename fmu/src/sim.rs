@@ -404,7 +404,7 @@ pub fn baseline_escape_time() -> Result<Option<f64>, SimError> {
 /// When the model refuses `p` or fails to step.
 pub fn run_end(p: &Parameters) -> Result<Option<(f64, bool)>, SimError> {
     let mut sim = Sim::starting_at(*p);
-    let day = 86_400.0;
+    let day = staging::constants::DAY;
     for _ in 0..3650 {
         let report = sim.step(day)?;
         if let Some(t) = report.escape_time {

@@ -18,7 +18,7 @@ pub const MODEL_IDENTIFIER: &str = "StagedPropulsion";
 
 /// Communication step size of the default experiment, s. The model resolves every event inside a
 /// step, so results do not depend on it; one hour keeps an importer's recorded output small.
-pub const DEFAULT_STEP_SIZE: f64 = 3600.0;
+pub const DEFAULT_STEP_SIZE: f64 = staging::constants::HOUR;
 
 /// The start value of a row as the XML writes it (`None` for outputs and calculated values).
 pub fn start_value(var: &Variable) -> Option<f64> {

@@ -12,7 +12,7 @@ use staging::model::Parameters;
 use std::sync::Mutex;
 use support::{import, integer, reals, start, vrs};
 
-const DAY: f64 = 86_400.0;
+use staging::constants::DAY;
 /// `stagingState` enumeration value of "exhausted" (no stage left).
 const EXHAUSTED: i32 = 4;
 

@@ -9,6 +9,7 @@ use crate::design::Design;
 use crate::report::{Outcome, ReviewOptions, Sections};
 use crate::scenario::Target;
 use serde::Serialize;
+use staging::constants::{DAY, HOUR, J_PER_WH};
 use vibration::Boundary;
 
 /// Verdict of one design check.
@@ -384,12 +385,12 @@ fn degrade(d: &Design, s: &Sections, b: &mut Builder) {
     let hold = if r.hold_limited {
         format!(
             "eq 22 asks a {} h hold, the stage has {} h left: held {} h",
-            sig(r.decision.hold_time / 3600.0, 4),
-            sig(r.max_hold_s / 3600.0, 4),
-            sig(r.hold_flown_s / 3600.0, 4)
+            sig(r.decision.hold_time / HOUR, 4),
+            sig(r.max_hold_s / HOUR, 4),
+            sig(r.hold_flown_s / HOUR, 4)
         )
     } else {
-        format!("hold {} h, eq 22", sig(r.hold_flown_s / 3600.0, 4))
+        format!("hold {} h, eq 22", sig(r.hold_flown_s / HOUR, 4))
     };
     let limit = r.success_level.min(0.99);
     let verdict = if p >= limit { Verdict::Pass } else { Verdict::Warn };
@@ -426,10 +427,10 @@ fn simulate(d: &Design, s: &Sections, b: &mut Builder) {
                 id,
                 name,
                 Verdict::Pass,
-                Some(t / 86_400.0),
+                Some(t / DAY),
                 None,
                 "days",
-                format!("after {} days", sig(t / 86_400.0, 4)),
+                format!("after {} days", sig(t / DAY, 4)),
                 limit,
                 SRC,
             ),
@@ -578,7 +579,7 @@ fn fuse(s: &Sections, b: &mut Builder) {
         ),
         I_SRC,
     );
-    let hours = 1.0 / 3600.0;
+    let hours = 1.0 / HOUR;
     let charge = e.longest_charge_s();
     b.push(
         ids[5].0,
@@ -597,15 +598,15 @@ fn fuse(s: &Sections, b: &mut Builder) {
         format!("<= {} h (shortest stage firing)", sig(e.shortest_stage_firing_s * hours, 4)),
         CH_SRC,
     );
-    let wh_kg = e.specific_energy_j_per_kg / 3600.0;
-    let wh_l = e.energy_density_j_per_m3 / 3.6e6;
+    let wh_kg = e.specific_energy_j_per_kg / J_PER_WH;
+    let wh_l = e.energy_density_j_per_m3 / (J_PER_WH * 1e3);
     let wrong = e.not_a_part();
     b.push(
         ids[6].0,
         ids[6].1,
         if wrong.is_empty() { Verdict::Pass } else { Verdict::Fail },
         Some(wh_kg),
-        Some(thermal_fuse::capacitor::MAX_SPECIFIC_ENERGY_J_PER_KG / 3600.0),
+        Some(thermal_fuse::capacitor::MAX_SPECIFIC_ENERGY_J_PER_KG / J_PER_WH),
         "Wh/kg",
         if wrong.is_empty() {
             format!(

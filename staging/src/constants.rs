@@ -8,6 +8,16 @@ pub const G0: f64 = 9.806_65;
 /// Seconds in one hour (the sources quote lifetimes in hours).
 pub const HOUR: f64 = 3600.0;
 
+/// Seconds in one day.
+pub const DAY: f64 = 24.0 * HOUR;
+
+/// Seconds in a Julian year (365.25 days): the unit of the longest horizons.
+pub const JULIAN_YEAR: f64 = 365.25 * DAY;
+
+/// Joules in one watt-hour (capacitor energy densities are quoted in Wh/kg and Wh/L): the
+/// capacitor model's constant, here with the other unit factors.
+pub use thermal_fuse::capacitor::J_PER_WH;
+
 /// Earth's gravitational parameter, m^3/s^2 (EGM96/WGS-84 value).
 pub const MU_EARTH: f64 = 3.986_004_418e14;
 

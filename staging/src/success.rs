@@ -500,14 +500,15 @@ pub fn success(stages: &[StageBurn], target_m_s: f64) -> SuccessEstimate {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::constants::HOUR;
 
     fn stage(mass: f64, cap: f64) -> StageBurn {
         StageBurn {
             mass_kg: mass,
             mass_flow_kg_s: 0.64e-3 / 9806.65,
             exhaust_velocity_m_s: 9806.65,
-            lifetime_s: 500.0 * 3600.0,
-            lifetime_sigma_s: 50.0 * 3600.0,
+            lifetime_s: 500.0 * HOUR,
+            lifetime_sigma_s: 50.0 * HOUR,
             fired_s: 0.0,
             cap_s: cap,
         }
@@ -529,7 +530,7 @@ mod tests {
 
     #[test]
     fn a_tank_of_one_lifetime_puts_half_the_probability_on_its_full_burn() {
-        let s = stage(4.0, 500.0 * 3600.0);
+        let s = stage(4.0, 500.0 * HOUR);
         let h = lattice_step(&[s]);
         let law = Lattice::stage(&s, h);
         assert_eq!(law.top_m_s, s.delta_v(s.cap_s));
@@ -583,15 +584,15 @@ mod tests {
     fn a_prepared_burn_reads_as_a_new_lattice_would() {
         // Stage 1 of three from its start; read at several points of its firing against the law
         // built afresh from each point (the model's slow path).
-        let burn = stage(4.0, 500.0 * 3600.0);
+        let burn = stage(4.0, 500.0 * HOUR);
         let rest: Vec<StageBurn> =
-            [3.7825, 3.565].iter().map(|m| stage(*m, 500.0 * 3600.0)).collect();
+            [3.7825, 3.565].iter().map(|m| stage(*m, 500.0 * HOUR)).collect();
         let h = lattice_step(&[burn, rest[0], rest[1]]);
         let rest = Law::stack(&rest, h);
         let target = 1050.0;
         let prepared = BurnInFlight::new(&burn, 0.0, target, &rest);
         for hours in [0.0, 120.0, 430.0, 470.0, 499.0, 500.0] {
-            let t = hours * 3600.0;
+            let t = hours * HOUR;
             let done = burn.delta_v(t);
             let now =
                 StageBurn { mass_kg: burn.mass_kg - burn.mass_flow_kg_s * t, fired_s: t, ..burn };
@@ -605,7 +606,7 @@ mod tests {
     fn one_stage_is_its_lifetimes_normal_tail() {
         // P(dV >= g(t)) = P(T >= t) for one stage below its full burn (a new user's case:
         // 250 m/s from 4 kg is T >= 428.54 h, 0.92352).
-        let s = stage(4.0, 500.0 * 3600.0);
+        let s = stage(4.0, 500.0 * HOUR);
         let e = success(&[s], 250.0);
         let t = s.time_at(250.0);
         let exact = upper_tail(t, s.lifetime_s, s.lifetime_sigma_s);
@@ -613,14 +614,14 @@ mod tests {
         // In flight, read at 300 h: the lifetime's tail past t given T > 300 h, exactly.
         let rest = Law::point(0.0, e.step_m_s);
         let inflight = BurnInFlight::new(&s, 0.0, 250.0, &rest);
-        let cond = exact / upper_tail(300.0 * 3600.0, s.lifetime_s, s.lifetime_sigma_s);
-        assert!((inflight.probability(300.0 * 3600.0) - cond).abs() < 1e-12);
+        let cond = exact / upper_tail(300.0 * HOUR, s.lifetime_s, s.lifetime_sigma_s);
+        assert!((inflight.probability(300.0 * HOUR) - cond).abs() < 1e-12);
     }
 
     #[test]
     fn the_estimate_states_its_error() {
         let stages: Vec<StageBurn> =
-            (0..8).map(|i| stage(4.0 - 0.2175 * f64::from(i), 500.0 * 3600.0)).collect();
+            (0..8).map(|i| stage(4.0 - 0.2175 * f64::from(i), 500.0 * HOUR)).collect();
         let e = success(&stages, 2695.0);
         assert!(e.error_estimate < 1e-4, "{e:?}");
         assert!(e.probability > 0.9 && e.probability < 1.0, "{e:?}");

@@ -381,7 +381,7 @@ mod tests {
             initial_mass_kg: 4.0,
             stage_dry_mass_kg: 0.1,
             thrust_n: 0.64e-3,
-            lifetime_s: 500.0 * 3600.0,
+            lifetime_s: 500.0 * crate::constants::HOUR,
             stages,
             delta_v_m_s: dv,
         }

@@ -13,7 +13,7 @@ use staging::trajectory::guidance::thesis::{
     closed_loop_abscissa, thesis_gain, thesis_matrices, thesis_weights,
 };
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 const C: f64 = 1000.0 * G0;
 const F_MAX: f64 = 6.4e-3;
 const F_REF: f64 = 0.75 * F_MAX;

@@ -11,7 +11,7 @@ use staging::margins::{
 };
 use staging::sizing::{Envelope, StageHardware};
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 const DAY: f64 = 24.0 * HOUR;
 
 /// Margins table 5 values as used (fractions), and the conservative lookup.

@@ -5,7 +5,7 @@ use staging::analytic::{HOUR, StageStack};
 use staging::exact::{self, FuelModel};
 use staging::model::{Model, Parameters, StagingState};
 
-const DAY: f64 = 86_400.0;
+use staging::constants::DAY;
 
 fn run_to_exhaustion(m: &mut Model, dt: f64) {
     let mut t = m.time();

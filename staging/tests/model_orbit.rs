@@ -5,7 +5,7 @@ use staging::exact::{self, FuelModel};
 use staging::model::{Model, Parameters};
 use staging::trajectory::{EscapeProblem, propagate_escape};
 
-const DAY: f64 = 86_400.0;
+use staging::constants::DAY;
 
 #[test]
 fn geo_escape_matches_the_trajectory_module() {

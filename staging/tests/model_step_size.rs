@@ -6,7 +6,7 @@ use rand_chacha::ChaCha8Rng;
 use rand_distr::{Distribution, Uniform};
 use staging::model::{Inputs, Model, Outputs, Parameters};
 
-const DAY: f64 = 86_400.0;
+use staging::constants::DAY;
 
 fn close(a: f64, b: f64, rel: f64, abs: f64) -> bool {
     (a - b).abs() <= abs + rel * a.abs().max(b.abs())

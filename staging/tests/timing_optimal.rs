@@ -8,7 +8,7 @@ use staging::timing::{
     minimum_stages_no_fuel, optimal_schedule, savings, standard_schedule,
 };
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 
 /// Minimum-performance iEPS on a 3U CubeSat (paper Table 1): 4 kg, 0.1 kg dry stages, 0.64 mN,
 /// 500 h.

@@ -6,7 +6,7 @@ use staging::trajectory::dynamics::{G0, MU_EARTH, R_GEO, specific_energy};
 use staging::trajectory::escape::{EscapeProblem, PropulsionModel, StageEnd, propagate_escape};
 use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 
 /// Paper Table 2, both pointing laws. Assumption reproducing it (VALIDATION.md): constant
 /// propulsive acceleration, no mass loss, start circular, stop when specific energy = 0.

@@ -4,7 +4,7 @@
 use staging::trajectory::dynamics::{MU_EARTH, R_GEO};
 use staging::trajectory::inclination::{OutOfPlaneThrust, compare_inclination, inclination_a31};
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 
 /// From GEO with the baseline in-plane acceleration 1.6e-4 m/s^2 and a normal amplitude of a
 /// quarter of it, over 2000 h (about half the escape spiral, orbit still near-circular), the

@@ -8,7 +8,7 @@ use staging::trajectory::guidance::lqr::{
     GuidanceProblem, LqrWeights, fly_escape, fly_transfer, linearise, lqr_gain,
 };
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 
 #[test]
 fn care_matches_closed_forms() {

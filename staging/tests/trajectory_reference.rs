@@ -9,7 +9,7 @@ use staging::trajectory::reference::{
     compare_with_propagation,
 };
 
-const HOUR: f64 = 3600.0;
+use staging::constants::HOUR;
 const F: f64 = 0.64e-3;
 const M0: f64 = 4.0;
 

@@ -16,8 +16,11 @@
 //!   Tecate PBL-4.0/5.4 (4 F, 5.4 V, <= 200 mOhm), whose datasheet rating it does not give: this
 //!   rating is an assumption for that part, and a scenario may give its own part's value.
 
+/// Joules in one watt-hour: capacitor energy densities are quoted in Wh/kg and Wh/L.
+pub const J_PER_WH: f64 = 3600.0;
+
 /// Gravimetric specific energy of the family at the rated voltage, J/kg (2.4 Wh/kg).
-pub const SPECIFIC_ENERGY_J_PER_KG: f64 = 2.4 * 3600.0;
+pub const SPECIFIC_ENERGY_J_PER_KG: f64 = 2.4 * J_PER_WH;
 
 /// Packaged density of the family's parts, kg/m^3 (1.3 g/cm^3, an assumption).
 pub const PACKAGED_DENSITY_KG_M3: f64 = 1300.0;
@@ -25,10 +28,10 @@ pub const PACKAGED_DENSITY_KG_M3: f64 = 1300.0;
 /// Highest specific energy a given part may claim, J/kg (10 Wh/kg): above the large EDLC cells
 /// of today (a few Wh/kg) and at the level of lithium-ion capacitors; an assumption that bounds
 /// what a scenario, or a design search, may give as its part's mass.
-pub const MAX_SPECIFIC_ENERGY_J_PER_KG: f64 = 10.0 * 3600.0;
+pub const MAX_SPECIFIC_ENERGY_J_PER_KG: f64 = 10.0 * J_PER_WH;
 
 /// Highest energy density a given part may claim, J/m^3 (15 Wh/L), the same kind of bound.
-pub const MAX_ENERGY_DENSITY_J_PER_M3: f64 = 15.0 * 3600.0 * 1000.0;
+pub const MAX_ENERGY_DENSITY_J_PER_M3: f64 = 15.0 * J_PER_WH * 1000.0;
 
 /// The highest current any part can deliver, its short circuit at the rated voltage,
 /// `V_R / ESR`, A: no pulse rating can exceed it.

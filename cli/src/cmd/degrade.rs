@@ -8,10 +8,9 @@ use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use review::analysis::degrade::{self, Degrade, DegradeOptions};
 use staging::analytic::{HoldRegime, MassAverage};
+use staging::constants::HOUR;
 use staging::exact::FuelModel;
 use staging::montecarlo::{MonteCarloConfig, MonteCarloResult};
-
-const HOUR: f64 = 3600.0;
 
 /// Mass average for the remaining stages in paper eq 19.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

@@ -9,6 +9,7 @@ use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::escape::{self, Escape, EscapeOptions, Spiral};
 use serde_json::{Value, json};
+use staging::constants::HOUR;
 use staging::trajectory::dynamics::{MOON_ORBIT_RADIUS, PolarState, THETA, VR, VTHETA};
 use staging::trajectory::escape::{
     EscapeProblem, EscapeResult, Staging, propagate_escape, propagate_escape_observed,
@@ -19,9 +20,8 @@ use staging::trajectory::{PointingLaw, dynamics};
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Earth's mean radius, km (drawn to scale in the spiral).
-const EARTH_RADIUS_KM: f64 = 6371.0;
-const HOUR: f64 = 3600.0;
+/// The Earth drawn to scale in the spiral plots, km (its equatorial radius, the crate's one value).
+const EARTH_RADIUS_KM: f64 = staging::constants::R_EARTH / 1e3;
 
 /// Thrust pointing law on the command line.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]

@@ -13,6 +13,7 @@ use anyhow::{Context as _, Result, bail};
 use review::Design as ReviewDesign;
 use review::analysis::fuse::{self, Fuse, FuseOptions, SkewOptions};
 use serde_json::json;
+use staging::constants::{HOUR, J_PER_WH};
 use thermal_fuse::survey::{self, SurveyInputs};
 use thermal_fuse::{
     Capacitor, Design, Environment, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel,
@@ -351,17 +352,17 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
         "charge from empty (recharge) h".to_string(),
         format!(
             "{} ({})",
-            sig(el.charge_time_from_empty_s / 3600.0, 3),
-            sig(el.recharge_time_s / 3600.0, 3)
+            sig(el.charge_time_from_empty_s / HOUR, 3),
+            sig(el.recharge_time_s / HOUR, 3)
         ),
-        format!("<= {} (shortest stage firing)", sig(el.shortest_stage_firing_s / 3600.0, 4)),
+        format!("<= {} (shortest stage firing)", sig(el.shortest_stage_firing_s / HOUR, 4)),
         verdict(el.recharged_in_time()),
     ]);
     t.row([
         "part: Wh/kg, Wh/L at the rated voltage".to_string(),
         format!(
             "{}, {} ({} g, {} cm^3)",
-            sig(el.specific_energy_j_per_kg / 3600.0, 3),
+            sig(el.specific_energy_j_per_kg / J_PER_WH, 3),
             sig(el.energy_density_j_per_m3 / 3.6e6, 3),
             sig(el.mass_kg * 1e3, 3),
             sig(el.volume_m3 * 1e6, 3)

@@ -16,10 +16,8 @@ use review::Design;
 use review::analysis::figures;
 use review::analysis::mission::{self, Mission};
 use review::scenario::Target;
+use staging::constants::{DAY, HOUR};
 use std::path::Path;
-
-const HOUR: f64 = 3600.0;
-const DAY: f64 = 24.0 * HOUR;
 
 /// What the scenario's stack delivers against the mission target, and what the target needs.
 #[derive(Debug, clap::Args)]

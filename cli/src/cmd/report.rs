@@ -341,7 +341,7 @@ fn today_utc() -> String {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());
-    civil_date(i64::try_from(secs / 86_400).unwrap_or(0))
+    civil_date(i64::try_from(secs / staging::constants::DAY as u64).unwrap_or(0))
 }
 
 /// The proleptic Gregorian date of `days` since 1970-01-01.

@@ -159,8 +159,8 @@ fn findings(d: &Design) -> Vec<String> {
         out.push(format!(
             "charging the capacitor takes {:.4} h, longer than a stage fires ({:.4} h): the \
              capacitor-recharge check fails",
-            charge / 3600.0,
-            e.shortest_stage_firing_s / 3600.0
+            charge / staging::constants::HOUR,
+            e.shortest_stage_firing_s / staging::constants::HOUR
         ));
     }
     for why in e.not_a_part() {

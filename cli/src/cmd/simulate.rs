@@ -6,6 +6,7 @@ use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result, bail};
 use review::analysis::simulate::{self, InputChange, SimulateOptions, Simulation, Snapshot};
+use staging::constants::{DAY, HOUR};
 use std::fmt::Write as _;
 
 /// Run the time-domain model (the FMU's behaviour) on the design.
@@ -46,9 +47,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     }
     let d = ctx.design()?;
     let max_time_s =
-        args.max_days.map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * 86_400.0);
+        args.max_days.map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * DAY);
     let options = SimulateOptions {
-        step_s: args.step_h.map_or_else(|| simulate::step_for(max_time_s), |h| h * 3600.0),
+        step_s: args.step_h.map_or_else(|| simulate::step_for(max_time_s), |h| h * HOUR),
         max_time_s,
         lifetime_seed: args.lifetime_seed,
         inputs: args.inputs.clone(),
@@ -69,15 +70,15 @@ pub fn print_table(sim: &Simulation) {
     let mut t = Table::new(
         format!(
             "Time-domain model (the FMU's), {} h communication steps: ended by {}",
-            sig(sim.options.step_s / 3600.0, 3),
+            sig(sim.options.step_s / HOUR, 3),
             sim.ending.text()
         ),
         &["quantity", "value", "unit"],
     );
     let days = |s: Option<f64>, what: &str| {
-        s.map(|v| sig(v / 86_400.0, 5)).unwrap_or_else(|| format!("not reached ({what})"))
+        s.map(|v| sig(v / DAY, 5)).unwrap_or_else(|| format!("not reached ({what})"))
     };
-    let limit = format!("limit {} days", sig(sim.options.max_time_s / 86_400.0, 4));
+    let limit = format!("limit {} days", sig(sim.options.max_time_s / DAY, 4));
     t.row(["fuse time per release", &sig(sim.fuse_time_s * 1e3, 4), "ms"])
         .row(["escape time", &days(sim.escape_time_s, &limit), "days"])
         .row(["all stages spent at", &days(sim.exhausted_time_s, &limit), "days"])
@@ -103,7 +104,7 @@ pub fn print_table(sim: &Simulation) {
         .row(["bus energy drawn by the end", &sig(sim.last.power_energy_drawn_j / 3.6e6, 5), "kWh"])
         .row([
             "thruster-on time by then, all stages",
-            &sig(sim.last.total_firing_time_s / 3600.0, 5),
+            &sig(sim.last.total_firing_time_s / HOUR, 5),
             "h",
         ]);
     for c in &sim.options.inputs {
@@ -122,7 +123,7 @@ pub fn write_outputs(dir: &std::path::Path, sim: &Simulation) -> Result<()> {
         let _ = writeln!(
             csv,
             "{},{},{},{},{},{},{},{},{},{},{},{}",
-            s.time_s / 3600.0,
+            s.time_s / HOUR,
             s.mass_kg,
             s.fuel_mass_kg,
             s.delta_v_m_s,
@@ -139,7 +140,7 @@ pub fn write_outputs(dir: &std::path::Path, sim: &Simulation) -> Result<()> {
     let path = dir.join("simulate_timeseries.csv");
     std::fs::write(&path, csv).with_context(|| format!("writing {}", path.display()))?;
     let days = |f: fn(&Snapshot) -> f64| -> Vec<(f64, f64)> {
-        samples.iter().map(|s| (s.time_s / 86_400.0, f(s))).collect()
+        samples.iter().map(|s| (s.time_s / DAY, f(s))).collect()
     };
     Chart::new(
         "Delta-V delivered and still available (time-domain model)",

@@ -99,7 +99,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         println!(
             "  default experiment: 0 to {} s ({:.1} d) at {} s steps",
             experiment.stop,
-            experiment.stop / 86_400.0,
+            experiment.stop / staging::constants::DAY,
             experiment.step
         );
     }

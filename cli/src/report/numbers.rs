@@ -5,9 +5,7 @@
 
 use crate::table;
 use review::report::Sections;
-
-const HOUR: f64 = 3600.0;
-const DAY: f64 = 86_400.0;
+use staging::constants::{DAY, HOUR};
 
 /// One row: what it is (with its unit in the value) and the value as text.
 #[derive(Debug, Clone, PartialEq, Eq)]

@@ -8,6 +8,7 @@ use crate::design::Design;
 use crate::error::DesignError;
 use serde::Serialize;
 use staging::analytic::{self, Degradation, HoldDecision, MassAverage, StageStack};
+use staging::constants::HOUR;
 use staging::exact::FuelModel;
 use staging::montecarlo::{self, HoldComparison, MonteCarloConfig, Progress};
 
@@ -38,7 +39,7 @@ impl DegradeOptions {
     pub fn paper_fig9(samples: u64, seed: u64) -> Self {
         Self {
             stage: 1,
-            time_before_drop_s: 100.0 * 3600.0,
+            time_before_drop_s: 100.0 * HOUR,
             thrust_factor: 0.75,
             previous_firing_times_s: None,
             max_hold_s: None,
@@ -109,8 +110,8 @@ pub fn degrade(
     if !(before.is_finite() && before >= 0.0 && before < stack.lifetime) {
         return Err(bad(
             "time before the drop (h)",
-            format!("{}", o.time_before_drop_s / 3600.0),
-            format!("from 0 to below the stage's mean lifetime {} h", stack.lifetime / 3600.0),
+            format!("{}", o.time_before_drop_s / HOUR),
+            format!("from 0 to below the stage's mean lifetime {} h", stack.lifetime / HOUR),
         ));
     }
     if !(o.thrust_factor.is_finite() && o.thrust_factor > 0.0 && o.thrust_factor <= 1.0) {
@@ -137,7 +138,7 @@ pub fn degrade(
     let remaining = stack.lifetime - before;
     let max_hold = match o.max_hold_s {
         Some(h) if !(h.is_finite() && h >= 0.0) => {
-            return Err(bad("longest hold (h)", (h / 3600.0).to_string(), ">= 0".into()));
+            return Err(bad("longest hold (h)", (h / HOUR).to_string(), ">= 0".into()));
         }
         Some(h) => h.min(remaining),
         None => remaining,

@@ -17,7 +17,7 @@ use staging::trajectory::reference::{
 };
 
 /// Longest escape the propagation tries, s (30 years): a bounded run.
-pub const MAX_ESCAPE_TIME_S: f64 = 30.0 * 365.25 * 86_400.0;
+pub const MAX_ESCAPE_TIME_S: f64 = 30.0 * staging::constants::JULIAN_YEAR;
 
 /// How to fly.
 #[derive(Debug, Clone, PartialEq, Serialize)]

@@ -199,7 +199,7 @@ impl Electronics {
         if self.specific_energy_j_per_kg > MAX_SPECIFIC_ENERGY_J_PER_KG {
             wrong.push(format!(
                 "{} Wh/kg is lighter than any part",
-                short(self.specific_energy_j_per_kg / 3600.0)
+                short(self.specific_energy_j_per_kg / staging::constants::J_PER_WH)
             ));
         }
         if self.energy_density_j_per_m3 > MAX_ENERGY_DENSITY_J_PER_M3 {

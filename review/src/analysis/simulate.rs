@@ -6,6 +6,7 @@
 use crate::design::Design;
 use crate::error::DesignError;
 use serde::Serialize;
+use staging::constants::{DAY, HOUR, JULIAN_YEAR};
 use staging::model::{Inputs, Model, Outputs};
 use std::fmt;
 use std::str::FromStr;
@@ -72,9 +73,9 @@ impl FromStr for InputChange {
         let (name, value) = rest.split_once('=').ok_or_else(|| err("no `=` before the value"))?;
         let time = time.trim();
         let (num, scale) = if let Some(t) = time.strip_suffix('d') {
-            (t, 86_400.0)
+            (t, DAY)
         } else if let Some(t) = time.strip_suffix('h') {
-            (t, 3600.0)
+            (t, HOUR)
         } else {
             (time.strip_suffix('s').unwrap_or(time), 1.0)
         };
@@ -117,7 +118,7 @@ impl FromStr for InputChange {
 
 impl fmt::Display for InputChange {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        write!(f, "{}h:{}={}", self.time_s / 3600.0, self.input.id(), self.value)
+        write!(f, "{}h:{}={}", self.time_s / HOUR, self.input.id(), self.value)
     }
 }
 
@@ -136,12 +137,7 @@ pub struct SimulateOptions {
 
 impl Default for SimulateOptions {
     fn default() -> Self {
-        Self {
-            step_s: 6.0 * 3600.0,
-            max_time_s: 400.0 * 86_400.0,
-            lifetime_seed: 0,
-            inputs: vec![],
-        }
+        Self { step_s: 6.0 * HOUR, max_time_s: 400.0 * DAY, lifetime_seed: 0, inputs: vec![] }
     }
 }
 
@@ -161,7 +157,7 @@ pub const DEFAULT_STEPS: f64 = 200_000.0;
 /// would take more than [`DEFAULT_STEPS`] steps (a very slow design), s. The model resolves its
 /// events inside a step, so the step sets only how often the outputs are sampled.
 pub fn step_for(max_time_s: f64) -> f64 {
-    (6.0 * 3600.0_f64).max(max_time_s / DEFAULT_STEPS)
+    (6.0 * HOUR).max(max_time_s / DEFAULT_STEPS)
 }
 
 /// How far past the nominal end of the stack a run's horizon reaches (a fraction of it).
@@ -170,7 +166,7 @@ pub const HORIZON_MARGIN: f64 = 0.25;
 /// The longest horizon a design gets, s (100 years): a stack whose staging takes longer (a
 /// charger of nanowatts, a duty cycle of 1e-4) is judged by what it does in a century, which
 /// keeps every run bounded in time.
-pub const MAX_HORIZON_S: f64 = 100.0 * 365.25 * 86_400.0;
+pub const MAX_HORIZON_S: f64 = 100.0 * JULIAN_YEAR;
 
 /// The time limit that lets a run of `d` end by itself (escape or the stack spent), s: every
 /// stage fired to its lifetime plus 4 sigma on the mission clock (`(L + 4 sigma_L) / d`), one

@@ -5,6 +5,7 @@
 use super::Design;
 use crate::error::DesignError;
 use crate::scenario::Problem;
+use staging::constants::HOUR;
 
 /// The orbit limits, shared with the time-domain model and so the FMU (one source of limits).
 pub use staging::model::limits::{EARTH_MIN_ORBIT_RADIUS_M, EARTH_RADIUS_M, MIN_ORBIT_PERIOD_S};
@@ -43,7 +44,7 @@ pub(super) fn check(d: &Design) -> Result<(), DesignError> {
         }),
         None => {}
     }
-    let (mean_h, sigma_h) = (d.stack.lifetime_s / 3600.0, d.stack.lifetime_sigma_s / 3600.0);
+    let (mean_h, sigma_h) = (d.stack.lifetime_s / HOUR, d.stack.lifetime_sigma_s / HOUR);
     if sigma_h > MAX_LIFETIME_SIGMA_FRACTION * mean_h {
         problems.push(Problem {
             key: "stages.lifetime_sigma_h".into(),

@@ -24,10 +24,8 @@ use mechanism::{BoxBody, InterfaceSpec, StackDesign};
 use serde::Serialize;
 use serde_with::{As, DisplayFromStr};
 use staging::analytic::{self, G0, StageStack};
+use staging::constants::HOUR;
 use staging::sizing::{CUBESAT_UNIT_M3, Envelope, StageHardware};
-
-/// Seconds per hour, for the scenario's hour keys.
-const HOUR_S: f64 = 3600.0;
 
 /// An FMU parameter value as FMI 2.0 types it (enumerations as their item index).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -295,7 +293,7 @@ impl Design {
             bus_power_w: operating * th.duty_cycle * c / (2.0 * th.efficiency * th.ppu_efficiency),
         };
         let st = &s.stages;
-        let lifetime_s = st.lifetime_h * HOUR_S;
+        let lifetime_s = st.lifetime_h * HOUR;
         let (fuel, fuel_rule) = match st.fuel_mass_kg {
             Some(f) => (f, Rule::Given),
             None => (
@@ -316,7 +314,7 @@ impl Design {
             wet_mass_kg: 0.0,
             bus_mass_kg: 0.0,
             lifetime_s,
-            lifetime_sigma_s: st.lifetime_sigma_h * HOUR_S,
+            lifetime_sigma_s: st.lifetime_sigma_h * HOUR,
             base_side_m: st.base_side_mm * 1e-3,
             stage_height_m: 0.0,
             height_rule: Rule::Given,
@@ -394,7 +392,7 @@ impl Design {
         let (cap, rated) = (s.staging.capacitance_f, s.staging.capacitor_rated_voltage_v);
         let family = format!(
             "auto: the ultracapacitor family ({} Wh/kg at the rated voltage, {} g/cm^3)",
-            thermal_fuse::capacitor::SPECIFIC_ENERGY_J_PER_KG / 3600.0,
+            thermal_fuse::capacitor::SPECIFIC_ENERGY_J_PER_KG / staging::constants::J_PER_WH,
             thermal_fuse::capacitor::PACKAGED_DENSITY_KG_M3 / 1000.0
         );
         let r = &mut design.release;

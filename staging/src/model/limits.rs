@@ -17,7 +17,7 @@ pub const EARTH_MIN_ORBIT_RADIUS_M: f64 = EARTH_RADIUS_M + 100e3;
 /// a body of mean density rho has the period `sqrt(3 pi / (G rho))`: 1.4 h for the Earth, the
 /// densest planet, so a shorter period lies inside any planet; and each simulated day of such
 /// an orbit costs the integrators millions of steps.
-pub const MIN_ORBIT_PERIOD_S: f64 = 3600.0;
+pub const MIN_ORBIT_PERIOD_S: f64 = crate::constants::HOUR;
 
 /// Whether `mu` (m^3/s^2) is the Earth's (to 0.1 %), where [`EARTH_MIN_ORBIT_RADIUS_M`] applies.
 pub fn is_earth(mu: f64) -> bool {

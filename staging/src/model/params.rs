@@ -4,7 +4,7 @@
 use thermal_fuse::{Material, Topology};
 
 use super::error::ModelError;
-use crate::analytic::{G0, HOUR, StageStack};
+use crate::analytic::{G0, StageStack};
 
 pub use super::limits::MAX_STAGES;
 
@@ -442,6 +442,3 @@ pub const MAX_SUCCESS_SIGMAS: f64 = 6.0;
 
 /// Most fuse wires (mechanisms) on one stage, as scenarios allow.
 pub const MAX_WIRES_PER_STAGE: u32 = 16;
-
-/// Lifetime of one hour in seconds (re-exported for callers that quote hours).
-pub const HOUR_S: f64 = HOUR;

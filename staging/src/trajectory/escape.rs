@@ -84,14 +84,14 @@ impl EscapeProblem {
                 event_time_tol: 1e-6,
                 max_steps: 10_000_000,
             },
-            max_time: 20.0 * 365.25 * 86_400.0,
+            max_time: 20.0 * crate::constants::JULIAN_YEAR,
         }
     }
 
     /// The baseline stack of ARCHITECTURE.md: `stages` stages of 0.1 kg dry mass, lifetime 500 h, fuel
     /// `F L / c` per stage.
     pub fn baseline_staging(&self, stages: u32) -> Staging {
-        let lifetime = 500.0 * 3600.0;
+        let lifetime = 500.0 * crate::constants::HOUR;
         Staging {
             stages,
             dry_mass: 0.1,

@@ -5,7 +5,7 @@
 use super::{Column, Entry, FigureTable};
 use crate::design::Design;
 use crate::error::DesignError;
-use staging::constants::{MU_EARTH, R_GEO};
+use staging::constants::{HOUR, MU_EARTH, R_GEO};
 use staging::trajectory::reference::{ReferenceTrajectory, compare_with_propagation};
 
 /// The thesis' start: a circular medium Earth orbit of 20 000 km radius.
@@ -15,7 +15,6 @@ const MEO_RADIUS_M: f64 = 20_000e3;
 const SAMPLES_PER_HOUR: f64 = 2.0;
 /// Relative tolerance of the propagation (its own error stays far below the reference's).
 const RTOL: f64 = 1e-11;
-const HOUR: f64 = 3600.0;
 
 /// Samples for a propagation of `t_end` seconds.
 fn samples(t_end: f64) -> usize {

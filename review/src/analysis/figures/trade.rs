@@ -112,7 +112,7 @@ pub(super) fn thrust_lifetime(
     t.notes.push(format!(
         "F0 = {:.4} mN (average thrust), L0 = {:.1} h (mission clock); {}",
         1e3 * f0,
-        l0 / 3600.0,
+        l0 / staging::constants::HOUR,
         match fuel {
             Fuel::Accounted => "each stage carries the fuel its life burns",
             Fuel::Neglected => "no fuel mass",
