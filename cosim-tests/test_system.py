@@ -271,30 +271,34 @@ def test_a_python_master_over_fmpy_agrees_with_libcosim(ssp, design_fmu, power_f
     assert abs(escape - run["escape_s"]) <= 2 * STEP_S, (escape, run["escape_s"])
 
 
-def test_the_archives_fmu_reads_its_start_values_and_refuses_a_bad_file(design_fmu, tmp_path):
-    """fmi2Instantiate reads resources/start-values.txt: the values there are the instance's
-    parameters, a file the table refuses fails instantiation with the line named in the log."""
+def test_the_archives_fmu_reads_its_start_values_and_refuses_a_bad_file(stagesim_bin, fmu_path,
+                                                                       tmp_path):
+    """fmi2Instantiate reads resources/start-values.txt: the values there (a design with another
+    policy and stage count than the defaults) are the instance's parameters; a file the table
+    refuses fails instantiation with the line named in the log."""
     from fmpy import extract
 
+    path = ssp_for(stagesim_bin, fmu_path, tmp_path, "staging.policy=hold-and-eject",
+                   "stages.count=9", "spacecraft.initial_mass_kg=4.5")
+    zipfile.ZipFile(path).extractall(tmp_path / "x")
+    design_fmu = str(tmp_path / "x/resources/StagedPropulsion.fmu")
     unzip = pathlib.Path(extract(design_fmu, unzipdir=str(tmp_path / "fmu")))
     md = read_model_description(design_fmu)
     vr = {v.name: v.valueReference for v in md.modelVariables}
     starts = (unzip / "resources/start-values.txt").read_text()
-    assert "staging.policy = fireToLifetime" in starts
+    assert "staging.policy = holdAndEject" in starts and "stage.count = 9" in starts
     s = FMU2Slave(guid=md.guid, unzipDirectory=str(unzip),
                   modelIdentifier=md.coSimulation.modelIdentifier, instanceName="a")
     s.instantiate()
     s.setupExperiment(startTime=0.0)
     s.enterInitializationMode()
-    energy = s.getReal([vr["ejection.separationEnergy"]])[0]
-    assert energy == pytest.approx(float(next(
-        line.split("=")[1] for line in starts.splitlines()
-        if line.startswith("ejection.separationEnergy"))), rel=1e-15)
-    assert energy > 0.0
+    # holdAndEject is item 3; the defaults would give fireToLifetime (1) and 8 stages.
+    assert s.getInteger([vr["staging.policy"], vr["stage.count"]]) == [3, 9]
+    assert s.getReal([vr["spacecraft.initialMass"]])[0] == 4.5
     s.exitInitializationMode()
     s.terminate()
     s.freeInstance()
-    (unzip / "resources/start-values.txt").write_text(starts.replace("stage.count = 8", "stage.count = 0"))
+    (unzip / "resources/start-values.txt").write_text(starts.replace("stage.count = 9", "stage.count = 0"))
     messages = []
     from test_fmu import capturing_callbacks
     bad = FMU2Slave(guid=md.guid, unzipDirectory=str(unzip),

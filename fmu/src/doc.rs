@@ -46,11 +46,11 @@ eqs 3.77-3.86).</li>\n\
 state is <b>exhausted</b>.</li>\n</ol>\n\
 <h2>In a spacecraft simulation</h2>\n<ul>\n\
 <li><b>Power</b>: <code>power.available</code> is what the bus gives propulsion. The thrusters need \
-<code>thrust &times; c / (2 thruster.efficiency power.ppuEfficiency)</code>; with less, they fire that fraction of the \
+<code>thrust &times; c / (2 thruster.efficiency thruster.ppuEfficiency)</code>; with less, they fire that fraction of the \
 time, so thrust, mass flow and lifetime use fall in proportion (each stage's impulse is kept, it takes longer). The \
 charger draws at most <code>power.available</code> (it waits at 0). <code>power.demand</code> and \
 <code>power.energyDrawn</code> are what propulsion draws, never more than is available. The start value (1e9 W) \
-never limits.</li>\n\
+limits only a demand above a gigawatt.</li>\n\
 <li><b>Thrust vector</b>: <code>thrust.radial</code> and <code>thrust.tangential</code> in the orbit frame from the \
 pointing law, <code>thrust.bodyZ</code> along the stack axis (negative: towards the bus).</li>\n\
 <li><b>Mass properties</b>: <code>centerOfMass.z</code> and <code>inertia.*</code> of the bus and the attached stages \

@@ -229,7 +229,8 @@ pub unsafe extern "C" fn fmi2SetDebugLogging(
     }
 }
 
-/// `fmi2Instantiate`: a Co-Simulation instance with default parameters, or NULL (with a logged
+/// `fmi2Instantiate`: a Co-Simulation instance with the FMU's start values (the defaults, or
+/// `resources/start-values.txt` when the FMU carries it: [`start`]), or NULL (with a logged
 /// reason) for a wrong type or GUID, a NULL or empty name, or NULL callbacks.
 ///
 /// # Safety
@@ -279,7 +280,20 @@ pub unsafe extern "C" fn fmi2Instantiate(
         };
         let ours = starts.as_ref().map_or_else(xml::guid, xml::guid_for);
         if guid != ours {
-            return fail(format!("fmuGUID = {guid} does not match this FMU's GUID {ours}"));
+            // Say where the start values came from: a packaged design's FMU whose resources
+            // were not found falls back to the defaults and their GUID.
+            let source = match (&starts, location.as_deref()) {
+                (Some(_), Some(l)) => format!("the start values in {l}/{}", start::FILE),
+                (None, Some(l)) => format!(
+                    "the built-in defaults (no resources/{} at fmuResourceLocation {l})",
+                    start::FILE
+                ),
+                (None, None) => "the built-in defaults (fmuResourceLocation is NULL)".into(),
+                (Some(_), None) => "the loaded start values".into(),
+            };
+            return fail(format!(
+                "fmuGUID = {guid} does not match this FMU's GUID {ours}, computed from {source}"
+            ));
         }
         let mut inst = Instance::new(logger, starts.unwrap_or_else(vars::default_parameters));
         if logging_on != FMI2_FALSE {
@@ -389,7 +403,7 @@ pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
     }
 }
 
-/// `fmi2Reset`: back to the instantiated state with default parameters and inputs.
+/// `fmi2Reset`: back to the instantiated state with the start values and default inputs.
 ///
 /// # Safety
 /// FMI contract on `c`.

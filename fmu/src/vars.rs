@@ -588,7 +588,7 @@ pub static VARIABLES: &[Variable] = &[
         .nominal(0.5)
         .describe("Jet power F c / 2 over the thrusters' electrical input power (default 0.5: an assumption for electrospray emitters, not in the source papers)")
         .param(|p| p.thruster_efficiency, |p, v| p.thruster_efficiency = v),
-    real(30, "power.ppuEfficiency")
+    real(30, "thruster.ppuEfficiency")
         .positive()
         .max(1.0)
         .nominal(0.92)
@@ -604,7 +604,7 @@ pub static VARIABLES: &[Variable] = &[
     real(32, "bus.height")
         .unit("m")
         .display("mm")
-        .positive()
+        .min(0.0)
         .nominal(0.14)
         .describe("Height of the bus box along the stack axis z (the bus's outer face is z = 0)")
         .param(|p| p.bus_height, |p, v| p.bus_height = v),
@@ -656,7 +656,7 @@ pub static VARIABLES: &[Variable] = &[
         .unit("W")
         .min(0.0)
         .nominal(10.0)
-        .describe("Bus power propulsion may draw now. Below power.demand at full thrust, thrust, mass flow and lifetime use fall in proportion; the charger draws at most this. The start value 1e9 W never limits")
+        .describe("Bus power propulsion may draw now. Below what the thrusters need (thrust x c / (2 thruster.efficiency thruster.ppuEfficiency)), thrust, mass flow and lifetime use fall in proportion; the charger draws at most this. The start value, 1e9 W, limits only a demand above a gigawatt")
         .input(C, |i| i.power_available, |i, v| i.power_available = v),
     // --- outputs --------------------------------------------------------------------------------
     real(200, "mass").unit("kg").min(0.0).nominal(4.0).describe("Spacecraft mass").output(C, |o| o.mass),
@@ -777,7 +777,7 @@ pub static VARIABLES: &[Variable] = &[
         .unit("W")
         .min(0.0)
         .nominal(7.0)
-        .describe("Bus power propulsion draws now: thrust x c / (2 thruster.efficiency power.ppuEfficiency) while firing, the charger while charging; never above power.available")
+        .describe("Bus power propulsion draws now: thrust x c / (2 thruster.efficiency thruster.ppuEfficiency) while firing, the charger while charging; never above power.available")
         .output(C, |o| o.power_demand),
     real(232, "power.energyDrawn")
         .unit("J")

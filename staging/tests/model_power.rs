@@ -117,10 +117,20 @@ fn a_saved_state_with_limited_power_mid_charge_resumes_bit_for_bit() {
     a.step(a.time(), 600.0).unwrap();
     let words = a.save_state();
     let mut b = Model::from_state(&p, &words).unwrap();
-    for _ in 0..50 {
+    assert_eq!(b.outputs().staging_state, StagingState::Charging);
+    // The power changes after the restore: the charge goes on from what both delivered.
+    for (k, w) in [0.005, 0.0, 1.0].into_iter().cycle().take(60).enumerate() {
+        let inputs = Inputs { eject_command: true, power_available: w, ..Inputs::default() };
+        a.set_inputs(&inputs).unwrap();
+        b.set_inputs(&inputs).unwrap();
         let t = a.time();
-        a.step(t, 3600.0).unwrap();
-        b.step(t, 3600.0).unwrap();
+        let dt = 600.0 + 60.0 * k as f64;
+        a.step(t, dt).unwrap();
+        b.step(t, dt).unwrap();
+        assert_eq!(
+            a.outputs().capacitor_voltage.to_bits(),
+            b.outputs().capacitor_voltage.to_bits()
+        );
     }
     assert_eq!(format!("{:?}", a.outputs()), format!("{:?}", b.outputs()));
     assert_eq!(a.outputs().staging_state, StagingState::Firing);
@@ -138,17 +148,18 @@ fn power_drawn_never_exceeds_power_available_and_the_energy_books_close() {
         m.set_inputs(&at_power(w)).unwrap();
         let o = m.outputs();
         assert!(o.power_demand <= w, "drew {} W of {w} W", o.power_demand);
-        // Over a step the power drawn changes only at events, where it falls.
+        // The step-start power times the step: off by what changes at the events inside a step.
         drawn += o.power_demand * dt;
         given += w * dt;
         let t = m.time();
         m.step(t, dt).unwrap();
     }
     assert!(drawn <= given && drawn > 0.5 * given, "drew {drawn} J of {given} J");
-    // The model's own integral is exact: below the sum of step-start powers, which misses the
-    // drops at the events inside a step (a stage's end, a charge's end), by little.
+    // The model's own integral is exact between events; the step sum differs by the events'
+    // share (a stage's end, a charge's start and end inside a step), which is small.
     let e = m.outputs().power_energy;
-    assert!(e <= drawn && e >= (1.0 - 1e-3) * drawn, "energyDrawn {e} J, summed {drawn} J");
+    assert!(e <= given, "drew {e} J of {given} J");
+    assert!((e - drawn).abs() <= 1e-3 * drawn, "energyDrawn {e} J, summed {drawn} J");
 }
 
 #[test]

@@ -616,7 +616,9 @@ impl Design {
             thruster_efficiency: self.propulsion.thruster_efficiency,
             ppu_efficiency: self.propulsion.ppu_efficiency,
             base_side: self.stack.base_side_m,
-            bus_height: self.bus_height_m(),
+            // 0 when the stages fill the envelope: such a design does not fit (the mission and
+            // ejection rows say so), and its time-domain run still means something.
+            bus_height: self.bus_height_m().max(0.0),
             stage_height: self.stack.stage_height_m,
             // The mechanism's results are not part of the resolution (they need MuJoCo):
             // `analysis::eject::fmu_ejection` supplies them where an FMU runs the design.
@@ -676,7 +678,7 @@ impl Design {
                 item(staging::model::Pointing::ALL.iter().position(|&x| x == p.orbit_pointing)),
             ),
             ("thruster.efficiency", Real(p.thruster_efficiency)),
-            ("power.ppuEfficiency", Real(p.ppu_efficiency)),
+            ("thruster.ppuEfficiency", Real(p.ppu_efficiency)),
             ("stack.baseSide", Real(p.base_side)),
             ("bus.height", Real(p.bus_height)),
             ("stage.height", Real(p.stage_height)),

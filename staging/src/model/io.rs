@@ -53,8 +53,9 @@ pub struct Inputs {
     pub power_available: f64,
 }
 
-/// The default `power.available`, W: far above what any CubeSat propulsion draws, so power never
-/// limits (every result is then the unlimited model's, bit for bit).
+/// The default `power.available`, W: a gigawatt, far above what any CubeSat propulsion draws (the
+/// baseline's thrusters need 6.8 W), so it limits nothing a scenario can ask and every result is
+/// then the unlimited model's, bit for bit.
 pub const UNLIMITED_POWER_W: f64 = 1.0e9;
 
 impl Default for Inputs {

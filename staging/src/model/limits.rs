@@ -43,10 +43,10 @@ impl OrbitLimit {
     pub fn accepted(self) -> &'static str {
         match self {
             OrbitLimit::BelowEarthMinimum => {
-                "at least 6478137 m around Earth (equatorial radius 6378137 m + 100 km): below that the orbit is inside the Earth or its atmosphere"
+                "at least 6478137 m around Earth (equatorial radius 6378137 m + 100 km): below that the orbit is inside the Earth or its atmosphere (checked with the orbit off too, as scenarios check it)"
             }
             OrbitLimit::PeriodTooShort => {
-                "a circular orbit of period at least 3600 s: a shorter period lies inside any planet"
+                "a radius whose circular orbit about orbit.mu takes at least 3600 s: a shorter period lies inside any planet (checked with the orbit off too, as scenarios check it)"
             }
         }
     }
@@ -80,5 +80,14 @@ mod tests {
         // The Moon's mu: a 1000 km orbit has a period of about 40 min.
         assert_eq!(orbit_limit(4.9048695e12, 1.0e6), Some(OrbitLimit::PeriodTooShort));
         assert_eq!(orbit_limit(4.9048695e12, 2.0e6), None);
+    }
+
+    #[test]
+    fn the_messages_quote_the_constants() {
+        let earth = OrbitLimit::BelowEarthMinimum.accepted();
+        assert!(earth.contains(&format!("at least {EARTH_MIN_ORBIT_RADIUS_M} m")), "{earth}");
+        assert!(earth.contains(&format!("radius {EARTH_RADIUS_M} m")), "{earth}");
+        let period = OrbitLimit::PeriodTooShort.accepted();
+        assert!(period.contains(&format!("at least {MIN_ORBIT_PERIOD_S} s")), "{period}");
     }
 }

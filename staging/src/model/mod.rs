@@ -771,10 +771,12 @@ impl Model {
         }
     }
 
-    /// Fraction of the charge's energy delivered at time `t` of the current segment (charging):
-    /// linear from the segment's start to the charge's end at the charger power in force (the
-    /// stored energy grows at the constant power), so the capacitor voltage is exact whatever
-    /// the communication step and however the power changes.
+    /// Fraction of the charge delivered at time `t` of the current segment (charging): linear
+    /// from the segment's start to the charge's end at the charger power in force. The charge's
+    /// full-power span is thermal-fuse's (through the ESR); at a lower charger power it is taken
+    /// to stretch as 1 / P with the delivered energy growing linearly, which is exact for an
+    /// ideal charger and off by what the ESR takes otherwise (the loss thermal-fuse's charge
+    /// counts). It does not depend on the communication step.
     fn charge_done(&self, t: f64) -> f64 {
         let s = &self.seg;
         let span = self.phase_end - s.t;

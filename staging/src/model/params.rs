@@ -187,14 +187,15 @@ pub struct Parameters {
     /// (0, 1]. Not in the source papers: 0.5 is an assumption for ionic-liquid electrospray
     /// emitters.
     pub thruster_efficiency: f64,
-    /// `power.ppuEfficiency`: thrusters' input power over what the power-processing unit draws
+    /// `thruster.ppuEfficiency`: thrusters' input power over what the power-processing unit draws
     /// from the bus, (0, 1]; 0.92, the margins paper's typical high-voltage down-converter
     /// efficiency (a peak value: an assumption for the PPU as a whole).
     pub ppu_efficiency: f64,
     /// `stack.baseSide`: side of the square footprint of the bus and the stages, m (the boxes of
     /// the mechanism model; the mass properties are theirs).
     pub base_side: f64,
-    /// `bus.height`: height of the bus box along the stack axis, m.
+    /// `bus.height`: height of the bus box along the stack axis, m (0 when the stages fill the
+    /// envelope: a design that does not fit, whose mass properties then take the bus as flat).
     pub bus_height: f64,
     /// `stage.height`: height of one stage box along the stack axis, m.
     pub stage_height: f64,
@@ -374,17 +375,14 @@ impl Parameters {
         )?;
         for (name, v) in [
             ("thruster.efficiency", p.thruster_efficiency),
-            ("power.ppuEfficiency", p.ppu_efficiency),
+            ("thruster.ppuEfficiency", p.ppu_efficiency),
         ] {
             check(name, v, v > 0.0 && v <= 1.0, "(0, 1]")?;
         }
-        for (name, v) in [
-            ("stack.baseSide", p.base_side),
-            ("bus.height", p.bus_height),
-            ("stage.height", p.stage_height),
-        ] {
+        for (name, v) in [("stack.baseSide", p.base_side), ("stage.height", p.stage_height)] {
             check(name, v, v > 0.0, "(0, inf) m")?;
         }
+        check("bus.height", p.bus_height, p.bus_height >= 0.0, "[0, inf) m")?;
         check(
             "ejection.separationEnergy",
             p.separation_energy,
