@@ -910,13 +910,7 @@ fn draw_legend(
 
 /// An axis tick: four significant digits without trailing zeros ("2", "0.05", "1.5e-7").
 fn tick_label(v: f64) -> String {
-    let s = crate::table::sig(v, 4);
-    let s = if s.contains('.') && !s.contains('e') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    };
-    group_thousands(&s)
+    group_thousands(&review::format::sig_trim(v, 4))
 }
 
 /// Turns plotters' drawing errors into anyhow errors by their message (they borrow the backend's

@@ -144,21 +144,8 @@ fn looks_numeric(s: &str) -> bool {
     s.chars().next().is_some_and(|c| c.is_ascii_digit())
 }
 
-/// Formats `v` with `sig` significant digits (no exponent for ordinary magnitudes).
-pub fn sig(v: f64, sig: usize) -> String {
-    if !v.is_finite() {
-        return v.to_string();
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    let mag = v.abs().log10().floor() as i32;
-    if !(-4..=9).contains(&mag) {
-        return format!("{:.*e}", sig.saturating_sub(1), v);
-    }
-    let decimals = (sig as i32 - 1 - mag).max(0) as usize;
-    format!("{v:.decimals$}")
-}
+/// Significant digits for table cells: the tool's one rule (`review::format`).
+pub use review::format::sig;
 
 #[cfg(test)]
 mod tests {
@@ -174,14 +161,6 @@ mod tests {
         let mut t = Table::new("t", &["a", "b"]);
         t.row(["1, 2", "say \"hi\""]);
         assert_eq!(t.to_csv(), "a,b\n\"1, 2\",\"say \"\"hi\"\"\"\n");
-    }
-
-    #[test]
-    fn significant_digits() {
-        assert_eq!(sig(2695.123, 4), "2695");
-        assert_eq!(sig(0.0071402, 3), "0.00714");
-        assert_eq!(sig(1.5e-7, 2), "1.5e-7");
-        assert_eq!(sig(-1.23456, 3), "-1.23");
     }
 
     #[test]

@@ -6,6 +6,7 @@
 
 use crate::analysis::modes::ModesAnalysis;
 use crate::design::Design;
+use crate::format::sig_trim as sig;
 use crate::report::{Outcome, ReviewOptions, Sections};
 use crate::scenario::Target;
 use serde::Serialize;
@@ -65,20 +66,6 @@ pub struct Check {
     /// What would fix a FAIL or WARN row ([`crate::fix`]; `None` until computed).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub fix: Option<crate::fix::Fix>,
-}
-
-/// Significant-digit formatting shared by the check texts.
-fn sig(v: f64, digits: usize) -> String {
-    if !v.is_finite() {
-        return v.to_string();
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    let mag = v.abs().log10().floor() as i32;
-    let decimals = (digits as i32 - 1 - mag).max(0) as usize;
-    let s = format!("{v:.decimals$}");
-    if s.contains('.') { s.trim_end_matches('0').trim_end_matches('.').to_string() } else { s }
 }
 
 struct Builder {

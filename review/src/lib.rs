@@ -26,6 +26,7 @@ pub mod checks;
 pub mod design;
 pub mod error;
 pub mod fix;
+pub mod format;
 pub mod report;
 pub mod scenario;
 pub mod synthesis;

@@ -607,12 +607,7 @@ pub fn write_plots(
 
 /// Three significant digits without trailing zeros, for a legend: "4", "4.4", "38.7".
 fn short(x: f64) -> String {
-    let s = sig(x, 3);
-    if s.contains('.') && !s.contains('e') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
-    }
+    review::format::sig_trim(x, 3)
 }
 
 /// The wires of `circuit` as thesis Fig 2-4 places a load: their room-temperature (ambient)

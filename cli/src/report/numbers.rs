@@ -3,7 +3,7 @@
 //! units a reader uses (h, d, ms, mm, %). Counts print as integers. Every number, in SI with its
 //! field name, stays in report.json.
 
-use crate::table;
+use review::format::sig_trim as sig;
 use review::report::Sections;
 use staging::constants::{DAY, HOUR};
 
@@ -23,17 +23,6 @@ struct Rows(Vec<Number>);
 impl Rows {
     fn add(&mut self, name: impl Into<String>, value: impl Into<String>) {
         self.0.push(Number { name: name.into(), value: value.into() });
-    }
-}
-
-/// `v` to `n` significant digits without trailing zeros ("2695", "0.64", "1.9"): a whole value
-/// never prints as "2695.0".
-fn sig(v: f64, n: usize) -> String {
-    let s = table::sig(v, n);
-    if s.contains('.') && !s.contains('e') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s
     }
 }
 
