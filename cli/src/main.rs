@@ -87,6 +87,12 @@ enum Command {
     Design(cmd::design::Args),
     /// The design packaged for a system simulator: an SSP 1.0 archive with the FMU (the design's
     /// values as its start values), a SystemStructure.ssd and a .ssv of every parameter.
+    ///
+    /// Writes DIR/StagedPropulsion.ssp; needs `--out DIR` and the packaged FMU (`cargo xtask fmu`
+    /// builds target/fmu/StagedPropulsion.fmu). Runs the design's nominal ejection and separation
+    /// study (a few seconds) for the FMU's ejection parameters. Loads in libcosim with
+    /// `CosimExecution.from_ssp_file`; README "In a spacecraft simulation" shows how to connect a
+    /// power model.
     Ssp(cmd::ssp::Args),
 }
 

@@ -81,7 +81,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             "default_experiment": {"start_s": experiment.start, "stop_s": experiment.stop,
                                    "step_s": experiment.step},
             "ejection": ejection,
-            "fmu_parameters": fmu::start::write(&p),
+            "fmu_parameters": start_values(&p),
         }))?;
     } else {
         println!("wrote {} ({} bytes) for {name}", out.display(), archive.len());
@@ -104,6 +104,24 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         );
     }
     Ok(())
+}
+
+/// The FMU's start values as a JSON object by variable name (numbers; booleans and enumeration
+/// items as the start-values file writes them).
+fn start_values(p: &staging::model::Parameters) -> serde_json::Map<String, serde_json::Value> {
+    fmu::start::write(p)
+        .lines()
+        .filter(|l| !l.starts_with('#'))
+        .filter_map(|l| l.split_once(" = "))
+        .map(|(name, text)| {
+            let value = match text {
+                "true" => json!(true),
+                "false" => json!(false),
+                t => t.parse::<f64>().map_or_else(|_| json!(t), |x| json!(x)),
+            };
+            (name.to_string(), value)
+        })
+        .collect()
 }
 
 /// `$STAGESIM_FMU`, else `target/fmu/StagedPropulsion.fmu` of the target folder this binary
