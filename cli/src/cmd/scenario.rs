@@ -71,6 +71,13 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         ])
         .row(["exhaust velocity", &sig(d.propulsion.exhaust_velocity_m_s, 5), "m/s", ""])
         .row([
+            "bus power to the thrusters",
+            &sig(d.propulsion.bus_power_w, 4),
+            "W",
+            "F_avg c / (2 thruster.efficiency thruster.ppu_efficiency): what the FMU's \
+             power.available must cover",
+        ])
+        .row([
             "mission Delta-V",
             &sig(d.mission.delta_v_target_m_s, 5),
             "m/s",
