@@ -99,16 +99,9 @@ restored and serialized (versioned bytes; anything else is rejected).</p>\n<h2>V
     h.push_str("</table>\n<h2>Enumerations</h2>\n");
     // The four enumeration parameters' start values, by item name.
     let item = |name: &str| {
-        VARIABLES
-            .iter()
-            .find(|v| v.name == name)
-            .and_then(|v| match v.kind {
-                Kind::Enumeration(e) => start_value_in(v, p)
-                    .and_then(|x| e.items().nth((x as usize).saturating_sub(1)))
-                    .map(|i| i.0),
-                _ => None,
-            })
-            .unwrap_or("?")
+        crate::start::values(p)
+            .find(|(v, _)| v.name == name)
+            .map_or_else(|| "?".to_string(), |(v, x)| crate::start::text(v, x))
     };
     let _ = writeln!(
         h,

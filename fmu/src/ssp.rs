@@ -126,15 +126,9 @@ pub fn system_structure(name: &str, experiment: DefaultExperiment) -> io::Result
 pub fn parameter_values(name: &str, p: &Parameters) -> io::Result<String> {
     let mut w = Writer::new_with_indent(Vec::new(), b' ', 2);
     w.write_event(Event::Decl(BytesDecl::new("1.0", Some("UTF-8"), None)))?;
-    let enums: Vec<String> = VARIABLES
-        .iter()
-        .filter_map(|v| match (v.kind, v.access) {
-            (Kind::Enumeration(t), Access::Param { get, .. }) => {
-                let item = t.items().nth((get(p) as usize).saturating_sub(1))?.0;
-                Some(format!("{} = {item}", v.name))
-            }
-            _ => None,
-        })
+    let enums: Vec<String> = crate::start::values(p)
+        .filter(|(v, _)| ssc_type(v).is_none())
+        .map(|(v, x)| format!("{} = {}", v.name, crate::start::text(v, x)))
         .collect();
     w.create_element("ssv:ParameterSet")
         .with_attributes([("version", "1.0"), ("name", name), ("xmlns:ssv", SSV_NS)])

@@ -16,22 +16,29 @@ use std::path::PathBuf;
 /// The file's name in the FMU's `resources/` folder.
 pub const FILE: &str = "start-values.txt";
 
+/// Every parameter row of the table with its value in `p` (the table's f64 form), in table order.
+pub fn values(p: &Parameters) -> impl Iterator<Item = (&'static Variable, f64)> + '_ {
+    VARIABLES.iter().filter_map(move |v| match v.access {
+        Access::Param { get, .. } => Some((v, get(p))),
+        _ => None,
+    })
+}
+
 /// The file for parameters `p`: every parameter row of the table, in table order.
 pub fn write(p: &Parameters) -> String {
     let mut s = String::from(
         "# Start values of this FMU's parameters (the design stagesim reviewed), read by\n\
          # fmi2Instantiate; modelDescription.xml declares the same values.\n",
     );
-    for v in VARIABLES {
-        if let Access::Param { get, .. } = v.access {
-            s.push_str(&format!("{} = {}\n", v.name, text(v, get(p))));
-        }
+    for (v, x) in values(p) {
+        s.push_str(&format!("{} = {}\n", v.name, text(v, x)));
     }
     s
 }
 
-/// A parameter's value as the file writes it.
-fn text(v: &Variable, x: f64) -> String {
+/// A parameter's value `x` (the table's f64 form) as the file writes it: reals in their
+/// shortest round-trip form, integers, `true`/`false`, enumerations by item name.
+pub fn text(v: &Variable, x: f64) -> String {
     match v.kind {
         Kind::Real => vars::real_text(x),
         Kind::Integer => format!("{}", x as i64),

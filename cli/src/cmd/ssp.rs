@@ -106,20 +106,18 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     Ok(())
 }
 
-/// The FMU's start values as a JSON object by variable name (numbers; booleans and enumeration
-/// items as the start-values file writes them).
+/// The FMU's start values as a JSON object by variable name: numbers, booleans, and
+/// enumerations by item name.
 fn start_values(p: &staging::model::Parameters) -> serde_json::Map<String, serde_json::Value> {
-    fmu::start::write(p)
-        .lines()
-        .filter(|l| !l.starts_with('#'))
-        .filter_map(|l| l.split_once(" = "))
-        .map(|(name, text)| {
-            let value = match text {
-                "true" => json!(true),
-                "false" => json!(false),
-                t => t.parse::<f64>().map_or_else(|_| json!(t), |x| json!(x)),
+    use fmu::vars::Kind;
+    fmu::start::values(p)
+        .map(|(v, x)| {
+            let value = match v.kind {
+                Kind::Real | Kind::Integer => json!(x),
+                Kind::Boolean => json!(x != 0.0),
+                Kind::Enumeration(_) => json!(fmu::start::text(v, x)),
             };
-            (name.to_string(), value)
+            (v.name.to_string(), value)
         })
         .collect()
 }
