@@ -9,8 +9,9 @@ use crate::analytic::{AnalyticError, StageStack};
 
 /// How fuel depletion is modelled in the exact references and the Monte Carlo.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum FuelModel {
     /// No fuel depletion: the mass drops only by `m_s` at each ejection, `dV_i = F t_i / m_i`
     /// (paper eq 1, eq 12 and the hold-and-eject Monte Carlo of paper Fig 9).

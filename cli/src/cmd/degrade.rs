@@ -5,92 +5,18 @@
 use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
-use review::analysis::degrade::{self, Degrade, DegradeOptions};
+use anyhow::{Context as _, Result};
+use review::analysis::degrade::{Degrade, DegradeRequest};
 use staging::analytic::{HoldRegime, MassAverage};
 use staging::constants::HOUR;
-use staging::exact::FuelModel;
-use staging::montecarlo::{MonteCarloConfig, MonteCarloResult};
-
-/// Mass average for the remaining stages in paper eq 19.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum MassAverageArg {
-    /// Thesis eq 3.66 (dry-mass drop only); reproduces the published 342 h.
-    NoFuel,
-    /// Paper eq 20 / thesis eq 3.67 (with the fuel term).
-    WithFuel,
-}
-
-/// Fuel depletion in the Monte Carlo.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum FuelModelArg {
-    /// No fuel depletion (the paper's Fig 9 Monte Carlo).
-    Neglected,
-    /// Each stage burns F t / c over its actual firing time.
-    Burned,
-    /// Each stage carries the scenario's fuel per stage and stops when it is empty.
-    Loaded,
-}
+use staging::montecarlo::MonteCarloResult;
 
 /// Decide whether to eject a degraded stage now or hold it (paper eqs 17-22), and check both
 /// choices by Monte Carlo (paper Fig 9).
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// The degraded stage, 1-based (1 = first stage fired).
-    #[arg(long, default_value_t = 1, value_name = "N")]
-    stage: u32,
-
-    /// Hours on the mission clock the degraded stage had fired at nominal thrust before the drop
-    /// (t_n^-); with a duty cycle d below 1, the thruster-on hours are d times this.
-    #[arg(long, value_name = "T")]
-    after_h: f64,
-
-    /// Thrust after the drop as a fraction of nominal (zeta, 0 < zeta <= 1).
-    #[arg(long, value_name = "Z")]
-    thrust_factor: f64,
-
-    /// Mission Delta-V, m/s (default: the scenario's mission Delta-V).
-    #[arg(long, value_name = "M/S")]
-    target: Option<f64>,
-
-    /// Number of stages in the stack (default: the scenario's).
-    #[arg(long, value_name = "N")]
-    stages: Option<u32>,
-
-    /// Firing hours of the stages before the degraded one, comma-separated (default: each its
-    /// mean lifetime).
-    #[arg(long, value_name = "H,H,..", value_delimiter = ',')]
-    previous_h: Vec<f64>,
-
-    /// Standard deviations of the remaining stages' lifetimes to cover (paper eq 19; default:
-    /// the scenario's mission.success_sigmas).
-    #[arg(long, value_name = "K")]
-    sigmas: Option<f64>,
-
-    /// t*: the longest the degraded stage can be expected to keep firing, hours (default: its
-    /// remaining mean lifetime L - t_n^-).
-    #[arg(long, value_name = "H")]
-    max_hold_h: Option<f64>,
-
-    /// Mass average of the remaining stages.
-    #[arg(long, value_enum, default_value_t = MassAverageArg::NoFuel)]
-    mass_average: MassAverageArg,
-
-    /// Fuel model of the Monte Carlo check.
-    #[arg(long, value_enum, default_value_t = FuelModelArg::Neglected)]
-    fuel_model: FuelModelArg,
-
-    /// Monte Carlo samples per choice.
-    #[arg(long, default_value_t = 1_000_000, value_name = "N")]
-    samples: u64,
-
-    /// Monte Carlo seed.
-    #[arg(long, default_value_t = 2020)]
-    seed: u64,
-
-    /// Histogram bins of the Monte Carlo (Fig 9).
-    #[arg(long, default_value_t = 200)]
-    bins: usize,
+    #[command(flatten)]
+    request: DegradeRequest,
 }
 
 fn regime_text(r: HoldRegime) -> &'static str {
@@ -103,45 +29,13 @@ fn regime_text(r: HoldRegime) -> &'static str {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let mut d = ctx.design()?.clone();
-    if let Some(n) = args.stages {
-        d.stack.count = n;
-    }
-    if let Some(t) = args.target {
-        if !(t.is_finite() && t > 0.0) {
-            bail!("--target = {t} m/s is outside the accepted range: a finite value > 0");
-        }
-        d.mission.delta_v_target_m_s = t;
-    }
-    if let Some(k) = args.sigmas {
-        d.mission.success_sigmas = k;
-    }
-    let opts = DegradeOptions {
-        stage: args.stage,
-        time_before_drop_s: args.after_h * HOUR,
-        thrust_factor: args.thrust_factor,
-        previous_firing_times_s: (!args.previous_h.is_empty())
-            .then(|| args.previous_h.iter().map(|h| h * HOUR).collect()),
-        max_hold_s: args.max_hold_h.map(|h| h * HOUR),
-        mass_average: match args.mass_average {
-            MassAverageArg::NoFuel => MassAverage::NoFuel,
-            MassAverageArg::WithFuel => MassAverage::WithFuel,
-        },
-        fuel_model: match args.fuel_model {
-            FuelModelArg::Neglected => FuelModel::Neglected,
-            FuelModelArg::Burned => FuelModel::Burned,
-            FuelModelArg::Loaded => FuelModel::Loaded,
-        },
-        monte_carlo: MonteCarloConfig {
-            samples: args.samples,
-            seed: args.seed,
-            bins: args.bins,
-            range: None,
-        },
-    };
-    let bar = crate::progress::bar(2 * args.samples, "Monte Carlo", "samples", ctx.json);
+    let req = &args.request;
+    let bar = crate::progress::bar(req.work(), "Monte Carlo", "samples", ctx.json);
     let progress = |n: u64| bar.inc(n);
-    let r = degrade::degrade(&d, &opts, Some(&progress)).context("degraded-stage decision")?;
+    let r = req
+        .run(ctx.design()?, Some(&progress))
+        .with_context(|| ctx.scenario_name())
+        .context("degraded-stage decision")?;
     bar.finish_and_clear();
     if let Some(dir) = ctx.out_dir()? {
         write_plot(dir, &r)?;

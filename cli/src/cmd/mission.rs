@@ -11,7 +11,6 @@
 use crate::Context;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use clap::builder::TypedValueParser as _;
 use review::Design;
 use review::analysis::figures;
 use review::analysis::mission::{self, Mission};
@@ -22,103 +21,21 @@ use std::path::Path;
 /// What the scenario's stack delivers against the mission target, and what the target needs.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Judge against this mission Delta-V, m/s, instead of the scenario's target (the same as
-    /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
-    #[arg(long, value_name = "M/S", conflicts_with = "escape", allow_negative_numbers = true)]
-    delta_v: Option<f64>,
-
-    /// Judge against escape from the scenario's initial circular orbit (paper eq 26 with the
-    /// pointing law's S; the same as `--set mission.target=escape`).
-    #[arg(long)]
-    escape: bool,
-
-    /// Monte Carlo samples of the Delta-V distribution (the paper Fig 8 numbers in the table and
-    /// the figure under `--out`).
-    #[arg(long, default_value_t = 200_000, value_name = "N")]
-    mc_samples: u64,
-
-    /// Margins table 5 column: the longest missed-thrust outage covered, days (7, 14 or 28).
-    #[arg(long, default_value_t = 14, value_name = "DAYS", value_parser = clap::builder::PossibleValuesParser::new(["7", "14", "28"]).map(|s| s.parse::<u32>().unwrap_or(14)))]
-    outage_days: u32,
-
-    /// Margins table 5 column: where in the timeline the outage may fall, % (85 or 100).
-    #[arg(long, default_value_t = 85, value_name = "PCT", value_parser = clap::builder::PossibleValuesParser::new(["85", "100"]).map(|s| s.parse::<u32>().unwrap_or(85)))]
-    coverage_pct: u32,
-
-    /// End of margins table 11's duty-cycle range (10-14 %): low | high.
-    #[arg(long, value_enum, default_value_t = EndArg::Low)]
-    margins: EndArg,
-
-    /// Seed of the Monte Carlo for paper Fig 8.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-
-    /// Also analyse the stack in the sources' fuel-neglected model (fuel mass depletion ignored,
-    /// as if c were unlimited: paper eqs 1-3, thesis eqs 3.36, 3.48-3.51, eqs 14-16 with eq 2),
-    /// printed beside the fuel-accounted numbers; with `--out`, thesis Figs 3-8, 3-11, 3-13, 3-17
-    /// and 3-19 too.
-    #[arg(long)]
-    no_fuel: bool,
-}
-
-/// End of a margins table 11 range on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum EndArg {
-    /// Low end (duty-cycle margin 10 %).
-    Low,
-    /// High end (duty-cycle margin 14 %).
-    High,
-}
-
-/// The design under review, with `--delta-v`/`--escape` applied as scenario overrides.
-fn design_for(args: &Args, ctx: &Context) -> Result<Design> {
-    if args.delta_v.is_none() && !args.escape {
-        return Ok(ctx.design()?.clone());
-    }
-    let mut s = ctx.scenario.clone();
-    if let Some(dv) = args.delta_v {
-        s.mission.target = Target::DeltaV;
-        s.mission.delta_v_m_s = dv;
-    } else {
-        s.mission.target = Target::Escape;
-    }
-    if let Some(p) = s.problems().first() {
-        anyhow::bail!("{}", p.to_string().replace("`mission.delta_v_m_s`", "--delta-v"));
-    }
-    Design::resolve(&s).with_context(|| ctx.scenario_name())
+    #[command(flatten)]
+    request: mission::MissionRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let d = design_for(args, ctx)?;
-    use staging::margins::{Coverage, Outage};
-    let o = mission::MissionOptions {
-        mc_samples: args.mc_samples,
-        seed: args.seed,
-        margins: mission::MarginOptions {
-            outage: match args.outage_days {
-                7 => Outage::Days7,
-                28 => Outage::Days28,
-                _ => Outage::Days14,
-            },
-            coverage: if args.coverage_pct == 100 {
-                Coverage::Full100
-            } else {
-                Coverage::Partial85
-            },
-            end: match args.margins {
-                EndArg::Low => mission::TableEnd::Low,
-                EndArg::High => mission::TableEnd::High,
-            },
-        },
-        fuel_neglected: args.no_fuel,
-    };
+    let r = &args.request;
+    let d = r.design(ctx.design()?).with_context(|| ctx.scenario_name())?;
+    let o = r.options()?;
     let m = mission::mission(&d, &o).context("mission analysis")?;
     let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
-        notes = write_plots(dir, &d, &MISSION_FIGURES, args.mc_samples, args.seed)?;
-        if args.no_fuel {
-            notes.extend(write_plots(dir, &d, &NO_FUEL_FIGURES, args.mc_samples, args.seed)?);
+        notes = write_plots(dir, &d, &MISSION_FIGURES, r.mc_samples, r.seed)?;
+        if r.no_fuel {
+            notes.extend(write_plots(dir, &d, &NO_FUEL_FIGURES, r.mc_samples, r.seed)?);
         }
     }
     if ctx.json {

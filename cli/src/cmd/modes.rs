@@ -12,99 +12,22 @@
 use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
-use review::analysis::modes::{self, BoundaryChoice, ModesAnalysis, ModesInputs, ModesOptions};
+use anyhow::{Context as _, Result};
+use review::analysis::modes::{self, ModesAnalysis, ModesInputs, ModesRequest};
 use std::path::Path;
 use vibration::margin::RandomCheck;
 use vibration::sweep::Sweep;
-use vibration::{BaseExcitation, Boundary, Chain, Modes, Psd, StiffnessBound};
-
-/// Boundary condition of the detailed mode table.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum BoundaryArg {
-    /// Stack on a rigid spacecraft (the thesis' worst case).
-    Fixed,
-    /// The stack alone, free-free.
-    Free,
-    /// The stack on a bus of finite mass, all free.
-    Bus,
-}
+use vibration::{BaseExcitation, Boundary, Chain, Modes, StiffnessBound};
 
 /// Stack modes, first-mode check (thesis Fig 2-5) and random-vibration wire-load margin.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Fuse-wire mechanisms per stage interface (default: scenario).
-    #[arg(long, value_name = "N")]
-    mechanisms: Option<u32>,
-    /// Number of stages of the detailed analysis (default: scenario).
-    #[arg(long, value_name = "N")]
-    stages: Option<usize>,
-    /// Boundary condition of the mode table and mode-shape plot (the check covers all three).
-    #[arg(long, value_enum, default_value = "fixed")]
-    boundary: BoundaryArg,
-    /// Use dry stage masses instead of wet (launch) masses.
-    #[arg(long)]
-    dry: bool,
-    /// Bus mass for `--boundary bus`, kg (default: spacecraft initial mass - wet stack).
-    #[arg(long, value_name = "KG")]
-    bus_mass_kg: Option<f64>,
-    /// Largest stage count of the Fig 2-5 sweep.
-    #[arg(long, default_value_t = 10, value_name = "N")]
-    sweep_max: usize,
-    /// Ceramic-casing compression stiffness per mechanism, N/m (not in the sources; when given,
-    /// the tension+casing upper bound is reported beside the tension-only one).
-    #[arg(long, value_name = "N/M")]
-    casing_stiffness_n_per_m: Option<f64>,
-    /// First-mode requirement, Hz (default: scenario requirements.first_mode_hz).
-    #[arg(long, value_name = "HZ")]
-    requirement_hz: Option<f64>,
-    /// Modal quality factor Q = 1/(2 zeta) (default: scenario requirements.q_factor).
-    #[arg(long, value_name = "Q")]
-    q: Option<f64>,
+    #[command(flatten)]
+    request: ModesRequest,
     /// Launch PSD as a table: one `frequency_Hz  PSD_g2_per_Hz` pair per line (whitespace or
     /// comma separated, `#` comments). Default: the GEVS qualification profile (14.1 Grms).
     #[arg(long, value_name = "FILE")]
     psd: Option<std::path::PathBuf>,
-    /// Peak-to-RMS multiple of the wire load.
-    #[arg(long, default_value_t = 3.0, value_name = "SIGMA")]
-    sigma: f64,
-    /// Factor of safety on the peak wire load in the margin (as `stagesim fuse`).
-    #[arg(long, default_value_t = 1.25)]
-    factor_of_safety: f64,
-    /// Cross-check the fixed-base first mode by ringing the design's modal MJCF down in MuJoCo
-    /// (VALIDATION.md: within 1 %); only for the design's own stack.
-    #[arg(long)]
-    ring_down: bool,
-}
-
-/// Reads a two-column PSD table (Hz, g^2/Hz).
-fn read_psd(path: &Path) -> Result<Psd> {
-    let text = std::fs::read_to_string(path)
-        .with_context(|| format!("reading the PSD file {}", path.display()))?;
-    let mut points = Vec::new();
-    for (n, line) in text.lines().enumerate() {
-        let line = line.split('#').next().unwrap_or("").trim();
-        if line.is_empty() {
-            continue;
-        }
-        let cols: Vec<&str> =
-            line.split(|c: char| c == ',' || c.is_whitespace()).filter(|c| !c.is_empty()).collect();
-        if cols.len() != 2 {
-            bail!(
-                "PSD file {} line {}: expected two numbers (Hz, g^2/Hz), found {:?}",
-                path.display(),
-                n + 1,
-                line
-            );
-        }
-        let parse = |c: &str| {
-            c.parse::<f64>().with_context(|| {
-                format!("PSD file {} line {}: {c:?} is not a number", path.display(), n + 1)
-            })
-        };
-        points.push((parse(cols[0])?, parse(cols[1])?));
-    }
-    Psd::new(&points).with_context(|| format!("PSD file {}", path.display()))
 }
 
 fn opt_hz(f: Option<f64>) -> String {
@@ -122,29 +45,15 @@ fn boundary_text(b: Boundary) -> &'static str {
 /// Runs `stagesim modes`.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let psd = match &args.psd {
-        Some(p) => Some((read_psd(p)?, p.display().to_string())),
+        Some(p) => {
+            let text = std::fs::read_to_string(p)
+                .with_context(|| format!("reading the PSD file {}", p.display()))?;
+            let name = p.display().to_string();
+            Some((modes::parse_psd(&text, &name)?, name))
+        }
         None => None,
     };
-    let o = ModesOptions {
-        mechanisms: args.mechanisms,
-        stages: args.stages,
-        boundary: match args.boundary {
-            BoundaryArg::Fixed => BoundaryChoice::Fixed,
-            BoundaryArg::Free => BoundaryChoice::Free,
-            BoundaryArg::Bus => BoundaryChoice::Bus,
-        },
-        dry: args.dry,
-        bus_mass_kg: args.bus_mass_kg,
-        sweep_max: args.sweep_max,
-        casing_stiffness_n_per_m: args.casing_stiffness_n_per_m,
-        requirement_hz: args.requirement_hz,
-        q: args.q,
-        psd,
-        sigma: args.sigma,
-        factor_of_safety: args.factor_of_safety,
-        ring_down: args.ring_down,
-    };
-    let m = modes::modes(ctx.design()?, &o).context("modes analysis")?;
+    let m = args.request.run(ctx.design()?, psd).context("modes analysis")?;
     if let Some(dir) = ctx.out_dir()? {
         write_plots(dir, &m)?;
     }
@@ -161,7 +70,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             if r.agrees { "agree" } else { "do NOT agree" },
             r.run.crossings
         );
-    } else if args.ring_down {
+    } else if args.request.ring_down {
         println!(
             "ring-down: not run (no fixed-base elastic mode, or a chain other than the design's own)"
         );

@@ -9,75 +9,25 @@
 use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
+use anyhow::{Context as _, Result};
 use mechanism::study::Percentiles;
 use mechanism::{EjectionModel, EjectionSettings, Span};
-use review::analysis::study::{self, ReleaseScatter, Study, StudyOptions};
+use review::analysis::study::{ReleaseScatter, Study, StudyRequest};
 use std::fmt::Write as _;
-
-/// Where each run's per-wire release times come from.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum ReleaseArg {
-    /// The scenario circuit's thermal-fuse release time plus a normal scatter per wire
-    /// (--release-sigma-ms).
-    Sigma,
-    /// A thermal-fuse transient of the scenario's circuit per run (lumped model), every wire's
-    /// diameter and contact resistance sampled with the scenario's `[tolerances]` (what
-    /// `stagesim report` runs).
-    Fuse,
-}
 
 /// Monte Carlo separation study.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Number of runs.
-    #[arg(long, default_value_t = 1000)]
-    runs: usize,
-    /// Seed of the random streams.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// Stage ejected, 1 = outermost.
-    #[arg(long, default_value_t = 1, value_name = "K")]
-    stage: usize,
-    /// Source of the per-wire release times. The spring, CG and wire tolerances are the
-    /// scenario's `[tolerances]` (e.g. `--set tolerances.cg_offset_sigma_mm=0.2`).
-    #[arg(long, value_enum, default_value_t = ReleaseArg::Fuse)]
-    release: ReleaseArg,
-    /// With --release sigma: release-time scatter per wire about the scenario circuit's fuse
-    /// time, ms (1 sigma).
-    #[arg(long, default_value_t = 2.0, value_name = "MS")]
-    release_sigma_ms: f64,
-    /// Simulated span of each run, s.
-    #[arg(long, default_value_t = 0.3, value_name = "S")]
-    duration_s: f64,
-    /// Step every run through its whole span in MuJoCo (the welded stack before the release and
-    /// the free flight after separation included) instead of the contact phase only; for checking
-    /// the fast runs, several times slower.
-    #[arg(long)]
-    full_span: bool,
+    #[command(flatten)]
+    request: StudyRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = ctx.design()?;
-    for (flag, v) in [("--release-sigma-ms", args.release_sigma_ms)] {
-        if !(v.is_finite() && v >= 0.0) {
-            bail!("{flag} = {v}: must be a finite standard deviation >= 0");
-        }
-    }
-    let o = StudyOptions {
-        runs: args.runs,
-        seed: args.seed,
-        stage: args.stage,
-        release: match args.release {
-            ReleaseArg::Sigma => ReleaseScatter::Sigma { sigma_s: args.release_sigma_ms * 1e-3 },
-            ReleaseArg::Fuse => ReleaseScatter::Fuse,
-        },
-        duration_s: args.duration_s,
-        span: if args.full_span { Span::Full } else { Span::Separation },
-    };
-    let bar = crate::progress::bar(args.runs as u64, "separation study", "runs", ctx.json);
-    let st = study::study(d, &o, &|n| bar.set_position(n as u64)).context("separation study")?;
+    let req = &args.request;
+    let bar = crate::progress::bar(req.runs as u64, "separation study", "runs", ctx.json);
+    let st = req.run(d, &|n| bar.set_position(n as u64)).context("separation study")?;
     bar.finish_and_clear();
     if ctx.json {
         ctx.print_json(&st)?;
@@ -115,15 +65,15 @@ pub fn print_table(st: &Study) {
     row(&mut t, "release skew (ms)", &r.skew_s, 1e3);
     row(&mut t, "stage release time (ms)", &r.release_time_s, 1e3);
     t.print();
-    let drivers = tip_off_drivers(st);
+    let drivers = &st.tip_off_drivers;
     if !drivers.is_empty() {
         let mut d = Table::new(
             "What drives tip-off: Spearman rank correlation of each sampled input with the \
              tip-off rate (|rho| near 1: that input orders the runs; near 0: it does not)",
             &["sampled input", "rho", "|rho| rank"],
         );
-        for (i, (name, rho)) in drivers.iter().enumerate() {
-            d.row([name.clone(), format!("{rho:+.3}"), (i + 1).to_string()]);
+        for (i, x) in drivers.iter().enumerate() {
+            d.row([x.input.clone(), format!("{:+.3}", x.spearman_rho), (i + 1).to_string()]);
         }
         d.print();
     }
@@ -147,86 +97,12 @@ pub fn print_table(st: &Study) {
     );
 }
 
-/// Ranks of `v` (1-based, ties share their mean rank).
-fn ranks(v: &[f64]) -> Vec<f64> {
-    let mut idx: Vec<usize> = (0..v.len()).collect();
-    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
-    let mut r = vec![0.0; v.len()];
-    let mut i = 0;
-    while i < idx.len() {
-        let mut j = i;
-        while j + 1 < idx.len() && v[idx[j + 1]] == v[idx[i]] {
-            j += 1;
-        }
-        let mean = (i + j) as f64 / 2.0 + 1.0;
-        for &k in &idx[i..=j] {
-            r[k] = mean;
-        }
-        i = j + 1;
-    }
-    r
-}
-
-/// Spearman's rank correlation of `a` and `b`; `None` when either is constant (an input the
-/// study did not sample, e.g. contact resistances with a zero tolerance).
-fn spearman(a: &[f64], b: &[f64]) -> Option<f64> {
-    let (ra, rb) = (ranks(a), ranks(b));
-    let n = ra.len() as f64;
-    let (ma, mb) = (ra.iter().sum::<f64>() / n, rb.iter().sum::<f64>() / n);
-    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
-    for (x, y) in ra.iter().zip(&rb) {
-        sab += (x - ma) * (y - mb);
-        saa += (x - ma).powi(2);
-        sbb += (y - mb).powi(2);
-    }
-    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
-}
-
-/// Every sampled input of the study's runs with its Spearman rank correlation with the tip-off
-/// rate, largest |rho| first: what drives tip-off in this study. The inputs are those each run
-/// records (`mechanism::study::StudyRun`): release skew, each wire's release time, diameter and
-/// contact resistance, the CG offset and the mean spring rate (the mechanism crate records the
-/// mean of the sampled spring rates, not each spring's rate, nor the sampled free lengths).
-pub fn tip_off_drivers(st: &Study) -> Vec<(String, f64)> {
-    let runs = &st.result.runs;
-    if runs.len() < 3 {
-        return vec![];
-    }
-    let tip: Vec<f64> = runs.iter().map(|x| x.tip_off_deg_s).collect();
-    let mut inputs: Vec<(String, Vec<f64>)> = vec![
-        ("release skew".into(), runs.iter().map(|x| x.skew_s).collect()),
-        ("CG offset x".into(), runs.iter().map(|x| x.cg_offset_m[0]).collect()),
-        ("CG offset y".into(), runs.iter().map(|x| x.cg_offset_m[1]).collect()),
-        (
-            "|CG offset|".into(),
-            runs.iter().map(|x| x.cg_offset_m[0].hypot(x.cg_offset_m[1])).collect(),
-        ),
-        ("mean spring rate".into(), runs.iter().map(|x| x.mean_stiffness_n_per_m).collect()),
-    ];
-    // One input per wire or spring: "wire 2 release time", "spring 3 rate".
-    let each = |item: &str, name: &str, f: fn(&mechanism::study::StudyRun) -> &Vec<f64>| {
-        let n = runs.iter().map(|x| f(x).len()).min().unwrap_or(0);
-        (0..n)
-            .map(|k| (format!("{item} {} {name}", k + 1), runs.iter().map(|x| f(x)[k]).collect()))
-            .collect::<Vec<(String, Vec<f64>)>>()
-    };
-    inputs.extend(each("wire", "release time", |x| &x.release_times_s));
-    inputs.extend(each("wire", "diameter", |x| &x.wire_diameters_m));
-    inputs.extend(each("wire", "contact resistance", |x| &x.contact_resistances_ohm));
-    inputs.extend(each("spring", "rate", |x| &x.spring_stiffnesses_n_per_m));
-    inputs.extend(each("spring", "free length", |x| &x.spring_free_lengths_m));
-    let mut out: Vec<(String, f64)> =
-        inputs.into_iter().filter_map(|(n, v)| spearman(&v, &tip).map(|r| (n, r))).collect();
-    out.sort_by(|a, b| b.1.abs().total_cmp(&a.1.abs()));
-    out
-}
-
 /// `study_runs.csv`, `study_summary.json` and the PNG figures.
 ///
 /// `study_runs.csv` has one row per run with every input the run records (each spring's sampled
 /// rate and free length, each wire's release time, diameter and contact resistance, as `;` lists
-/// in the interface's order) and its outputs; `study_summary.json` adds `tip_off_drivers`, the rank correlations of
-/// [`tip_off_drivers`].
+/// in the interface's order) and its outputs; `study_summary.json` adds `tip_off_drivers`, the rank
+/// correlations of [`Study::tip_off_drivers`].
 pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> Result<()> {
     let r = &st.result;
     let mut csv = String::from(
@@ -261,9 +137,7 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         "min_clearance_m": r.min_clearance_m, "recontact_probability": r.recontact_probability,
         "release_skew_s": r.skew_s, "release_time_s": r.release_time_s, "timestep_s": r.timestep_s,
         "confidence": st.confidence,
-        "tip_off_drivers": tip_off_drivers(st).iter()
-            .map(|(n, rho)| serde_json::json!({"input": n, "spearman_rho": rho}))
-            .collect::<Vec<_>>(),
+        "tip_off_drivers": st.tip_off_drivers,
         "not_recorded": "each spring's sampled rate and free length (the runs record the mean rate)",
     });
     std::fs::write(dir.join("study_summary.json"), serde_json::to_string_pretty(&summary)?)

@@ -255,8 +255,11 @@ pub fn key_numbers(key: &str, s: &Sections) -> Vec<Number> {
             r.add("re-contact probability", pct(q.recontact_probability));
             r.add("release skew p99", ms(q.skew_s.p99));
             r.add("stage release time p50", ms(q.release_time_s.p50));
-            if let Some((name, rho)) = crate::cmd::study::tip_off_drivers(st).first() {
-                r.add("strongest tip-off driver (rank correlation)", format!("{name} ({rho:+.2})"));
+            if let Some(d) = st.tip_off_drivers.first() {
+                r.add(
+                    "strongest tip-off driver (rank correlation)",
+                    format!("{} ({:+.2})", d.input, d.spearman_rho),
+                );
             }
             r.add("seed", st.options.seed.to_string());
         }

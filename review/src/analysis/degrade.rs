@@ -6,7 +6,7 @@
 
 use crate::design::Design;
 use crate::error::DesignError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use staging::analytic::{self, Degradation, HoldDecision, MassAverage, StageStack};
 use staging::constants::HOUR;
 use staging::exact::FuelModel;
@@ -78,6 +78,169 @@ pub struct Degrade {
     pub probability_stage_lasts_hold: f64,
     /// Monte Carlo of both choices (common random numbers).
     pub monte_carlo: HoldComparison,
+}
+
+/// What `stagesim degrade` asks, in its flags' names and units (hours on the mission clock).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct DegradeRequest {
+    /// The degraded stage, 1-based (1 = first stage fired).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1, value_name = "N"))]
+    pub stage: u32,
+
+    /// Hours on the mission clock the degraded stage had fired at nominal thrust before the drop
+    /// (t_n^-); with a duty cycle d below 1, the thruster-on hours are d times this.
+    #[cfg_attr(feature = "clap", arg(long, value_name = "T"))]
+    pub after_h: f64,
+
+    /// Thrust after the drop as a fraction of nominal (zeta, 0 < zeta <= 1).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "Z"))]
+    pub thrust_factor: f64,
+
+    /// Mission Delta-V, m/s (default: the scenario's mission Delta-V; the same as
+    /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "M/S"))]
+    pub target: Option<f64>,
+
+    /// Number of stages in the stack (default: the scenario's; the same as
+    /// `--set stages.count=N`).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    pub stages: Option<u32>,
+
+    /// Firing hours of the stages before the degraded one, comma-separated (default: each its
+    /// mean lifetime).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "H,H,..", value_delimiter = ','))]
+    pub previous_h: Vec<f64>,
+
+    /// Standard deviations of the remaining stages' lifetimes to cover (paper eq 19; default:
+    /// the scenario's mission.success_sigmas).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "K"))]
+    pub sigmas: Option<f64>,
+
+    /// t*: the longest the degraded stage can be expected to keep firing, hours (default: its
+    /// remaining mean lifetime L - t_n^-).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "H"))]
+    pub max_hold_h: Option<f64>,
+
+    /// Mass average of the remaining stages in eq 19: no-fuel is thesis eq 3.66 (dry-mass drop
+    /// only, reproduces the published 342 h), with-fuel paper eq 20 / thesis eq 3.67.
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = MassAverage::NoFuel))]
+    pub mass_average: MassAverage,
+
+    /// Fuel model of the Monte Carlo check: neglected (the paper's Fig 9), burned (each stage
+    /// burns F t / c over its actual firing time) or loaded (the scenario's fuel per stage).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = FuelModel::Neglected))]
+    pub fuel_model: FuelModel,
+
+    /// Monte Carlo samples per choice.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = DegradeRequest::default().samples, value_name = "N"))]
+    pub samples: u64,
+
+    /// Monte Carlo seed.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = DegradeRequest::default().seed))]
+    pub seed: u64,
+
+    /// Histogram bins of the Monte Carlo (Fig 9).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = DegradeRequest::default().bins))]
+    pub bins: usize,
+}
+
+impl Default for DegradeRequest {
+    /// The flags' defaults; `after_h` and `thrust_factor` have none on the command line (the
+    /// paper's Fig 9 case, 100 h and 0.75, here).
+    fn default() -> Self {
+        Self {
+            stage: 1,
+            after_h: 100.0,
+            thrust_factor: 0.75,
+            target: None,
+            stages: None,
+            previous_h: Vec::new(),
+            sigmas: None,
+            max_hold_h: None,
+            mass_average: MassAverage::NoFuel,
+            fuel_model: FuelModel::Neglected,
+            samples: 1_000_000,
+            seed: 2020,
+            bins: 200,
+        }
+    }
+}
+
+impl DegradeRequest {
+    /// The design judged: `d`, resolved again with `stages`, `target` and `sigmas` when given.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] naming the flag whose value the scenario format refuses; the
+    /// resolution's errors.
+    pub fn design(&self, d: &Design) -> Result<Design, DesignError> {
+        let mut sets = Vec::new();
+        let set = |section: &str, key: &str, value: toml::Value| crate::Override {
+            section: section.into(),
+            key: key.into(),
+            value,
+        };
+        if let Some(n) = self.stages {
+            sets.push(("--stages", "stages.count", set("stages", "count", toml::Value::Integer(n.into()))));
+        }
+        if let Some(t) = self.target {
+            sets.push(("--target", "mission.target", set("mission", "target", toml::Value::String("delta-v".into()))));
+            sets.push(("--target", "mission.delta_v_m_s", set("mission", "delta_v_m_s", toml::Value::Float(t))));
+        }
+        if let Some(k) = self.sigmas {
+            sets.push(("--sigmas", "mission.success_sigmas", set("mission", "success_sigmas", toml::Value::Float(k))));
+        }
+        let overrides: Vec<_> = sets.iter().map(|(_, _, o)| o.clone()).collect();
+        d.with_overrides(&overrides).map_err(|e| match e {
+            DesignError::Invalid(problems) => {
+                match sets.iter().find_map(|(flag, key, _)| {
+                    problems.iter().find(|p| p.key == *key).map(|p| (*flag, p))
+                }) {
+                    Some((flag, p)) => DesignError::Option {
+                        name: flag,
+                        value: p.value.clone(),
+                        accepted: p.accepted.clone(),
+                    },
+                    None => DesignError::Invalid(problems),
+                }
+            }
+            e => e,
+        })
+    }
+
+    /// The analysis options, in SI.
+    pub fn options(&self) -> DegradeOptions {
+        DegradeOptions {
+            stage: self.stage,
+            time_before_drop_s: self.after_h * HOUR,
+            thrust_factor: self.thrust_factor,
+            previous_firing_times_s: (!self.previous_h.is_empty())
+                .then(|| self.previous_h.iter().map(|h| h * HOUR).collect()),
+            max_hold_s: self.max_hold_h.map(|h| h * HOUR),
+            mass_average: self.mass_average,
+            fuel_model: self.fuel_model,
+            monte_carlo: MonteCarloConfig {
+                samples: self.samples,
+                seed: self.seed,
+                bins: self.bins,
+                range: None,
+            },
+        }
+    }
+
+    /// Monte Carlo samples [`Self::run`] draws (both choices), for a progress bar.
+    pub fn work(&self) -> u64 {
+        2 * self.samples
+    }
+
+    /// [`degrade`] on [`Self::design`] with [`Self::options`].
+    ///
+    /// # Errors
+    /// As [`Self::design`] and [`degrade`].
+    pub fn run(&self, d: &Design, progress: Option<Progress<'_>>) -> Result<Degrade, DesignError> {
+        degrade(&self.design(d)?, &self.options(), progress)
+    }
 }
 
 /// Runs the decision and its Monte Carlo.

@@ -5,7 +5,9 @@
 use super::success::{self, Success};
 use crate::design::{Design, Rule};
 use crate::error::DesignError;
-use serde::Serialize;
+#[cfg(feature = "clap")]
+use clap::builder::TypedValueParser as _;
+use serde::{Deserialize, Serialize};
 use staging::analytic::{self, MassAverage};
 use staging::exact::{self, FuelModel};
 use staging::margins::{self, Coverage, FixedHardware, MarginPolicy, Outage};
@@ -191,8 +193,9 @@ pub struct StageTiming {
 }
 
 /// Which end of a margins table 11 range.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum TableEnd {
     /// The low end (duty-cycle margin 10 %).
     Low,
@@ -347,6 +350,155 @@ impl Default for MissionOptions {
             margins: MarginOptions::default(),
             fuel_neglected: false,
         }
+    }
+}
+
+/// What `stagesim mission` asks, in its flags' names and units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct MissionRequest {
+    /// Judge against this mission Delta-V, m/s, instead of the scenario's target (the same as
+    /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "M/S", conflicts_with = "escape", allow_negative_numbers = true))]
+    pub delta_v: Option<f64>,
+
+    /// Judge against escape from the scenario's initial circular orbit (paper eq 26 with the
+    /// pointing law's S; the same as `--set mission.target=escape`).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub escape: bool,
+
+    /// Monte Carlo samples of the Delta-V distribution (the paper Fig 8 numbers in the table and
+    /// the figure under `--out`).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = MissionRequest::default().mc_samples, value_name = "N"))]
+    pub mc_samples: u64,
+
+    /// Margins table 5 column: the longest missed-thrust outage covered, days (7, 14 or 28).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = MissionRequest::default().outage_days, value_name = "DAYS", value_parser = clap::builder::PossibleValuesParser::new(["7", "14", "28"]).map(|s| s.parse::<u32>().unwrap_or(14))))]
+    pub outage_days: u32,
+
+    /// Margins table 5 column: where in the timeline the outage may fall, % (85 or 100).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = MissionRequest::default().coverage_pct, value_name = "PCT", value_parser = clap::builder::PossibleValuesParser::new(["85", "100"]).map(|s| s.parse::<u32>().unwrap_or(85))))]
+    pub coverage_pct: u32,
+
+    /// End of margins table 11's duty-cycle range (10-14 %): low | high.
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = TableEnd::Low))]
+    pub margins: TableEnd,
+
+    /// Seed of the Monte Carlo for paper Fig 8.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = MissionRequest::default().seed))]
+    pub seed: u64,
+
+    /// Also analyse the stack in the sources' fuel-neglected model (fuel mass depletion ignored,
+    /// as if c were unlimited: paper eqs 1-3, thesis eqs 3.36, 3.48-3.51, eqs 14-16 with eq 2),
+    /// printed beside the fuel-accounted numbers; with `--out`, thesis Figs 3-8, 3-11, 3-13, 3-17
+    /// and 3-19 too.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub no_fuel: bool,
+}
+
+impl Default for MissionRequest {
+    fn default() -> Self {
+        let o = MissionOptions::default();
+        Self {
+            delta_v: None,
+            escape: false,
+            mc_samples: o.mc_samples,
+            outage_days: 14,
+            coverage_pct: 85,
+            margins: o.margins.end,
+            seed: o.seed,
+            no_fuel: o.fuel_neglected,
+        }
+    }
+}
+
+impl MissionRequest {
+    /// The design judged: `d` itself, or `d` resolved again with `delta_v` or `escape` as the
+    /// mission target.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] for an out-of-range `delta_v`, `outage_days` or `coverage_pct`;
+    /// the resolution's errors.
+    pub fn design(&self, d: &Design) -> Result<Design, DesignError> {
+        let set = |key: &str, value: toml::Value| crate::Override {
+            section: "mission".into(),
+            key: key.into(),
+            value,
+        };
+        match (self.delta_v, self.escape) {
+            (Some(_), true) => Err(DesignError::Option {
+                name: "--delta-v",
+                value: "given with --escape".into(),
+                accepted: "one mission target: --delta-v M/S or --escape".into(),
+            }),
+            (Some(dv), false) => d
+                .with_overrides(&[
+                    set("target", toml::Value::String("delta-v".into())),
+                    set("delta_v_m_s", toml::Value::Float(dv)),
+                ])
+                .map_err(|e| match e {
+                    DesignError::Invalid(problems) => {
+                        match problems.iter().find(|p| p.key == "mission.delta_v_m_s") {
+                            Some(p) => DesignError::Option {
+                                name: "--delta-v",
+                                value: p.value.clone(),
+                                accepted: p.accepted.clone(),
+                            },
+                            None => DesignError::Invalid(problems),
+                        }
+                    }
+                    e => e,
+                }),
+            (None, true) => {
+                d.with_overrides(&[set("target", toml::Value::String("escape".into()))])
+            }
+            (None, false) => Ok(d.clone()),
+        }
+    }
+
+    /// The analysis options.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] for an outage or coverage not in margins table 5.
+    pub fn options(&self) -> Result<MissionOptions, DesignError> {
+        let outage = match self.outage_days {
+            7 => Outage::Days7,
+            14 => Outage::Days14,
+            28 => Outage::Days28,
+            v => {
+                return Err(DesignError::Option {
+                    name: "--outage-days",
+                    value: v.to_string(),
+                    accepted: "7, 14 or 28 (margins table 5's columns)".into(),
+                });
+            }
+        };
+        let coverage = match self.coverage_pct {
+            85 => Coverage::Partial85,
+            100 => Coverage::Full100,
+            v => {
+                return Err(DesignError::Option {
+                    name: "--coverage-pct",
+                    value: v.to_string(),
+                    accepted: "85 or 100 (margins table 5's columns)".into(),
+                });
+            }
+        };
+        Ok(MissionOptions {
+            mc_samples: self.mc_samples,
+            seed: self.seed,
+            margins: MarginOptions { outage, coverage, end: self.margins },
+            fuel_neglected: self.no_fuel,
+        })
+    }
+
+    /// The mission analysis of [`Self::design`] with [`Self::options`].
+    ///
+    /// # Errors
+    /// As [`Self::design`], [`Self::options`] and [`mission`].
+    pub fn run(&self, d: &Design) -> Result<Mission, DesignError> {
+        mission(&self.design(d)?, &self.options()?)
     }
 }
 

@@ -9,6 +9,7 @@ pub mod figures;
 pub mod fuse;
 pub mod mission;
 pub mod modes;
+pub mod nea;
 pub mod simulate;
 pub mod study;
 pub mod success;

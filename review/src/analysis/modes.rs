@@ -9,14 +9,15 @@
 
 use crate::design::Design;
 use crate::error::DesignError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use vibration::margin::{RandomCheck, RandomSettings, random_vibration_check};
 use vibration::sweep::{Sweep, SweepConfig, first_mode_sweep};
 use vibration::{Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring};
 
 /// Which boundary the mode table is for (the check covers all three).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum BoundaryChoice {
     /// Stack on a rigid spacecraft.
     Fixed,
@@ -24,6 +25,131 @@ pub enum BoundaryChoice {
     Free,
     /// Bus mass at the end, free.
     Bus,
+}
+
+/// What `stagesim modes` asks, in its flags' names and units (the launch PSD, a file on the
+/// command line, is given to [`ModesRequest::options`] already parsed, [`parse_psd`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct ModesRequest {
+    /// Fuse-wire mechanisms per stage interface (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    pub mechanisms: Option<u32>,
+    /// Number of stages of the detailed analysis (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    pub stages: Option<usize>,
+    /// Boundary condition of the mode table and mode-shape plot (the check covers all three).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = BoundaryChoice::Fixed))]
+    pub boundary: BoundaryChoice,
+    /// Use dry stage masses instead of wet (launch) masses.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub dry: bool,
+    /// Bus mass for `--boundary bus`, kg (default: spacecraft initial mass - wet stack).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "KG"))]
+    pub bus_mass_kg: Option<f64>,
+    /// Largest stage count of the Fig 2-5 sweep.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = ModesRequest::default().sweep_max, value_name = "N"))]
+    pub sweep_max: usize,
+    /// Ceramic-casing compression stiffness per mechanism, N/m (not in the sources; when given,
+    /// the tension+casing upper bound is reported beside the tension-only one).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N/M"))]
+    pub casing_stiffness_n_per_m: Option<f64>,
+    /// First-mode requirement, Hz (default: scenario requirements.first_mode_hz).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "HZ"))]
+    pub requirement_hz: Option<f64>,
+    /// Modal quality factor Q = 1/(2 zeta) (default: scenario requirements.q_factor).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "Q"))]
+    pub q: Option<f64>,
+    /// Peak-to-RMS multiple of the wire load.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = ModesRequest::default().sigma, value_name = "SIGMA"))]
+    pub sigma: f64,
+    /// Factor of safety on the peak wire load in the margin (as `stagesim fuse`).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = ModesRequest::default().factor_of_safety))]
+    pub factor_of_safety: f64,
+    /// Cross-check the fixed-base first mode by ringing the design's modal MJCF down in MuJoCo
+    /// (VALIDATION.md: within 1 %); only for the design's own stack.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub ring_down: bool,
+}
+
+impl Default for ModesRequest {
+    fn default() -> Self {
+        Self {
+            mechanisms: None,
+            stages: None,
+            boundary: BoundaryChoice::Fixed,
+            dry: false,
+            bus_mass_kg: None,
+            sweep_max: 10,
+            casing_stiffness_n_per_m: None,
+            requirement_hz: None,
+            q: None,
+            sigma: 3.0,
+            factor_of_safety: 1.25,
+            ring_down: false,
+        }
+    }
+}
+
+impl ModesRequest {
+    /// The analysis options with the launch PSD (`None`: GEVS qualification) and its source.
+    pub fn options(&self, psd: Option<(Psd, String)>) -> ModesOptions {
+        ModesOptions {
+            mechanisms: self.mechanisms,
+            stages: self.stages,
+            boundary: self.boundary,
+            dry: self.dry,
+            bus_mass_kg: self.bus_mass_kg,
+            sweep_max: self.sweep_max,
+            casing_stiffness_n_per_m: self.casing_stiffness_n_per_m,
+            requirement_hz: self.requirement_hz,
+            q: self.q,
+            psd,
+            sigma: self.sigma,
+            factor_of_safety: self.factor_of_safety,
+            ring_down: self.ring_down,
+        }
+    }
+
+    /// [`modes`] with [`Self::options`].
+    ///
+    /// # Errors
+    /// As [`modes`].
+    pub fn run(&self, d: &Design, psd: Option<(Psd, String)>) -> Result<ModesAnalysis, DesignError> {
+        modes(d, &self.options(psd))
+    }
+}
+
+/// A launch PSD from a two-column table: one `frequency_Hz  PSD_g2_per_Hz` pair per line,
+/// whitespace or comma separated, `#` comments; `source` names it in every error.
+///
+/// # Errors
+/// [`DesignError::Option`] naming the line that is not two numbers, or what the PSD refuses.
+pub fn parse_psd(text: &str, source: &str) -> Result<Psd, DesignError> {
+    let bad = |accepted: String| DesignError::Option {
+        name: "--psd",
+        value: source.to_string(),
+        accepted,
+    };
+    let mut points = Vec::new();
+    for (n, line) in text.lines().enumerate() {
+        let line = line.split('#').next().unwrap_or("").trim();
+        if line.is_empty() {
+            continue;
+        }
+        let cols: Vec<&str> =
+            line.split(|c: char| c == ',' || c.is_whitespace()).filter(|c| !c.is_empty()).collect();
+        let numbers: Vec<f64> = cols.iter().filter_map(|c| c.parse::<f64>().ok()).collect();
+        if cols.len() != 2 || numbers.len() != 2 {
+            return Err(bad(format!(
+                "line {}: expected two numbers (Hz, g^2/Hz), found {line:?}",
+                n + 1
+            )));
+        }
+        points.push((numbers[0], numbers[1]));
+    }
+    Psd::new(&points).map_err(|e| bad(e.to_string()))
 }
 
 /// What to analyse.

@@ -9,7 +9,7 @@ use crate::design::Design;
 use crate::error::DesignError;
 use mechanism::Span;
 use mechanism::study::{FuseRelease, StudyConfig, StudyResult, StudyTolerances, run_study};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 /// How the wires' release times scatter.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
@@ -57,6 +57,103 @@ impl Default for StudyOptions {
     }
 }
 
+/// Where each run's per-wire release times come from (`stagesim study --release`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum ReleaseSource {
+    /// The scenario circuit's thermal-fuse release time plus a normal scatter per wire
+    /// (--release-sigma-ms).
+    Sigma,
+    /// A thermal-fuse transient of the scenario's circuit per run (lumped model), every wire's
+    /// diameter and contact resistance sampled with the scenario's `[tolerances]` (what
+    /// `stagesim report` runs).
+    Fuse,
+}
+
+/// What `stagesim study` asks, in its flags' names and units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct StudyRequest {
+    /// Number of runs.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = StudyRequest::default().runs))]
+    pub runs: usize,
+    /// Seed of the random streams.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = StudyRequest::default().seed))]
+    pub seed: u64,
+    /// Stage ejected, 1 = outermost.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = StudyRequest::default().stage, value_name = "K"))]
+    pub stage: usize,
+    /// Source of the per-wire release times. The spring, CG and wire tolerances are the
+    /// scenario's `[tolerances]` (e.g. `--set tolerances.cg_offset_sigma_mm=0.2`).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = ReleaseSource::Fuse))]
+    pub release: ReleaseSource,
+    /// With --release sigma: release-time scatter per wire about the scenario circuit's fuse
+    /// time, ms (1 sigma).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = StudyRequest::default().release_sigma_ms, value_name = "MS"))]
+    pub release_sigma_ms: f64,
+    /// Simulated span of each run, s.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = StudyRequest::default().duration_s, value_name = "S"))]
+    pub duration_s: f64,
+    /// Step every run through its whole span in MuJoCo (the welded stack before the release and
+    /// the free flight after separation included) instead of the contact phase only; for checking
+    /// the fast runs, several times slower.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub full_span: bool,
+}
+
+impl Default for StudyRequest {
+    fn default() -> Self {
+        let o = StudyOptions::default();
+        Self {
+            runs: o.runs,
+            seed: o.seed,
+            stage: o.stage,
+            release: ReleaseSource::Fuse,
+            release_sigma_ms: 2.0,
+            duration_s: o.duration_s,
+            full_span: false,
+        }
+    }
+}
+
+impl StudyRequest {
+    /// The study options, in SI.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] for a release scatter that is not a finite value >= 0.
+    pub fn options(&self) -> Result<StudyOptions, DesignError> {
+        let v = self.release_sigma_ms;
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(DesignError::Option {
+                name: "--release-sigma-ms",
+                value: v.to_string(),
+                accepted: "a finite standard deviation >= 0".into(),
+            });
+        }
+        Ok(StudyOptions {
+            runs: self.runs,
+            seed: self.seed,
+            stage: self.stage,
+            release: match self.release {
+                ReleaseSource::Sigma => ReleaseScatter::Sigma { sigma_s: v * 1e-3 },
+                ReleaseSource::Fuse => ReleaseScatter::Fuse,
+            },
+            duration_s: self.duration_s,
+            span: if self.full_span { Span::Full } else { Span::Separation },
+        })
+    }
+
+    /// [`study`] with [`Self::options`]; `progress` gets the runs done.
+    ///
+    /// # Errors
+    /// As [`Self::options`] and [`study`].
+    pub fn run(&self, d: &Design, progress: &(dyn Fn(usize) + Sync)) -> Result<Study, DesignError> {
+        study(d, &self.options()?, progress)
+    }
+}
+
 /// The separation study.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Study {
@@ -68,6 +165,17 @@ pub struct Study {
     pub result: StudyResult,
     /// What the sample can sign: the percentiles' intervals and the re-contact bound.
     pub confidence: Confidence,
+    /// What drives tip-off in these runs, largest |rho| first ([`tip_off_drivers`]).
+    pub tip_off_drivers: Vec<Driver>,
+}
+
+/// One sampled input and how strongly it orders the runs' tip-off rates.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Driver {
+    /// The input ("release skew", "wire 2 diameter", ...).
+    pub input: String,
+    /// Spearman's rank correlation with the tip-off rate, -1..1.
+    pub spearman_rho: f64,
 }
 
 /// Confidence level of [`Confidence`]'s intervals and bound.
@@ -236,8 +344,92 @@ pub fn study(
         span: o.span,
     };
     let result = run_study(&design, &cfg, progress)?;
-    Ok(Study { options: *o, nominal_release, confidence: Confidence::of(&result), result })
+    Ok(Study {
+        options: *o,
+        nominal_release,
+        confidence: Confidence::of(&result),
+        tip_off_drivers: tip_off_drivers(&result),
+        result,
+    })
 }
+
+/// Ranks of `v` (1-based, ties share their mean rank).
+fn ranks(v: &[f64]) -> Vec<f64> {
+    let mut idx: Vec<usize> = (0..v.len()).collect();
+    idx.sort_by(|&a, &b| v[a].total_cmp(&v[b]));
+    let mut r = vec![0.0; v.len()];
+    let mut i = 0;
+    while i < idx.len() {
+        let mut j = i;
+        while j + 1 < idx.len() && v[idx[j + 1]] == v[idx[i]] {
+            j += 1;
+        }
+        let mean = (i + j) as f64 / 2.0 + 1.0;
+        for &k in &idx[i..=j] {
+            r[k] = mean;
+        }
+        i = j + 1;
+    }
+    r
+}
+
+/// Spearman's rank correlation of `a` and `b`; `None` when either is constant (an input the
+/// study did not sample, e.g. contact resistances with a zero tolerance).
+fn spearman(a: &[f64], b: &[f64]) -> Option<f64> {
+    let (ra, rb) = (ranks(a), ranks(b));
+    let n = ra.len() as f64;
+    let (ma, mb) = (ra.iter().sum::<f64>() / n, rb.iter().sum::<f64>() / n);
+    let (mut sab, mut saa, mut sbb) = (0.0, 0.0, 0.0);
+    for (x, y) in ra.iter().zip(&rb) {
+        sab += (x - ma) * (y - mb);
+        saa += (x - ma).powi(2);
+        sbb += (y - mb).powi(2);
+    }
+    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
+}
+
+/// Every sampled input of the study's runs with its Spearman rank correlation with the tip-off
+/// rate, largest |rho| first: what drives tip-off in this study. The inputs are those each run
+/// records (`mechanism::study::StudyRun`): release skew, each wire's release time, diameter and
+/// contact resistance, the CG offset and the mean spring rate (the mechanism crate records the
+/// mean of the sampled spring rates, not each spring's rate, nor the sampled free lengths).
+/// Fewer runs give no drivers.
+pub fn tip_off_drivers(result: &StudyResult) -> Vec<Driver> {
+    let runs = &result.runs;
+    if runs.len() < 3 {
+        return vec![];
+    }
+    let tip: Vec<f64> = runs.iter().map(|x| x.tip_off_deg_s).collect();
+    let mut inputs: Vec<(String, Vec<f64>)> = vec![
+        ("release skew".into(), runs.iter().map(|x| x.skew_s).collect()),
+        ("CG offset x".into(), runs.iter().map(|x| x.cg_offset_m[0]).collect()),
+        ("CG offset y".into(), runs.iter().map(|x| x.cg_offset_m[1]).collect()),
+        (
+            "|CG offset|".into(),
+            runs.iter().map(|x| x.cg_offset_m[0].hypot(x.cg_offset_m[1])).collect(),
+        ),
+        ("mean spring rate".into(), runs.iter().map(|x| x.mean_stiffness_n_per_m).collect()),
+    ];
+    // One input per wire or spring: "wire 2 release time", "spring 3 rate".
+    let each = |item: &str, name: &str, f: fn(&mechanism::study::StudyRun) -> &Vec<f64>| {
+        let n = runs.iter().map(|x| f(x).len()).min().unwrap_or(0);
+        (0..n)
+            .map(|k| (format!("{item} {} {name}", k + 1), runs.iter().map(|x| f(x)[k]).collect()))
+            .collect::<Vec<(String, Vec<f64>)>>()
+    };
+    inputs.extend(each("wire", "release time", |x| &x.release_times_s));
+    inputs.extend(each("wire", "diameter", |x| &x.wire_diameters_m));
+    inputs.extend(each("wire", "contact resistance", |x| &x.contact_resistances_ohm));
+    inputs.extend(each("spring", "rate", |x| &x.spring_stiffnesses_n_per_m));
+    inputs.extend(each("spring", "free length", |x| &x.spring_free_lengths_m));
+    let mut out: Vec<Driver> = inputs
+        .into_iter()
+        .filter_map(|(input, v)| spearman(&v, &tip).map(|spearman_rho| Driver { input, spearman_rho }))
+        .collect();
+    out.sort_by(|a, b| b.spearman_rho.abs().total_cmp(&a.spearman_rho.abs()));
+    out
+}
+
 
 #[cfg(test)]
 mod tests {

@@ -19,7 +19,7 @@
 //!   acceleration `F_avg / m0` and the pointing law's converged S (paper Table 2).
 
 use crate::error::DesignError;
-use crate::scenario::{self as sc, OrAuto, Problem, Scenario};
+use crate::scenario::{self as sc, OrAuto, Override, Problem, Scenario, ScenarioError};
 use mechanism::{BoxBody, InterfaceSpec, StackDesign};
 use serde::Serialize;
 use serde_with::{As, DisplayFromStr};
@@ -266,6 +266,10 @@ pub struct Design {
     pub requirements: Requirements,
     /// The hardware's tolerances.
     pub tolerances: Tolerances,
+    /// The validated scenario this design was resolved from (kept so that a variant is made by
+    /// resolving again, [`Design::with_overrides`], never by editing resolved fields).
+    #[serde(skip)]
+    scenario: Scenario,
 }
 
 impl Design {
@@ -388,6 +392,7 @@ impl Design {
                     contact_resistance_sigma_ohm: s.tolerances.contact_resistance_sigma_mohm * 1e-3,
                 },
             },
+            scenario: s.clone(),
         };
         let (cap, rated) = (s.staging.capacitance_f, s.staging.capacitor_rated_voltage_v);
         let family = format!(
@@ -543,6 +548,32 @@ impl Design {
                 self.spacecraft.volume_u
             ),
         }]))
+    }
+
+    /// The validated scenario this design was resolved from.
+    pub fn scenario(&self) -> &Scenario {
+        &self.scenario
+    }
+
+    /// The design resolved again from its scenario with `overrides` applied in order (the
+    /// `--set` syntax): the one way to a variant, so every derived value follows the change.
+    ///
+    /// # Errors
+    /// [`DesignError::Invalid`] naming each override the scenario format refuses or each value
+    /// out of range; the errors of [`Design::resolve`].
+    pub fn with_overrides(&self, overrides: &[Override]) -> Result<Design, DesignError> {
+        if overrides.is_empty() {
+            return Ok(self.clone());
+        }
+        let s = Scenario::parse(&self.scenario.to_toml(), overrides).map_err(|e| match e {
+            ScenarioError::Invalid(problems) => DesignError::Invalid(problems),
+            ScenarioError::Parse(msg) => DesignError::Invalid(vec![Problem {
+                key: overrides.iter().map(ToString::to_string).collect::<Vec<_>>().join(" "),
+                value: "(override)".into(),
+                accepted: msg,
+            }]),
+        })?;
+        Design::resolve(&s)
     }
 
     /// The embedded default scenario, resolved.

@@ -155,8 +155,9 @@ impl StageStack {
 /// The sources differ for the hold-and-eject mass average over the remaining stages: paper eq 20
 /// includes the fuel term, thesis eq 3.66 leaves it out (thesis eq 3.67 has it). Both are offered.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum MassAverage {
     /// Dry-mass drop only: paper eq 2, thesis eqs 3.25, 3.57, 3.66.
     NoFuel,

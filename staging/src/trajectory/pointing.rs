@@ -5,8 +5,9 @@ use super::dynamics::{PolarState, ThrustLaw, VR, VTHETA};
 
 /// Direction of the thrust.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 #[cfg_attr(feature = "serde", serde(rename_all = "kebab-case"))]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum PointingLaw {
     /// Along theta-hat, perpendicular to the position vector (thesis eq 3.6).
     Angular,
