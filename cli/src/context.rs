@@ -45,6 +45,14 @@ impl Context {
         })
     }
 
+    /// A context for a scenario already in hand (the Python package's), named `name` in
+    /// messages, with no overrides and no `--json` (a resolution error is kept for
+    /// [`Context::design`]).
+    pub fn for_scenario(scenario: Scenario, name: &str, out: Option<PathBuf>) -> Self {
+        let resolved = Design::resolve(&scenario).map_err(|e| format!("{name}: {e}"));
+        Self { scenario, scenario_path: None, overrides: Vec::new(), json: false, out, resolved }
+    }
+
     /// The resolved design.
     pub fn design(&self) -> Result<&Design> {
         match &self.resolved {

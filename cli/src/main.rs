@@ -5,19 +5,9 @@
 //! overrides) once into one design (`review::Design`), prints a readable table, gives every number
 //! as JSON with `--json`, and writes PNG plots under `--out DIR`.
 
-mod cmd;
-mod context;
-mod figures;
-mod finite;
-mod plot;
-mod progress;
-mod report;
-mod table;
-
 use clap::{Parser, Subcommand};
+use stagesim::{Context, cmd, table};
 use std::path::PathBuf;
-
-pub use context::Context;
 
 /// Design tool for stage-based electrospray propulsion on CubeSats.
 ///

@@ -214,6 +214,8 @@ const DIMENSIONLESS: &[&str] = &[
     "error",
     "stats",
     "rtol",
+    // Rank correlation coefficients (`spearman_rho`, -1..1).
+    "rho",
     // FMI variable names (`stage.dryMass`, ...): their units are declared in modelDescription.xml.
     "fmu_parameters",
 ];

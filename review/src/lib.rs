@@ -18,10 +18,14 @@
 //!   bounds that passes every check (particle swarm and pattern search on a screening review,
 //!   full review of the candidates), or the binding rows and the bounds to relax.
 //!
+//! - [`api`]: every analysis by its command's name, options and result as JSON values (the
+//!   Python package's one call), the same requests the `stagesim` commands run.
+//!
 //! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
 //! package, call this crate.
 
 pub mod analysis;
+pub mod api;
 pub mod checks;
 pub mod design;
 pub mod error;

@@ -47,12 +47,16 @@ pub fn test(root: &Path) -> Result<()> {
     // The packaged FMU (target/fmu/StagedPropulsion.fmu) is what pytest imports through fmpy.
     let fmu = crate::fmu::package(root, &env)?;
     cargo(root, &env, &["test", "--workspace"], "cargo test")?;
-    pytest(root, &env, &fmu)
+    // The Python package, built on what `cargo test` compiled, is what cosim-tests/test_python.py
+    // imports (and installs into a fresh venv).
+    let wheel = crate::wheel::build(root, &env, crate::wheel::Profile::Dev)?;
+    crate::wheel::install(&env, &wheel)?;
+    pytest(root, &env, &fmu, &wheel)
 }
 
 /// The Python co-simulation tests; "no tests collected" (exit 5) is not a failure while the
 /// folder holds none.
-fn pytest(root: &Path, env: &Provisioned, fmu: &Path) -> Result<()> {
+fn pytest(root: &Path, env: &Provisioned, fmu: &Path, wheel: &Path) -> Result<()> {
     eprintln!("xtask: pytest cosim-tests/");
     let status = Command::new(&env.python)
         .current_dir(root)
@@ -60,6 +64,7 @@ fn pytest(root: &Path, env: &Provisioned, fmu: &Path) -> Result<()> {
         // The debug binary, which `cargo test --workspace` has just built (the CLI's tests run it).
         .env("STAGESIM_BIN", env.target_dir(root).join("debug/stagesim"))
         .env("STAGESIM_FMU", fmu)
+        .env("STAGESIM_WHEEL", wheel)
         .status()
         .context("starting pytest")?;
     match status.code() {

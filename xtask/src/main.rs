@@ -11,6 +11,7 @@ mod bench;
 mod cmd;
 mod fmu;
 mod provision;
+mod wheel;
 
 use anyhow::{Result, bail};
 use std::path::{Path, PathBuf};
@@ -19,11 +20,14 @@ const USAGE: &str = "\
 usage: cargo xtask <task>
 
 tasks:
-  setup   provision the Python venv (target/venv) and MuJoCo's library (target/mujoco) from PyPI
+  setup   provision the Python venv (target/venv) and MuJoCo's library (target/mujoco) from PyPI,
+          then build the stagesim Python package (dev profile) and install it into the venv
   test    setup, then rustfmt check, clippy (warnings fail), cargo test and the Python
           co-simulation tests (pytest + fmpy); this is what CI runs
   demo    setup, release build, then the main job on the embedded default scenario; outputs under out/
   fmu     setup, release build, package target/fmu/StagedPropulsion.fmu (FMI 2.0 Co-Simulation)
+  wheel   setup, then build the stagesim Python package as an abi3 wheel in target/wheels/
+          (release; `--dev` for the quicker dev profile)
   bench   run every benchmark in release mode and print one table (name, median, unit, threads)
 ";
 
@@ -38,7 +42,21 @@ fn run() -> Result<()> {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let root = workspace_root()?;
     match args.first().map(String::as_str) {
-        Some("setup") => provision::setup(&root).map(|_| ()),
+        Some("setup") => {
+            let env = provision::setup(&root)?;
+            wheel::install(&env, &wheel::build(&root, &env, wheel::Profile::Dev)?)
+        }
+        Some("wheel") => {
+            let profile = match args.get(1).map(String::as_str) {
+                None => wheel::Profile::Release,
+                Some("--dev") => wheel::Profile::Dev,
+                Some(other) => bail!("`cargo xtask wheel` takes only `--dev`, not `{other}`"),
+            };
+            let env = provision::setup(&root)?;
+            let path = wheel::build(&root, &env, profile)?;
+            println!("{}", path.display());
+            Ok(())
+        }
         Some("test") => cmd::test(&root),
         Some("demo") => cmd::demo(&root),
         Some("bench") => bench::run(&root),

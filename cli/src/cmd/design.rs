@@ -7,76 +7,28 @@
 use anyhow::{Context as _, Result};
 
 use crate::context::Context;
-use review::report::ReviewOptions;
-use review::scenario::{Objective, Override, Scenario};
-use review::synthesis::{SearchOptions, synthesize};
-
-/// What the search minimises.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum ObjectiveArg {
-    /// The propulsion system's mass (the report's stack-mass row).
-    Mass,
-    /// The propulsion system's volume (the report's stack-volume row).
-    Volume,
-}
+use review::synthesis::SynthesisRequest;
 
 /// Design synthesis.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Small Monte Carlo sizes in the final review: a quick look (the separation-study rows
-    /// cannot PASS on 16 runs, so a quick search ends WARN there at best).
-    #[arg(long)]
-    quick: bool,
-    /// Seed of every Monte Carlo and of the swarm.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
-    /// What to minimise (default: the scenario's `design.objective`; this flag sets that key).
-    #[arg(long, value_enum)]
-    objective: Option<ObjectiveArg>,
-    /// Particles of the swarm.
-    #[arg(long, default_value_t = 24, value_name = "N")]
-    particles: usize,
-    /// Iterations of the swarm (each screens one design per particle).
-    #[arg(long, default_value_t = 30, value_name = "N")]
-    iterations: u64,
-    /// Swarms at most, each with the next seed, until one finds a design that passes the
-    /// screening.
-    #[arg(long, default_value_t = 8, value_name = "N")]
-    restarts: usize,
-    /// Designs that pass the screening given the full review, lightest first, before the
-    /// search gives up.
-    #[arg(long, default_value_t = 4, value_name = "N")]
-    verify: usize,
+    #[command(flatten)]
+    request: SynthesisRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    ctx.design()?;
-    let mut scenario = ctx.scenario.clone();
+    let req = &args.request;
     let mut overrides = ctx.overrides.clone();
-    if let Some(obj) = args.objective {
-        let id = match obj {
-            ObjectiveArg::Mass => Objective::Mass.id(),
-            ObjectiveArg::Volume => Objective::Volume.id(),
-        };
-        let ov: Override = format!("design.objective={id}").parse()?;
-        scenario = Scenario::parse(&scenario.to_toml(), std::slice::from_ref(&ov))?;
-        overrides.push(ov);
-    }
-    let o = SearchOptions {
-        review: ReviewOptions::new(args.quick, args.seed),
-        particles: args.particles,
-        iterations: args.iterations,
-        restarts: args.restarts,
-        verify: args.verify,
-    };
+    overrides.extend(req.objective_override());
     let json = ctx.json;
-    let syn = synthesize(&scenario, &o, &|t| {
-        if !json {
-            eprintln!("stagesim design: {t}");
-        }
-    })
-    .context("design synthesis")?;
+    let syn = req
+        .run(ctx.design()?, &|t| {
+            if !json {
+                eprintln!("stagesim design: {t}");
+            }
+        })
+        .context("design synthesis")?;
     if json {
         ctx.print_json(&syn)?;
     } else {
@@ -105,7 +57,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             Some(dir.join("report")),
         )?;
         crate::cmd::report::run(
-            &crate::cmd::report::Args::plain(args.quick, args.seed),
+            &crate::cmd::report::Args::plain(req.quick, req.seed),
             &report_ctx,
         )?;
         if !json {

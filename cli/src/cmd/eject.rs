@@ -12,44 +12,20 @@ use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use mechanism::mjcf::EJECTION_TIMESTEP_S;
+use mechanism::EjectionResult;
 use mechanism::rapier::{CrossCheck, RapierResult};
-use mechanism::{EjectionModel, EjectionResult, EjectionSettings, Span};
-use review::Design;
-use review::analysis::eject::{self, Eject, EjectOptions};
+use review::analysis::eject::{Eject, EjectRequest, MjcfText};
 
 /// Spring ejection of one stage (or every stage in turn) in MuJoCo.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Stage to eject, 1 = outermost (fired first).
-    #[arg(long, default_value_t = 1, value_name = "K")]
-    pub stage: usize,
-    /// Eject every stage in turn (each from the stack that remains).
-    #[arg(long)]
-    pub all_stages: bool,
-    /// Release time of each wire, ms, comma separated (default: thermal-fuse transient of the
-    /// scenario's circuit).
-    #[arg(long, value_delimiter = ',', value_name = "MS")]
-    pub release_ms: Option<Vec<f64>>,
-    /// Extra delay of wire b, ms (a skewed release on top of the release times).
-    #[arg(long, default_value_t = 0.0, value_name = "MS")]
-    pub skew_ms: f64,
-    /// Simulated span, s.
-    #[arg(long, default_value_t = 4.0, value_name = "S")]
-    pub duration_s: f64,
-    /// Timestep, s.
-    #[arg(long, default_value_t = EJECTION_TIMESTEP_S, value_name = "S")]
-    pub timestep_s: f64,
-    /// Stage CG offset along x, mm (CG study).
-    #[arg(long, default_value_t = 0.0, value_name = "MM")]
-    pub cg_offset_x_mm: f64,
+    /// What to eject and how.
+    #[command(flatten)]
+    pub request: EjectRequest,
     /// Simulate this (edited) MJCF instead of generating one from the scenario (no rapier
     /// cross-check: that model is built from the scenario).
     #[arg(long, value_name = "FILE")]
     pub mjcf: Option<std::path::PathBuf>,
-    /// Skip the rapier3d-f64 cross-check of the MuJoCo ejection.
-    #[arg(long)]
-    pub no_cross_check: bool,
 }
 
 /// One ejection as the tables read it: stage, MuJoCo result, rapier result and comparison.
@@ -111,22 +87,21 @@ fn opt(v: Option<f64>) -> String {
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = ctx.design()?;
-    let stages: Vec<usize> =
-        if args.all_stages { (1..=d.stack.count as usize).collect() } else { vec![args.stage] };
-    let o = EjectOptions {
-        stages,
-        release_times_s: args.release_ms.as_ref().map(|ms| ms.iter().map(|t| t * 1e-3).collect()),
-        skew_s: args.skew_ms * 1e-3,
-        duration_s: args.duration_s,
-        timestep_s: args.timestep_s,
-        cg_offset_x_m: args.cg_offset_x_mm * 1e-3,
-        cross_check: !args.no_cross_check && args.mjcf.is_none(),
-        span: mechanism::Span::Full,
-    };
+    let req = &args.request;
     let e = match &args.mjcf {
-        None if o.stages.len() > 1 => eject_stages(d, &o, ctx.json)?,
-        None => eject::eject(d, &o).context("ejection analysis")?,
-        Some(path) => eject_file(d, &o, path)?,
+        Some(path) => {
+            let xml = std::fs::read_to_string(path)
+                .with_context(|| format!("reading {}", path.display()))?;
+            let name = path.display().to_string();
+            req.run(d, Some(MjcfText { xml: &xml, name: &name }), &|_| ())
+                .with_context(|| format!("ejection of {name}"))?
+        }
+        None => {
+            let bar = crate::progress::bar(req.work(d), "ejection", "stages", ctx.json);
+            let e = req.run(d, None, &|n| bar.set_position(n)).context("ejection analysis")?;
+            bar.finish_and_clear();
+            e
+        }
     };
     if ctx.json {
         ctx.print_json(&e)?;
@@ -137,52 +112,6 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         write_plots(dir, &e, d.requirements.min_clearance_m)?;
     }
     Ok(())
-}
-
-/// `--all-stages`: the analysis one stage at a time, with a progress bar on a terminal (60
-/// stages take tens of seconds). The same result as one call with every stage: stage k's model
-/// holds only stage k and the bus with stages k+1.., and each call sets the same options.
-fn eject_stages(d: &Design, o: &EjectOptions, json: bool) -> Result<Eject> {
-    let bar = crate::progress::bar(o.stages.len() as u64, "ejection", "stages", json);
-    let mut all: Option<Eject> = None;
-    for (i, &k) in o.stages.iter().enumerate() {
-        let one = EjectOptions { stages: vec![k], ..o.clone() };
-        let e = eject::eject(d, &one).with_context(|| format!("ejection of stage {k}"))?;
-        match &mut all {
-            None => all = Some(Eject { options: o.clone(), ..e }),
-            Some(a) => a.ejections.extend(e.ejections),
-        }
-        bar.set_position(i as u64 + 1);
-    }
-    bar.finish_and_clear();
-    all.context("no stage to eject")
-}
-
-/// An edited MJCF file ejected in MuJoCo (no rapier: that model is built from the design).
-fn eject_file(d: &Design, o: &EjectOptions, path: &std::path::Path) -> Result<Eject> {
-    let xml =
-        std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-    let model = EjectionModel::from_mjcf(&xml, &path.display().to_string())?;
-    let mut release = match &o.release_times_s {
-        Some(t) => eject::ReleaseTimes { times_s: t.clone(), source: "given" },
-        None => eject::release_times(d)?,
-    };
-    if release.times_s.len() > 1 {
-        release.times_s[1] += o.skew_s;
-    }
-    let settings = EjectionSettings {
-        release_times_s: release.times_s.clone(),
-        duration_s: o.duration_s,
-        sample_every: 20,
-        span: Span::Full,
-    };
-    let result = model.run(&settings).with_context(|| format!("ejection of {}", path.display()))?;
-    Ok(Eject {
-        options: o.clone(),
-        release,
-        ejections: vec![eject::Ejection { stage: o.stages[0], result, cross_check: None }],
-        assumptions: "the MJCF file as given (MuJoCo only)",
-    })
 }
 
 /// The readable rendering of an [`Eject`] analysis.

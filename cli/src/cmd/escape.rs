@@ -7,49 +7,19 @@ use crate::Context;
 use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use review::analysis::escape::{self, Escape, EscapeOptions, Spiral};
-use serde_json::{Value, json};
-use staging::constants::HOUR;
-use staging::trajectory::dynamics::{MOON_ORBIT_RADIUS, PolarState, THETA, VR, VTHETA};
-use staging::trajectory::escape::{
-    EscapeProblem, EscapeResult, Staging, propagate_escape, propagate_escape_observed,
+use review::analysis::escape::{
+    self, Escape, EscapeOptions, EscapeOutput, EscapeRequest, STable, Spiral,
 };
-use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
-use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
-use staging::trajectory::{PointingLaw, dynamics};
+use review::analysis::guidance::{self, LqrGuidance};
+use staging::constants::HOUR;
+use staging::trajectory::dynamics::MOON_ORBIT_RADIUS;
+use staging::trajectory::escape::EscapeResult;
+use staging::trajectory::guidance::lqr::LqrModel;
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// The Earth drawn to scale in the spiral plots, km (its equatorial radius, the crate's one value).
 const EARTH_RADIUS_KM: f64 = staging::constants::R_EARTH / 1e3;
-
-/// Thrust pointing law on the command line.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Law {
-    /// Thrust along theta-hat (a face kept towards Earth).
-    Angular,
-    /// Thrust along the velocity.
-    Velocity,
-}
-
-/// Closed-loop guidance along the analytical reference.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, clap::ValueEnum)]
-pub enum Guidance {
-    /// Infinite-horizon LQR with thrust saturation (thesis 4.2.1).
-    Lqr,
-}
-
-/// Linear model the LQR gain is designed on (`--lqr-model`).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, clap::ValueEnum)]
-pub enum LqrModelArg {
-    /// Exact Jacobian of thesis eq 4.34 at the reference's current radius, gains scheduled
-    /// along the reference.
-    #[default]
-    Exact,
-    /// Thesis-literal: eqs 4.7-4.8 as printed at the initial orbit, one fixed gain (reproduces
-    /// the thesis' LEO->GEO failure).
-    Thesis,
-}
 
 /// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
 ///
@@ -57,67 +27,22 @@ pub enum LqrModelArg {
 /// coast-arc Pareto front (thesis Figs 3-4..3-7) are not yet modelled.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Pointing law (default: the scenario's `orbit.pointing`).
-    #[arg(long, value_enum)]
-    law: Option<Law>,
-
-    /// Also fly the scenario's stack: each stage fires for its lifetime, then its dry mass and any
-    /// unburnt fuel are dropped and the next one fires.
-    #[arg(long)]
-    staged: bool,
-
-    /// Constant propulsive acceleration F/m0 without mass loss (the paper Table 2 model) instead
-    /// of constant thrust with mass flow F/c.
-    #[arg(long)]
-    constant_acceleration: bool,
-
-    /// Print paper Table 2 (escape scalar factor S, both laws) next to the propagated values.
-    #[arg(long)]
-    s_table: bool,
-
-    /// Also fly LQR guidance (thesis 4.2.3-4.2.4): escape along the reduced reference (C from eq
-    /// 4.51, physical mass flow), and the MEO->GEO and LEO->GEO transfers at 10x thrust.
-    #[arg(long, value_enum)]
-    guidance: Option<Guidance>,
-
-    /// With `--guidance lqr`: the model whose runs are plotted under `--out` (the table and JSON
-    /// always show both): `exact` (exact Jacobian, scheduled gains) or `thesis` (eqs 4.7-4.8 as
-    /// printed, fixed gain at the initial orbit).
-    #[arg(long, value_enum, default_value_t = LqrModelArg::Exact, value_name = "MODEL")]
-    lqr_model: LqrModelArg,
-
-    /// Also give the reference escape time (thesis eq 4.47) at this thrust reduction factor C
-    /// (repeatable; the thesis' 1, 0.8, 0.6978 and 0.4323 are always shown).
-    #[arg(long, value_name = "C")]
-    thrust_reduction: Vec<f64>,
-
-    /// Integrator tolerance, relative and absolute on the SI state.
-    #[arg(long, default_value_t = 1e-10, value_name = "TOL")]
-    rtol: f64,
+    #[command(flatten)]
+    request: EscapeRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    if args.s_table {
-        return s_table(args, ctx);
-    }
-    if args.guidance == Some(Guidance::Lqr) {
-        return guidance(ctx, args.lqr_model);
-    }
     let d = ctx.design()?;
-    let o = EscapeOptions {
-        law: args.law.map(|l| match l {
-            Law::Angular => PointingLaw::Angular,
-            Law::Velocity => PointingLaw::Velocity,
-        }),
-        constant_acceleration: args.constant_acceleration,
-        staged: args.staged,
-        rtol: args.rtol,
-        thrust_reductions: args.thrust_reduction.clone(),
+    let req = &args.request;
+    let out = req.run(d).context("escape analysis")?;
+    let e = match out {
+        EscapeOutput::STable(t) => return print_s_table(&t, ctx),
+        EscapeOutput::Guidance(g) => return print_guidance(&g, d, ctx),
+        EscapeOutput::Spiral(e) => e,
     };
-    let e = escape::escape(d, &o).context("escape analysis")?;
     if let Some(dir) = ctx.out_dir()? {
-        write_design_outputs(dir, d, &o)?;
+        write_design_outputs(dir, d, &req.options())?;
     }
     if ctx.json {
         return ctx.print_json(&e);
@@ -295,49 +220,25 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
     t.print();
 }
 
-fn state_json(y: &PolarState) -> Value {
-    json!({
-        "r_m": y[0], "theta_rad": y[THETA], "v_r_m_s": y[VR], "v_theta_m_s": y[VTHETA], "mass_kg": y[4],
-    })
-}
-
-/// `--s-table`: paper Table 2 against propagation (constant acceleration, dimensionless units).
-fn s_table(args: &Args, ctx: &Context) -> Result<()> {
-    let tol = args.rtol.min(1e-11);
-    let mut rows = Vec::new();
-    for (gamma, s_ang, s_vel) in PAPER_TABLE_2 {
-        let a = s_factor(gamma, PointingLaw::Angular, tol)?;
-        let v = s_factor(gamma, PointingLaw::Velocity, tol)?;
-        rows.push((gamma, a, s_ang, v, s_vel));
-    }
+/// `--s-table`: paper Table 2 against propagation.
+fn print_s_table(st: &STable, ctx: &Context) -> Result<()> {
     if ctx.json {
-        return ctx.print_json(&json!({
-            "assumptions": {
-                "model": "constant propulsive acceleration, no mass loss, circular start, stop at specific energy = 0",
-                "units": "mu = r0 = 1",
-                "rtol": tol,
-                "equation": "S = (1 - a_p t_esc / v0) / gamma^(1/4) (paper eq 24)",
-            },
-            "rows": rows.iter().map(|(g, a, sa, v, sv)| json!({
-                "gamma": g,
-                "angular": {"s": a.s, "paper": sa, "revolutions": a.revolutions, "rhs_evaluations": a.stats.rhs_evaluations},
-                "velocity": {"s": v.s, "paper": sv, "revolutions": v.revolutions, "rhs_evaluations": v.stats.rhs_evaluations},
-            })).collect::<Vec<_>>(),
-        }));
+        return ctx.print_json(st);
     }
     let mut t = Table::new(
         "Paper Table 2: escape-time scalar factor S (constant acceleration, eq 24)",
         &["gamma", "angular", "paper", "diff", "velocity", "paper", "diff", "revolutions"],
     );
-    for (g, a, sa, v, sv) in &rows {
+    for r in &st.rows {
+        let (a, v) = (&r.angular, &r.velocity);
         t.row([
-            format!("{g:e}"),
+            format!("{:e}", r.gamma),
             format!("{:.5}", a.s),
-            format!("{sa:.4}"),
-            format!("{:+.5}", a.s - sa),
+            format!("{:.4}", a.paper),
+            format!("{:+.5}", a.s - a.paper),
             format!("{:.5}", v.s),
-            format!("{sv:.4}"),
-            format!("{:+.5}", v.s - sv),
+            format!("{:.4}", v.paper),
+            format!("{:+.5}", v.s - v.paper),
             sig(a.revolutions, 4),
         ]);
     }
@@ -345,95 +246,46 @@ fn s_table(args: &Args, ctx: &Context) -> Result<()> {
     Ok(())
 }
 
-/// [`write_outputs`] for the design's escape problem with `o`.
+/// `trajectory.csv` and the PNG plots of the design's escape with `o`: spiral with the Moon's
+/// orbit (thesis Fig 3-2), r(t) against the analytical reference (A.12), thrust components.
 pub fn write_design_outputs(dir: &Path, d: &review::Design, o: &EscapeOptions) -> Result<()> {
-    let problem = escape::problem(d, o)?;
-    let reference =
-        ReferenceTrajectory::new(problem.mu, problem.r0, problem.initial_acceleration())?;
-    write_outputs(dir, &problem, o.staged.then(|| escape::staging(d)), &reference)
-}
-
-/// Most rows of `trajectory.csv` (and points of each plot).
-pub const MAX_TRAJECTORY_ROWS: usize = 100_000;
-
-/// Trajectory CSV and PNG plots for `--out`: spiral with the Moon's orbit (thesis Fig 3-2), r(t)
-/// against the analytical reference (A.12), thrust components.
-fn write_outputs(
-    dir: &Path,
-    problem: &EscapeProblem,
-    staging: Option<Staging>,
-    reference: &ReferenceTrajectory,
-) -> Result<()> {
-    // Re-run with a step limit of 1/90 of the initial period so the plotted spiral is smooth,
-    // but no finer than the run's span / MAX_TRAJECTORY_ROWS: a slow spiral from LEO makes
-    // hundreds of thousands of revolutions (the finer limit wrote 1.8 GB of CSV in 28 s).
-    let period = std::f64::consts::TAU * (problem.r0.powi(3) / problem.mu).sqrt();
-    let mut p = *problem;
-    p.staging = staging;
-    let span = propagate_escape(&p)?.time;
-    p.tolerances =
-        p.tolerances.with_max_step((period / 90.0).max(span / MAX_TRAJECTORY_ROWS as f64))?;
-    let mut samples: Vec<(f64, PolarState, u32)> = Vec::new();
-    let mut stride = 1usize;
-    let mut seen = 0usize;
-    let mut last = None;
-    // Every `stride`-th step; the stride doubles (and every other kept row goes) whenever the
-    // rows would pass the limit, so the CSV and the plots stay bounded whatever the step count.
-    let mut push = |t: f64, y: &PolarState, stage: u32| {
-        if seen.is_multiple_of(stride) {
-            samples.push((t, *y, stage));
-            if samples.len() > MAX_TRAJECTORY_ROWS {
-                let mut k = 0;
-                samples.retain(|_| {
-                    k += 1;
-                    k % 2 == 1
-                });
-                stride *= 2;
-            }
-            last = None;
-        } else {
-            last = Some((t, *y, stage));
-        }
-        seen += 1;
-    };
-    let y0 = dynamics::circular_state(p.mu, p.r0, p.m0);
-    push(0.0, &y0, 1);
-    propagate_escape_observed(&p, &mut push)?;
-    samples.extend(last);
-
+    let samples = escape::trajectory(d, o)?;
     let mut csv = String::from(
         "t_s,stage,r_m,theta_rad,v_r_m_s,v_theta_m_s,mass_kg,x_m,y_m,specific_energy_j_per_kg,f_r_n,f_theta_n,r_reference_m\n",
     );
-    let mut xy = Vec::with_capacity(samples.len());
-    let mut rt = Vec::with_capacity(samples.len());
-    let mut rref = Vec::with_capacity(samples.len());
-    let mut fr = Vec::with_capacity(samples.len());
-    let mut ft = Vec::with_capacity(samples.len());
-    let t_ref_end = reference.escape_time();
-    for (t, y, stage) in &samples {
-        let (x, yy) = (y[0] * y[THETA].cos(), y[0] * y[THETA].sin());
-        let d = p.pointing.direction(y);
-        let f = [p.thrust * d[0], p.thrust * d[1]];
-        let r_ref = if *t <= t_ref_end { reference.state(*t)[0] } else { f64::NAN };
+    let n = samples.len();
+    let (mut xy, mut rt, mut rref, mut fr, mut ft) = (
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+        Vec::with_capacity(n),
+    );
+    for p in &samples {
+        let y = &p.state;
+        let [x, yy] = p.xy_m;
+        let [f_r, f_t] = p.thrust_n;
+        let r_ref = p.r_reference_m.unwrap_or(f64::NAN);
         let _ = writeln!(
             csv,
-            "{t},{stage},{},{},{},{},{},{x},{yy},{},{},{},{r_ref}",
-            y[0],
-            y[THETA],
-            y[VR],
-            y[VTHETA],
-            y[4],
-            dynamics::specific_energy(p.mu, y),
-            f[0],
-            f[1],
+            "{},{},{},{},{},{},{},{x},{yy},{},{f_r},{f_t},{r_ref}",
+            p.t_s,
+            p.stage,
+            y.r_m,
+            y.theta_rad,
+            y.v_r_m_s,
+            y.v_theta_m_s,
+            y.mass_kg,
+            p.specific_energy_j_per_kg,
         );
+        let h = p.t_s / HOUR;
         xy.push((x / 1e3, yy / 1e3));
-        rt.push((t / HOUR, y[0] / 1e3));
-        if r_ref.is_finite() {
-            rref.push((t / HOUR, r_ref / 1e3));
+        rt.push((h, y.r_m / 1e3));
+        if let Some(r) = p.r_reference_m {
+            rref.push((h, r / 1e3));
         }
-        fr.push((t / HOUR, f[0] * 1e3));
-        ft.push((t / HOUR, f[1] * 1e3));
+        fr.push((h, f_r * 1e3));
+        ft.push((h, f_t * 1e3));
     }
     std::fs::write(dir.join("trajectory.csv"), csv).context("writing trajectory.csv")?;
     let moon: Vec<(f64, f64)> = (0..=360)
@@ -472,198 +324,98 @@ fn write_outputs(
     Ok(())
 }
 
-/// The three thesis 4.2.3-4.2.4 closed-loop runs of one LQR model.
-struct GuidanceRuns {
-    escape: staging::trajectory::guidance::lqr::GuidanceResult,
-    meo: staging::trajectory::guidance::lqr::GuidanceResult,
-    leo: staging::trajectory::guidance::lqr::GuidanceResult,
-}
-
-/// `--guidance lqr`: thesis 4.2.3-4.2.4 closed-loop runs with both LQR models.
-fn guidance(ctx: &Context, plotted: LqrModelArg) -> Result<()> {
-    use staging::trajectory::guidance::lqr::{
-        GuidanceProblem, GuidanceResult, GuidedReference, LqrModel, LqrWeights, fly_escape_with,
-        fly_transfer_with,
-    };
-    let d = ctx.design()?;
-    let thrust = d.propulsion.average_thrust_n;
-    let base = GuidanceProblem {
-        mu: d.orbit.mu_m3_s2,
-        r0: d.orbit.initial_radius_m,
-        m0: d.spacecraft.initial_mass_kg,
-        f_max: thrust,
-        exhaust_velocity: d.propulsion.exhaust_velocity_m_s,
-        weights: LqrWeights::default(),
-        schedule_points: 400,
-    };
-    let c = ReductionProblem {
-        mu: base.mu,
-        r0: base.r0,
-        m0: base.m0,
-        thrust,
-        exhaust_velocity: base.exhaust_velocity,
-        mass_flow: ReductionMassFlow::Magnitude,
-        staging: None,
-    }
-    .solve()?;
-    let ten = GuidanceProblem { f_max: 10.0 * thrust, ..base };
-    let r_geo = dynamics::R_GEO;
-    let fly = |model: LqrModel| -> Result<GuidanceRuns> {
-        let name = match model {
-            LqrModel::ExactJacobian => "exact-Jacobian",
-            LqrModel::Thesis => "thesis-literal",
-        };
-        Ok(GuidanceRuns {
-            escape: fly_escape_with(model, &base, c.c)
-                .with_context(|| format!("{name} LQR escape"))?,
-            meo: fly_transfer_with(
-                model,
-                &GuidanceProblem { r0: 20_000e3, ..ten },
-                r_geo,
-                0.75,
-                3.0,
-            )
-            .with_context(|| format!("{name} LQR MEO->GEO"))?,
-            leo: fly_transfer_with(
-                model,
-                &GuidanceProblem { r0: 7_000e3, ..ten },
-                r_geo,
-                0.75,
-                3.0,
-            )
-            .with_context(|| format!("{name} LQR LEO->GEO"))?,
-        })
-    };
-    let exact = fly(LqrModel::ExactJacobian)?;
-    let thesis = fly(LqrModel::Thesis)?;
+/// `--guidance lqr`: the thesis 4.2.3-4.2.4 closed-loop runs with both LQR models.
+fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<()> {
     if let Some(dir) = ctx.out_dir()? {
-        let (runs, label) = match plotted {
-            LqrModelArg::Exact => (&exact, "exact Jacobian, scheduled"),
-            LqrModelArg::Thesis => (&thesis, "thesis eq 4.7, fixed gain"),
-        };
-        let escape = &runs.escape;
-        let actual: Vec<(f64, f64)> =
-            escape.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect();
-        let reference = ReferenceTrajectory::new(base.mu, base.r0, c.a_p)?;
-        let refr: Vec<(f64, f64)> = escape
-            .samples
-            .iter()
-            .map(|(t, _, _)| (t / HOUR, reference.state(*t)[0] / 1e3))
-            .collect();
-        Chart::new(
-            format!("LQR escape along the reduced reference ({label})"),
-            "time (h)",
-            "r (km)",
-        )
-        .line("actual", &actual)
-        .dashed("reference A.12", &refr)
-        .save(&dir.join("escape_lqr_radius.png"))?;
-        let thrust_mag: Vec<(f64, f64)> = escape
-            .samples
-            .iter()
-            .map(|(t, _, u)| (t / reference.escape_time(), u[0].hypot(u[1]) / thrust))
-            .collect();
-        Chart::new(
-            format!("LQR control thrust (thesis Fig 4-21; {label})"),
-            "t / t_esc",
-            "|F| / F_max",
-        )
-        .line("|F| / F_max", &thrust_mag)
-        .save(&dir.join("escape_lqr_thrust.png"))?;
-        let radius = |r: &GuidanceResult| -> Vec<(f64, f64)> {
-            r.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect()
-        };
-        // The transfer reference (A.12 at 75 % of the 10x thrust, then the GEO circle).
-        let reference_radius = |r0: f64, r: &GuidanceResult| -> Result<Vec<(f64, f64)>> {
-            let guided = GuidedReference::Transfer {
-                reference: ReferenceTrajectory::new(base.mu, r0, 0.75 * ten.f_max / base.m0)?,
-                r_final: r_geo,
-                thrust: 0.75 * ten.f_max,
-            };
-            Ok(r.samples.iter().map(|(t, _, _)| (t / HOUR, guided.state(*t)[0] / 1e3)).collect())
-        };
-        Chart::new(
-            format!("LQR transfers at 10x thrust (thesis Figs 4-6, 4-12; {label})"),
-            "time (h)",
-            "r (km)",
-        )
-        .line("MEO -> GEO", &radius(&runs.meo))
-        .dashed("MEO reference", &reference_radius(20_000e3, &runs.meo)?)
-        .line("LEO -> GEO", &radius(&runs.leo))
-        .dashed("LEO reference", &reference_radius(7_000e3, &runs.leo)?)
-        .save(&dir.join("escape_lqr_transfers.png"))?;
+        write_guidance_plots(dir, g, d)?;
     }
-    let js = |r: &GuidanceResult| {
-        json!({
-            "end_time_h": r.t_end / HOUR,
-            "final_angle_error_deg": r.angle_error_deg,
-            "final_radius_error_m": r.radius_error,
-            "crashed": r.crashed,
-            "min_radius_m": r.samples.iter().map(|s| s.1[0]).fold(f64::INFINITY, f64::min),
-            "final_state": state_json(&r.final_state),
-            "max_riccati_residual": r.max_riccati_residual,
-        })
-    };
     if ctx.json {
-        return ctx.print_json(&json!({
-            "assumptions": {
-                "linearisation": "exact Jacobian of thesis eq 4.34 at the reference radius (eq 4.7 as printed is not used)",
-                "gain_schedule_points": base.schedule_points,
-                "weights": "Bryson: 100 km, 1 deg, 10 m/s, 10 m/s; R = I / F_max^2",
-                "saturation": "|F| <= F_max",
-                "transfers": "4 kg, 10x scenario thrust, reference at 75 %, 3 GEO orbits of hold",
-            },
-            "escape_reduced_reference": { "c": c.c, "run": js(&exact.escape) },
-            "meo_to_geo": js(&exact.meo),
-            "leo_to_geo": js(&exact.leo),
-            "thesis_model": {
-                "assumptions": {
-                    "linearisation": "thesis eqs 4.7-4.8 as printed (SI), at the initial orbit r0, v0, m0 and the reference thrust F",
-                    "gain": "fixed (one Riccati solve per run)",
-                    "weights": "same Bryson weights on r, theta, v_r, v_theta; zero on the mass; R = I / F_max^2",
-                    "mass_reference": "m0 - F t / c during a transfer, constant after; not fed back for escape",
-                },
-                "escape_reduced_reference": { "c": c.c, "run": js(&thesis.escape) },
-                "meo_to_geo": js(&thesis.meo),
-                "leo_to_geo": js(&thesis.leo),
-            },
-            "plotted_model": match plotted { LqrModelArg::Exact => "exact", LqrModelArg::Thesis => "thesis" },
-            "thesis": { "meo_to_geo_angle_deg": 1.7, "leo_to_geo": "LQR fails, spacecraft falls inward" },
-        }));
+        return ctx.print_json(g);
     }
     let mut t = Table::new(
         "LQR guidance (thesis 4.2.3-4.2.4): exact Jacobian (scheduled) vs thesis eq 4.7 (fixed gain)",
         &["run", "model", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
     );
-    let outcome = |r: &GuidanceResult| -> String {
-        if r.crashed {
-            "crashed (fell inward)".into()
-        } else if r.radius_error.abs() > 0.01 * r.final_reference[0] {
-            let way = if r.radius_error < 0.0 { "inward" } else { "outward" };
-            format!("diverged {way} (r off by {} km)", sig(r.radius_error / 1e3, 3))
-        } else {
-            "followed".into()
+    let outcome = |r: &guidance::Run| -> String {
+        match r.outcome {
+            guidance::Outcome::Crashed => "crashed (fell inward)".into(),
+            guidance::Outcome::Diverged { radius_error_m } => format!(
+                "diverged {} (r off by {} km)",
+                if radius_error_m < 0.0 { "inward" } else { "outward" },
+                sig(radius_error_m / 1e3, 3)
+            ),
+            guidance::Outcome::Followed => "followed".into(),
         }
     };
+    let c = g.exact.escape_reduced_reference.c;
     let runs = [
-        (format!("escape, reduced reference C = {}", sig(c.c, 4)), "follows the reference"),
+        (format!("escape, reduced reference C = {}", sig(c, 4)), "follows the reference"),
         ("MEO -> GEO, 10x thrust".to_string(), "1.7 deg"),
         ("LEO -> GEO, 10x thrust".to_string(), "fails, falls inward"),
     ];
     for (i, (name, thesis_says)) in runs.iter().enumerate() {
-        for (model, r) in [("exact", &exact), ("thesis", &thesis)] {
-            let run = [&r.escape, &r.meo, &r.leo][i];
+        for (model, r) in [("exact", &g.exact), ("thesis", &g.thesis_model)] {
+            let run = [&r.escape_reduced_reference.run, &r.meo_to_geo, &r.leo_to_geo][i];
             t.row([
                 name.clone(),
                 model.into(),
-                sig(run.t_end / HOUR, 5),
-                format!("{:.4}", run.angle_error_deg),
-                format!("{:.3}", run.radius_error / 1e3),
+                sig(run.end_time_h, 5),
+                format!("{:.4}", run.final_angle_error_deg),
+                format!("{:.3}", run.final_radius_error_m / 1e3),
                 outcome(run),
                 (*thesis_says).into(),
             ]);
         }
     }
     t.print();
+    Ok(())
+}
+
+/// The LQR figures of the plotted model: the escape's radius against the reduced reference,
+/// its thrust (thesis Fig 4-21) and both transfers against their references (Figs 4-6, 4-12).
+fn write_guidance_plots(dir: &Path, g: &LqrGuidance, d: &review::Design) -> Result<()> {
+    let (runs, label) = match g.plotted_model {
+        LqrModel::ExactJacobian => (&g.exact, "exact Jacobian, scheduled"),
+        LqrModel::Thesis => (&g.thesis_model, "thesis eq 4.7, fixed gain"),
+    };
+    let escape = &runs.escape_reduced_reference.run;
+    let (_, reference) = guidance::reduced_reference(d)?;
+    let actual: Vec<(f64, f64)> =
+        escape.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect();
+    let refr: Vec<(f64, f64)> =
+        escape.samples.iter().map(|(t, _, _)| (t / HOUR, reference.state(*t)[0] / 1e3)).collect();
+    Chart::new(format!("LQR escape along the reduced reference ({label})"), "time (h)", "r (km)")
+        .line("actual", &actual)
+        .dashed("reference A.12", &refr)
+        .save(&dir.join("escape_lqr_radius.png"))?;
+    let thrust_mag: Vec<(f64, f64)> = escape
+        .samples
+        .iter()
+        .map(|(t, _, u)| (t / reference.escape_time(), u[0].hypot(u[1]) / g.thrust_n))
+        .collect();
+    Chart::new(
+        format!("LQR control thrust (thesis Fig 4-21; {label})"),
+        "t / t_esc",
+        "|F| / F_max",
+    )
+    .line("|F| / F_max", &thrust_mag)
+    .save(&dir.join("escape_lqr_thrust.png"))?;
+    let radius = |r: &guidance::Run| -> Vec<(f64, f64)> {
+        r.samples.iter().map(|(t, y, _)| (t / HOUR, y[0] / 1e3)).collect()
+    };
+    let reference_radius = |r0: f64, r: &guidance::Run| -> Result<Vec<(f64, f64)>> {
+        let guided = guidance::transfer_reference(d, r0)?;
+        Ok(r.samples.iter().map(|(t, _, _)| (t / HOUR, guided.state(*t)[0] / 1e3)).collect())
+    };
+    Chart::new(
+        format!("LQR transfers at 10x thrust (thesis Figs 4-6, 4-12; {label})"),
+        "time (h)",
+        "r (km)",
+    )
+    .line("MEO -> GEO", &radius(&runs.meo_to_geo))
+    .dashed("MEO reference", &reference_radius(guidance::MEO_RADIUS_M, &runs.meo_to_geo)?)
+    .line("LEO -> GEO", &radius(&runs.leo_to_geo))
+    .dashed("LEO reference", &reference_radius(guidance::LEO_RADIUS_M, &runs.leo_to_geo)?)
+    .save(&dir.join("escape_lqr_transfers.png"))?;
     Ok(())
 }

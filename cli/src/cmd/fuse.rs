@@ -9,129 +9,20 @@
 use crate::Context;
 use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
-use review::Design as ReviewDesign;
-use review::analysis::fuse::{self, Fuse, FuseOptions, SkewOptions};
-use serde_json::json;
+use anyhow::{Context as _, Result};
+use review::analysis::fuse::{self, Fuse, FuseRequest};
 use staging::constants::{HOUR, J_PER_WH};
 use thermal_fuse::survey::{self, SurveyInputs};
 use thermal_fuse::{
-    Capacitor, Design, Environment, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel,
-    Topology, Wire,
+    Design, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel, Topology,
 };
 
 /// Fuse-wire release: when do the wires of one stage melt, and with what margins?
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Print the material survey (thesis Figs 2-3/2-4: fusing metric, load-sized resistance,
-    /// fuse energy, energy available from a 50 J capacitor) instead of a transient.
-    #[arg(long)]
-    survey: bool,
-    /// Wire material: ss304 ss316 nichrome tin becu al6061 al7075 copper ti64 (default: scenario).
-    #[arg(long, value_name = "NAME")]
-    material: Option<String>,
-    /// Wire diameter, mm (default: scenario).
-    #[arg(long, value_name = "MM")]
-    diameter_mm: Option<f64>,
-    /// Wire free length between the terminals, mm (default: scenario).
-    #[arg(long, value_name = "MM")]
-    length_mm: Option<f64>,
-    /// Number of wires (mechanisms) of the stage (default: scenario).
-    #[arg(long, value_name = "N")]
-    wires: Option<usize>,
-    /// How the wires sit on the capacitor: series | parallel (default: scenario).
-    #[arg(long, value_name = "KIND")]
-    topology: Option<String>,
-    /// Capacitor ESR, mOhm (default: scenario).
-    #[arg(long, value_name = "MOHM")]
-    esr_mohm: Option<f64>,
-    /// Capacitance, F (default: scenario).
-    #[arg(long, value_name = "F")]
-    capacitance_f: Option<f64>,
-    /// Capacitor voltage at the start of fusing, V (default: scenario charge voltage).
-    #[arg(long, value_name = "V")]
-    voltage_v: Option<f64>,
-    /// Lead and contact resistance in series, mOhm (default: scenario; the thesis vacuum test's
-    /// ~100 ms is reproduced with ~47).
-    #[arg(long, value_name = "MOHM")]
-    harness_mohm: Option<f64>,
-    /// The thesis vacuum test (section 2.4.1, Figs 2-13/2-14) instead of the design's circuit:
-    /// 4 F / 0.2 Ohm at 4.4 V into ONE SS304 wire 0.203 mm x 6.35 mm, with 47 mOhm of leads and
-    /// contacts, printed beside the published ~100 ms, 4 J, 4.2 V. The other flags change it
-    /// (e.g. `--esr-mohm 500` for the ESR sensitivity, `--harness-mohm 0` for the bare lumped model).
-    #[arg(long, conflicts_with = "survey")]
-    thesis_test: bool,
-    /// Surroundings: vacuum | air.
-    #[arg(long, default_value = "vacuum", value_name = "ENV")]
-    environment: String,
-    /// Thermal model: lumped | 1d.
-    #[arg(long, default_value = "lumped", value_name = "MODEL")]
-    model: String,
-    /// Cells of the 1-D model.
-    #[arg(long, default_value_t = 50, value_name = "N")]
-    cells: usize,
-    /// Time after which an unmelted wire counts as not fused, s.
-    #[arg(long, default_value_t = 5.0, value_name = "S")]
-    time_limit_s: f64,
-    /// Load each wire must hold, N [default: the design's static load, the springs' preload
-    /// shared by the wires plus every stage under the handling acceleration].
-    #[arg(long, value_name = "N")]
-    load_per_wire_n: Option<f64>,
-    /// Required safety factor on the wire load.
-    #[arg(long, default_value_t = 1.25)]
-    safety_factor: f64,
-    /// Release-skew Monte Carlo samples (0 = none), with the scenario's `[tolerances]` of the wires.
-    #[arg(long, default_value_t = 0, value_name = "N")]
-    skew_samples: usize,
-    /// Seed of the skew Monte Carlo.
-    #[arg(long, default_value_t = 1)]
-    seed: u64,
+    #[command(flatten)]
+    request: FuseRequest,
 }
-
-/// The stage's fusing circuit from the scenario, with the command-line overrides.
-fn design_from(args: &Args, d: &ReviewDesign) -> Result<Design> {
-    // The base circuit: the design's, or the thesis vacuum test's; the flags change it.
-    let base = if args.thesis_test {
-        Design::thesis_vacuum_test(THESIS_HARNESS_OHM)
-    } else {
-        d.fuse_design()
-    };
-    let w0 = base.wires[0];
-    let material = match &args.material {
-        Some(m) => m.parse::<Material>().context("--material")?,
-        None => w0.material,
-    };
-    let topology = match &args.topology {
-        Some(t) => t.parse::<Topology>().context("--topology")?,
-        None => base.topology,
-    };
-    let environment = args.environment.parse::<Environment>().context("--environment")?;
-    let wires = args.wires.unwrap_or(base.wires.len());
-    if wires == 0 || wires > 64 {
-        bail!("--wires = {wires} is outside the accepted range 1..=64");
-    }
-    let cap = base.capacitor;
-    let capacitor = Capacitor {
-        capacitance_f: args.capacitance_f.unwrap_or(cap.capacitance_f),
-        esr_ohm: args.esr_mohm.map_or(cap.esr_ohm, |m| m * 1e-3),
-        initial_voltage_v: args.voltage_v.unwrap_or(cap.initial_voltage_v),
-        leakage_resistance_ohm: None,
-    };
-    let wire = Wire {
-        material,
-        diameter_m: args.diameter_mm.map_or(w0.diameter_m, |mm| mm * 1e-3),
-        length_m: args.length_mm.map_or(w0.length_m, |mm| mm * 1e-3),
-        contact_resistance_ohm: 0.0,
-    };
-    let harness = args.harness_mohm.map_or(base.harness_resistance_ohm, |m| m * 1e-3);
-    let design = Design::uniform(capacitor, harness, wire, wires, topology, environment);
-    design.validate().context("fuse design")?;
-    Ok(design)
-}
-
-/// Lead and contact resistance that reproduces the thesis vacuum test's ~100 ms (ARCHITECTURE.md,
-/// VALIDATION.md: the lumped model alone gives ~80 ms, 3.5 J, 4.195 V).
-const THESIS_HARNESS_OHM: f64 = 0.047;
 
 /// The published vacuum test beside ours, with why they differ (thesis section 2.4.1).
 fn print_thesis_comparison(f: &Fuse) {
@@ -149,17 +40,6 @@ fn print_thesis_comparison(f: &Fuse) {
          leads and contacts (--thesis-test's default) gives ~100 ms, 3.9 J, 4.17 V. 4.4 -> 4.2 V on 4 F \
          is only 3.44 J, so the published 4 J and 4.2 V cannot both hold exactly."
     );
-}
-
-fn options_from(args: &Args) -> Result<SolverOptions> {
-    let model = match args.model.to_ascii_lowercase().as_str() {
-        "lumped" => ThermalModel::Lumped,
-        "1d" | "1-d" | "fv" => ThermalModel::FiniteVolume { cells: args.cells },
-        other => bail!("--model = {other} is not known: expected lumped | 1d"),
-    };
-    let o = SolverOptions { model, time_limit_s: args.time_limit_s, ..SolverOptions::default() };
-    o.validate().context("solver options")?;
-    Ok(o)
 }
 
 fn ms(t: Option<f64>) -> String {
@@ -183,22 +63,12 @@ fn model_text(m: ThermalModel) -> String {
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    if args.survey {
-        return run_survey(args, ctx);
+    let req = &args.request;
+    if req.survey {
+        return run_survey(req, ctx);
     }
     let d = ctx.design()?;
-    let opts = FuseOptions {
-        circuit: Some(design_from(args, d)?),
-        solver: SolverOptions { record_traces: true, ..options_from(args)? },
-        load_per_wire_n: args.load_per_wire_n,
-        safety_factor: args.safety_factor,
-        skew: (args.skew_samples > 0).then_some(SkewOptions {
-            samples: args.skew_samples,
-            seed: args.seed,
-            tolerances: d.tolerances.wire,
-        }),
-    };
-    let f = fuse::fuse(d, &opts).context("fuse analysis")?;
+    let f = req.run(d).context("fuse analysis")?;
     if let Some(dir) = ctx.out_dir()? {
         write_plots(dir, &f.circuit, &f.options.solver, &f.check.outcome)?;
     }
@@ -206,9 +76,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         return ctx.print_json(&f);
     }
     print_tables(&f, d.release.charge_power_w);
-    if args.thesis_test {
+    if req.thesis_test {
         // The published numbers are for the published setup; a modified test is the user's.
-        if f.circuit == Design::thesis_vacuum_test(THESIS_HARNESS_OHM) {
+        if f.circuit == Design::thesis_vacuum_test(fuse::THESIS_HARNESS_OHM) {
             print_thesis_comparison(&f);
         } else {
             println!(
@@ -419,43 +289,16 @@ pub fn print_tables(f: &Fuse, charge_power_w: f64) {
 /// `fuse --survey`: the material table of thesis Figs 2-3/2-4 (the thesis' 40 N wire and 50 J
 /// capacitor), and with `--out DIR` their figures, Fig 2-4 drawn for the design's circuit (the
 /// flags change it as for a transient) beside the thesis' reference.
-fn run_survey(args: &Args, ctx: &Context) -> Result<()> {
-    let inputs = SurveyInputs::thesis();
-    let rows = thermal_fuse::survey(&inputs).context("material survey")?;
+fn run_survey(req: &FuseRequest, ctx: &Context) -> Result<()> {
+    let sv = fuse::survey().context("material survey")?;
+    let inputs = sv.inputs;
     if let Some(dir) = ctx.out_dir()? {
-        let circuit = design_from(args, ctx.design()?)?;
+        let circuit = req.circuit(ctx.design()?)?;
+        let rows: Vec<_> = sv.rows.iter().map(|r| r.row).collect();
         survey_plots(dir, &inputs, &rows, &circuit)?;
     }
     if ctx.json {
-        return ctx.print_json(&json!({
-            "inputs": {
-                "load_n": inputs.load_n, "safety_factor": inputs.safety_factor,
-                "length_m": inputs.length_m, "t0_k": inputs.t0_k,
-                "capacitor_energy_j": inputs.capacitor_energy_j, "esr_ohm": inputs.esr_ohm,
-            },
-            "rows": rows.iter().map(|r| {
-                let p = r.material.props();
-                json!({
-                    "material": r.material.id(), "name": p.name,
-                    "density_kg_m3": p.density_kg_m3, "specific_heat_j_kg_k": p.specific_heat_nominal_j_kg_k,
-                    "melting_point_k": p.melting_point_k, "latent_heat_j_kg": p.latent_heat_j_kg,
-                    "uts_pa": p.uts_pa, "youngs_modulus_pa": p.youngs_modulus_pa,
-                    "resistivity_20c_ohm_m": p.resistivity.eval(293.15), "emissivity": p.emissivity,
-                    "fusing_metric": r.fusing_metric, "energy_density_j_m3": r.energy_density_j_m3,
-                    "diameter_m": r.diameter_m, "resistance_ohm": r.resistance_ohm,
-                    "sensible_fuse_energy_j": r.sensible_fuse_energy_j,
-                    "full_melt_energy_j": r.full_melt_energy_j,
-                    "available_energy_j": r.available_energy_j,
-                })
-            }).collect::<Vec<_>>(),
-            "assumptions": [
-                "fusing metric thesis eq 2.1 at T0 = 0 C with the nominal room-temperature specific heat",
-                "wire sized to hold the load: area = safety factor x load / UTS (thesis Fig 2-4: 40 N = 4 wires x 10 N, 6.35 mm)",
-                "fuse energy eq 2.2 = Gamma F l (sensible heat only); full melt adds latent heat with c(T) tables",
-                "available energy: full discharge of the capacitor through ESR + wire, E R_w / (R_w + ESR)",
-                "thesis: pure tin Gamma 1.3; with real pure tin UTS ~15 MPa it is ~26 (reported as ours)",
-            ],
-        }));
+        return ctx.print_json(&sv);
     }
     let mut t = Table::new(
         format!(
@@ -477,7 +320,7 @@ fn run_survey(args: &Args, ctx: &Context) -> Result<()> {
             "fuses @200",
         ],
     );
-    for r in &rows {
+    for r in sv.rows.iter().map(|m| &m.row) {
         t.row([
             r.material.name().to_string(),
             sig(r.fusing_metric, 3),
@@ -495,28 +338,29 @@ fn run_survey(args: &Args, ctx: &Context) -> Result<()> {
     println!(
         "thesis: SS304 Gamma ~11, pure tin 1.3 (real pure tin, UTS ~15 MPa, gives ~26); 'fuses' = available > full-melt energy, before losses"
     );
-    if let Some(ss) = rows.iter().find(|r| r.material == Material::Ss304) {
-        let better: Vec<&str> = rows
-            .iter()
-            .filter(|r| r.fusing_metric < ss.fusing_metric && r.resistance_ohm > ss.resistance_ohm)
-            .map(|r| r.material.name())
-            .collect();
-        let becu = rows.iter().find(|r| r.material == Material::BeCuC17200);
+    if let Some(becu) = sv.becu_resistance_above_ss304 {
+        let resistance = |m: Material| {
+            sv.rows.iter().find(|r| r.row.material == m).map_or(f64::NAN, |r| r.row.resistance_ohm)
+        };
         println!(
             "thesis 2.1.1 names BeCu as the only material with a lower fusing energy and a higher \
-             resistance than SS304; with these handbook data {} meet both{}",
-            if better.is_empty() { "none".to_string() } else { better.join(", ") },
-            becu.map_or(String::new(), |b| format!(
-                ", and BeCu's resistance is {} ({} vs {} mOhm)",
-                if b.resistance_ohm > ss.resistance_ohm { "higher" } else { "lower" },
-                sig(b.resistance_ohm * 1e3, 3),
-                sig(ss.resistance_ohm * 1e3, 3)
-            ))
+             resistance than SS304; with these handbook data {} meet both, and BeCu's resistance \
+             is {} ({} vs {} mOhm)",
+            if sv.better_than_ss304.is_empty() {
+                "none".to_string()
+            } else {
+                sv.better_than_ss304.join(", ")
+            },
+            if becu { "higher" } else { "lower" },
+            sig(resistance(Material::BeCuC17200) * 1e3, 3),
+            sig(resistance(Material::Ss304) * 1e3, 3)
         );
     }
     Ok(())
 }
 
+/// The PNG figures of a transient: traces (thesis Fig 2-14), the temperature profile at
+/// release, the ESR sweep and the survey figures.
 pub fn write_plots(
     dir: &std::path::Path,
     design: &Design,
@@ -544,47 +388,28 @@ pub fn write_plots(
         ch.hline(design.wires[0].material.props().melting_point_k, "melting point")
             .save(&dir.join("fuse_temperature.png"))?;
     }
-    // Temperature profile at release: from the 1-D model (run it if the table used the lumped one).
-    let profile_outcome;
-    let po = if matches!(options.model, ThermalModel::FiniteVolume { .. }) {
-        o
-    } else {
-        let opt = SolverOptions {
-            model: ThermalModel::FiniteVolume { cells: 50 },
-            record_traces: false,
-            ..*options
-        };
-        profile_outcome = thermal_fuse::release(design, &opt).context("1-D profile")?;
-        &profile_outcome
-    };
-    // The title says which model drew the profile, and that it is not the table's when the
-    // table used the lumped model (a lumped wire has no profile).
-    let title = if std::ptr::eq(po, o) {
-        "temperature along the wire at release (1-D finite-volume run)".to_string()
+    // Temperature profile at release: from the 1-D model (run again if the table used the
+    // lumped one, and the title says so: a lumped wire has no profile).
+    let rerun = fuse::profile_rerun(design, options).context("1-D profile")?;
+    let title = if rerun.is_none() {
+        "temperature along the wire at release (1-D finite-volume run)"
     } else {
         "temperature along the wire at release (1-D re-run, 50 cells; table: lumped model)"
-            .to_string()
     };
     let mut ch = Chart::new(title, "position (mm)", "temperature (K)");
-    for (k, w) in po.wires.iter().enumerate().take(4) {
+    for (k, w) in rerun.as_ref().unwrap_or(o).wires.iter().enumerate().take(4) {
         let pts: Vec<(f64, f64)> = w.profile.iter().map(|(x, t)| (x * 1e3, *t)).collect();
         ch = ch.line(format!("wire {}", k + 1), &pts);
     }
     ch.save(&dir.join("fuse_profile.png"))?;
-    // ESR sweep.
-    let mut pts = Vec::new();
-    let mut peak = Vec::new();
-    for i in 0..30 {
-        let esr = 0.02 * (2.5f64 / 0.02).powf(i as f64 / 29.0);
-        let mut d = design.clone();
-        d.capacitor.esr_ohm = esr;
-        let opt = SolverOptions { record_traces: false, ..*options };
-        let r = thermal_fuse::release(&d, &opt).context("ESR sweep")?;
-        match r.stage_release_time_s() {
-            Some(t) => pts.push((esr * 1e3, t * 1e3)),
-            None => peak.push((esr * 1e3, r.peak_temperature_k())),
-        }
-    }
+    let sweep = fuse::esr_sweep(design, options).context("ESR sweep")?;
+    let pts: Vec<(f64, f64)> =
+        sweep.iter().filter_map(|p| p.release_time_s.map(|t| (p.esr_ohm * 1e3, t * 1e3))).collect();
+    let peak: Vec<(f64, f64)> = sweep
+        .iter()
+        .filter(|p| p.release_time_s.is_none())
+        .map(|p| (p.esr_ohm * 1e3, p.peak_temperature_k))
+        .collect();
     Chart::new("ESR sweep: stage release time", "ESR (mOhm)", "release time (ms)")
         .log_x()
         .series("fuses", &pts, Kind::Line)
@@ -727,6 +552,7 @@ fn fig2_4_chart(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use thermal_fuse::{Capacitor, Environment, Wire};
 
     #[test]
     fn fig2_4_draws_the_designs_capacitor_through_the_checks_available_energy() {

@@ -4,57 +4,21 @@
 use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
-use anyhow::{Context as _, Result, bail};
-use review::analysis::simulate::{self, InputChange, SimulateOptions, Simulation, Snapshot};
+use anyhow::{Context as _, Result};
+use review::analysis::simulate::{self, SimulateRequest, Simulation, Snapshot};
 use staging::constants::{DAY, HOUR};
 use std::fmt::Write as _;
 
 /// Run the time-domain model (the FMU's behaviour) on the design.
 #[derive(Debug, clap::Args)]
 pub struct Args {
-    /// Communication step, h (> 0) [default: 6, or longer when the horizon would take more than
-    /// 200 000 steps].
-    #[arg(long, value_name = "H", allow_negative_numbers = true)]
-    step_h: Option<f64>,
-
-    /// Simulated time limit, days (> 0; the run also ends at escape or when no stage is left;
-    /// the output says which ended it) [default: the design's horizon, every stage fired to its
-    /// lifetime + 4 sigma with its charge and fuse, plus 25 %].
-    #[arg(long, value_name = "DAYS", allow_negative_numbers = true)]
-    max_days: Option<f64>,
-
-    /// Seed of the stage lifetimes (0: every stage has the mean lifetime).
-    #[arg(long, default_value_t = 0)]
-    lifetime_seed: u64,
-
-    /// Change an input at a time, e.g. `--input 100h:thrustFactor=0.75` or
-    /// `--input 0:power.available=3` (repeatable; TIME in s, h or d; NAME throttle | thrustFactor
-    /// | thrustEnable | ejectCommand | power.available (W), the FMU's inputs).
-    /// The throttle is relative to the design's operating thrust (thrust_mn x throttle).
-    #[arg(long = "input", value_name = "TIME:NAME=VALUE")]
-    inputs: Vec<InputChange>,
+    #[command(flatten)]
+    request: SimulateRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let checked = [("--step-h", args.step_h, "h"), ("--max-days", args.max_days, "days")];
-    for (flag, v, unit) in checked {
-        if let Some(v) = v
-            && !(v.is_finite() && v > 0.0)
-        {
-            bail!("{flag} = {v}: must be a finite number > 0 {unit}");
-        }
-    }
-    let d = ctx.design()?;
-    let max_time_s =
-        args.max_days.map_or_else(|| simulate::horizon_s(d, &args.inputs), |days| days * DAY);
-    let options = SimulateOptions {
-        step_s: args.step_h.map_or_else(|| simulate::step_for(max_time_s), |h| h * HOUR),
-        max_time_s,
-        lifetime_seed: args.lifetime_seed,
-        inputs: args.inputs.clone(),
-    };
-    let sim = simulate::simulate(d, &options).context("time-domain model")?;
+    let sim = args.request.run(ctx.design()?).context("time-domain model")?;
     if let Some(dir) = ctx.out_dir()? {
         write_outputs(dir, &sim)?;
     }
@@ -113,6 +77,7 @@ pub fn print_table(sim: &Simulation) {
     t.print();
 }
 
+/// `simulate_timeseries.csv` and the PNG plots (Delta-V, mass, radius) of a run under `--out`.
 pub fn write_outputs(dir: &std::path::Path, sim: &Simulation) -> Result<()> {
     let (samples, target) = (&sim.samples, sim.delta_v_target_m_s);
     let mut csv = String::from(

@@ -196,25 +196,3 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         .save(&dir.join("study_side_view.png"))?;
     Ok(())
 }
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn ranks_average_ties() {
-        assert_eq!(ranks(&[3.0, 1.0, 3.0, 2.0]), [3.5, 1.0, 3.5, 2.0]);
-    }
-
-    #[test]
-    fn spearman_sees_monotone_order_and_no_order() {
-        let a = [1.0, 2.0, 3.0, 4.0, 5.0];
-        let cubes: Vec<f64> = a.iter().map(|x: &f64| x.powi(3)).collect();
-        assert!((spearman(&a, &cubes).unwrap() - 1.0).abs() < 1e-12);
-        let rev: Vec<f64> = a.iter().map(|x| -x).collect();
-        assert!((spearman(&a, &rev).unwrap() + 1.0).abs() < 1e-12);
-        assert!(spearman(&a, &[2.0; 5]).is_none());
-        let v = [1.0, 5.0, 2.0, 4.0, 3.0];
-        assert!(spearman(&a, &v).unwrap().abs() < 0.5);
-    }
-}

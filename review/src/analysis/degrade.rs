@@ -182,14 +182,30 @@ impl DegradeRequest {
             value,
         };
         if let Some(n) = self.stages {
-            sets.push(("--stages", "stages.count", set("stages", "count", toml::Value::Integer(n.into()))));
+            sets.push((
+                "--stages",
+                "stages.count",
+                set("stages", "count", toml::Value::Integer(n.into())),
+            ));
         }
         if let Some(t) = self.target {
-            sets.push(("--target", "mission.target", set("mission", "target", toml::Value::String("delta-v".into()))));
-            sets.push(("--target", "mission.delta_v_m_s", set("mission", "delta_v_m_s", toml::Value::Float(t))));
+            sets.push((
+                "--target",
+                "mission.target",
+                set("mission", "target", toml::Value::String("delta-v".into())),
+            ));
+            sets.push((
+                "--target",
+                "mission.delta_v_m_s",
+                set("mission", "delta_v_m_s", toml::Value::Float(t)),
+            ));
         }
         if let Some(k) = self.sigmas {
-            sets.push(("--sigmas", "mission.success_sigmas", set("mission", "success_sigmas", toml::Value::Float(k))));
+            sets.push((
+                "--sigmas",
+                "mission.success_sigmas",
+                set("mission", "success_sigmas", toml::Value::Float(k)),
+            ));
         }
         let overrides: Vec<_> = sets.iter().map(|(_, _, o)| o.clone()).collect();
         d.with_overrides(&overrides).map_err(|e| match e {

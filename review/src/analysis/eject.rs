@@ -9,7 +9,7 @@ use crate::error::DesignError;
 use mechanism::mjcf::EJECTION_TIMESTEP_S;
 use mechanism::rapier::{self, CrossCheck, RapierEjection, RapierResult, RapierSolver};
 use mechanism::{EjectionModel, EjectionResult, EjectionSettings, Span};
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use thermal_fuse::{FuseStatus, SolverOptions};
 
 /// Where the wires' release times come from.
@@ -194,6 +194,159 @@ pub fn eject(d: &Design, o: &EjectOptions) -> Result<Eject, DesignError> {
         ejections.push(Ejection { stage: k, result, cross_check });
     }
     Ok(Eject { options: o.clone(), release, ejections, assumptions: ASSUMPTIONS })
+}
+
+/// What `stagesim eject` asks, in its flags' names and units (an edited MJCF, a file on the
+/// command line, is given to [`EjectRequest::run`] as text).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct EjectRequest {
+    /// Stage to eject, 1 = outermost (fired first).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1, value_name = "K"))]
+    pub stage: usize,
+    /// Eject every stage in turn (each from the stack that remains).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub all_stages: bool,
+    /// Release time of each wire, ms, comma separated (default: thermal-fuse transient of the
+    /// scenario's circuit).
+    #[cfg_attr(feature = "clap", arg(long, value_delimiter = ',', value_name = "MS"))]
+    pub release_ms: Option<Vec<f64>>,
+    /// Extra delay of wire b, ms (a skewed release on top of the release times).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0.0, value_name = "MS"))]
+    pub skew_ms: f64,
+    /// Simulated span, s.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EjectRequest::default().duration_s, value_name = "S"))]
+    pub duration_s: f64,
+    /// Timestep, s.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EJECTION_TIMESTEP_S, value_name = "S"))]
+    pub timestep_s: f64,
+    /// Stage CG offset along x, mm (CG study).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0.0, value_name = "MM"))]
+    pub cg_offset_x_mm: f64,
+    /// Skip the rapier3d-f64 cross-check of the MuJoCo ejection.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub no_cross_check: bool,
+}
+
+impl Default for EjectRequest {
+    fn default() -> Self {
+        let o = EjectOptions::default();
+        Self {
+            stage: 1,
+            all_stages: false,
+            release_ms: None,
+            skew_ms: 0.0,
+            duration_s: o.duration_s,
+            timestep_s: o.timestep_s,
+            cg_offset_x_mm: 0.0,
+            no_cross_check: false,
+        }
+    }
+}
+
+/// An MJCF text to eject instead of the design's generated model, and the name its errors give.
+#[derive(Debug, Clone, Copy)]
+pub struct MjcfText<'a> {
+    /// The MJCF.
+    pub xml: &'a str,
+    /// Where it came from (a file name).
+    pub name: &'a str,
+}
+
+impl EjectRequest {
+    /// The analysis options, in SI (no cross-check for an MJCF text: rapier's model is built
+    /// from the design).
+    pub fn options(&self, d: &Design, mjcf: bool) -> EjectOptions {
+        let stages =
+            if self.all_stages { (1..=d.stack.count as usize).collect() } else { vec![self.stage] };
+        EjectOptions {
+            stages,
+            release_times_s: self
+                .release_ms
+                .as_ref()
+                .map(|ms| ms.iter().map(|t| t * 1e-3).collect()),
+            skew_s: self.skew_ms * 1e-3,
+            duration_s: self.duration_s,
+            timestep_s: self.timestep_s,
+            cg_offset_x_m: self.cg_offset_x_mm * 1e-3,
+            cross_check: !self.no_cross_check && !mjcf,
+            span: Span::Full,
+        }
+    }
+
+    /// Ejections [`Self::run`] runs, for a progress bar.
+    pub fn work(&self, d: &Design) -> u64 {
+        if self.all_stages { u64::from(d.stack.count) } else { 1 }
+    }
+
+    /// [`eject`] of the design's stages (one at a time, `progress` getting the count done), or
+    /// [`eject_mjcf`] of `mjcf`.
+    ///
+    /// # Errors
+    /// As [`eject`] and [`eject_mjcf`].
+    pub fn run(
+        &self,
+        d: &Design,
+        mjcf: Option<MjcfText<'_>>,
+        progress: &dyn Fn(u64),
+    ) -> Result<Eject, DesignError> {
+        let o = self.options(d, mjcf.is_some());
+        if let Some(m) = mjcf {
+            return eject_mjcf(d, &o, m);
+        }
+        // One stage at a time: the same result as one call with every stage (stage k's model
+        // holds only stage k and the bus with stages k+1.., and each call sets the same
+        // options), with progress between them (60 stages take tens of seconds).
+        let mut all: Option<Eject> = None;
+        for (i, &k) in o.stages.iter().enumerate() {
+            let e = eject(d, &EjectOptions { stages: vec![k], ..o.clone() })?;
+            match &mut all {
+                None => all = Some(Eject { options: o.clone(), ..e }),
+                Some(a) => a.ejections.extend(e.ejections),
+            }
+            progress(i as u64 + 1);
+        }
+        all.ok_or_else(|| DesignError::Option {
+            name: "--stage",
+            value: "none".into(),
+            accepted: "at least one stage".into(),
+        })
+    }
+}
+
+/// An edited MJCF ejected in MuJoCo, stage `o.stages[0]` with the design's release times (or
+/// `o`'s); no rapier cross-check, that model is built from the design.
+///
+/// # Errors
+/// [`DesignError::Mechanism`] naming what the MJCF lacks or MuJoCo refuses; the release
+/// circuit's errors.
+pub fn eject_mjcf(d: &Design, o: &EjectOptions, mjcf: MjcfText<'_>) -> Result<Eject, DesignError> {
+    let model = EjectionModel::from_mjcf(mjcf.xml, mjcf.name)?;
+    let mut release = match &o.release_times_s {
+        Some(t) => ReleaseTimes { times_s: t.clone(), source: "given" },
+        None => release_times(d)?,
+    };
+    if release.times_s.len() > 1 {
+        release.times_s[1] += o.skew_s;
+    }
+    let settings = EjectionSettings {
+        release_times_s: release.times_s.clone(),
+        duration_s: o.duration_s,
+        sample_every: 20,
+        span: Span::Full,
+    };
+    let result = model.run(&settings)?;
+    Ok(Eject {
+        options: o.clone(),
+        release,
+        ejections: vec![Ejection {
+            stage: o.stages.first().copied().unwrap_or(1),
+            result,
+            cross_check: None,
+        }],
+        assumptions: "the MJCF file as given (MuJoCo only)",
+    })
 }
 
 /// The mechanism's results the FMU takes as parameters (`ejection.separationEnergy`,

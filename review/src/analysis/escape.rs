@@ -5,16 +5,20 @@
 
 use crate::design::Design;
 use crate::error::DesignError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use staging::analytic::escape::{escape_delta_v, escape_firing_time_ratio, escape_time};
 use staging::trajectory::PointingLaw;
+use staging::trajectory::dynamics::{self, PolarState, THETA};
 use staging::trajectory::escape::{
     EscapeProblem, EscapeResult, PropulsionModel, Staging, propagate_escape,
+    propagate_escape_observed,
 };
+use staging::trajectory::guidance::lqr::LqrModel;
 use staging::trajectory::integrator::Tolerances;
 use staging::trajectory::reference::{
     ReductionMassFlow, ReductionProblem, ReductionStaging, ReferenceTrajectory, ThrustReduction,
 };
+use staging::trajectory::s_factor::{PAPER_TABLE_2, s_factor};
 
 /// Longest escape the propagation tries, s (30 years): a bounded run.
 pub const MAX_ESCAPE_TIME_S: f64 = 30.0 * staging::constants::JULIAN_YEAR;
@@ -270,4 +274,267 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
             at_thrust_reduction,
         },
     })
+}
+
+/// Thrust pointing, closed-loop guidance and the run the figures show (`stagesim escape`'s
+/// choices).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum Guidance {
+    /// Infinite-horizon LQR with thrust saturation (thesis 4.2.1).
+    Lqr,
+}
+
+/// What `stagesim escape` asks, in its flags' names and units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct EscapeRequest {
+    /// Pointing law (default: the scenario's `orbit.pointing`).
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub law: Option<PointingLaw>,
+
+    /// Also fly the scenario's stack: each stage fires for its lifetime, then its dry mass and any
+    /// unburnt fuel are dropped and the next one fires.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub staged: bool,
+
+    /// Constant propulsive acceleration F/m0 without mass loss (the paper Table 2 model) instead
+    /// of constant thrust with mass flow F/c.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub constant_acceleration: bool,
+
+    /// Print paper Table 2 (escape scalar factor S, both laws) next to the propagated values.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub s_table: bool,
+
+    /// Also fly LQR guidance (thesis 4.2.3-4.2.4): escape along the reduced reference (C from eq
+    /// 4.51, physical mass flow), and the MEO->GEO and LEO->GEO transfers at 10x thrust.
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub guidance: Option<Guidance>,
+
+    /// With `--guidance lqr`: the model whose runs are plotted under `--out` (the table and JSON
+    /// always show both): `exact` (exact Jacobian, scheduled gains) or `thesis` (eqs 4.7-4.8 as
+    /// printed, fixed gain at the initial orbit).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = LqrModel::ExactJacobian, value_name = "MODEL"))]
+    pub lqr_model: LqrModel,
+
+    /// Also give the reference escape time (thesis eq 4.47) at this thrust reduction factor C
+    /// (repeatable; the thesis' 1, 0.8, 0.6978 and 0.4323 are always shown).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "C"))]
+    pub thrust_reduction: Vec<f64>,
+
+    /// Integrator tolerance, relative and absolute on the SI state.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EscapeRequest::default().rtol, value_name = "TOL"))]
+    pub rtol: f64,
+}
+
+impl Default for EscapeRequest {
+    fn default() -> Self {
+        Self {
+            law: None,
+            staged: false,
+            constant_acceleration: false,
+            s_table: false,
+            guidance: None,
+            lqr_model: LqrModel::ExactJacobian,
+            thrust_reduction: Vec::new(),
+            rtol: 1e-10,
+        }
+    }
+}
+
+/// What an escape request gives: the spiral, paper Table 2, or the guidance runs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum EscapeOutput {
+    /// The spiral (no `s_table`, no `guidance`).
+    Spiral(Box<Escape>),
+    /// `s_table`.
+    STable(STable),
+    /// `guidance`.
+    Guidance(Box<super::guidance::LqrGuidance>),
+}
+
+impl EscapeRequest {
+    /// The spiral's options.
+    pub fn options(&self) -> EscapeOptions {
+        EscapeOptions {
+            law: self.law,
+            constant_acceleration: self.constant_acceleration,
+            staged: self.staged,
+            rtol: self.rtol,
+            thrust_reductions: self.thrust_reduction.clone(),
+        }
+    }
+
+    /// Paper Table 2 with `s_table`, the LQR runs with `guidance`, else the spiral.
+    ///
+    /// # Errors
+    /// As [`s_table`], [`super::guidance::lqr`] and [`escape`].
+    pub fn run(&self, d: &Design) -> Result<EscapeOutput, DesignError> {
+        if self.s_table {
+            return Ok(EscapeOutput::STable(s_table(self.rtol)?));
+        }
+        if self.guidance == Some(Guidance::Lqr) {
+            let mut g = super::guidance::lqr(d)?;
+            g.plotted_model = self.lqr_model;
+            return Ok(EscapeOutput::Guidance(Box::new(g)));
+        }
+        Ok(EscapeOutput::Spiral(Box::new(escape(d, &self.options())?)))
+    }
+}
+
+/// One law's S at one gamma.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SEntry {
+    /// Propagated S (paper eq 24).
+    pub s: f64,
+    /// The paper's Table 2 value.
+    pub paper: f64,
+    /// Revolutions to escape.
+    pub revolutions: f64,
+    /// Right-hand-side evaluations of the propagation.
+    pub rhs_evaluations: u64,
+}
+
+/// One row of paper Table 2.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct SRow {
+    /// Acceleration ratio `a_p / g` at r0.
+    pub gamma: f64,
+    /// Angular pointing.
+    pub angular: SEntry,
+    /// Velocity pointing.
+    pub velocity: SEntry,
+}
+
+/// What paper Table 2's propagation assumes.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct STableAssumptions {
+    /// The model.
+    pub model: &'static str,
+    /// The units.
+    pub units: &'static str,
+    /// Integrator tolerance.
+    pub rtol: f64,
+    /// What S is.
+    pub equation: &'static str,
+}
+
+/// Paper Table 2 against propagation.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct STable {
+    /// The assumptions.
+    pub assumptions: STableAssumptions,
+    /// The rows, in the paper's order.
+    pub rows: Vec<SRow>,
+}
+
+/// Paper Table 2: the escape-time scalar factor S (eq 24) of both laws propagated at each
+/// gamma (constant acceleration, dimensionless units), at `rtol` or 1e-11, whichever is finer.
+///
+/// # Errors
+/// [`DesignError::Trajectory`] when a propagation fails.
+pub fn s_table(rtol: f64) -> Result<STable, DesignError> {
+    let tol = rtol.min(1e-11);
+    let entry = |s: &staging::trajectory::s_factor::SFactor, paper: f64| SEntry {
+        s: s.s,
+        paper,
+        revolutions: s.revolutions,
+        rhs_evaluations: s.stats.rhs_evaluations,
+    };
+    let mut rows = Vec::new();
+    for (gamma, s_ang, s_vel) in PAPER_TABLE_2 {
+        let a = s_factor(gamma, PointingLaw::Angular, tol)?;
+        let v = s_factor(gamma, PointingLaw::Velocity, tol)?;
+        rows.push(SRow { gamma, angular: entry(&a, s_ang), velocity: entry(&v, s_vel) });
+    }
+    Ok(STable {
+        assumptions: STableAssumptions {
+            model: "constant propulsive acceleration, no mass loss, circular start, stop at specific energy = 0",
+            units: "mu = r0 = 1",
+            rtol: tol,
+            equation: "S = (1 - a_p t_esc / v0) / gamma^(1/4) (paper eq 24)",
+        },
+        rows,
+    })
+}
+
+/// Most samples of a [`Trajectory`].
+pub const MAX_TRAJECTORY_ROWS: usize = 100_000;
+
+/// One sample of the escape for the figures and `trajectory.csv`.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Sample {
+    /// Time, s.
+    pub t_s: f64,
+    /// Stage firing (1 unstaged).
+    pub stage: u32,
+    /// The polar state.
+    pub state: super::guidance::State,
+    /// Position in the orbit plane, m.
+    pub xy_m: [f64; 2],
+    /// Specific orbital energy, J/kg.
+    pub specific_energy_j_per_kg: f64,
+    /// Thrust, radial and tangential, N.
+    pub thrust_n: [f64; 2],
+    /// The analytical reference's radius (A.12, `a_p = F / m0`), m; `None` past its escape.
+    pub r_reference_m: Option<f64>,
+}
+
+/// The escape re-flown for the figures: a step limit of 1/90 of the initial period, so the
+/// spiral is smooth, but no finer than the run's span / [`MAX_TRAJECTORY_ROWS`] (a slow spiral
+/// from LEO makes hundreds of thousands of revolutions); every `stride`-th step kept, the stride
+/// doubling whenever the samples would pass the limit, and the last step always.
+///
+/// # Errors
+/// As [`problem`]; [`DesignError::Trajectory`] when the propagation fails.
+pub fn trajectory(d: &Design, o: &EscapeOptions) -> Result<Vec<Sample>, DesignError> {
+    let mut p = problem(d, o)?;
+    let reference = ReferenceTrajectory::new(p.mu, p.r0, p.initial_acceleration())?;
+    p.staging = o.staged.then(|| staging(d));
+    let period = std::f64::consts::TAU * (p.r0.powi(3) / p.mu).sqrt();
+    let span = propagate_escape(&p)?.time;
+    p.tolerances =
+        p.tolerances.with_max_step((period / 90.0).max(span / MAX_TRAJECTORY_ROWS as f64))?;
+    let mut kept: Vec<(f64, PolarState, u32)> = Vec::new();
+    let (mut stride, mut seen, mut last) = (1usize, 0usize, None);
+    let mut push = |t: f64, y: &PolarState, stage: u32| {
+        if seen.is_multiple_of(stride) {
+            kept.push((t, *y, stage));
+            if kept.len() > MAX_TRAJECTORY_ROWS {
+                let mut k = 0;
+                kept.retain(|_| {
+                    k += 1;
+                    k % 2 == 1
+                });
+                stride *= 2;
+            }
+            last = None;
+        } else {
+            last = Some((t, *y, stage));
+        }
+        seen += 1;
+    };
+    push(0.0, &dynamics::circular_state(p.mu, p.r0, p.m0), 1);
+    propagate_escape_observed(&p, &mut push)?;
+    kept.extend(last);
+    let t_ref_end = reference.escape_time();
+    Ok(kept
+        .iter()
+        .map(|(t, y, stage)| {
+            let dir = p.pointing.direction(y);
+            Sample {
+                t_s: *t,
+                stage: *stage,
+                state: y.into(),
+                xy_m: [y[0] * y[THETA].cos(), y[0] * y[THETA].sin()],
+                specific_energy_j_per_kg: dynamics::specific_energy(p.mu, y),
+                thrust_n: [p.thrust * dir[0], p.thrust * dir[1]],
+                r_reference_m: (*t <= t_ref_end).then(|| reference.state(*t)[0]),
+            }
+        })
+        .collect())
 }

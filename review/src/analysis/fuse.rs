@@ -4,10 +4,11 @@
 
 use crate::design::Design;
 use crate::error::DesignError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
+use thermal_fuse::survey::SurveyInputs;
 use thermal_fuse::{
-    ChargeResult, ChargeSource, DesignCheck, Requirements, SkewStudy, SolverOptions, Tolerances,
-    Topology,
+    Capacitor, ChargeResult, ChargeSource, DesignCheck, Environment, FuseOutcome, Material,
+    Requirements, SkewStudy, SolverOptions, SurveyRow, ThermalModel, Tolerances, Topology, Wire,
 };
 
 /// The skew Monte Carlo: wire diameter and contact resistance scatter (our assumption; the
@@ -432,4 +433,372 @@ fn electronics(
         mass_kg: r.capacitor_mass_kg,
         volume_m3: r.capacitor_volume_m3,
     })
+}
+
+/// What `stagesim fuse` asks, in its flags' names and units: a circuit (the design's, or the
+/// thesis vacuum test's, with the flags' changes), how to solve it and what it must hold; or,
+/// with `survey`, the material survey.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct FuseRequest {
+    /// Print the material survey (thesis Figs 2-3/2-4: fusing metric, load-sized resistance,
+    /// fuse energy, energy available from a 50 J capacitor) instead of a transient.
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub survey: bool,
+    /// Wire material: ss304 ss316 nichrome tin becu al6061 al7075 copper ti64 (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "NAME"))]
+    pub material: Option<String>,
+    /// Wire diameter, mm (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "MM"))]
+    pub diameter_mm: Option<f64>,
+    /// Wire free length between the terminals, mm (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "MM"))]
+    pub length_mm: Option<f64>,
+    /// Number of wires (mechanisms) of the stage, 1 to 16 as in the scenario (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    pub wires: Option<usize>,
+    /// How the wires sit on the capacitor: series | parallel (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "KIND"))]
+    pub topology: Option<String>,
+    /// Capacitor ESR, mOhm (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "MOHM"))]
+    pub esr_mohm: Option<f64>,
+    /// Capacitance, F (default: scenario).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "F"))]
+    pub capacitance_f: Option<f64>,
+    /// Capacitor voltage at the start of fusing, V (default: scenario charge voltage).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "V"))]
+    pub voltage_v: Option<f64>,
+    /// Lead and contact resistance in series, mOhm (default: scenario; the thesis vacuum test's
+    /// ~100 ms is reproduced with ~47).
+    #[cfg_attr(feature = "clap", arg(long, value_name = "MOHM"))]
+    pub harness_mohm: Option<f64>,
+    /// The thesis vacuum test (section 2.4.1, Figs 2-13/2-14) instead of the design's circuit:
+    /// 4 F / 0.2 Ohm at 4.4 V into ONE SS304 wire 0.203 mm x 6.35 mm, with 47 mOhm of leads and
+    /// contacts, printed beside the published ~100 ms, 4 J, 4.2 V. The other flags change it
+    /// (e.g. `--esr-mohm 500` for the ESR sensitivity, `--harness-mohm 0` for the bare lumped model).
+    #[cfg_attr(feature = "clap", arg(long, conflicts_with = "survey"))]
+    pub thesis_test: bool,
+    /// Surroundings: vacuum | air.
+    #[cfg_attr(feature = "clap", arg(long, default_value = "vacuum", value_name = "ENV"))]
+    pub environment: String,
+    /// Thermal model: lumped | 1d.
+    #[cfg_attr(feature = "clap", arg(long, default_value = "lumped", value_name = "MODEL"))]
+    pub model: String,
+    /// Cells of the 1-D model.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = FuseRequest::default().cells, value_name = "N"))]
+    pub cells: usize,
+    /// Time after which an unmelted wire counts as not fused, s.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = FuseRequest::default().time_limit_s, value_name = "S"))]
+    pub time_limit_s: f64,
+    /// Load each wire must hold, N [default: the design's static load, the springs' preload
+    /// shared by the wires plus every stage under the handling acceleration].
+    #[cfg_attr(feature = "clap", arg(long, value_name = "N"))]
+    pub load_per_wire_n: Option<f64>,
+    /// Required safety factor on the wire load.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = WIRE_SAFETY_FACTOR))]
+    pub safety_factor: f64,
+    /// Release-skew Monte Carlo samples (0 = none), with the scenario's `[tolerances]` of the wires.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0, value_name = "N"))]
+    pub skew_samples: usize,
+    /// Seed of the skew Monte Carlo.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1))]
+    pub seed: u64,
+}
+
+impl Default for FuseRequest {
+    fn default() -> Self {
+        Self {
+            survey: false,
+            material: None,
+            diameter_mm: None,
+            length_mm: None,
+            wires: None,
+            topology: None,
+            esr_mohm: None,
+            capacitance_f: None,
+            voltage_v: None,
+            harness_mohm: None,
+            thesis_test: false,
+            environment: "vacuum".into(),
+            model: "lumped".into(),
+            cells: 50,
+            time_limit_s: SolverOptions::default().time_limit_s,
+            load_per_wire_n: None,
+            safety_factor: WIRE_SAFETY_FACTOR,
+            skew_samples: 0,
+            seed: 1,
+        }
+    }
+}
+
+/// Lead and contact resistance that reproduces the thesis vacuum test's ~100 ms (ARCHITECTURE.md,
+/// VALIDATION.md: the lumped model alone gives ~80 ms, 3.5 J, 4.195 V), Ohm.
+pub const THESIS_HARNESS_OHM: f64 = 0.047;
+
+impl FuseRequest {
+    /// The stage's fusing circuit: the design's (or the thesis vacuum test's) with the flags'
+    /// changes.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] naming a flag whose value is not accepted (an unknown material,
+    /// topology or environment, a wire count outside 1..=16); [`DesignError::Fuse`] when the
+    /// circuit is not valid.
+    pub fn circuit(&self, d: &Design) -> Result<thermal_fuse::Design, DesignError> {
+        let base = if self.thesis_test {
+            thermal_fuse::Design::thesis_vacuum_test(THESIS_HARNESS_OHM)
+        } else {
+            d.fuse_design()
+        };
+        let w0 = base.wires[0];
+        let bad = |name, value: &str, accepted: String| DesignError::Option {
+            name,
+            value: value.to_string(),
+            accepted,
+        };
+        let material = match &self.material {
+            Some(m) => m.parse::<Material>().map_err(|e| bad("--material", m, e.to_string()))?,
+            None => w0.material,
+        };
+        let topology = match &self.topology {
+            Some(t) => t.parse::<Topology>().map_err(|e| bad("--topology", t, e.to_string()))?,
+            None => base.topology,
+        };
+        let environment = self
+            .environment
+            .parse::<Environment>()
+            .map_err(|e| bad("--environment", &self.environment, e.to_string()))?;
+        let max = staging::model::MAX_WIRES_PER_STAGE as usize;
+        let wires = self.wires.unwrap_or(base.wires.len());
+        if wires == 0 || wires > max {
+            return Err(bad(
+                "--wires",
+                &wires.to_string(),
+                format!(
+                    "must be from 1 to {max} (the scenario's staging.mechanisms_per_stage range)"
+                ),
+            ));
+        }
+        let cap = base.capacitor;
+        let capacitor = Capacitor {
+            capacitance_f: self.capacitance_f.unwrap_or(cap.capacitance_f),
+            esr_ohm: self.esr_mohm.map_or(cap.esr_ohm, |m| m * 1e-3),
+            initial_voltage_v: self.voltage_v.unwrap_or(cap.initial_voltage_v),
+            leakage_resistance_ohm: None,
+        };
+        let wire = Wire {
+            material,
+            diameter_m: self.diameter_mm.map_or(w0.diameter_m, |mm| mm * 1e-3),
+            length_m: self.length_mm.map_or(w0.length_m, |mm| mm * 1e-3),
+            contact_resistance_ohm: 0.0,
+        };
+        let harness = self.harness_mohm.map_or(base.harness_resistance_ohm, |m| m * 1e-3);
+        let circuit =
+            thermal_fuse::Design::uniform(capacitor, harness, wire, wires, topology, environment);
+        circuit.validate()?;
+        Ok(circuit)
+    }
+
+    /// The solver options (traces recorded, for the figures).
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] for an unknown model; [`DesignError::Fuse`] for a cell count or
+    /// time limit the solver refuses.
+    pub fn solver(&self) -> Result<SolverOptions, DesignError> {
+        let model = match self.model.to_ascii_lowercase().as_str() {
+            "lumped" => ThermalModel::Lumped,
+            "1d" | "1-d" | "fv" => ThermalModel::FiniteVolume { cells: self.cells },
+            _ => {
+                return Err(DesignError::Option {
+                    name: "--model",
+                    value: self.model.clone(),
+                    accepted: "lumped | 1d".into(),
+                });
+            }
+        };
+        let o = SolverOptions {
+            model,
+            time_limit_s: self.time_limit_s,
+            record_traces: true,
+            ..SolverOptions::default()
+        };
+        o.validate()?;
+        Ok(o)
+    }
+
+    /// The analysis options.
+    ///
+    /// # Errors
+    /// As [`Self::circuit`] and [`Self::solver`].
+    pub fn options(&self, d: &Design) -> Result<FuseOptions, DesignError> {
+        Ok(FuseOptions {
+            circuit: Some(self.circuit(d)?),
+            solver: self.solver()?,
+            load_per_wire_n: self.load_per_wire_n,
+            safety_factor: self.safety_factor,
+            skew: (self.skew_samples > 0).then_some(SkewOptions {
+                samples: self.skew_samples,
+                seed: self.seed,
+                tolerances: d.tolerances.wire,
+            }),
+        })
+    }
+
+    /// [`fuse`] with [`Self::options`] (the survey is [`survey`]).
+    ///
+    /// # Errors
+    /// As [`Self::options`] and [`fuse`].
+    pub fn run(&self, d: &Design) -> Result<Fuse, DesignError> {
+        fuse(d, &self.options(d)?)
+    }
+}
+
+/// One material of the survey with its handbook properties.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct SurveyMaterial {
+    /// Name (`SS304`; the row's `material` is the identifier, `ss304`).
+    pub name: &'static str,
+    /// Density, kg/m^3.
+    pub density_kg_m3: f64,
+    /// Nominal room-temperature specific heat, J/(kg K).
+    pub specific_heat_j_kg_k: f64,
+    /// Melting point, K.
+    pub melting_point_k: f64,
+    /// Latent heat of fusion, J/kg.
+    pub latent_heat_j_kg: f64,
+    /// Ultimate tensile strength, Pa.
+    pub uts_pa: f64,
+    /// Young's modulus, Pa.
+    pub youngs_modulus_pa: f64,
+    /// Resistivity at 20 C, Ohm m.
+    pub resistivity_20c_ohm_m: f64,
+    /// Emissivity.
+    pub emissivity: f64,
+    /// The survey's row.
+    #[serde(flatten)]
+    pub row: SurveyRow,
+}
+
+/// The material survey of thesis Figs 2-3/2-4 and the thesis 2.1.1 comparison with SS304.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Survey {
+    /// The thesis' load, length, temperature and capacitor.
+    pub inputs: SurveyInputs,
+    /// Every material.
+    pub rows: Vec<SurveyMaterial>,
+    /// The materials with both a lower fusing metric and a higher load-sized resistance than
+    /// SS304: what thesis 2.1.1 calls better (it names BeCu alone).
+    pub better_than_ss304: Vec<&'static str>,
+    /// Whether BeCu's load-sized resistance is above SS304's (thesis 2.1.1 says it is).
+    pub becu_resistance_above_ss304: Option<bool>,
+    /// What the numbers assume.
+    pub assumptions: [&'static str; 5],
+}
+
+/// The material survey (thesis Figs 2-3/2-4) with the thesis' inputs.
+///
+/// # Errors
+/// [`DesignError::Fuse`] when a material's data are refused.
+pub fn survey() -> Result<Survey, DesignError> {
+    let inputs = SurveyInputs::thesis();
+    let rows = thermal_fuse::survey(&inputs)?;
+    let ss = rows.iter().find(|r| r.material == Material::Ss304).copied();
+    let becu = rows.iter().find(|r| r.material == Material::BeCuC17200).copied();
+    let better_than_ss304 = ss.map_or_else(Vec::new, |ss| {
+        rows.iter()
+            .filter(|r| r.fusing_metric < ss.fusing_metric && r.resistance_ohm > ss.resistance_ohm)
+            .map(|r| r.material.name())
+            .collect()
+    });
+    Ok(Survey {
+        inputs,
+        better_than_ss304,
+        becu_resistance_above_ss304: ss.zip(becu).map(|(s, b)| b.resistance_ohm > s.resistance_ohm),
+        rows: rows
+            .iter()
+            .map(|r| {
+                let p = r.material.props();
+                SurveyMaterial {
+                    name: p.name,
+                    density_kg_m3: p.density_kg_m3,
+                    specific_heat_j_kg_k: p.specific_heat_nominal_j_kg_k,
+                    melting_point_k: p.melting_point_k,
+                    latent_heat_j_kg: p.latent_heat_j_kg,
+                    uts_pa: p.uts_pa,
+                    youngs_modulus_pa: p.youngs_modulus_pa,
+                    resistivity_20c_ohm_m: p.resistivity.eval(293.15),
+                    emissivity: p.emissivity,
+                    row: *r,
+                }
+            })
+            .collect(),
+        assumptions: [
+            "fusing metric thesis eq 2.1 at T0 = 0 C with the nominal room-temperature specific heat",
+            "wire sized to hold the load: area = safety factor x load / UTS (thesis Fig 2-4: 40 N = 4 wires x 10 N, 6.35 mm)",
+            "fuse energy eq 2.2 = Gamma F l (sensible heat only); full melt adds latent heat with c(T) tables",
+            "available energy: full discharge of the capacitor through ESR + wire, E R_w / (R_w + ESR)",
+            "thesis: pure tin Gamma 1.3; with real pure tin UTS ~15 MPa it is ~26 (reported as ours)",
+        ],
+    })
+}
+
+/// One point of the ESR sweep.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct EsrPoint {
+    /// The capacitor's ESR, Ohm.
+    pub esr_ohm: f64,
+    /// When the stage is released, s; `None` where it does not fuse.
+    pub release_time_s: Option<f64>,
+    /// The hottest wire's peak temperature, K.
+    pub peak_temperature_k: f64,
+}
+
+/// Points of [`esr_sweep`].
+pub const ESR_SWEEP_POINTS: usize = 30;
+
+/// The stage release time of `circuit` against its capacitor's ESR, 20 mOhm to 2.5 Ohm in
+/// [`ESR_SWEEP_POINTS`] log-spaced points (what the ESR costs: thesis 2.1.1).
+///
+/// # Errors
+/// [`DesignError::Fuse`] when the transient fails.
+pub fn esr_sweep(
+    circuit: &thermal_fuse::Design,
+    solver: &SolverOptions,
+) -> Result<Vec<EsrPoint>, DesignError> {
+    let last = (ESR_SWEEP_POINTS - 1) as f64;
+    (0..ESR_SWEEP_POINTS)
+        .map(|i| {
+            let esr_ohm = 0.02 * (2.5f64 / 0.02).powf(i as f64 / last);
+            let mut c = circuit.clone();
+            c.capacitor.esr_ohm = esr_ohm;
+            let r = thermal_fuse::release(&c, &SolverOptions { record_traces: false, ..*solver })?;
+            Ok(EsrPoint {
+                esr_ohm,
+                release_time_s: r.stage_release_time_s(),
+                peak_temperature_k: r.peak_temperature_k(),
+            })
+        })
+        .collect()
+}
+
+/// The transient whose wires carry a temperature profile at release: `outcome` itself when it
+/// came from the 1-D model, else `circuit` solved again with the 1-D model at 50 cells (a lumped
+/// wire has no profile); `None` in the first case.
+///
+/// # Errors
+/// [`DesignError::Fuse`] when the 1-D transient fails.
+pub fn profile_rerun(
+    circuit: &thermal_fuse::Design,
+    solver: &SolverOptions,
+) -> Result<Option<FuseOutcome>, DesignError> {
+    if matches!(solver.model, ThermalModel::FiniteVolume { .. }) {
+        return Ok(None);
+    }
+    let opt = SolverOptions {
+        model: ThermalModel::FiniteVolume { cells: 50 },
+        record_traces: false,
+        ..*solver
+    };
+    Ok(Some(thermal_fuse::release(circuit, &opt)?))
 }

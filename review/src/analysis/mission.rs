@@ -360,7 +360,10 @@ impl Default for MissionOptions {
 pub struct MissionRequest {
     /// Judge against this mission Delta-V, m/s, instead of the scenario's target (the same as
     /// `--set mission.target=delta-v --set mission.delta_v_m_s=M/S`).
-    #[cfg_attr(feature = "clap", arg(long, value_name = "M/S", conflicts_with = "escape", allow_negative_numbers = true))]
+    #[cfg_attr(
+        feature = "clap",
+        arg(long, value_name = "M/S", conflicts_with = "escape", allow_negative_numbers = true)
+    )]
     pub delta_v: Option<f64>,
 
     /// Judge against escape from the scenario's initial circular orbit (paper eq 26 with the

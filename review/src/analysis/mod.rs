@@ -7,6 +7,7 @@ pub mod eject;
 pub mod escape;
 pub mod figures;
 pub mod fuse;
+pub mod guidance;
 pub mod mission;
 pub mod modes;
 pub mod nea;

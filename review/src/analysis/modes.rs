@@ -116,7 +116,11 @@ impl ModesRequest {
     ///
     /// # Errors
     /// As [`modes`].
-    pub fn run(&self, d: &Design, psd: Option<(Psd, String)>) -> Result<ModesAnalysis, DesignError> {
+    pub fn run(
+        &self,
+        d: &Design,
+        psd: Option<(Psd, String)>,
+    ) -> Result<ModesAnalysis, DesignError> {
         modes(d, &self.options(psd))
     }
 }

@@ -5,7 +5,7 @@
 
 use crate::design::Design;
 use crate::error::DesignError;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use staging::constants::{DAY, HOUR, JULIAN_YEAR};
 use staging::model::{Inputs, Model, Outputs};
 use std::fmt;
@@ -147,6 +147,79 @@ impl SimulateOptions {
     pub fn for_design(d: &Design) -> Self {
         let max_time_s = horizon_s(d, &[]);
         Self { max_time_s, step_s: step_for(max_time_s), ..Self::default() }
+    }
+}
+
+/// What `stagesim simulate` asks, in its flags' names and units.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct SimulateRequest {
+    /// Communication step, h (> 0) [default: 6, or longer when the horizon would take more than
+    /// 200 000 steps].
+    #[cfg_attr(feature = "clap", arg(long, value_name = "H", allow_negative_numbers = true))]
+    pub step_h: Option<f64>,
+
+    /// Simulated time limit, days (> 0; the run also ends at escape or when no stage is left;
+    /// the output says which ended it) [default: the design's horizon, every stage fired to its
+    /// lifetime + 4 sigma with its charge and fuse, plus 25 %].
+    #[cfg_attr(feature = "clap", arg(long, value_name = "DAYS", allow_negative_numbers = true))]
+    pub max_days: Option<f64>,
+
+    /// Seed of the stage lifetimes (0: every stage has the mean lifetime).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 0))]
+    pub lifetime_seed: u64,
+
+    /// Change an input at a time, e.g. `--input 100h:thrustFactor=0.75` or
+    /// `--input 0:power.available=3` (repeatable; TIME in s, h or d; NAME throttle | thrustFactor
+    /// | thrustEnable | ejectCommand | power.available (W), the FMU's inputs).
+    /// The throttle is relative to the design's operating thrust (thrust_mn x throttle).
+    #[cfg_attr(feature = "clap", arg(long = "input", value_name = "TIME:NAME=VALUE"))]
+    #[serde(rename = "input", with = "serde_with::As::<Vec<serde_with::DisplayFromStr>>")]
+    pub inputs: Vec<InputChange>,
+}
+
+impl Default for SimulateRequest {
+    fn default() -> Self {
+        Self { step_h: None, max_days: None, lifetime_seed: 0, inputs: Vec::new() }
+    }
+}
+
+impl SimulateRequest {
+    /// The run's options in SI: the design's horizon and its step unless given.
+    ///
+    /// # Errors
+    /// [`DesignError::Option`] for a step or time limit that is not a finite value > 0.
+    pub fn options(&self, d: &Design) -> Result<SimulateOptions, DesignError> {
+        for (name, v, unit) in
+            [("--step-h", self.step_h, "h"), ("--max-days", self.max_days, "days")]
+        {
+            if let Some(v) = v
+                && !(v.is_finite() && v > 0.0)
+            {
+                return Err(DesignError::Option {
+                    name,
+                    value: v.to_string(),
+                    accepted: format!("must be a finite number > 0 {unit}"),
+                });
+            }
+        }
+        let max_time_s =
+            self.max_days.map_or_else(|| horizon_s(d, &self.inputs), |days| days * DAY);
+        Ok(SimulateOptions {
+            step_s: self.step_h.map_or_else(|| step_for(max_time_s), |h| h * HOUR),
+            max_time_s,
+            lifetime_seed: self.lifetime_seed,
+            inputs: self.inputs.clone(),
+        })
+    }
+
+    /// [`simulate`] with [`Self::options`].
+    ///
+    /// # Errors
+    /// As [`Self::options`] and [`simulate`].
+    pub fn run(&self, d: &Design) -> Result<Simulation, DesignError> {
+        simulate(d, &self.options(d)?)
     }
 }
 

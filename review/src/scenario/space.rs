@@ -13,6 +13,7 @@ use super::Checks;
 /// What the search minimises among the designs that pass.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum Objective {
     /// The propulsion system's mass (stages, PPU and release capacitor: the `stack-mass` row).
     Mass,

@@ -22,7 +22,7 @@ pub mod merit;
 pub mod search;
 pub mod space;
 
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 
 use crate::checks::Verdict;
 use crate::design::Design;
@@ -54,6 +54,91 @@ impl SearchOptions {
     /// 24 particles, 30 iterations, up to 8 swarms and 4 full reviews.
     pub fn new(review: ReviewOptions) -> Self {
         SearchOptions { review, particles: 24, iterations: 30, restarts: 8, verify: 4 }
+    }
+}
+
+/// What `stagesim design` asks, in its flags' names.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[cfg_attr(feature = "clap", derive(clap::Args))]
+#[serde(default, deny_unknown_fields)]
+pub struct SynthesisRequest {
+    /// Small Monte Carlo sizes in the final review: a quick look (the separation-study rows
+    /// cannot PASS on 16 runs, so a quick search ends WARN there at best).
+    #[cfg_attr(feature = "clap", arg(long))]
+    pub quick: bool,
+    /// Seed of every Monte Carlo and of the swarm.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = 1))]
+    pub seed: u64,
+    /// What to minimise (default: the scenario's `design.objective`; this flag sets that key).
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub objective: Option<Objective>,
+    /// Particles of the swarm.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SynthesisRequest::default().particles, value_name = "N"))]
+    pub particles: usize,
+    /// Iterations of the swarm (each screens one design per particle).
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SynthesisRequest::default().iterations, value_name = "N"))]
+    pub iterations: u64,
+    /// Swarms at most, each with the next seed, until one finds a design that passes the
+    /// screening.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SynthesisRequest::default().restarts, value_name = "N"))]
+    pub restarts: usize,
+    /// Designs that pass the screening given the full review, lightest first, before the
+    /// search gives up.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = SynthesisRequest::default().verify, value_name = "N"))]
+    pub verify: usize,
+}
+
+impl Default for SynthesisRequest {
+    fn default() -> Self {
+        let o = SearchOptions::new(ReviewOptions::new(false, 1));
+        Self {
+            quick: false,
+            seed: 1,
+            objective: None,
+            particles: o.particles,
+            iterations: o.iterations,
+            restarts: o.restarts,
+            verify: o.verify,
+        }
+    }
+}
+
+impl SynthesisRequest {
+    /// The `design.objective` override `objective` stands for, if given.
+    pub fn objective_override(&self) -> Option<Override> {
+        self.objective.map(|o| Override {
+            section: "design".into(),
+            key: "objective".into(),
+            value: toml::Value::String(o.id().into()),
+        })
+    }
+
+    /// The search options.
+    pub fn options(&self) -> SearchOptions {
+        SearchOptions {
+            review: ReviewOptions::new(self.quick, self.seed),
+            particles: self.particles,
+            iterations: self.iterations,
+            restarts: self.restarts,
+            verify: self.verify,
+        }
+    }
+
+    /// [`synthesize`] from `d`'s scenario with the objective set; `progress` gets a line of
+    /// text per stage of the search.
+    ///
+    /// # Errors
+    /// As [`synthesize`].
+    pub fn run(
+        &self,
+        d: &Design,
+        progress: &(dyn Fn(&str) + Sync),
+    ) -> Result<Synthesis, SynthesisError> {
+        let scenario = match self.objective_override() {
+            Some(ov) => Scenario::parse(&d.scenario().to_toml(), &[ov])?,
+            None => d.scenario().clone(),
+        };
+        synthesize(&scenario, &self.options(), progress)
     }
 }
 

@@ -1,0 +1,291 @@
+//! Closed-loop LQR guidance along the analytical reference (thesis 4.2.3-4.2.4): the escape on
+//! the reduced reference (C from eq 4.51, physical mass flow) and the MEO->GEO and LEO->GEO
+//! transfers at 10x the design's thrust, each flown with the exact-Jacobian scheduled gain and
+//! with the thesis' fixed eq 4.7 gain.
+
+use crate::{Design, DesignError};
+use serde::Serialize;
+use staging::trajectory::dynamics::{self, PolarState, THETA, VR, VTHETA};
+use staging::trajectory::guidance::lqr::{
+    GuidanceProblem, GuidanceResult, GuidedReference, LqrModel, LqrWeights, fly_escape_with,
+    fly_transfer_with,
+};
+use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
+
+/// Initial radius of the thesis' MEO->GEO transfer, m.
+pub const MEO_RADIUS_M: f64 = 20_000e3;
+/// Initial radius of the thesis' LEO->GEO transfer, m.
+pub const LEO_RADIUS_M: f64 = 7_000e3;
+/// Thrust multiple of the transfers (thesis 4.2.4: 10x the minimum thrust).
+pub const TRANSFER_THRUST_MULTIPLE: f64 = 10.0;
+/// Fraction of the transfers' thrust the reference flies (thesis 4.2.4).
+pub const TRANSFER_REFERENCE_FRACTION: f64 = 0.75;
+/// GEO orbits of circular reference after arrival.
+pub const TRANSFER_HOLD_ORBITS: f64 = 3.0;
+
+/// How a run ended.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Outcome {
+    /// It stayed on the reference (radius within 1 % at the end).
+    Followed,
+    /// It fell inward to the Earth.
+    Crashed,
+    /// It left the reference: radius off by more than 1 % at the end, m (negative: inward).
+    Diverged {
+        /// Final radius minus the reference's, m.
+        radius_error_m: f64,
+    },
+}
+
+/// The polar state in named SI fields.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct State {
+    /// Radius, m.
+    pub r_m: f64,
+    /// Angle, rad.
+    pub theta_rad: f64,
+    /// Radial velocity, m/s.
+    pub v_r_m_s: f64,
+    /// Angular velocity times r, m/s.
+    pub v_theta_m_s: f64,
+    /// Mass, kg.
+    pub mass_kg: f64,
+}
+
+impl From<&PolarState> for State {
+    fn from(y: &PolarState) -> Self {
+        Self {
+            r_m: y[0],
+            theta_rad: y[THETA],
+            v_r_m_s: y[VR],
+            v_theta_m_s: y[VTHETA],
+            mass_kg: y[4],
+        }
+    }
+}
+
+/// One closed-loop run.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Run {
+    /// When it ended, h.
+    pub end_time_h: f64,
+    /// Angle to the reference at the end, deg.
+    pub final_angle_error_deg: f64,
+    /// Radius minus the reference's at the end, m.
+    pub final_radius_error_m: f64,
+    /// Whether it fell inward to the Earth.
+    pub crashed: bool,
+    /// Smallest radius of the run, m.
+    pub min_radius_m: f64,
+    /// The state at the end.
+    pub final_state: State,
+    /// Largest residual of the Riccati solves (the gain's accuracy).
+    pub max_riccati_residual: f64,
+    /// How it ended.
+    pub outcome: Outcome,
+    /// The run's samples: time (s), state, thrust (radial, tangential) in N (not in the JSON:
+    /// the figures' data).
+    #[serde(skip)]
+    pub samples: Vec<(f64, PolarState, [f64; 2])>,
+}
+
+impl From<GuidanceResult> for Run {
+    fn from(r: GuidanceResult) -> Self {
+        let outcome = if r.crashed {
+            Outcome::Crashed
+        } else if r.radius_error.abs() > 0.01 * r.final_reference[0] {
+            Outcome::Diverged { radius_error_m: r.radius_error }
+        } else {
+            Outcome::Followed
+        };
+        Self {
+            end_time_h: r.t_end / staging::constants::HOUR,
+            final_angle_error_deg: r.angle_error_deg,
+            final_radius_error_m: r.radius_error,
+            crashed: r.crashed,
+            min_radius_m: r.samples.iter().map(|s| s.1[0]).fold(f64::INFINITY, f64::min),
+            final_state: (&r.final_state).into(),
+            max_riccati_residual: r.max_riccati_residual,
+            outcome,
+            samples: r.samples,
+        }
+    }
+}
+
+/// The escape along the reduced reference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct ReducedEscape {
+    /// The thrust reduction factor C of the reference (thesis eq 4.51, physical mass flow).
+    pub c: f64,
+    /// The run.
+    pub run: Run,
+}
+
+/// The three runs of one LQR model.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Runs {
+    /// What the model assumes.
+    pub assumptions: Assumptions,
+    /// Escape along the reduced reference.
+    pub escape_reduced_reference: ReducedEscape,
+    /// MEO (20 000 km) -> GEO at 10x thrust.
+    pub meo_to_geo: Run,
+    /// LEO (7000 km) -> GEO at 10x thrust.
+    pub leo_to_geo: Run,
+}
+
+/// The assumptions of one model, in words.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Assumptions {
+    /// The linear model.
+    pub linearisation: &'static str,
+    /// How the gain is scheduled.
+    pub gain: &'static str,
+    /// The weights.
+    pub weights: &'static str,
+    /// The thrust limit.
+    pub saturation: &'static str,
+    /// The transfers' setup.
+    pub transfers: String,
+}
+
+/// What the thesis reports.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Published {
+    /// MEO->GEO final angle to the reference, deg (thesis 4.2.4).
+    pub meo_to_geo_angle_deg: f64,
+    /// LEO->GEO (thesis 4.2.4).
+    pub leo_to_geo: &'static str,
+}
+
+/// Both models' runs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct LqrGuidance {
+    /// Exact Jacobian of thesis eq 4.34 at the reference radius, gains scheduled.
+    pub exact: Runs,
+    /// Thesis eqs 4.7-4.8 as printed, one fixed gain at the initial orbit.
+    pub thesis_model: Runs,
+    /// Gain schedule points of the exact model.
+    pub gain_schedule_points: usize,
+    /// The design's average thrust, N (the escape's `F_max`; the transfers fly 10x it).
+    pub thrust_n: f64,
+    /// What the thesis reports.
+    pub thesis: Published,
+    /// The model whose runs the figures show.
+    pub plotted_model: LqrModel,
+}
+
+/// The problem every run starts from: the design's orbit, mass, average thrust and exhaust
+/// velocity, Bryson weights, 400 schedule points.
+pub fn base_problem(d: &Design) -> GuidanceProblem {
+    GuidanceProblem {
+        mu: d.orbit.mu_m3_s2,
+        r0: d.orbit.initial_radius_m,
+        m0: d.spacecraft.initial_mass_kg,
+        f_max: d.propulsion.average_thrust_n,
+        exhaust_velocity: d.propulsion.exhaust_velocity_m_s,
+        weights: LqrWeights::default(),
+        schedule_points: 400,
+    }
+}
+
+/// The reference a transfer from `r0` follows: A.12 at 75 % of the 10x thrust, then the GEO
+/// circle (thesis 4.2.4).
+///
+/// # Errors
+/// [`DesignError::Trajectory`] when the reference cannot be built.
+pub fn transfer_reference(d: &Design, r0: f64) -> Result<GuidedReference, DesignError> {
+    let base = base_problem(d);
+    let thrust = TRANSFER_REFERENCE_FRACTION * TRANSFER_THRUST_MULTIPLE * base.f_max;
+    Ok(GuidedReference::Transfer {
+        reference: ReferenceTrajectory::new(base.mu, r0, thrust / base.m0)?,
+        r_final: dynamics::R_GEO,
+        thrust,
+    })
+}
+
+/// The reduced reference of the escape: thrust reduction factor C (eq 4.51) and the reference
+/// at acceleration `C F / m0`.
+///
+/// # Errors
+/// [`DesignError::Trajectory`] when the reduction or the reference fails.
+pub fn reduced_reference(d: &Design) -> Result<(f64, ReferenceTrajectory), DesignError> {
+    let base = base_problem(d);
+    let c = ReductionProblem {
+        mu: base.mu,
+        r0: base.r0,
+        m0: base.m0,
+        thrust: base.f_max,
+        exhaust_velocity: base.exhaust_velocity,
+        mass_flow: ReductionMassFlow::Magnitude,
+        staging: None,
+    }
+    .solve()?;
+    Ok((c.c, ReferenceTrajectory::new(base.mu, base.r0, c.a_p)?))
+}
+
+/// Flies the three runs with both models.
+///
+/// # Errors
+/// [`DesignError::Trajectory`] when a Riccati solve or the integrator fails.
+pub fn lqr(d: &Design) -> Result<LqrGuidance, DesignError> {
+    let base = base_problem(d);
+    let (c, _) = reduced_reference(d)?;
+    let ten = GuidanceProblem { f_max: TRANSFER_THRUST_MULTIPLE * base.f_max, ..base };
+    let transfers = format!(
+        "{} kg, {TRANSFER_THRUST_MULTIPLE}x the design's thrust, reference at {} %, {TRANSFER_HOLD_ORBITS} GEO orbits of hold",
+        base.m0,
+        100.0 * TRANSFER_REFERENCE_FRACTION
+    );
+    let fly = |model: LqrModel, assumptions: Assumptions| -> Result<Runs, DesignError> {
+        let transfer = |r0: f64| {
+            fly_transfer_with(
+                model,
+                &GuidanceProblem { r0, ..ten },
+                dynamics::R_GEO,
+                TRANSFER_REFERENCE_FRACTION,
+                TRANSFER_HOLD_ORBITS,
+            )
+        };
+        Ok(Runs {
+            assumptions,
+            escape_reduced_reference: ReducedEscape {
+                c,
+                run: fly_escape_with(model, &base, c)?.into(),
+            },
+            meo_to_geo: transfer(MEO_RADIUS_M)?.into(),
+            leo_to_geo: transfer(LEO_RADIUS_M)?.into(),
+        })
+    };
+    let weights = "Bryson: 100 km, 1 deg, 10 m/s, 10 m/s; R = I / F_max^2";
+    Ok(LqrGuidance {
+        exact: fly(
+            LqrModel::ExactJacobian,
+            Assumptions {
+                linearisation: "exact Jacobian of thesis eq 4.34 at the reference radius (eq 4.7 as printed is not used)",
+                gain: "scheduled along the reference",
+                weights,
+                saturation: "|F| <= F_max",
+                transfers: transfers.clone(),
+            },
+        )?,
+        thesis_model: fly(
+            LqrModel::Thesis,
+            Assumptions {
+                linearisation: "thesis eqs 4.7-4.8 as printed (SI), at the initial orbit r0, v0, m0 and the reference thrust F",
+                gain: "fixed (one Riccati solve per run); mass reference m0 - F t / c during a transfer, constant after; not fed back for escape",
+                weights: "the same Bryson weights on r, theta, v_r, v_theta; zero on the mass; R = I / F_max^2",
+                saturation: "|F| <= F_max",
+                transfers,
+            },
+        )?,
+        gain_schedule_points: base.schedule_points,
+        thrust_n: base.f_max,
+        thesis: Published {
+            meo_to_geo_angle_deg: 1.7,
+            leo_to_geo: "LQR fails, spacecraft falls inward",
+        },
+        plotted_model: LqrModel::ExactJacobian,
+    })
+}
