@@ -60,7 +60,7 @@ fn pytest(root: &Path, env: &Provisioned, fmu: &Path, wheel: &Path) -> Result<()
     eprintln!("xtask: pytest cosim-tests/");
     let status = Command::new(&env.python)
         .current_dir(root)
-        .args(["-m", "pytest", "-q", "cosim-tests"])
+        .args(["-m", "pytest", "-q", "cosim-tests", "python/tests"])
         // The debug binary, which `cargo test --workspace` has just built (the CLI's tests run it).
         .env("STAGESIM_BIN", env.target_dir(root).join("debug/stagesim"))
         .env("STAGESIM_FMU", fmu)
