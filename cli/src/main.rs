@@ -84,6 +84,9 @@ enum Command {
     /// `CosimExecution.from_ssp_file`; README "In a spacecraft simulation" shows how to connect a
     /// power model.
     Ssp(cmd::ssp::Args),
+    /// A trade study: the same analyses at every point of a grid or a Latin-hypercube sample
+    /// over scenario keys; DIR/sweep.csv, DIR/sweep.parquet and a trade plot per figure of merit.
+    Sweep(cmd::sweep::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -110,6 +113,7 @@ fn main() -> std::process::ExitCode {
             Command::Study(args) => cmd::study::run(args, &ctx),
             Command::Design(args) => cmd::design::run(args, &ctx),
             Command::Ssp(args) => cmd::ssp::run(args, &ctx),
+            Command::Sweep(args) => cmd::sweep::run(args, &ctx),
         });
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -84,7 +84,7 @@ pub struct StudyConfig {
 
 /// One run's inputs and outputs.
 #[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct StudyRun {
     /// Run index.
     pub index: usize,
@@ -357,14 +357,34 @@ pub fn run_study(
     cfg: &StudyConfig,
     progress: &(dyn Fn(usize) + Sync),
 ) -> Result<StudyResult, MechanismError> {
+    Ok(StudyResult::of_runs(run_study_runs(design, cfg, 0..cfg.runs, progress)?))
+}
+
+/// Runs `runs` of the study (a shard: run `i` draws from stream `i` of the seed, so the runs
+/// of any split, put back in order, are the whole study's); `progress(done)` after each.
+///
+/// # Errors
+/// An invalid configuration, a range outside `0..cfg.runs`, or a run that fails.
+pub fn run_study_runs(
+    design: &StackDesign,
+    cfg: &StudyConfig,
+    runs: std::ops::Range<usize>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<StudyRun>, MechanismError> {
     cfg.validate(design)?;
+    if runs.start > runs.end || runs.end > cfg.runs {
+        return Err(MechanismError::Parameter {
+            name: "study: shard of runs".into(),
+            value: runs.end as f64,
+            expected: format!("a range {}..{} within 0..{}", runs.start, runs.end, cfg.runs),
+        });
+    }
     let done = AtomicUsize::new(0);
     // One compiled model per worker, retuned to each run's sample (the same model a compile of
     // the sample gives, so results do not depend on which worker ran which run).
     let compile = || EjectionModel::from_design(design, cfg.stage, EJECTION_TIMESTEP_S);
     compile()?;
-    let runs: Vec<StudyRun> = (0..cfg.runs)
-        .into_par_iter()
+    runs.into_par_iter()
         .map_init(compile, |model, i| {
             let r = match model {
                 Ok(m) => one_run(design, cfg, i, m),
@@ -377,20 +397,27 @@ pub fn run_study(
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
             r
         })
-        .collect::<Result<_, _>>()?;
-    let col = |f: &dyn Fn(&StudyRun) -> f64| -> Vec<f64> { runs.iter().map(f).collect() };
-    Ok(StudyResult {
-        separation_velocity_m_s: percentiles(&col(&|r| r.separation_velocity_m_s)),
-        tip_off_deg_s: percentiles(&col(&|r| r.tip_off_deg_s)),
-        bus_tip_off_deg_s: percentiles(&col(&|r| r.bus_tip_off_deg_s)),
-        min_clearance_m: percentiles(&col(&|r| r.min_clearance_m)),
-        recontact_probability: runs.iter().filter(|r| r.recontact).count() as f64
-            / runs.len() as f64,
-        skew_s: percentiles(&col(&|r| r.skew_s)),
-        release_time_s: percentiles(&col(&|r| {
-            r.release_times_s.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
-        })),
-        timestep_s: EJECTION_TIMESTEP_S,
-        runs,
-    })
+        .collect::<Result<_, _>>()
+}
+
+impl StudyResult {
+    /// The percentiles and the re-contact probability of `runs` (every run of a study, in
+    /// index order).
+    pub fn of_runs(runs: Vec<StudyRun>) -> Self {
+        let col = |f: &dyn Fn(&StudyRun) -> f64| -> Vec<f64> { runs.iter().map(f).collect() };
+        StudyResult {
+            separation_velocity_m_s: percentiles(&col(&|r| r.separation_velocity_m_s)),
+            tip_off_deg_s: percentiles(&col(&|r| r.tip_off_deg_s)),
+            bus_tip_off_deg_s: percentiles(&col(&|r| r.bus_tip_off_deg_s)),
+            min_clearance_m: percentiles(&col(&|r| r.min_clearance_m)),
+            recontact_probability: runs.iter().filter(|r| r.recontact).count() as f64
+                / runs.len() as f64,
+            skew_s: percentiles(&col(&|r| r.skew_s)),
+            release_time_s: percentiles(&col(&|r| {
+                r.release_times_s.iter().cloned().fold(f64::NEG_INFINITY, f64::max)
+            })),
+            timestep_s: EJECTION_TIMESTEP_S,
+            runs,
+        }
+    }
 }

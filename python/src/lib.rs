@@ -30,7 +30,9 @@ fn scenario_from_json(json: &str) -> Result<Scenario, String> {
     let mut v: Value = serde_json::from_str(json).map_err(|e| format!("the scenario: {e}"))?;
     strip_nulls(&mut v);
     let Value::Object(_) = v else {
-        return Err("the scenario: expected a dict of sections, e.g. {\"stages\": {\"count\": 6}}".into());
+        return Err(
+            "the scenario: expected a dict of sections, e.g. {\"stages\": {\"count\": 6}}".into()
+        );
     };
     let table: toml::Table = toml::Table::try_from(v).map_err(|e| format!("the scenario: {e}"))?;
     let text = toml::to_string(&table).map_err(|e| format!("the scenario: {e}"))?;
@@ -50,6 +52,10 @@ fn strip_nulls(v: &mut Value) {
 
 fn to_json(s: &Scenario) -> Result<String, String> {
     serde_json::to_string(s).map_err(|e| format!("the scenario as JSON: {e}"))
+}
+
+fn sweep_spec(json: &str) -> PyResult<review::sweep::SweepSpec> {
+    serde_json::from_str(json).map_err(|e| err(format!("sweep spec: {e}")))
 }
 
 fn read(path: &str, what: &str) -> Result<String, String> {
@@ -126,6 +132,99 @@ mod _stagesim {
             };
             let v = api::analyse(name, &d, &options, files).map_err(|e| e.to_string())?;
             serde_json::to_string(&v).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
+    /// Runs the sweep `spec` (JSON) on the scenario (JSON), the points in parallel; the table as
+    /// JSON.
+    #[pyfunction]
+    fn sweep(py: Python<'_>, scenario: &str, spec: &str) -> PyResult<String> {
+        let (s, spec) = (scenario_from_json(scenario).map_err(err)?, sweep_spec(spec)?);
+        py.detach(move || {
+            let t = review::sweep::run(&s, &spec, &|_| ()).map_err(|e| e.to_string())?;
+            serde_json::to_string(&t).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
+    /// The points of the sweep `spec` (JSON) on the scenario (JSON), as JSON.
+    #[pyfunction]
+    fn sweep_points(scenario: &str, spec: &str) -> PyResult<String> {
+        let (s, spec) = (scenario_from_json(scenario).map_err(err)?, sweep_spec(spec)?);
+        let p = spec.points(&s).map_err(err)?;
+        serde_json::to_string(&p).map_err(err)
+    }
+
+    /// The rows of `points` (JSON list, from `sweep_points`), one after the other: a shard.
+    #[pyfunction]
+    fn sweep_rows(py: Python<'_>, scenario: &str, spec: &str, points: &str) -> PyResult<String> {
+        let (s, spec) = (scenario_from_json(scenario).map_err(err)?, sweep_spec(spec)?);
+        let points: Vec<review::sweep::Point> = serde_json::from_str(points).map_err(err)?;
+        py.detach(move || {
+            let rows = points
+                .iter()
+                .map(|p| review::sweep::evaluate(&s, &spec, p))
+                .collect::<Result<Vec<_>, _>>()
+                .map_err(|e| e.to_string())?;
+            serde_json::to_string(&rows).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
+    /// The table of `rows` (JSON list, the shards' rows in any order), checked against the
+    /// spec's points, as JSON.
+    #[pyfunction]
+    fn sweep_table(scenario: &str, spec: &str, rows: &str) -> PyResult<String> {
+        let (s, spec) = (scenario_from_json(scenario).map_err(err)?, sweep_spec(spec)?);
+        let rows: Vec<review::sweep::Row> = serde_json::from_str(rows).map_err(err)?;
+        let t = review::sweep::table(&s, &spec, rows).map_err(err)?;
+        serde_json::to_string(&t).map_err(err)
+    }
+
+    /// Runs `start..end` of the separation study `options` (JSON, `stagesim study`'s flags)
+    /// asks for: a shard, its runs as JSON.
+    #[pyfunction]
+    fn study_shard(
+        py: Python<'_>,
+        scenario: &str,
+        options: &str,
+        start: usize,
+        end: usize,
+    ) -> PyResult<String> {
+        let s = scenario_from_json(scenario).map_err(err)?;
+        let r: review::analysis::study::StudyRequest =
+            serde_json::from_str(options).map_err(err)?;
+        py.detach(move || {
+            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
+            let runs = r.shard(&d, start..end).map_err(|e| e.to_string())?;
+            serde_json::to_string(&runs).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
+    /// The separation study merged from its shards' runs (a JSON list of the shards' JSON), as
+    /// JSON: the same as `analyse("study", ...)`.
+    #[pyfunction]
+    fn study_merge(
+        py: Python<'_>,
+        scenario: &str,
+        options: &str,
+        shards: Vec<String>,
+    ) -> PyResult<String> {
+        let s = scenario_from_json(scenario).map_err(err)?;
+        let r: review::analysis::study::StudyRequest =
+            serde_json::from_str(options).map_err(err)?;
+        py.detach(move || {
+            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
+            let mut runs = Vec::new();
+            for shard in &shards {
+                let part: Vec<review::analysis::study::StudyRun> =
+                    serde_json::from_str(shard).map_err(|e| format!("a study shard: {e}"))?;
+                runs.extend(part);
+            }
+            let st = r.merge(&d, runs).map_err(|e| e.to_string())?;
+            serde_json::to_string(&st).map_err(|e| e.to_string())
         })
         .map_err(err)
     }

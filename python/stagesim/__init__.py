@@ -40,6 +40,7 @@ __all__ = [
     "report",
     "resolve",
     "scenario_toml",
+    "sweep",
 ]
 
 #: The analyses :func:`analyse` runs, by the ``stagesim`` subcommand that prints them.
@@ -144,3 +145,30 @@ def report(scenario: Optional[Scenario], out_dir: PathLike, quick: bool = False,
     """Writes the design review into ``out_dir`` (``index.html``, the figures, ``report.json``,
     ``scenario.toml``) as ``stagesim report --out DIR`` does, and gives ``report.json``."""
     return json.loads(_stagesim.report(_scenario_json(scenario), os.fspath(out_dir), quick, seed))
+
+
+def _table(t: dict) -> dict:
+    rows = t["rows"]
+    columns: dict = {"point": np.asarray([r["point"]["index"] for r in rows], dtype=np.int64)}
+    for i, key in enumerate(t["keys"]):
+        values = [r["point"]["values"][i][1] for r in rows]
+        columns[key] = arrays(values) if all(_is_number(v) for v in values) else values
+    for j, name in enumerate(t["collect"]):
+        columns[name] = np.asarray([np.nan if r["values"][j] is None else r["values"][j] for r in rows], dtype=np.float64)
+    return {
+        "keys": t["keys"],
+        "collect": t["collect"],
+        "columns": columns,
+        "errors": [r["error"] for r in rows],
+    }
+
+
+def sweep(spec: Mapping[str, Any], scenario: Optional[Scenario] = None) -> dict:
+    """A trade study (``stagesim sweep``): ``spec`` is the sweep spec as a dict (``analyses``,
+    ``options``, ``vary``, ``sample``, ``collect``, as in the TOML file), run on ``scenario``
+    (``None``: the default) with the points in parallel on this machine. The table: ``keys``
+    (the varied scenario keys), ``collect`` (the figures of merit), ``columns`` (``point``, each
+    key and each figure of merit as an array; NaN where a point failed) and ``errors`` (None, or
+    why the point gave no values). ``pandas.DataFrame(t["columns"])`` is the table as a frame.
+    :func:`stagesim.dask.sweep` runs the same spec on a cluster, with the same numbers."""
+    return _table(json.loads(_stagesim.sweep(_scenario_json(scenario), json.dumps(dict(spec)))))

@@ -21,6 +21,9 @@
 //! - [`api`]: every analysis by its command's name, options and result as JSON values (the
 //!   Python package's one call), the same requests the `stagesim` commands run.
 //!
+//! - [`sweep`]: trade studies, the same analyses at the points of a grid or a Latin-hypercube
+//!   sample, one row of figures of merit each, the same rows wherever a point is evaluated.
+//!
 //! No files, no terminal, no command-line parsing: the `stagesim` binary, and later the Python
 //! package, call this crate.
 
@@ -33,6 +36,7 @@ pub mod fix;
 pub mod format;
 pub mod report;
 pub mod scenario;
+pub mod sweep;
 pub mod synthesis;
 
 pub use design::Design;

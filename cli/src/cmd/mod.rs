@@ -15,3 +15,4 @@ pub mod scenario;
 pub mod simulate;
 pub mod ssp;
 pub mod study;
+pub mod sweep;

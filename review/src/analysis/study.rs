@@ -8,6 +8,8 @@ use super::eject::{ReleaseTimes, release_times};
 use crate::design::Design;
 use crate::error::DesignError;
 use mechanism::Span;
+/// One run of the study (its inputs and outputs): what a shard gives.
+pub use mechanism::study::StudyRun;
 use mechanism::study::{FuseRelease, StudyConfig, StudyResult, StudyTolerances, run_study};
 use serde::{Deserialize, Serialize};
 
@@ -152,6 +154,26 @@ impl StudyRequest {
     pub fn run(&self, d: &Design, progress: &(dyn Fn(usize) + Sync)) -> Result<Study, DesignError> {
         study(d, &self.options()?, progress)
     }
+
+    /// [`study_runs`] of `runs`: a shard of this study.
+    ///
+    /// # Errors
+    /// As [`study_runs`].
+    pub fn shard(
+        &self,
+        d: &Design,
+        runs: std::ops::Range<usize>,
+    ) -> Result<Vec<StudyRun>, DesignError> {
+        study_runs(d, &self.options()?, runs, &|_| ())
+    }
+
+    /// [`study_of_runs`]: the study merged from its shards' runs.
+    ///
+    /// # Errors
+    /// As [`study_of_runs`].
+    pub fn merge(&self, d: &Design, runs: Vec<StudyRun>) -> Result<Study, DesignError> {
+        study_of_runs(d, &self.options()?, runs)
+    }
 }
 
 /// The separation study.
@@ -282,16 +304,15 @@ pub fn binomial_upper(k: usize, n: usize) -> f64 {
     hi
 }
 
-/// Runs the study; `progress` gets the number of runs done.
-///
-/// # Errors
-/// [`DesignError::Option`] for a negative tolerance, no runs, or a diameter scatter above 25 %
-/// of the wire; the ejection's own errors (the stage not released, the stack not fitting).
-pub fn study(
-    d: &Design,
-    o: &StudyOptions,
-    progress: &(dyn Fn(usize) + Sync),
-) -> Result<Study, DesignError> {
+/// The mechanism study a design and options set up: the stack, the configuration and the
+/// nominal release.
+struct Prepared {
+    design: mechanism::StackDesign,
+    cfg: StudyConfig,
+    nominal_release: ReleaseTimes,
+}
+
+fn prepare(d: &Design, o: &StudyOptions) -> Result<Prepared, DesignError> {
     let bad = |name, value: f64, accepted: &str| DesignError::Option {
         name,
         value: value.to_string(),
@@ -343,14 +364,70 @@ pub fn study(
         fuse,
         span: o.span,
     };
-    let result = run_study(&design, &cfg, progress)?;
-    Ok(Study {
+    Ok(Prepared { design, cfg, nominal_release })
+}
+
+fn assemble(o: &StudyOptions, nominal_release: ReleaseTimes, result: StudyResult) -> Study {
+    Study {
         options: *o,
         nominal_release,
         confidence: Confidence::of(&result),
         tip_off_drivers: tip_off_drivers(&result),
         result,
-    })
+    }
+}
+
+/// Runs the study; `progress` gets the number of runs done.
+///
+/// # Errors
+/// [`DesignError::Option`] for a negative tolerance, no runs, or a diameter scatter above 25 %
+/// of the wire; the ejection's own errors (the stage not released, the stack not fitting).
+pub fn study(
+    d: &Design,
+    o: &StudyOptions,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Study, DesignError> {
+    let p = prepare(d, o)?;
+    let result = run_study(&p.design, &p.cfg, progress)?;
+    Ok(assemble(o, p.nominal_release, result))
+}
+
+/// Runs `runs` (a range of run indices within `0..o.runs`) of the study: a shard for another
+/// machine. Run `i` draws from stream `i` of the seed, so the shards' runs, put back in index
+/// order, are the runs [`study`] makes ([`study_of_runs`] merges them).
+///
+/// # Errors
+/// As [`study`]; a range outside `0..o.runs`.
+pub fn study_runs(
+    d: &Design,
+    o: &StudyOptions,
+    runs: std::ops::Range<usize>,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Vec<StudyRun>, DesignError> {
+    let p = prepare(d, o)?;
+    Ok(mechanism::study::run_study_runs(&p.design, &p.cfg, runs, progress)?)
+}
+
+/// The study of `runs`, every run of `o` from its shards ([`study_runs`]) in any order: the
+/// same [`Study`] as [`study`], percentiles, bounds and drivers included.
+///
+/// # Errors
+/// [`DesignError::Option`] when the runs are not each of `0..o.runs` once; as [`study`].
+pub fn study_of_runs(
+    d: &Design,
+    o: &StudyOptions,
+    mut runs: Vec<StudyRun>,
+) -> Result<Study, DesignError> {
+    let p = prepare(d, o)?;
+    runs.sort_by_key(|r| r.index);
+    if runs.len() != o.runs || runs.iter().enumerate().any(|(i, r)| r.index != i) {
+        return Err(DesignError::Option {
+            name: "study shards",
+            value: format!("{} runs", runs.len()),
+            accepted: format!("every run 0..{} once", o.runs),
+        });
+    }
+    Ok(assemble(o, p.nominal_release, StudyResult::of_runs(runs)))
 }
 
 /// Ranks of `v` (1-based, ties share their mean rank).

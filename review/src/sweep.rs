@@ -1,0 +1,472 @@
+//! Trade studies: the same analyses at many design points, one row of figures of merit each.
+//!
+//! A sweep spec (TOML for `stagesim sweep`, a dict in Python) names the analyses to run
+//! (`analyses = ["mission"]`), their options (`[options.mission] mc_samples = 20000`), the
+//! points (a grid, `[vary] "stages.count" = [4, 6, 8]`, a Latin-hypercube sample,
+//! `[sample] points = 100` with `[sample.ranges] "thruster.throttle" = [0.3, 1.0]`, or the
+//! product of both) and the figures of merit to collect (`collect = ["mission.sizing.system_mass_kg"]`,
+//! dotted paths into the analyses' results; [`default_collect`] otherwise).
+//!
+//! Every point is the base scenario with its values as `--set` overrides, resolved again, and
+//! its analyses run with the spec's options, seeds included: the same Monte Carlo streams at
+//! every point (common random numbers, so a trade curve is not noise) and the same row wherever
+//! and in whichever order a point is evaluated. That is what lets a cluster shard the points
+//! ([`evaluate`] one at a time) and still give the local run's table bit for bit. A point whose
+//! scenario is refused or whose analysis fails keeps its row, with the error and no values.
+
+use crate::Design;
+use crate::api::{self, Files};
+use crate::scenario::{Override, Scenario};
+use rand::seq::SliceRandom;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use serde::{Deserialize, Serialize};
+use serde_json::Value;
+use std::collections::BTreeMap;
+
+/// Most points a sweep takes (a grid's product included).
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// The Latin-hypercube part of a spec.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Sample {
+    /// Points of the sample.
+    pub points: usize,
+    /// Seed of the sample's permutations and positions.
+    #[serde(default = "one")]
+    pub seed: u64,
+    /// `[min, max]` of each scenario key; a key whose default value is an integer is sampled
+    /// as integers (rounded).
+    pub ranges: BTreeMap<String, [f64; 2]>,
+}
+
+fn one() -> u64 {
+    1
+}
+
+/// A sweep: what to run, where, and what to keep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepSpec {
+    /// Analyses run at every point, by their `stagesim` subcommand names
+    /// ([`api::ANALYSES`]).
+    pub analyses: Vec<String>,
+    /// Options of each analysis, with the subcommand's flag names.
+    #[serde(default)]
+    pub options: BTreeMap<String, Value>,
+    /// Grid: every combination of these values of these scenario keys (`section.key`).
+    #[serde(default)]
+    pub vary: BTreeMap<String, Vec<toml::Value>>,
+    /// Latin-hypercube sample (combined with every grid point when both are given).
+    #[serde(default)]
+    pub sample: Option<Sample>,
+    /// Figures of merit: `analysis.path.to.number` (a number or a boolean; a list index is a
+    /// number segment); default [`default_collect`] of each analysis.
+    #[serde(default)]
+    pub collect: Option<Vec<String>>,
+}
+
+/// Why a sweep spec was refused.
+#[derive(Debug, thiserror::Error)]
+pub enum SweepError {
+    /// The spec does not parse or names something unknown.
+    #[error("sweep spec: {0}")]
+    Spec(String),
+    /// A point's collected path is not in the result, or not a number.
+    #[error("sweep spec: collect `{path}`: {why}")]
+    Collect {
+        /// The path.
+        path: String,
+        /// What is wrong, and what is there.
+        why: String,
+    },
+}
+
+/// The figures of merit collected by default from `analysis`.
+pub fn default_collect(analysis: &str) -> &'static [&'static str] {
+    match analysis {
+        "mission" => &[
+            "achieves.stages",
+            "achieves.delta_v_capability_m_s",
+            "achieves.reaches_target",
+            "delta_v_target_m_s",
+            "success.probability",
+            "sizing.system_mass_kg",
+            "sizing.system_volume_u",
+            "sizing.payload_mass_kg",
+            "sizing.fits",
+            "firing_time.staged_exact_s",
+        ],
+        "fuse" => &[
+            "check.outcome.energy.drawn_j",
+            "check.available_energy_j",
+            "check.required_energy_j",
+            "charge.time_s",
+        ],
+        "modes" => &["random_vibration.margin_of_safety"],
+        "eject" => {
+            &["ejections.0.result.separation_velocity_m_s", "ejections.0.result.min_clearance_m"]
+        }
+        "study" => &[
+            "result.separation_velocity_m_s.p01",
+            "result.tip_off_deg_s.p99",
+            "result.min_clearance_m.p01",
+            "result.recontact_probability",
+        ],
+        "simulate" => &["escape_time_s", "last.delta_v_m_s", "last.mass_kg"],
+        "degrade" => &["decision.hold_time_s"],
+        "escape" => &["unstaged.escape_time_s", "unstaged.run.delta_v", "unstaged.run.final_mass"],
+        _ => &[],
+    }
+}
+
+/// One design point: its index and the scenario values that make it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Point {
+    /// Row number, 0-based, in the spec's order (grid, then sample).
+    pub index: usize,
+    /// `section.key` and its value, in the columns' order.
+    pub values: Vec<(String, toml::Value)>,
+}
+
+/// One row of the table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Row {
+    /// The point.
+    pub point: Point,
+    /// Each figure of merit (`None` where the point failed, or a value is missing); booleans
+    /// as 0 and 1.
+    pub values: Vec<Option<f64>>,
+    /// Why the point gave no values, if it did not.
+    pub error: Option<String>,
+}
+
+/// The sweep's table.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Table {
+    /// The varied keys, in the columns' order.
+    pub keys: Vec<String>,
+    /// The figures of merit, in the columns' order.
+    pub collect: Vec<String>,
+    /// Every point's row, in point order.
+    pub rows: Vec<Row>,
+}
+
+impl SweepSpec {
+    /// A spec from TOML text.
+    ///
+    /// # Errors
+    /// [`SweepError::Spec`] naming what does not parse.
+    pub fn from_toml(text: &str) -> Result<Self, SweepError> {
+        toml::from_str(text).map_err(|e| SweepError::Spec(e.to_string()))
+    }
+
+    /// The figures of merit, each `analysis.path`.
+    pub fn collect(&self) -> Vec<String> {
+        match &self.collect {
+            Some(c) => c.clone(),
+            None => self
+                .analyses
+                .iter()
+                .flat_map(|a| default_collect(a).iter().map(move |p| format!("{a}.{p}")))
+                .collect(),
+        }
+    }
+
+    /// The varied keys: the grid's, then the sample's.
+    pub fn keys(&self) -> Vec<String> {
+        let mut k: Vec<String> = self.vary.keys().cloned().collect();
+        if let Some(s) = &self.sample {
+            k.extend(s.ranges.keys().filter(|x| !self.vary.contains_key(*x)).cloned());
+        }
+        k
+    }
+
+    /// Checks the spec against the base scenario: known analyses, options that parse, keys the
+    /// scenario has, values and ranges of the right kind, collected paths that start with an
+    /// analysis of the spec.
+    ///
+    /// # Errors
+    /// [`SweepError::Spec`] naming the first problem and what is accepted.
+    pub fn validate(&self, base: &Scenario) -> Result<(), SweepError> {
+        let bad = |m: String| Err(SweepError::Spec(m));
+        if self.analyses.is_empty() {
+            return bad(format!(
+                "`analyses` is empty: name one or more of {}",
+                api::ANALYSES.join(", ")
+            ));
+        }
+        for a in &self.analyses {
+            if !api::ANALYSES.contains(&a.as_str()) || a == "design" {
+                return bad(format!(
+                    "analysis `{a}`: expected one of {} (`design` is a search, not a point)",
+                    api::ANALYSES
+                        .iter()
+                        .filter(|x| **x != "design")
+                        .copied()
+                        .collect::<Vec<_>>()
+                        .join(", ")
+                ));
+            }
+        }
+        for a in self.options.keys() {
+            if !self.analyses.contains(a) {
+                return bad(format!("[options.{a}]: `{a}` is not in `analyses`"));
+            }
+        }
+        let table = toml::Table::try_from(base).map_err(|e| SweepError::Spec(e.to_string()))?;
+        for key in self.keys() {
+            let Some(default) = lookup(&table, &key) else {
+                return bad(format!(
+                    "`{key}` is not a scenario key (`section.key`, as `--set` takes)"
+                ));
+            };
+            if let Some(values) = self.vary.get(&key) {
+                if values.is_empty() {
+                    return bad(format!("[vary] `{key}` has no values"));
+                }
+            }
+            if let Some(r) = self.sample.as_ref().and_then(|s| s.ranges.get(&key)) {
+                if !(default.is_integer() || default.is_float()) {
+                    return bad(format!(
+                        "[sample.ranges] `{key}`: a range needs a numeric key (its default is {default})"
+                    ));
+                }
+                if !(r[0].is_finite() && r[1].is_finite() && r[0] <= r[1]) {
+                    return bad(format!(
+                        "[sample.ranges] `{key}` = {r:?}: expected [min, max] with min <= max"
+                    ));
+                }
+            }
+        }
+        if let Some(s) = &self.sample {
+            if s.points == 0 {
+                return bad("[sample] points = 0: expected at least 1".into());
+            }
+        }
+        let n = self.point_count();
+        if n == 0 || n > MAX_POINTS {
+            return bad(format!("{n} points: expected 1 to {MAX_POINTS}"));
+        }
+        for path in self.collect() {
+            let head = path.split('.').next().unwrap_or("");
+            if !self.analyses.iter().any(|a| a == head) {
+                return bad(format!(
+                    "collect `{path}`: it must start with an analysis of `analyses`"
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    fn point_count(&self) -> usize {
+        let grid: usize = self
+            .vary
+            .values()
+            .map(Vec::len)
+            .try_fold(1usize, |a, n| a.checked_mul(n))
+            .unwrap_or(usize::MAX);
+        let sample = self.sample.as_ref().map_or(1, |s| s.points);
+        grid.saturating_mul(sample)
+    }
+
+    /// Every point, in order: the grid's combinations (the last key varying fastest), each
+    /// with every sample point.
+    ///
+    /// # Errors
+    /// As [`Self::validate`].
+    pub fn points(&self, base: &Scenario) -> Result<Vec<Point>, SweepError> {
+        self.validate(base)?;
+        let table = toml::Table::try_from(base).map_err(|e| SweepError::Spec(e.to_string()))?;
+        let mut grid: Vec<Vec<(String, toml::Value)>> = vec![vec![]];
+        for (key, values) in &self.vary {
+            grid = grid
+                .into_iter()
+                .flat_map(|p| {
+                    values.iter().map(move |v| {
+                        let mut q = p.clone();
+                        q.push((key.clone(), v.clone()));
+                        q
+                    })
+                })
+                .collect();
+        }
+        let sample = match &self.sample {
+            None => vec![vec![]],
+            Some(s) => latin_hypercube(s, &table),
+        };
+        let mut points = Vec::with_capacity(grid.len() * sample.len());
+        for g in &grid {
+            for s in &sample {
+                let mut values = g.clone();
+                values.extend(s.iter().cloned());
+                points.push(Point { index: points.len(), values });
+            }
+        }
+        Ok(points)
+    }
+}
+
+fn lookup<'a>(t: &'a toml::Table, key: &str) -> Option<&'a toml::Value> {
+    let (section, k) = key.split_once('.')?;
+    t.get(section)?.as_table()?.get(k)
+}
+
+/// A Latin-hypercube sample of `s.points` points: each key's range cut into `points` equal
+/// strata, one point per stratum at a uniform position inside it, the strata of each key in
+/// their own random order (McKay, Beckman & Conover 1979). Seeded: the same spec gives the same
+/// points.
+fn latin_hypercube(s: &Sample, defaults: &toml::Table) -> Vec<Vec<(String, toml::Value)>> {
+    let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
+    let n = s.points;
+    let mut columns: Vec<(String, Vec<toml::Value>)> = Vec::new();
+    for (key, [lo, hi]) in &s.ranges {
+        let mut strata: Vec<usize> = (0..n).collect();
+        strata.shuffle(&mut rng);
+        let integer = lookup(defaults, key).is_some_and(toml::Value::is_integer);
+        let values = strata
+            .iter()
+            .map(|&k| {
+                let u: f64 = rng.random();
+                let x = lo + (hi - lo) * (k as f64 + u) / n as f64;
+                if integer { toml::Value::Integer(x.round() as i64) } else { toml::Value::Float(x) }
+            })
+            .collect();
+        columns.push((key.clone(), values));
+    }
+    (0..n).map(|i| columns.iter().map(|(k, v)| (k.clone(), v[i].clone())).collect()).collect()
+}
+
+/// The value at a dotted path of `v` (object keys, list indices).
+fn at<'a>(v: &'a Value, path: &[&str]) -> Result<&'a Value, String> {
+    let mut cur = v;
+    for (i, seg) in path.iter().enumerate() {
+        let next = match cur {
+            Value::Object(m) => m.get(*seg),
+            Value::Array(a) => seg.parse::<usize>().ok().and_then(|k| a.get(k)),
+            _ => None,
+        };
+        cur = next.ok_or_else(|| {
+            let there = match cur {
+                Value::Object(m) => {
+                    format!("keys there: {}", m.keys().cloned().collect::<Vec<_>>().join(", "))
+                }
+                Value::Array(a) => format!("a list of {} there", a.len()),
+                other => format!("{other} there"),
+            };
+            format!("no `{}` after `{}` ({there})", seg, path[..i].join("."))
+        })?;
+    }
+    Ok(cur)
+}
+
+/// One point's row: the base scenario with the point's values, resolved, its analyses run.
+///
+/// # Errors
+/// [`SweepError::Collect`] when a collected path is missing or not a number in a result that
+/// ran: a mistake in the spec, not in the point. A point whose scenario or analysis fails gives
+/// `Ok` with the error in its row.
+pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Result<Row, SweepError> {
+    let collect = spec.collect();
+    let failed = |error: String| Row {
+        point: point.clone(),
+        values: vec![None; collect.len()],
+        error: Some(error),
+    };
+    let overrides: Vec<Override> = point
+        .values
+        .iter()
+        .filter_map(|(k, v)| {
+            k.split_once('.').map(|(s, key)| Override {
+                section: s.into(),
+                key: key.into(),
+                value: v.clone(),
+            })
+        })
+        .collect();
+    let design = match Scenario::parse(&base.to_toml(), &overrides)
+        .map_err(|e| e.to_string())
+        .and_then(|s| Design::resolve(&s).map_err(|e| e.to_string()))
+    {
+        Ok(d) => d,
+        Err(e) => return Ok(failed(e)),
+    };
+    let mut results = BTreeMap::new();
+    for a in &spec.analyses {
+        let options = spec.options.get(a).cloned().unwrap_or(Value::Null);
+        match api::analyse(a, &design, &options, Files::default()) {
+            Ok(v) => {
+                results.insert(a.as_str(), v);
+            }
+            Err(e) => return Ok(failed(format!("{a}: {e}"))),
+        }
+    }
+    let mut values = Vec::with_capacity(collect.len());
+    for path in &collect {
+        let segs: Vec<&str> = path.split('.').collect();
+        let v = results
+            .get(segs[0])
+            .ok_or_else(|| SweepError::Collect {
+                path: path.clone(),
+                why: "no such analysis in `analyses`".into(),
+            })
+            .and_then(|r| {
+                at(r, &segs[1..]).map_err(|why| SweepError::Collect { path: path.clone(), why })
+            })?;
+        values.push(match v {
+            Value::Number(n) => n.as_f64(),
+            Value::Bool(b) => Some(if *b { 1.0 } else { 0.0 }),
+            Value::Null => None,
+            other => {
+                return Err(SweepError::Collect {
+                    path: path.clone(),
+                    why: format!("{other} is not a number or a boolean"),
+                });
+            }
+        });
+    }
+    Ok(Row { point: point.clone(), values, error: None })
+}
+
+/// Evaluates every point of `spec` on `base`, in parallel (rayon); `progress` gets the points
+/// done. The rows are in point order whatever the thread count.
+///
+/// # Errors
+/// As [`SweepSpec::points`] and [`evaluate`].
+pub fn run(
+    base: &Scenario,
+    spec: &SweepSpec,
+    progress: &(dyn Fn(usize) + Sync),
+) -> Result<Table, SweepError> {
+    use rayon::prelude::*;
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let points = spec.points(base)?;
+    let done = AtomicUsize::new(0);
+    let rows = points
+        .par_iter()
+        .map(|p| {
+            let r = evaluate(base, spec, p);
+            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+            r
+        })
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(Table { keys: spec.keys(), collect: spec.collect(), rows })
+}
+
+/// The table from rows evaluated elsewhere (a cluster's shards), in point order.
+///
+/// # Errors
+/// [`SweepError::Spec`] when the rows are not exactly the spec's points.
+pub fn table(base: &Scenario, spec: &SweepSpec, mut rows: Vec<Row>) -> Result<Table, SweepError> {
+    let points = spec.points(base)?;
+    rows.sort_by_key(|r| r.point.index);
+    if rows.len() != points.len() || rows.iter().zip(&points).any(|(r, p)| r.point != *p) {
+        return Err(SweepError::Spec(format!(
+            "{} rows for {} points: every point once, as `points` gives them",
+            rows.len(),
+            points.len()
+        )));
+    }
+    Ok(Table { keys: spec.keys(), collect: spec.collect(), rows })
+}
