@@ -117,6 +117,12 @@ pub fn default_collect(analysis: &str) -> &'static [&'static str] {
         "simulate" => &["escape_time_s", "last.delta_v_m_s", "last.mass_kg"],
         "degrade" => &["decision.hold_time_s"],
         "escape" => &["unstaged.escape_time_s", "unstaged.run.delta_v", "unstaged.run.final_mass"],
+        "nea" => &[
+            "rows.0.minimum.stages",
+            "rows.0.minimum.payload_mass_kg",
+            "rows.0.target.stages",
+            "rows.0.target.payload_mass_kg",
+        ],
         _ => &[],
     }
 }
@@ -174,7 +180,8 @@ impl SweepSpec {
         }
     }
 
-    /// The varied keys: the grid's, then the sample's.
+    /// The varied keys, the columns' order: the grid's, then the sample's, each in alphabetical
+    /// order.
     pub fn keys(&self) -> Vec<String> {
         let mut k: Vec<String> = self.vary.keys().cloned().collect();
         if let Some(s) = &self.sample {
@@ -369,10 +376,11 @@ fn at<'a>(v: &'a Value, path: &[&str]) -> Result<&'a Value, String> {
 /// `Ok` with the error in its row.
 pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Result<Row, SweepError> {
     let collect = spec.collect();
+    // One line, for a table cell: "1 problem(s): - `key` = value: accepted".
     let failed = |error: String| Row {
         point: point.clone(),
         values: vec![None; collect.len()],
-        error: Some(error),
+        error: Some(error.lines().map(str::trim).collect::<Vec<_>>().join(" ")),
     };
     let overrides: Vec<Override> = point
         .values
@@ -469,4 +477,131 @@ pub fn table(base: &Scenario, spec: &SweepSpec, mut rows: Vec<Row>) -> Result<Ta
         )));
     }
     Ok(Table { keys: spec.keys(), collect: spec.collect(), rows })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn spec(text: &str) -> SweepSpec {
+        SweepSpec::from_toml(text).unwrap()
+    }
+
+    #[test]
+    fn a_grid_is_every_combination_the_last_key_fastest() {
+        let s = spec(
+            "analyses = [\"mission\"]\n[vary]\n\"stages.count\" = [4, 6]\n\"thruster.throttle\" = [0.5, 0.75, 1.0]\n",
+        );
+        let p = s.points(&Scenario::default_scenario()).unwrap();
+        assert_eq!(p.len(), 6);
+        let v = |i: usize| (p[i].values[0].1.clone(), p[i].values[1].1.clone());
+        assert_eq!(v(0), (toml::Value::Integer(4), toml::Value::Float(0.5)));
+        assert_eq!(v(2), (toml::Value::Integer(4), toml::Value::Float(1.0)));
+        assert_eq!(v(3), (toml::Value::Integer(6), toml::Value::Float(0.5)));
+        assert!(p.iter().enumerate().all(|(i, x)| x.index == i));
+        assert_eq!(s.keys(), ["stages.count", "thruster.throttle"]);
+    }
+
+    #[test]
+    fn a_latin_hypercube_puts_one_point_in_every_stratum_of_every_key() {
+        let s = spec(
+            "analyses = [\"mission\"]\n[sample]\npoints = 50\nseed = 9\n[sample.ranges]\n\"thruster.throttle\" = [0.2, 1.0]\n\"stages.lifetime_h\" = [300.0, 700.0]\n",
+        );
+        let base = Scenario::default_scenario();
+        let p = s.points(&base).unwrap();
+        assert_eq!(p.len(), 50);
+        for (k, (lo, hi)) in [(0, (300.0, 700.0)), (1, (0.2, 1.0))] {
+            let mut strata: Vec<usize> = p
+                .iter()
+                .map(|x| {
+                    let v = x.values[k].1.as_float().unwrap();
+                    assert!((lo..=hi).contains(&v), "{v}");
+                    ((v - lo) / (hi - lo) * 50.0).floor() as usize
+                })
+                .collect();
+            strata.sort_unstable();
+            assert_eq!(strata, (0..50).collect::<Vec<_>>(), "key {k}");
+        }
+        // Seeded: the same points again, others with another seed.
+        assert_eq!(p, s.points(&base).unwrap());
+        let mut other = s.clone();
+        other.sample.as_mut().unwrap().seed = 10;
+        assert_ne!(p, other.points(&base).unwrap());
+    }
+
+    #[test]
+    fn an_integer_key_is_sampled_as_integers() {
+        let s = spec(
+            "analyses = [\"mission\"]\n[sample]\npoints = 20\n[sample.ranges]\n\"stages.count\" = [3, 12]\n",
+        );
+        let p = s.points(&Scenario::default_scenario()).unwrap();
+        assert!(p.iter().all(|x| matches!(x.values[0].1, toml::Value::Integer(3..=12))));
+    }
+
+    #[test]
+    fn every_mistake_in_a_spec_is_named() {
+        let base = Scenario::default_scenario();
+        for (text, says) in [
+            ("analyses = []", "`analyses` is empty"),
+            ("analyses = [\"missions\"]", "analysis `missions`: expected one of mission"),
+            ("analyses = [\"design\"]", "`design` is a search"),
+            (
+                "analyses = [\"mission\"]\n[vary]\n\"stages.cnt\" = [1]",
+                "`stages.cnt` is not a scenario key",
+            ),
+            ("analyses = [\"mission\"]\n[vary]\n\"stages.count\" = []", "has no values"),
+            (
+                "analyses = [\"mission\"]\n[options.fuse]\nwires = 2",
+                "[options.fuse]: `fuse` is not in `analyses`",
+            ),
+            ("analyses = [\"mission\"]\ncollect = [\"fuse.x\"]", "must start with an analysis"),
+            (
+                "analyses = [\"mission\"]\n[sample]\npoints = 3\n[sample.ranges]\n\"staging.wire_material\" = [0, 1]",
+                "a range needs a numeric key",
+            ),
+            (
+                "analyses = [\"mission\"]\n[sample]\npoints = 3\n[sample.ranges]\n\"thruster.throttle\" = [1, 0.5]",
+                "min <= max",
+            ),
+        ] {
+            let e = SweepSpec::from_toml(text).and_then(|s| s.points(&base)).unwrap_err();
+            assert!(e.to_string().contains(says), "{text}: {e}");
+        }
+        assert!(SweepSpec::from_toml("analyses = [\"mission\"]\nvary = 3").is_err());
+        assert!(
+            SweepSpec::from_toml("analysis = [\"mission\"]")
+                .unwrap_err()
+                .to_string()
+                .contains("unknown field")
+        );
+    }
+
+    #[test]
+    fn a_point_that_fails_keeps_its_row_and_a_wrong_path_is_the_specs_error() {
+        let base = Scenario::default_scenario();
+        let s = spec(
+            "analyses = [\"nea\"]\ncollect = [\"nea.rows.0.minimum.stages\"]\n[vary]\n\"spacecraft.initial_mass_kg\" = [4.0, -1.0]\n",
+        );
+        let t = run(&base, &s, &|_| ()).unwrap();
+        // 2009 BD with minimum-performance stages: thesis Table 4.2 prints 10.
+        assert_eq!(t.rows[0].values, [Some(10.0)]);
+        assert!(t.rows[0].error.is_none());
+        assert_eq!(t.rows[1].values, [None]);
+        assert!(
+            t.rows[1].error.as_deref().unwrap().contains("spacecraft.initial_mass_kg"),
+            "{:?}",
+            t.rows[1]
+        );
+        let wrong = spec("analyses = [\"nea\"]\ncollect = [\"nea.rows.0.minimum.stagez\"]\n");
+        let e = run(&base, &wrong, &|_| ()).unwrap_err().to_string();
+        assert!(
+            e.contains("no `stagez` after `rows.0.minimum`") && e.contains("stages_exact"),
+            "{e}"
+        );
+        // The rows put back from shards in any order make the same table; a lost row is refused.
+        let mut rows = t.rows.clone();
+        rows.reverse();
+        assert_eq!(table(&base, &s, rows).unwrap(), t);
+        assert!(table(&base, &s, t.rows[..1].to_vec()).is_err());
+    }
 }
