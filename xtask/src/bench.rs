@@ -1,9 +1,10 @@
 //! `cargo xtask bench`: every benchmark of the project in one table.
 //!
-//! Benchmarks live in `cli/benches/*.rs` and `fmu/benches/fmu.rs` (harness = false). Each prints
-//! result lines of the form `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task
-//! packages the FMU (the FMU benchmark imports the packaged archive), runs them in release mode and
-//! collects those lines into a table.
+//! Benchmarks live in `cli/benches/*.rs` and `fmu/benches/fmu.rs` (harness = false), and in
+//! `python/benches/dask_bench.py` (the Python package on a Dask LocalCluster). Each prints result
+//! lines of the form `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task packages
+//! the FMU (the FMU benchmark imports the packaged archive), runs the Rust ones in release mode,
+//! builds and installs the release wheel for the Python one, and collects those lines into a table.
 
 use crate::provision;
 use anyhow::{Context, Result, bail};
@@ -21,11 +22,26 @@ pub fn run(root: &Path) -> Result<()> {
         .stderr(Stdio::inherit())
         .output()
         .context("starting cargo bench")?;
-    let stdout = String::from_utf8_lossy(&out.stdout);
+    let mut stdout = String::from_utf8_lossy(&out.stdout).into_owned();
     if !out.status.success() {
         print!("{stdout}");
         bail!("cargo bench failed ({})", out.status);
     }
+    let wheel = crate::wheel::build(root, &env, crate::wheel::Profile::Release)?;
+    crate::wheel::install(&env, &wheel)?;
+    eprintln!("xtask: python python/benches/dask_bench.py (release wheel)");
+    let py = std::process::Command::new(&env.python)
+        .current_dir(root)
+        .arg("python/benches/dask_bench.py")
+        .stderr(Stdio::inherit())
+        .output()
+        .context("starting python/benches/dask_bench.py")?;
+    let py_out = String::from_utf8_lossy(&py.stdout);
+    if !py.status.success() {
+        print!("{stdout}{py_out}");
+        bail!("python/benches/dask_bench.py failed ({})", py.status);
+    }
+    stdout.push_str(&py_out);
     let rows: Vec<Vec<&str>> = stdout
         .lines()
         .filter_map(|l| l.strip_prefix("BENCH\t"))
