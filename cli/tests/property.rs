@@ -154,6 +154,13 @@ fn commands(report_dir: &str) -> Vec<Vec<String>> {
         words("degrade --after-h 10 --thrust-factor 0.8 --samples 20000"),
         words("eject --no-cross-check"),
         words("study --runs 4"),
+        words("nea"),
+        words("mjcf"),
+        words("mjcf --modal"),
+        words("scenario --check"),
+        words("escape --s-table"),
+        words("escape --guidance lqr"),
+        words("fuse --survey"),
         report,
     ]
 }

@@ -229,6 +229,60 @@ mod _stagesim {
         .map_err(err)
     }
 
+    /// Chunks of the degraded-stage Monte Carlo `options` (JSON, `stagesim degrade`'s flags)
+    /// asks for: the units `degrade_shard` takes.
+    #[pyfunction]
+    fn degrade_chunks(options: &str) -> PyResult<u64> {
+        let r: review::analysis::degrade::DegradeRequest =
+            serde_json::from_str(options).map_err(err)?;
+        Ok(r.chunks())
+    }
+
+    /// Chunks `start..end` of both choices' Monte Carlo of the degraded-stage decision: a shard,
+    /// as JSON.
+    #[pyfunction]
+    fn degrade_shard(
+        py: Python<'_>,
+        scenario: &str,
+        options: &str,
+        start: u64,
+        end: u64,
+    ) -> PyResult<String> {
+        let s = scenario_from_json(scenario).map_err(err)?;
+        let r: review::analysis::degrade::DegradeRequest =
+            serde_json::from_str(options).map_err(err)?;
+        py.detach(move || {
+            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
+            let shard = r.shard(&d, start..end).map_err(|e| e.to_string())?;
+            serde_json::to_string(&shard).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
+    /// The degraded-stage decision with its Monte Carlo merged from the shards (a list of their
+    /// JSON), as JSON: the same as `analyse("degrade", ...)`.
+    #[pyfunction]
+    fn degrade_merge(
+        py: Python<'_>,
+        scenario: &str,
+        options: &str,
+        shards: Vec<String>,
+    ) -> PyResult<String> {
+        let s = scenario_from_json(scenario).map_err(err)?;
+        let r: review::analysis::degrade::DegradeRequest =
+            serde_json::from_str(options).map_err(err)?;
+        py.detach(move || {
+            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
+            let shards = shards
+                .iter()
+                .map(|t| serde_json::from_str(t).map_err(|e| format!("a degrade shard: {e}")))
+                .collect::<Result<Vec<_>, _>>()?;
+            let g = r.merge(&d, shards).map_err(|e| e.to_string())?;
+            serde_json::to_string(&g).map_err(|e| e.to_string())
+        })
+        .map_err(err)
+    }
+
     /// Writes the design review of the scenario (JSON) into `out_dir` (index.html, figures,
     /// report.json, scenario.toml), as `stagesim report --out DIR` does; the report.json text.
     #[pyfunction]

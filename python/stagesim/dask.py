@@ -23,7 +23,7 @@ from typing import Any, Mapping, Optional
 
 from . import _scenario_json, _stagesim, _table, arrays
 
-__all__ = ["study", "sweep"]
+__all__ = ["degrade", "study", "sweep"]
 
 
 def _threads(client: Any) -> int:
@@ -36,6 +36,10 @@ def _sweep_rows(points: str, scenario: str, spec: str) -> str:
 
 def _study_shard(start: int, end: int, scenario: str, options: str) -> str:
     return _stagesim.study_shard(scenario, options, start, end)
+
+
+def _degrade_shard(start: int, end: int, scenario: str, options: str) -> str:
+    return _stagesim.degrade_shard(scenario, options, start, end)
 
 
 def sweep(
@@ -71,4 +75,24 @@ def study(
     bounds = [runs * k // shards for k in range(shards + 1)]
     futures = client.map(_study_shard, bounds[:-1], bounds[1:], scenario=sc, options=opts)
     result = json.loads(_stagesim.study_merge(sc, opts, client.gather(futures)))
+    return result if raw else arrays(result)
+
+
+def degrade(
+    client: Any,
+    scenario: Optional[Mapping[str, Any]] = None,
+    shards: Optional[int] = None,
+    raw: bool = False,
+    **options: Any,
+) -> dict:
+    """The degraded-stage decision (``stagesim degrade``'s flags as keywords) with its
+    hold-and-eject Monte Carlo on the cluster: the samples' chunks (8192 each, chunk ``k`` drawing
+    from stream ``k`` of the seed) split into ``shards`` ranges (default: four per worker thread)
+    and merged in chunk order, the same result as ``stagesim.analyse("degrade", ...)``."""
+    sc, opts = _scenario_json(scenario), json.dumps(options)
+    chunks = _stagesim.degrade_chunks(opts)
+    shards = max(1, min(chunks, shards or 4 * _threads(client)))
+    bounds = [chunks * k // shards for k in range(shards + 1)]
+    futures = client.map(_degrade_shard, bounds[:-1], bounds[1:], scenario=sc, options=opts)
+    result = json.loads(_stagesim.degrade_merge(sc, opts, client.gather(futures)))
     return result if raw else arrays(result)

@@ -15,3 +15,10 @@ def study(
     raw: bool = False,
     **options: Any,
 ) -> dict[str, Any]: ...
+def degrade(
+    client: Any,
+    scenario: Optional[Mapping[str, Any]] = None,
+    shards: Optional[int] = None,
+    raw: bool = False,
+    **options: Any,
+) -> dict[str, Any]: ...

@@ -1,6 +1,7 @@
-"""Trade studies and sharded studies: `stagesim sweep` (CSV and Parquet), `stagesim.sweep` and
-`stagesim.dask.sweep` on a two-process LocalCluster give the same table bit for bit, and a
-20 000-run separation study sharded over the cluster equals the single-process one."""
+"""Trade studies and sharded Monte Carlos: `stagesim sweep` (CSV and Parquet), `stagesim.sweep`
+and `stagesim.dask.sweep` on a two-process LocalCluster give the same table bit for bit; a
+20 000-run separation study and the 1e6-sample hold-and-eject Monte Carlo sharded over the
+cluster equal the single-process ones."""
 
 import csv
 import json
@@ -135,6 +136,21 @@ def test_a_sharded_20000_run_study_equals_the_single_process_one(client):
     assert json.dumps(stagesim.dask.study(client, None, shards=7, raw=True, **small)) == json.dumps(
         stagesim.analyse("study", None, raw=True, **small)
     )
+
+
+def test_the_hold_and_eject_monte_carlo_in_shards_equals_one_run(client):
+    # The paper's Fig 9 case (5 stages, 1250 m/s, 75 % thrust after 100 h) at the paper's 1e6
+    # samples per choice: 123 chunks of 8192, split over the cluster.
+    paper = {"mission": {"target": "delta-v", "delta_v_m_s": 1250.0}, "stages": {"count": 5}}
+    options = {"after_h": 100.0, "thrust_factor": 0.75, "samples": 1_000_000}
+    single = stagesim.analyse("degrade", paper, raw=True, **options)
+    for shards in (None, 5):
+        sharded = stagesim.dask.degrade(client, paper, shards=shards, raw=True, **options)
+        assert json.dumps(sharded) == json.dumps(single)
+    # VALIDATION.md: the paper's 72.8 % / 99.9 %; ours 72.9 % / 99.87 % (0.3 pp).
+    mc = single["monte_carlo"]
+    assert abs(mc["immediate"]["success_probability"] - 0.729) < 0.003, mc["immediate"]["success_probability"]
+    assert abs(mc["hold"]["success_probability"] - 0.9987) < 0.003, mc["hold"]["success_probability"]
 
 
 def test_a_spec_mistake_is_a_stagesim_error():

@@ -91,7 +91,17 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
             if args.stage == 0 {
                 bail!("--stage must be >= 1");
             }
-            print!("{xml}");
+            if ctx.json {
+                // The model as a JSON string, with what it is a model of.
+                ctx.print_json(&json!({
+                    "model": if args.modal { "modal" } else { "ejection" },
+                    "stage": (!args.modal).then_some(args.stage),
+                    "bytes": xml.len(),
+                    "mjcf": xml,
+                }))?;
+            } else {
+                print!("{xml}");
+            }
         }
     }
     Ok(())

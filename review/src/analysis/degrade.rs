@@ -10,7 +10,7 @@ use serde::{Deserialize, Serialize};
 use staging::analytic::{self, Degradation, HoldDecision, MassAverage, StageStack};
 use staging::constants::HOUR;
 use staging::exact::FuelModel;
-use staging::montecarlo::{self, HoldComparison, MonteCarloConfig, Progress};
+use staging::montecarlo::{self, HoldComparison, HoldShard, MonteCarloConfig, Progress};
 
 /// The degradation and how to judge it.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -257,18 +257,45 @@ impl DegradeRequest {
     pub fn run(&self, d: &Design, progress: Option<Progress<'_>>) -> Result<Degrade, DesignError> {
         degrade(&self.design(d)?, &self.options(), progress)
     }
+
+    /// Chunks of the Monte Carlo: the units [`Self::shard`] takes.
+    pub fn chunks(&self) -> u64 {
+        montecarlo::chunk_count(&self.options().monte_carlo)
+    }
+
+    /// [`degrade_shard`] of `chunks`.
+    ///
+    /// # Errors
+    /// As [`degrade_shard`].
+    pub fn shard(
+        &self,
+        d: &Design,
+        chunks: std::ops::Range<u64>,
+    ) -> Result<HoldShard, DesignError> {
+        degrade_shard(&self.design(d)?, &self.options(), chunks)
+    }
+
+    /// [`degrade_of_shards`]: the analysis with its Monte Carlo merged from `shards`.
+    ///
+    /// # Errors
+    /// As [`degrade_of_shards`].
+    pub fn merge(&self, d: &Design, shards: Vec<HoldShard>) -> Result<Degrade, DesignError> {
+        degrade_of_shards(&self.design(d)?, &self.options(), shards)
+    }
 }
 
-/// Runs the decision and its Monte Carlo.
-///
-/// # Errors
-/// [`DesignError::Option`] for a stage outside the stack, a drop after the stage's mean life,
-/// a thrust factor outside (0, 1] or a wrong count of previous firing times.
-pub fn degrade(
-    d: &Design,
-    o: &DegradeOptions,
-    progress: Option<Progress<'_>>,
-) -> Result<Degrade, DesignError> {
+/// The decision (paper eqs 17-22) and what the Monte Carlo of both choices needs.
+struct Setup {
+    stack: StageStack,
+    degradation: Degradation,
+    target: f64,
+    sigmas: f64,
+    max_hold: f64,
+    decision: HoldDecision,
+    hold: f64,
+}
+
+fn setup(d: &Design, o: &DegradeOptions) -> Result<Setup, DesignError> {
     let stack = d.stage_stack();
     let bad = |name, value: String, accepted: String| DesignError::Option { name, value, accepted };
     if o.stage == 0 || o.stage > stack.stages {
@@ -326,15 +353,11 @@ pub fn degrade(
     let decision =
         analytic::hold_and_eject(&stack, &degradation, target, sigmas, max_hold, o.mass_average)?;
     let hold = decision.hold_time.clamp(0.0, max_hold);
-    let monte_carlo = montecarlo::hold_and_eject_comparison(
-        &stack,
-        &degradation,
-        hold,
-        o.fuel_model,
-        target,
-        &o.monte_carlo,
-        progress,
-    )?;
+    Ok(Setup { stack, degradation, target, sigmas, max_hold, decision, hold })
+}
+
+fn assemble(o: &DegradeOptions, s: Setup, monte_carlo: HoldComparison) -> Degrade {
+    let (stack, before, hold) = (s.stack, o.time_before_drop_s, s.hold);
     let z = if stack.lifetime_sigma > 0.0 {
         (before + hold - stack.lifetime) / stack.lifetime_sigma
     } else if before + hold <= stack.lifetime {
@@ -342,18 +365,85 @@ pub fn degrade(
     } else {
         f64::INFINITY
     };
-    Ok(Degrade {
+    Degrade {
         options: o.clone(),
         stack,
-        degradation,
-        delta_v_target_m_s: target,
-        sigmas,
-        success_level: analytic::normal_cdf(sigmas),
-        max_hold_s: max_hold,
-        hold_limited: decision.hold_time > max_hold,
+        degradation: s.degradation,
+        delta_v_target_m_s: s.target,
+        sigmas: s.sigmas,
+        success_level: analytic::normal_cdf(s.sigmas),
+        max_hold_s: s.max_hold,
+        hold_limited: s.decision.hold_time > s.max_hold,
         hold_flown_s: hold,
         probability_stage_lasts_hold: 1.0 - analytic::normal_cdf(z),
-        decision,
+        decision: s.decision,
         monte_carlo,
-    })
+    }
+}
+
+/// Runs the decision and its Monte Carlo.
+///
+/// # Errors
+/// [`DesignError::Option`] for a stage outside the stack, a drop after the stage's mean life,
+/// a thrust factor outside (0, 1] or a wrong count of previous firing times.
+pub fn degrade(
+    d: &Design,
+    o: &DegradeOptions,
+    progress: Option<Progress<'_>>,
+) -> Result<Degrade, DesignError> {
+    let s = setup(d, o)?;
+    let monte_carlo = montecarlo::hold_and_eject_comparison(
+        &s.stack,
+        &s.degradation,
+        s.hold,
+        o.fuel_model,
+        s.target,
+        &o.monte_carlo,
+        progress,
+    )?;
+    Ok(assemble(o, s, monte_carlo))
+}
+
+/// Chunks `chunks` (of `staging::montecarlo::chunk_count(&o.monte_carlo)`) of both choices'
+/// Monte Carlo: a shard for another machine ([`degrade_of_shards`] merges them).
+///
+/// # Errors
+/// As [`degrade`]; a range outside the run's chunks.
+pub fn degrade_shard(
+    d: &Design,
+    o: &DegradeOptions,
+    chunks: std::ops::Range<u64>,
+) -> Result<HoldShard, DesignError> {
+    let s = setup(d, o)?;
+    Ok(montecarlo::hold_and_eject_shard(
+        &s.stack,
+        &s.degradation,
+        s.hold,
+        o.fuel_model,
+        s.target,
+        &o.monte_carlo,
+        chunks,
+    )?)
+}
+
+/// [`degrade`] with its Monte Carlo merged from the shards of every chunk: the same result.
+///
+/// # Errors
+/// As [`degrade`]; shards that are not each chunk once.
+pub fn degrade_of_shards(
+    d: &Design,
+    o: &DegradeOptions,
+    shards: Vec<HoldShard>,
+) -> Result<Degrade, DesignError> {
+    let s = setup(d, o)?;
+    let monte_carlo = montecarlo::hold_and_eject_merge(
+        &s.stack,
+        &s.degradation,
+        s.hold,
+        o.fuel_model,
+        s.target,
+        &o.monte_carlo,
+        shards,
+    )?;
+    Ok(assemble(o, s, monte_carlo))
 }

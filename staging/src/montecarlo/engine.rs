@@ -148,6 +148,20 @@ pub(crate) fn run(
     range: (f64, f64),
     progress: Option<Progress<'_>>,
 ) -> Result<MonteCarloResult, AnalyticError> {
+    let chunks = config.samples.div_ceil(CHUNK_SAMPLES);
+    let partials = run_chunks(stages, target, config, range, 0..chunks, progress)?;
+    finish(stages, target, config, partials)
+}
+
+/// Chunks `chunks` of the run: their sums, each tagged with its chunk.
+pub(crate) fn run_chunks(
+    stages: &RandomStages,
+    target: f64,
+    config: &MonteCarloConfig,
+    range: (f64, f64),
+    chunks: std::ops::Range<u64>,
+    progress: Option<Progress<'_>>,
+) -> Result<Vec<Partial>, AnalyticError> {
     config.validate()?;
     if !(range.0.is_finite() && range.1.is_finite() && range.1 > range.0) {
         return Err(AnalyticError::OutOfRange {
@@ -156,10 +170,17 @@ pub(crate) fn run(
             expected: "finite and above the lower edge",
         });
     }
+    let all = config.samples.div_ceil(CHUNK_SAMPLES);
+    if chunks.start > chunks.end || chunks.end > all {
+        return Err(AnalyticError::CountOutOfRange {
+            name: "Monte Carlo shard (chunks)",
+            value: chunks.end,
+            expected: format!("a range within 0..{all} (chunks of {CHUNK_SAMPLES} samples)"),
+        });
+    }
     let shift = stages.delta_v_at_mean()?;
-    let chunks = config.samples.div_ceil(CHUNK_SAMPLES);
     let k = stages.stages as usize;
-    let partials: Vec<Option<Accumulator>> = (0..chunks)
+    let partials: Vec<Option<Partial>> = chunks
         .into_par_iter()
         .map(|chunk| {
             let mut rng = ChaCha8Rng::seed_from_u64(config.seed);
@@ -177,15 +198,35 @@ pub(crate) fn run(
             if let Some(p) = progress {
                 p(n);
             }
-            Some(acc)
+            Some(Partial { chunk, sums: acc })
         })
         .collect();
+    partials.into_iter().map(|p| p.ok_or(stages.exhausted())).collect()
+}
+
+/// The result of every chunk's sums (from any shards, in any order), merged in chunk order: the
+/// same numbers as one run.
+pub(crate) fn finish(
+    stages: &RandomStages,
+    target: f64,
+    config: &MonteCarloConfig,
+    mut partials: Vec<Partial>,
+) -> Result<MonteCarloResult, AnalyticError> {
+    let all = config.samples.div_ceil(CHUNK_SAMPLES);
+    partials.sort_by_key(|p| p.chunk);
+    if partials.len() as u64 != all || partials.iter().enumerate().any(|(i, p)| p.chunk != i as u64)
+    {
+        return Err(AnalyticError::CountOutOfRange {
+            name: "Monte Carlo shards (chunks merged)",
+            value: partials.len() as u64,
+            expected: format!("every chunk 0..{all} once"),
+        });
+    }
     let mut total: Option<Accumulator> = None;
     for p in partials {
-        let p = p.ok_or(stages.exhausted())?;
         match total.as_mut() {
-            None => total = Some(p),
-            Some(t) => t.merge(&p),
+            None => total = Some(p.sums),
+            Some(t) => t.merge(&p.sums),
         }
     }
     let (summary, histogram, successes) = total.ok_or(stages.exhausted())?.finish();
@@ -197,4 +238,14 @@ pub(crate) fn run(
         seed: config.seed,
         threads: rayon::current_num_threads(),
     })
+}
+
+/// The sums of one chunk of a Monte Carlo: what a shard gives back (a tagged, serialisable
+/// accumulator), merged in chunk order by [`finish`].
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct Partial {
+    /// The chunk (its ChaCha8 stream).
+    pub chunk: u64,
+    sums: Accumulator,
 }

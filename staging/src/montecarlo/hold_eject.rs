@@ -1,7 +1,7 @@
 //! Monte Carlo check of the hold-and-eject decision (paper section V.A, Fig 9): the Delta-V
 //! distribution when a degraded stage is ejected at once versus held at reduced thrust.
 
-use super::engine::RandomStages;
+use super::engine::{Partial, RandomStages};
 use super::{MonteCarloConfig, MonteCarloResult, Progress};
 use crate::analytic::error::{finite, non_negative};
 use crate::analytic::{AnalyticError, Degradation, StageStack};
@@ -134,6 +134,83 @@ pub fn hold_and_eject_comparison(
     config: &MonteCarloConfig,
     progress: Option<Progress<'_>>,
 ) -> Result<HoldComparison, AnalyticError> {
+    let (now, held, hold_time, range) =
+        both(stack, degradation, hold_time, model, target_delta_v, config)?;
+    Ok(HoldComparison {
+        hold_time,
+        immediate: super::engine::run(&now, target_delta_v, config, range, progress)?,
+        hold: super::engine::run(&held, target_delta_v, config, range, progress)?,
+    })
+}
+
+/// A shard of [`hold_and_eject_comparison`]: the same chunks of both choices.
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
+pub struct HoldShard {
+    /// Chunks of the immediate eject.
+    pub immediate: Vec<Partial>,
+    /// The same chunks of the hold.
+    pub hold: Vec<Partial>,
+}
+
+/// Chunks `chunks` (of [`super::chunk_count`]) of both choices of
+/// [`hold_and_eject_comparison`].
+///
+/// # Errors
+/// As [`hold_and_eject_comparison`]; a range outside the run's chunks.
+pub fn hold_and_eject_shard(
+    stack: &StageStack,
+    degradation: &Degradation,
+    hold_time: f64,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+    chunks: std::ops::Range<u64>,
+) -> Result<HoldShard, AnalyticError> {
+    let (now, held, _, range) = both(stack, degradation, hold_time, model, target_delta_v, config)?;
+    let run = |t: &RandomStages| {
+        super::engine::run_chunks(t, target_delta_v, config, range, chunks.clone(), None)
+    };
+    Ok(HoldShard { immediate: run(&now)?, hold: run(&held)? })
+}
+
+/// [`hold_and_eject_comparison`] from every chunk's shard (any split, any order): the same
+/// numbers as one run.
+///
+/// # Errors
+/// As [`hold_and_eject_comparison`]; shards that are not each chunk once.
+pub fn hold_and_eject_merge(
+    stack: &StageStack,
+    degradation: &Degradation,
+    hold_time: f64,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+    shards: Vec<HoldShard>,
+) -> Result<HoldComparison, AnalyticError> {
+    let (now, held, hold_time, _) =
+        both(stack, degradation, hold_time, model, target_delta_v, config)?;
+    let (mut a, mut b) = (Vec::new(), Vec::new());
+    for s in shards {
+        a.extend(s.immediate);
+        b.extend(s.hold);
+    }
+    Ok(HoldComparison {
+        hold_time,
+        immediate: super::engine::finish(&now, target_delta_v, config, a)?,
+        hold: super::engine::finish(&held, target_delta_v, config, b)?,
+    })
+}
+
+/// Both choices' random tails, the hold time checked, and their shared histogram range.
+fn both(
+    stack: &StageStack,
+    degradation: &Degradation,
+    hold_time: f64,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+) -> Result<(RandomStages, RandomStages, f64, (f64, f64)), AnalyticError> {
     finite("target_delta_v (m/s)", target_delta_v)?;
     let hold_time = non_negative("hold_time (s)", hold_time)?;
     let now = tail(stack, degradation, 0.0, model)?;
@@ -146,9 +223,5 @@ pub fn hold_and_eject_comparison(
             (a.min(c), b.max(d))
         }
     };
-    Ok(HoldComparison {
-        hold_time,
-        immediate: super::engine::run(&now, target_delta_v, config, range, progress)?,
-        hold: super::engine::run(&held, target_delta_v, config, range, progress)?,
-    })
+    Ok((now, held, hold_time, range))
 }

@@ -6,12 +6,21 @@
 //! the ChaCha8 stream `k` of the seed, and chunk results are merged in order, so a seed gives
 //! identical numbers whatever the number of rayon threads. No I/O: an optional progress
 //! callback is told how many samples each finished chunk held.
+//!
+//! The chunks are also the shards of a distributed run: `*_shard` computes a range of chunks
+//! (their [`Partial`] sums, serialisable), `*_merge` folds every chunk's sums in chunk order,
+//! which is exactly what one run does, so the merged result equals the single run bit for bit
+//! (counts, moments, extremes and histogram alike) however the chunks were split.
 
 mod engine;
 pub mod hold_eject;
 pub mod stats;
 
-pub use hold_eject::{HoldComparison, degraded_delta_v, hold_and_eject_comparison};
+pub use engine::Partial;
+pub use hold_eject::{
+    HoldComparison, HoldShard, degraded_delta_v, hold_and_eject_comparison, hold_and_eject_merge,
+    hold_and_eject_shard,
+};
 pub use stats::{Histogram, Summary};
 
 use crate::analytic::{AnalyticError, StageStack};
@@ -102,6 +111,51 @@ pub fn delta_v_distribution(
     config: &MonteCarloConfig,
     progress: Option<Progress<'_>>,
 ) -> Result<MonteCarloResult, AnalyticError> {
+    let (stages, range) = delta_v_stages(stack, model, target_delta_v, config)?;
+    engine::run(&stages, target_delta_v, config, range, progress)
+}
+
+/// Chunks `chunks` (of [`chunk_count`]) of [`delta_v_distribution`]: a shard.
+///
+/// # Errors
+/// As [`delta_v_distribution`]; a range outside `0..chunk_count(config)`.
+pub fn delta_v_distribution_shard(
+    stack: &StageStack,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+    chunks: std::ops::Range<u64>,
+) -> Result<Vec<Partial>, AnalyticError> {
+    let (stages, range) = delta_v_stages(stack, model, target_delta_v, config)?;
+    engine::run_chunks(&stages, target_delta_v, config, range, chunks, None)
+}
+
+/// [`delta_v_distribution`] from the [`Partial`] sums of every chunk (its shards', any order).
+///
+/// # Errors
+/// As [`delta_v_distribution`]; partials that are not each chunk once.
+pub fn delta_v_distribution_merge(
+    stack: &StageStack,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+    partials: Vec<Partial>,
+) -> Result<MonteCarloResult, AnalyticError> {
+    let (stages, _) = delta_v_stages(stack, model, target_delta_v, config)?;
+    engine::finish(&stages, target_delta_v, config, partials)
+}
+
+/// Chunks of a run of `config`: the units a shard takes.
+pub fn chunk_count(config: &MonteCarloConfig) -> u64 {
+    config.samples.div_ceil(CHUNK_SAMPLES)
+}
+
+fn delta_v_stages(
+    stack: &StageStack,
+    model: FuelModel,
+    target_delta_v: f64,
+    config: &MonteCarloConfig,
+) -> Result<(RandomStages, (f64, f64)), AnalyticError> {
     stack.validate_with_stages()?;
     crate::analytic::error::finite("target_delta_v (m/s)", target_delta_v)?;
     let stages = RandomStages {
@@ -120,5 +174,5 @@ pub fn delta_v_distribution(
         Some(r) => r,
         None => stages.default_range()?,
     };
-    engine::run(&stages, target_delta_v, config, range, progress)
+    Ok((stages, range))
 }

@@ -30,7 +30,7 @@ impl Summary {
 
 /// Histogram over `[lower, upper)` with equal bins; samples outside are counted apart.
 #[derive(Debug, Clone, PartialEq)]
-#[cfg_attr(feature = "serde", derive(serde::Serialize))]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Histogram {
     /// Lower edge of the first bin, m/s.
     #[cfg_attr(feature = "serde", serde(rename = "lower_m_s"))]
@@ -94,7 +94,8 @@ impl Histogram {
 
 /// Running sums of one chunk: shifted moments (shift = a reference value near the mean, which
 /// keeps the variance free of cancellation), extremes, histogram and success count.
-#[derive(Debug, Clone)]
+#[derive(Debug, Clone, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) struct Accumulator {
     shift: f64,
     n: u64,
