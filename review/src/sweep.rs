@@ -229,10 +229,10 @@ impl SweepSpec {
                     "`{key}` is not a scenario key (`section.key`, as `--set` takes)"
                 ));
             };
-            if let Some(values) = self.vary.get(&key) {
-                if values.is_empty() {
-                    return bad(format!("[vary] `{key}` has no values"));
-                }
+            if let Some(values) = self.vary.get(&key)
+                && values.is_empty()
+            {
+                return bad(format!("[vary] `{key}` has no values"));
             }
             if let Some(r) = self.sample.as_ref().and_then(|s| s.ranges.get(&key)) {
                 if !(default.is_integer() || default.is_float()) {
@@ -247,10 +247,10 @@ impl SweepSpec {
                 }
             }
         }
-        if let Some(s) = &self.sample {
-            if s.points == 0 {
-                return bad("[sample] points = 0: expected at least 1".into());
-            }
+        if let Some(s) = &self.sample
+            && s.points == 0
+        {
+            return bad("[sample] points = 0: expected at least 1".into());
         }
         let n = self.point_count();
         if n == 0 || n > MAX_POINTS {

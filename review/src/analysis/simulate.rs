@@ -151,7 +151,7 @@ impl SimulateOptions {
 }
 
 /// What `stagesim simulate` asks, in its flags' names and units.
-#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[derive(Debug, Clone, PartialEq, Default, Serialize, Deserialize)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]
 #[serde(default, deny_unknown_fields)]
 pub struct SimulateRequest {
@@ -177,12 +177,6 @@ pub struct SimulateRequest {
     #[cfg_attr(feature = "clap", arg(long = "input", value_name = "TIME:NAME=VALUE"))]
     #[serde(rename = "input", with = "serde_with::As::<Vec<serde_with::DisplayFromStr>>")]
     pub inputs: Vec<InputChange>,
-}
-
-impl Default for SimulateRequest {
-    fn default() -> Self {
-        Self { step_h: None, max_days: None, lifetime_seed: 0, inputs: Vec::new() }
-    }
 }
 
 impl SimulateRequest {
