@@ -7,6 +7,8 @@
 use pyo3::create_exception;
 use pyo3::exceptions::PyException;
 use pyo3::prelude::*;
+use review::analysis::degrade::DegradeRequest;
+use review::analysis::study::{StudyRequest, StudyRun};
 use review::api::{self, Files};
 use review::{Design, Scenario};
 use serde_json::Value;
@@ -52,6 +54,31 @@ fn strip_nulls(v: &mut Value) {
 
 fn to_json(s: &Scenario) -> Result<String, String> {
     serde_json::to_string(s).map_err(|e| format!("the scenario as JSON: {e}"))
+}
+
+fn from_json<T: serde::de::DeserializeOwned>(json: &str, what: &str) -> PyResult<T> {
+    serde_json::from_str(json).map_err(|e| err(format!("{what}: {e}")))
+}
+
+fn shards_from_json<T: serde::de::DeserializeOwned>(
+    shards: &[String],
+    what: &str,
+) -> PyResult<Vec<T>> {
+    shards.iter().map(|t| from_json(t, what)).collect()
+}
+
+/// `f` on the design the scenario (JSON) resolves to, with the GIL released; its result as JSON.
+fn on_design<T: serde::Serialize>(
+    py: Python<'_>,
+    scenario: &str,
+    f: impl FnOnce(&Design) -> Result<T, String> + Send,
+) -> PyResult<String> {
+    let s = scenario_from_json(scenario).map_err(err)?;
+    py.detach(move || {
+        let d = Design::resolve(&s).map_err(|e| e.to_string())?;
+        serde_json::to_string(&f(&d)?).map_err(|e| e.to_string())
+    })
+    .map_err(err)
 }
 
 fn sweep_spec(json: &str) -> PyResult<review::sweep::SweepSpec> {
@@ -192,15 +219,8 @@ mod _stagesim {
         start: usize,
         end: usize,
     ) -> PyResult<String> {
-        let s = scenario_from_json(scenario).map_err(err)?;
-        let r: review::analysis::study::StudyRequest =
-            serde_json::from_str(options).map_err(err)?;
-        py.detach(move || {
-            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
-            let runs = r.shard(&d, start..end).map_err(|e| e.to_string())?;
-            serde_json::to_string(&runs).map_err(|e| e.to_string())
-        })
-        .map_err(err)
+        let r: StudyRequest = from_json(options, "study options")?;
+        on_design(py, scenario, move |d| r.shard(d, start..end).map_err(|e| e.to_string()))
     }
 
     /// The separation study merged from its shards' runs (a JSON list of the shards' JSON), as
@@ -212,30 +232,18 @@ mod _stagesim {
         options: &str,
         shards: Vec<String>,
     ) -> PyResult<String> {
-        let s = scenario_from_json(scenario).map_err(err)?;
-        let r: review::analysis::study::StudyRequest =
-            serde_json::from_str(options).map_err(err)?;
-        py.detach(move || {
-            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
-            let mut runs = Vec::new();
-            for shard in &shards {
-                let part: Vec<review::analysis::study::StudyRun> =
-                    serde_json::from_str(shard).map_err(|e| format!("a study shard: {e}"))?;
-                runs.extend(part);
-            }
-            let st = r.merge(&d, runs).map_err(|e| e.to_string())?;
-            serde_json::to_string(&st).map_err(|e| e.to_string())
+        let r: StudyRequest = from_json(options, "study options")?;
+        let runs: Vec<Vec<StudyRun>> = shards_from_json(&shards, "a study shard")?;
+        on_design(py, scenario, move |d| {
+            r.merge(d, runs.into_iter().flatten().collect()).map_err(|e| e.to_string())
         })
-        .map_err(err)
     }
 
     /// Chunks of the degraded-stage Monte Carlo `options` (JSON, `stagesim degrade`'s flags)
     /// asks for: the units `degrade_shard` takes.
     #[pyfunction]
     fn degrade_chunks(options: &str) -> PyResult<u64> {
-        let r: review::analysis::degrade::DegradeRequest =
-            serde_json::from_str(options).map_err(err)?;
-        Ok(r.chunks())
+        Ok(from_json::<DegradeRequest>(options, "degrade options")?.chunks())
     }
 
     /// Chunks `start..end` of both choices' Monte Carlo of the degraded-stage decision: a shard,
@@ -248,15 +256,8 @@ mod _stagesim {
         start: u64,
         end: u64,
     ) -> PyResult<String> {
-        let s = scenario_from_json(scenario).map_err(err)?;
-        let r: review::analysis::degrade::DegradeRequest =
-            serde_json::from_str(options).map_err(err)?;
-        py.detach(move || {
-            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
-            let shard = r.shard(&d, start..end).map_err(|e| e.to_string())?;
-            serde_json::to_string(&shard).map_err(|e| e.to_string())
-        })
-        .map_err(err)
+        let r: DegradeRequest = from_json(options, "degrade options")?;
+        on_design(py, scenario, move |d| r.shard(d, start..end).map_err(|e| e.to_string()))
     }
 
     /// The degraded-stage decision with its Monte Carlo merged from the shards (a list of their
@@ -268,19 +269,9 @@ mod _stagesim {
         options: &str,
         shards: Vec<String>,
     ) -> PyResult<String> {
-        let s = scenario_from_json(scenario).map_err(err)?;
-        let r: review::analysis::degrade::DegradeRequest =
-            serde_json::from_str(options).map_err(err)?;
-        py.detach(move || {
-            let d = Design::resolve(&s).map_err(|e| e.to_string())?;
-            let shards = shards
-                .iter()
-                .map(|t| serde_json::from_str(t).map_err(|e| format!("a degrade shard: {e}")))
-                .collect::<Result<Vec<_>, _>>()?;
-            let g = r.merge(&d, shards).map_err(|e| e.to_string())?;
-            serde_json::to_string(&g).map_err(|e| e.to_string())
-        })
-        .map_err(err)
+        let r: DegradeRequest = from_json(options, "degrade options")?;
+        let shards = shards_from_json(&shards, "a degrade shard")?;
+        on_design(py, scenario, move |d| r.merge(d, shards).map_err(|e| e.to_string()))
     }
 
     /// Writes the design review of the scenario (JSON) into `out_dir` (index.html, figures,
