@@ -84,8 +84,7 @@ enum Command {
     /// `CosimExecution.from_ssp_file`; README "In a spacecraft simulation" shows how to connect a
     /// power model.
     Ssp(cmd::ssp::Args),
-    /// A trade study: the same analyses at every point of a grid or a Latin-hypercube sample
-    /// over scenario keys; DIR/sweep.csv, DIR/sweep.parquet and a trade plot per figure of merit.
+    // The help is the Args doc (with the spec example).
     Sweep(cmd::sweep::Args),
 }
 

@@ -38,8 +38,8 @@ fn bad_specs_say_what_is_wrong_and_a_good_one_writes_its_table() {
         ),
         ("analyses = [\"nea\"\n", "sweep spec: TOML parse error"),
         (
-            "analyses = [\"nea\"]\ncollect = [\"nea.rows.0.x\"]\n",
-            "collect `nea.rows.0.x`: no `x` after `rows.0`",
+            "analyses = [\"nea\"]\n[options.nea]\ndry_mass = 0.2\n",
+            "[options.nea]: nea options: unknown field `dry_mass`",
         ),
     ] {
         let p = spec("bad.toml", text);
@@ -64,5 +64,14 @@ fn bad_specs_say_what_is_wrong_and_a_good_one_writes_its_table() {
         lines[3]
     );
     assert!(std::fs::metadata(dir.join("out/sweep.parquet")).unwrap().len() > 100);
+    // A path the results lack: every row says so, and the command shows it.
+    let p = spec("path.toml", "analyses = [\"nea\"]\ncollect = [\"nea.rows.0.x\"]\n");
+    let (ok, stdout, err) = sweep(&["--out", out, "sweep", &p]);
+    assert!(ok, "{err}");
+    assert!(
+        stdout.contains("1 points failed")
+            && stdout.contains("collect `nea.rows.0.x`: no `x` after `rows.0`"),
+        "{stdout}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -15,7 +15,7 @@ use serde_json::Value;
 use std::path::PathBuf;
 
 create_exception!(
-    _stagesim,
+    stagesim._stagesim,
     StagesimError,
     PyException,
     "What stagesim refused, with the message the command line prints: the scenario key, option or \
@@ -189,11 +189,8 @@ mod _stagesim {
         let (s, spec) = (scenario_from_json(scenario).map_err(err)?, sweep_spec(spec)?);
         let points: Vec<review::sweep::Point> = serde_json::from_str(points).map_err(err)?;
         py.detach(move || {
-            let rows = points
-                .iter()
-                .map(|p| review::sweep::evaluate(&s, &spec, p))
-                .collect::<Result<Vec<_>, _>>()
-                .map_err(|e| e.to_string())?;
+            let rows: Vec<_> =
+                points.iter().map(|p| review::sweep::evaluate(&s, &spec, p)).collect();
             serde_json::to_string(&rows).map_err(|e| e.to_string())
         })
         .map_err(err)
@@ -221,6 +218,12 @@ mod _stagesim {
     ) -> PyResult<String> {
         let r: StudyRequest = from_json(options, "study options")?;
         on_design(py, scenario, move |d| r.shard(d, start..end).map_err(|e| e.to_string()))
+    }
+
+    /// Runs of the separation study `options` (JSON) asks for (its `runs`, or the default).
+    #[pyfunction]
+    fn study_run_count(options: &str) -> PyResult<usize> {
+        Ok(from_json::<StudyRequest>(options, "study options")?.runs)
     }
 
     /// The separation study merged from its shards' runs (a JSON list of the shards' JSON), as

@@ -10,6 +10,9 @@ with ``--json``, number for number. Two conversions make results easy to compute
 * a list of records (dicts of numbers with the same keys, e.g. a time series of snapshots)
   comes back as a dict of NumPy arrays, one per key.
 
+(``mission`` is the one command whose ``--json`` wraps its result: ``{"mission": ...,
+"figures_skipped": [...]}``, the figures ``--out`` could not draw; Python gives the result.)
+
 Errors are :class:`StagesimError` with the message the command line prints.
 
 >>> import stagesim
@@ -63,7 +66,7 @@ def arrays(value: Any) -> Any:
         if value and all(_is_number(x) for x in value):
             return np.asarray(value, dtype=np.float64 if any(isinstance(x, float) for x in value) else np.int64)
         if (
-            len(value) > 1
+            value
             and all(isinstance(x, dict) for x in value)
             and all(x.keys() == value[0].keys() for x in value)
             and all(_is_number(v) or v is None for x in value for v in x.values())
@@ -76,8 +79,24 @@ def arrays(value: Any) -> Any:
     return value
 
 
+def _plain(x: Any) -> Any:
+    """NumPy scalars and arrays as the Python numbers and lists JSON takes."""
+    if isinstance(x, np.generic):
+        return x.item()
+    if isinstance(x, np.ndarray):
+        return x.tolist()
+    raise TypeError(f"{type(x).__name__} is not a number, a string, a list or a dict")
+
+
+def _json(value: Any) -> str:
+    try:
+        return json.dumps(value, default=_plain)
+    except (TypeError, ValueError) as e:
+        raise StagesimError(f"not representable as JSON: {e}") from None
+
+
 def _scenario_json(scenario: Optional[Scenario]) -> str:
-    return json.dumps({} if scenario is None else dict(scenario))
+    return _json({} if scenario is None else dict(scenario))
 
 
 def default_scenario() -> dict:
@@ -87,10 +106,13 @@ def default_scenario() -> dict:
 
 def load_scenario(path_or_toml_text: Union[PathLike, str]) -> dict:
     """A scenario from a TOML file, or from TOML text, validated and completed from the
-    default. A ``str`` is a path when a file of that name exists or it ends in ``.toml``."""
+    default. A ``str`` is a path when it is one line with no ``=`` or ``[`` (TOML text has
+    them), or a file of that name exists."""
     source = path_or_toml_text
     if isinstance(source, os.PathLike) or (
-        isinstance(source, str) and "\n" not in source and (source.endswith(".toml") or Path(source).is_file())
+        isinstance(source, str)
+        and "\n" not in source
+        and (not any(c in source for c in "=[") or Path(source).is_file())
     ):
         path = Path(source)
         try:
@@ -127,7 +149,7 @@ def analyse(name: str, scenario: Optional[Scenario] = None, /, *, raw: bool = Fa
     text = _stagesim.analyse(
         name,
         _scenario_json(scenario),
-        json.dumps(options),
+        _json(options),
         None if psd is None else os.fspath(psd),
         None if mjcf is None else os.fspath(mjcf),
     )
@@ -171,4 +193,4 @@ def sweep(spec: Mapping[str, Any], scenario: Optional[Scenario] = None) -> dict:
     key and each figure of merit as an array; NaN where a point failed) and ``errors`` (None, or
     why the point gave no values). ``pandas.DataFrame(t["columns"])`` is the table as a frame.
     :func:`stagesim.dask.sweep` runs the same spec on a cluster, with the same numbers."""
-    return _table(json.loads(_stagesim.sweep(_scenario_json(scenario), json.dumps(dict(spec)))))
+    return _table(json.loads(_stagesim.sweep(_scenario_json(scenario), _json(dict(spec)))))

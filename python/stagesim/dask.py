@@ -21,7 +21,7 @@ import json
 import math
 from typing import Any, Mapping, Optional
 
-from . import _scenario_json, _stagesim, _table, arrays
+from . import _json, _scenario_json, _stagesim, _table, arrays
 
 __all__ = ["degrade", "study", "sweep"]
 
@@ -50,7 +50,7 @@ def sweep(
 ) -> dict:
     """:func:`stagesim.sweep` on the cluster behind ``client``: the points in batches of
     ``points_per_task`` (default: four batches per worker thread), the same table."""
-    sc, sp = _scenario_json(scenario), json.dumps(dict(spec))
+    sc, sp = _scenario_json(scenario), _json(dict(spec))
     points = json.loads(_stagesim.sweep_points(sc, sp))
     size = points_per_task or max(1, math.ceil(len(points) / (4 * _threads(client))))
     batches = [json.dumps(points[i : i + size]) for i in range(0, len(points), size)]
@@ -69,8 +69,8 @@ def study(
     """The separation study (``stagesim study``'s flags as keywords) on the cluster: its runs
     split into ``shards`` ranges (default: four per worker thread), merged into the same result
     as ``stagesim.analyse("study", scenario, **options)``, percentiles, bounds and drivers."""
-    sc, opts = _scenario_json(scenario), json.dumps(options)
-    runs = int(options.get("runs", 1000))
+    sc, opts = _scenario_json(scenario), _json(options)
+    runs = _stagesim.study_run_count(opts)
     shards = max(1, min(runs, shards or 4 * _threads(client)))
     bounds = [runs * k // shards for k in range(shards + 1)]
     futures = client.map(_study_shard, bounds[:-1], bounds[1:], scenario=sc, options=opts)
@@ -89,7 +89,7 @@ def degrade(
     hold-and-eject Monte Carlo on the cluster: the samples' chunks (8192 each, chunk ``k`` drawing
     from stream ``k`` of the seed) split into ``shards`` ranges (default: four per worker thread)
     and merged in chunk order, the same result as ``stagesim.analyse("degrade", ...)``."""
-    sc, opts = _scenario_json(scenario), json.dumps(options)
+    sc, opts = _scenario_json(scenario), _json(options)
     chunks = _stagesim.degrade_chunks(opts)
     shards = max(1, min(chunks, shards or 4 * _threads(client)))
     bounds = [chunks * k // shards for k in range(shards + 1)]

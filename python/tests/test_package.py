@@ -129,6 +129,8 @@ def test_results_come_with_numpy_arrays():
         (lambda: stagesim.analyse("mission", {"stages": {"count": 0}}), "`stages.count` = 0: must be a whole number from 1 to 100"),
         (lambda: stagesim.analyse("mission", {"stage": {"count": 2}}), "stage"),
         (lambda: stagesim.load_scenario("missing.toml"), "reading the scenario file missing.toml"),
+        (lambda: stagesim.load_scenario("scenarios/typo"), "reading the scenario file scenarios/typo"),
+        (lambda: stagesim.analyse("mission", mc_samples=object()), "not representable as JSON"),
         (lambda: stagesim.analyse("escape", law="sideways"), "unknown variant `sideways`, expected `angular` or `velocity`"),
     ],
 )
@@ -136,6 +138,20 @@ def test_errors_are_stagesim_errors_with_the_commands_messages(call, message):
     with pytest.raises(stagesim.StagesimError) as e:
         call()
     assert message in str(e.value), str(e.value)
+
+
+def test_numpy_values_are_numbers_and_the_error_pickles():
+    import pickle
+
+    a = stagesim.analyse("mission", {"stages": {"count": np.int64(6)}}, raw=True, mc_samples=np.int64(5000))
+    b = stagesim.analyse("mission", {"stages": {"count": 6}}, raw=True, mc_samples=5000)
+    same(a, b)
+    e = pickle.loads(pickle.dumps(stagesim.StagesimError("x")))
+    assert isinstance(e, stagesim.StagesimError) and str(e) == "x"
+    assert stagesim.StagesimError.__module__ == "stagesim._stagesim"
+    # One record is a dict of one-element arrays, as many are.
+    assert stagesim.arrays([{"a": 1.0}])["a"].tolist() == [1.0]
+    assert stagesim.arrays([]) == []
 
 
 def test_the_same_messages_as_the_command(cli):

@@ -153,8 +153,18 @@ def test_the_hold_and_eject_monte_carlo_in_shards_equals_one_run(client):
     assert abs(mc["hold"]["success_probability"] - 0.9987) < 0.003, mc["hold"]["success_probability"]
 
 
+def test_numpy_grids_and_whole_floats_for_a_count():
+    t = stagesim.sweep({"analyses": ["nea"], "vary": {"stages.count": np.linspace(4, 8, 3)}})
+    assert t["columns"]["stages.count"].tolist() == [4, 6, 8] and all(e is None for e in t["errors"])
+
+
 def test_a_spec_mistake_is_a_stagesim_error():
     with pytest.raises(stagesim.StagesimError, match="`stages.cnt` is not a scenario key"):
         stagesim.sweep({"analyses": ["mission"], "vary": {"stages.cnt": [1]}})
     with pytest.raises(stagesim.StagesimError, match="unknown field `vari`"):
         stagesim.sweep({"analyses": ["mission"], "vari": {}})
+    with pytest.raises(stagesim.StagesimError, match=r"\[options.mission\]: mission options: unknown field `mc_sample`"):
+        stagesim.sweep({"analyses": ["mission"], "options": {"mission": {"mc_sample": 10}}})
+    with pytest.raises(stagesim.StagesimError, match="in both"):
+        stagesim.sweep({"analyses": ["nea"], "vary": {"thruster.throttle": [0.5]},
+                        "sample": {"points": 2, "ranges": {"thruster.throttle": [0.3, 1.0]}}})

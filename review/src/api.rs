@@ -66,6 +66,30 @@ fn request<T: DeserializeOwned>(analysis: &'static str, options: &Value) -> Resu
         .map_err(|e| ApiError::Options { analysis, message: e.to_string() })
 }
 
+/// Checks that `options` (a JSON object) are options of analysis `name`: the names and types
+/// its request takes (the values are checked when it runs).
+///
+/// # Errors
+/// [`ApiError::Unknown`] or [`ApiError::Options`], as [`analyse`] would give them.
+pub fn check_options(name: &str, options: &Value) -> Result<(), ApiError> {
+    let Some(&analysis) = ANALYSES.iter().find(|a| **a == name) else {
+        return Err(ApiError::Unknown { name: name.to_string() });
+    };
+    match analysis {
+        "mission" => request::<mission::MissionRequest>(analysis, options).map(drop),
+        "degrade" => request::<degrade::DegradeRequest>(analysis, options).map(drop),
+        "fuse" => request::<fuse::FuseRequest>(analysis, options).map(drop),
+        "modes" => request::<modes::ModesRequest>(analysis, options).map(drop),
+        "escape" => request::<escape::EscapeRequest>(analysis, options).map(drop),
+        "eject" => request::<eject::EjectRequest>(analysis, options).map(drop),
+        "study" => request::<study::StudyRequest>(analysis, options).map(drop),
+        "simulate" => request::<simulate::SimulateRequest>(analysis, options).map(drop),
+        "nea" => request::<nea::NeaRequest>(analysis, options).map(drop),
+        "design" => request::<SynthesisRequest>(analysis, options).map(drop),
+        _ => Err(ApiError::Unknown { name: name.to_string() }),
+    }
+}
+
 /// Runs analysis `name` on `d` with `options` (a JSON object of the command's flags; missing
 /// ones take the command's defaults) and `files`.
 ///

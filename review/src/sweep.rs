@@ -36,8 +36,8 @@ pub struct Sample {
     /// Seed of the sample's permutations and positions.
     #[serde(default = "one")]
     pub seed: u64,
-    /// `[min, max]` of each scenario key; a key whose default value is an integer is sampled
-    /// as integers (rounded).
+    /// `[min, max]` of each scenario key; a key that takes only whole numbers (a count) is
+    /// sampled as integers (rounded).
     pub ranges: BTreeMap<String, [f64; 2]>,
 }
 
@@ -104,7 +104,7 @@ pub fn default_collect(analysis: &str) -> &'static [&'static str] {
             "check.required_energy_j",
             "charge.time_s",
         ],
-        "modes" => &["random_vibration.margin_of_safety"],
+        "modes" => &["first_mode_check.0.first_mode_hz", "random_vibration.min_margin_of_safety"],
         "eject" => {
             &["ejections.0.result.separation_velocity_m_s", "ejections.0.result.min_clearance_m"]
         }
@@ -116,7 +116,9 @@ pub fn default_collect(analysis: &str) -> &'static [&'static str] {
         ],
         "simulate" => &["escape_time_s", "last.delta_v_m_s", "last.mass_kg"],
         "degrade" => &["decision.hold_time_s"],
-        "escape" => &["unstaged.escape_time_s", "unstaged.run.delta_v", "unstaged.run.final_mass"],
+        "escape" => {
+            &["unstaged.escape_time_s", "unstaged.run.delta_v_m_s", "unstaged.run.final_mass_kg"]
+        }
         "nea" => &[
             "rows.0.minimum.stages",
             "rows.0.minimum.payload_mass_kg",
@@ -190,13 +192,19 @@ impl SweepSpec {
         k
     }
 
-    /// Checks the spec against the base scenario: known analyses, options that parse, keys the
-    /// scenario has, values and ranges of the right kind, collected paths that start with an
-    /// analysis of the spec.
+    /// Checks the spec against the base scenario: known analyses, options each analysis'
+    /// request takes, keys the scenario takes (as `--set` does, optional and `"auto"` keys
+    /// included), a key in the grid or the sample but not both, ranges on numeric keys,
+    /// collected paths that start with an analysis of the spec.
     ///
     /// # Errors
     /// [`SweepError::Spec`] naming the first problem and what is accepted.
     pub fn validate(&self, base: &Scenario) -> Result<(), SweepError> {
+        self.kinds(base).map(|_| ())
+    }
+
+    /// [`Self::validate`], giving each varied key's kind.
+    fn kinds(&self, base: &Scenario) -> Result<BTreeMap<String, Kind>, SweepError> {
         let bad = |m: String| Err(SweepError::Spec(m));
         if self.analyses.is_empty() {
             return bad(format!(
@@ -217,27 +225,30 @@ impl SweepSpec {
                 ));
             }
         }
-        for a in self.options.keys() {
+        for (a, options) in &self.options {
             if !self.analyses.contains(a) {
                 return bad(format!("[options.{a}]: `{a}` is not in `analyses`"));
             }
+            api::check_options(a, options)
+                .map_err(|e| SweepError::Spec(format!("[options.{a}]: {e}")))?;
         }
-        let table = toml::Table::try_from(base).map_err(|e| SweepError::Spec(e.to_string()))?;
+        let mut kinds = BTreeMap::new();
         for key in self.keys() {
-            let Some(default) = lookup(&table, &key) else {
-                return bad(format!(
-                    "`{key}` is not a scenario key (`section.key`, as `--set` takes)"
-                ));
-            };
-            if let Some(values) = self.vary.get(&key)
-                && values.is_empty()
-            {
-                return bad(format!("[vary] `{key}` has no values"));
+            let kind = Kind::of(base, &key)?;
+            if let Some(values) = self.vary.get(&key) {
+                if values.is_empty() {
+                    return bad(format!("[vary] `{key}` has no values"));
+                }
+                if self.sample.as_ref().is_some_and(|s| s.ranges.contains_key(&key)) {
+                    return bad(format!(
+                        "`{key}` is in both [vary] and [sample.ranges]: a key is either a grid's or a sample's"
+                    ));
+                }
             }
             if let Some(r) = self.sample.as_ref().and_then(|s| s.ranges.get(&key)) {
-                if !(default.is_integer() || default.is_float()) {
+                if kind == Kind::Other {
                     return bad(format!(
-                        "[sample.ranges] `{key}`: a range needs a numeric key (its default is {default})"
+                        "[sample.ranges] `{key}`: a range needs a numeric key (the scenario takes no number there)"
                     ));
                 }
                 if !(r[0].is_finite() && r[1].is_finite() && r[0] <= r[1]) {
@@ -246,6 +257,7 @@ impl SweepSpec {
                     ));
                 }
             }
+            kinds.insert(key, kind);
         }
         if let Some(s) = &self.sample
             && s.points == 0
@@ -264,7 +276,7 @@ impl SweepSpec {
                 ));
             }
         }
-        Ok(())
+        Ok(kinds)
     }
 
     fn point_count(&self) -> usize {
@@ -284,10 +296,19 @@ impl SweepSpec {
     /// # Errors
     /// As [`Self::validate`].
     pub fn points(&self, base: &Scenario) -> Result<Vec<Point>, SweepError> {
-        self.validate(base)?;
-        let table = toml::Table::try_from(base).map_err(|e| SweepError::Spec(e.to_string()))?;
+        let kinds = self.kinds(base)?;
         let mut grid: Vec<Vec<(String, toml::Value)>> = vec![vec![]];
         for (key, values) in &self.vary {
+            // An integer key takes whole numbers written as floats (`np.linspace` gives 4.0).
+            let values: Vec<toml::Value> = values
+                .iter()
+                .map(|v| match (kinds.get(key), v.as_float()) {
+                    (Some(Kind::Integer), Some(x)) if x.fract() == 0.0 && x.abs() < 9e15 => {
+                        toml::Value::Integer(x as i64)
+                    }
+                    _ => v.clone(),
+                })
+                .collect();
             grid = grid
                 .into_iter()
                 .flat_map(|p| {
@@ -301,7 +322,7 @@ impl SweepSpec {
         }
         let sample = match &self.sample {
             None => vec![vec![]],
-            Some(s) => latin_hypercube(s, &table),
+            Some(s) => latin_hypercube(s, &kinds),
         };
         let mut points = Vec::with_capacity(grid.len() * sample.len());
         for g in &grid {
@@ -315,23 +336,68 @@ impl SweepSpec {
     }
 }
 
-fn lookup<'a>(t: &'a toml::Table, key: &str) -> Option<&'a toml::Value> {
-    let (section, k) = key.split_once('.')?;
-    t.get(section)?.as_table()?.get(k)
+/// What a scenario key takes, found by asking the scenario format (as `--set` would).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Kind {
+    /// Whole numbers only (a count).
+    Integer,
+    /// Any number.
+    Float,
+    /// Something else: a name, a boolean.
+    Other,
+}
+
+impl Kind {
+    fn of(base: &Scenario, key: &str) -> Result<Kind, SweepError> {
+        let Some((section, k)) = key.split_once('.') else {
+            return Err(SweepError::Spec(format!(
+                "`{key}` is not a scenario key (`section.key`, as `--set` takes)"
+            )));
+        };
+        let text = base.to_toml();
+        // A type the key refuses is a parse error; a value of the right type out of range, or
+        // fine, is not.
+        let takes = |value: toml::Value| match Scenario::parse(
+            &text,
+            &[Override { section: section.into(), key: k.into(), value }],
+        ) {
+            Err(crate::ScenarioError::Invalid(problems)) => {
+                match problems.iter().find(|p| p.key == key && p.accepted.starts_with("unknown")) {
+                    Some(p) => Err(p.accepted.clone()),
+                    None => Ok(true),
+                }
+            }
+            Ok(_) => Ok(true),
+            Err(crate::ScenarioError::Parse(msg)) if msg.contains("unknown") => Err(msg),
+            Err(crate::ScenarioError::Parse(_)) => Ok(false),
+        };
+        let unknown = |msg: String| {
+            SweepError::Spec(format!(
+                "`{key}` is not a scenario key (`section.key`, as `--set` takes): {msg}"
+            ))
+        };
+        if takes(toml::Value::Float(0.5)).map_err(unknown)? {
+            Ok(Kind::Float)
+        } else if takes(toml::Value::Integer(1)).map_err(unknown)? {
+            Ok(Kind::Integer)
+        } else {
+            Ok(Kind::Other)
+        }
+    }
 }
 
 /// A Latin-hypercube sample of `s.points` points: each key's range cut into `points` equal
 /// strata, one point per stratum at a uniform position inside it, the strata of each key in
 /// their own random order (McKay, Beckman & Conover 1979). Seeded: the same spec gives the same
 /// points.
-fn latin_hypercube(s: &Sample, defaults: &toml::Table) -> Vec<Vec<(String, toml::Value)>> {
+fn latin_hypercube(s: &Sample, kinds: &BTreeMap<String, Kind>) -> Vec<Vec<(String, toml::Value)>> {
     let mut rng = ChaCha8Rng::seed_from_u64(s.seed);
     let n = s.points;
     let mut columns: Vec<(String, Vec<toml::Value>)> = Vec::new();
     for (key, [lo, hi]) in &s.ranges {
         let mut strata: Vec<usize> = (0..n).collect();
         strata.shuffle(&mut rng);
-        let integer = lookup(defaults, key).is_some_and(toml::Value::is_integer);
+        let integer = kinds.get(key) == Some(&Kind::Integer);
         let values = strata
             .iter()
             .map(|&k| {
@@ -369,12 +435,9 @@ fn at<'a>(v: &'a Value, path: &[&str]) -> Result<&'a Value, String> {
 }
 
 /// One point's row: the base scenario with the point's values, resolved, its analyses run.
-///
-/// # Errors
-/// [`SweepError::Collect`] when a collected path is missing or not a number in a result that
-/// ran: a mistake in the spec, not in the point. A point whose scenario or analysis fails gives
-/// `Ok` with the error in its row.
-pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Result<Row, SweepError> {
+/// A point whose scenario or analysis fails, or whose result lacks a collected path, keeps its
+/// row with the reason in `error` (and no value where there is none).
+pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Row {
     let collect = spec.collect();
     // One line, for a table cell: "1 problem(s): - `key` = value: accepted".
     let failed = |error: String| Row {
@@ -398,7 +461,7 @@ pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Result<Row,
         .and_then(|s| Design::resolve(&s).map_err(|e| e.to_string()))
     {
         Ok(d) => d,
-        Err(e) => return Ok(failed(e)),
+        Err(e) => return failed(e),
     };
     let mut results = BTreeMap::new();
     for a in &spec.analyses {
@@ -407,41 +470,42 @@ pub fn evaluate(base: &Scenario, spec: &SweepSpec, point: &Point) -> Result<Row,
             Ok(v) => {
                 results.insert(a.as_str(), v);
             }
-            Err(e) => return Ok(failed(format!("{a}: {e}"))),
+            Err(e) => return failed(format!("{a}: {e}")),
         }
     }
+    // A path missing here (a list shorter at this point) leaves that value out and says why in
+    // the row; the other values stay.
     let mut values = Vec::with_capacity(collect.len());
+    let mut missing = Vec::new();
     for path in &collect {
         let segs: Vec<&str> = path.split('.').collect();
-        let v = results
+        let found = results
             .get(segs[0])
-            .ok_or_else(|| SweepError::Collect {
-                path: path.clone(),
-                why: "no such analysis in `analyses`".into(),
-            })
-            .and_then(|r| {
-                at(r, &segs[1..]).map_err(|why| SweepError::Collect { path: path.clone(), why })
-            })?;
-        values.push(match v {
-            Value::Number(n) => n.as_f64(),
-            Value::Bool(b) => Some(if *b { 1.0 } else { 0.0 }),
-            Value::Null => None,
-            other => {
-                return Err(SweepError::Collect {
-                    path: path.clone(),
-                    why: format!("{other} is not a number or a boolean"),
-                });
+            .ok_or_else(|| "no such analysis in `analyses`".to_string())
+            .and_then(|r| at(r, &segs[1..]))
+            .and_then(|v| match v {
+                Value::Number(n) => Ok(n.as_f64()),
+                Value::Bool(b) => Ok(Some(if *b { 1.0 } else { 0.0 })),
+                Value::Null => Ok(None),
+                other => Err(format!("{other} is not a number or a boolean")),
+            });
+        match found {
+            Ok(v) => values.push(v),
+            Err(why) => {
+                values.push(None);
+                missing.push(SweepError::Collect { path: path.clone(), why }.to_string());
             }
-        });
+        }
     }
-    Ok(Row { point: point.clone(), values, error: None })
+    let error = (!missing.is_empty()).then(|| missing.join("; "));
+    Row { point: point.clone(), values, error }
 }
 
 /// Evaluates every point of `spec` on `base`, in parallel (rayon); `progress` gets the points
 /// done. The rows are in point order whatever the thread count.
 ///
 /// # Errors
-/// As [`SweepSpec::points`] and [`evaluate`].
+/// As [`SweepSpec::points`].
 pub fn run(
     base: &Scenario,
     spec: &SweepSpec,
@@ -458,7 +522,7 @@ pub fn run(
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
             r
         })
-        .collect::<Result<Vec<_>, _>>()?;
+        .collect();
     Ok(Table { keys: spec.keys(), collect: spec.collect(), rows })
 }
 
@@ -530,6 +594,34 @@ mod tests {
     }
 
     #[test]
+    fn keys_are_what_set_takes_and_a_count_takes_whole_floats() {
+        let base = Scenario::default_scenario();
+        // An optional key (absent from the default) and an "auto" one take values.
+        let s = spec(
+            "analyses = [\"nea\"]\n[vary]\n\"stages.fuel_mass_kg\" = [0.1, 0.12]\n\"stages.count\" = [4.0, 6.0]\n[sample]\npoints = 2\n[sample.ranges]\n\"staging.capacitor_mass_kg\" = [0.005, 0.01]\n",
+        );
+        let p = s.points(&base).unwrap();
+        assert_eq!(p[0].values[0].1, toml::Value::Integer(4));
+        assert!(matches!(p[0].values[2].1, toml::Value::Float(_)));
+        let t = run(&base, &s, &|_| ()).unwrap();
+        assert!(t.rows.iter().all(|r| r.error.is_none()), "{:?}", t.rows[0].error);
+    }
+
+    #[test]
+    fn every_analysis_default_figures_of_merit_are_in_its_result() {
+        let base = Scenario::default_scenario();
+        let s = spec(
+            "analyses = [\"mission\", \"degrade\", \"fuse\", \"modes\", \"escape\", \"eject\", \"study\", \"simulate\", \"nea\"]\n\
+             [options.mission]\nmc_samples = 2000\n[options.degrade]\nsamples = 2000\n\
+             [options.study]\nruns = 8\n[options.eject]\nno_cross_check = true\nduration_s = 0.5\n",
+        );
+        let t = run(&base, &s, &|_| ()).unwrap();
+        assert_eq!(t.collect.len(), 33);
+        assert!(t.rows[0].error.is_none(), "{:?}", t.rows[0].error);
+        assert!(t.rows[0].values.iter().all(Option::is_some), "{:?}", t.rows[0]);
+    }
+
+    #[test]
     fn an_integer_key_is_sampled_as_integers() {
         let s = spec(
             "analyses = [\"mission\"]\n[sample]\npoints = 20\n[sample.ranges]\n\"stages.count\" = [3, 12]\n",
@@ -567,6 +659,20 @@ mod tests {
             let e = SweepSpec::from_toml(text).and_then(|s| s.points(&base)).unwrap_err();
             assert!(e.to_string().contains(says), "{text}: {e}");
         }
+        for (text, says) in [
+            (
+                "analyses = [\"mission\"]\n[vary]\n\"thruster.throttle\" = [0.5]\n[sample]\npoints = 2\n[sample.ranges]\n\"thruster.throttle\" = [0.3, 1.0]",
+                "in both [vary] and [sample.ranges]",
+            ),
+            (
+                "analyses = [\"mission\"]\n[options.mission]\nmc_sample = 10",
+                "unknown field `mc_sample`",
+            ),
+            ("analyses = [\"mission\"]\n[vary]\nstages = [1]", "not a scenario key"),
+        ] {
+            let e = SweepSpec::from_toml(text).and_then(|s| s.points(&base)).unwrap_err();
+            assert!(e.to_string().contains(says), "{text}: {e}");
+        }
         assert!(SweepSpec::from_toml("analyses = [\"mission\"]\nvary = 3").is_err());
         assert!(
             SweepSpec::from_toml("analysis = [\"mission\"]")
@@ -577,7 +683,7 @@ mod tests {
     }
 
     #[test]
-    fn a_point_that_fails_keeps_its_row_and_a_wrong_path_is_the_specs_error() {
+    fn a_point_that_fails_keeps_its_row_and_so_does_a_missing_path() {
         let base = Scenario::default_scenario();
         let s = spec(
             "analyses = [\"nea\"]\ncollect = [\"nea.rows.0.minimum.stages\"]\n[vary]\n\"spacecraft.initial_mass_kg\" = [4.0, -1.0]\n",
@@ -592,12 +698,17 @@ mod tests {
             "{:?}",
             t.rows[1]
         );
-        let wrong = spec("analyses = [\"nea\"]\ncollect = [\"nea.rows.0.minimum.stagez\"]\n");
-        let e = run(&base, &wrong, &|_| ()).unwrap_err().to_string();
+        // A path the result lacks is the row's error, the other values kept.
+        let wrong = spec(
+            "analyses = [\"nea\"]\ncollect = [\"nea.rows.0.minimum.stagez\", \"nea.rows.0.minimum.stages\"]\n",
+        );
+        let w = run(&base, &wrong, &|_| ()).unwrap();
+        let e = w.rows[0].error.as_deref().unwrap();
         assert!(
             e.contains("no `stagez` after `rows.0.minimum`") && e.contains("stages_exact"),
             "{e}"
         );
+        assert_eq!(w.rows[0].values, [None, Some(10.0)]);
         // The rows put back from shards in any order make the same table; a lost row is refused.
         let mut rows = t.rows.clone();
         rows.reverse();

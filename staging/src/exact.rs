@@ -20,7 +20,8 @@ pub enum FuelModel {
     /// `t_i`, so its tank never limits it; `dV_i = c ln(m_i / (m_i - F t_i / c))`, then the dry
     /// mass `m_s` is dropped (paper Fig 4 and the Monte Carlo of paper Fig 8).
     Burned,
-    /// Each stage carries `stack.fuel_per_stage`; it fires until its lifetime ends or its fuel
+    /// Each stage carries its loaded fuel (the scenario's `stages.fuel_mass_kg`, or what one
+    /// lifetime burns); it fires until its lifetime ends or its fuel
     /// is exhausted, whichever comes first, and drops its dry mass and any unburnt fuel.
     Loaded,
 }

@@ -52,6 +52,20 @@ fn delta_v_shards_merge_into_the_single_run() {
     let mut twice = part(0..5);
     twice.extend(part(4..5));
     assert!(merge(twice).is_err());
+    // A chunk of another seed or target is refused.
+    let other = MonteCarloConfig::new(cfg.samples, 8);
+    let mut mixed = part(0..4);
+    mixed.extend(
+        montecarlo::delta_v_distribution_shard(&stack, FuelModel::Burned, 1250.0, &other, 4..5)
+            .unwrap(),
+    );
+    assert!(merge(mixed).unwrap_err().to_string().contains("chunk of another run"));
+    let mut target = part(0..4);
+    target.extend(
+        montecarlo::delta_v_distribution_shard(&stack, FuelModel::Burned, 1300.0, &cfg, 4..5)
+            .unwrap(),
+    );
+    assert!(merge(target).is_err());
     assert!(
         montecarlo::delta_v_distribution_shard(&stack, FuelModel::Burned, 1250.0, &cfg, 3..6)
             .unwrap_err()

@@ -46,11 +46,16 @@ pub fn test(root: &Path) -> Result<()> {
     )?;
     // The packaged FMU (target/fmu/StagedPropulsion.fmu) is what pytest imports through fmpy.
     let fmu = crate::fmu::package(root, &env)?;
-    cargo(root, &env, &["test", "--workspace"], "cargo test")?;
-    // The Python package, built on what `cargo test` compiled, is what cosim-tests/test_python.py
-    // imports (and installs into a fresh venv).
+    // The workspace's tests without fmu's first: fmu's dev-dependencies (the `fmi` importer and
+    // its bindgen) switch on features of shared crates (syn, typenum, ...), and without them the
+    // Python package below builds on what this step compiled instead of compiling most of the
+    // workspace again (4.5 min on 2 cores). fmu's tests run after it.
+    cargo(root, &env, &["test", "--workspace", "--exclude", "fmu"], "cargo test")?;
+    // The Python package, built on what `cargo test` compiled, is what python/tests imports
+    // (and installs into a fresh venv).
     let wheel = crate::wheel::build(root, &env, crate::wheel::Profile::Dev)?;
     crate::wheel::install(&env, &wheel)?;
+    cargo(root, &env, &["test", "-p", "fmu"], "cargo test -p fmu")?;
     pytest(root, &env, &fmu, &wheel)
 }
 

@@ -138,7 +138,6 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         "release_skew_s": r.skew_s, "release_time_s": r.release_time_s, "timestep_s": r.timestep_s,
         "confidence": st.confidence,
         "tip_off_drivers": st.tip_off_drivers,
-        "not_recorded": "each spring's sampled rate and free length (the runs record the mean rate)",
     });
     std::fs::write(dir.join("study_summary.json"), serde_json::to_string_pretty(&summary)?)
         .context("writing study_summary.json")?;

@@ -21,7 +21,8 @@ use std::sync::Arc;
 const MAX_PLOTS: usize = 24;
 
 /// A trade study: the same analyses at every point of a grid or a Latin-hypercube sample over
-/// scenario keys.
+/// scenario keys; DIR/sweep.csv, DIR/sweep.parquet and a trade plot per figure of merit (needs
+/// --out DIR).
 ///
 /// The spec, e.g.:
 ///
@@ -37,8 +38,10 @@ const MAX_PLOTS: usize = 24;
 ///   [options.mission]   # the analysis' flags
 ///   mc_samples = 20000
 ///
-/// Every point is the scenario with its values as `--set` overrides. Without `collect`, each
-/// analysis gives its usual figures of merit (README "Trade studies").
+/// Every point is the scenario with its values as `--set` overrides; a point that fails keeps
+/// its row, with the reason in the `error` column. Without `collect`, each analysis gives its
+/// usual figures of merit (README "Trade studies"). Columns: point, the grid's keys, the
+/// sample's keys (each in alphabetical order), the figures of merit, error.
 #[derive(Debug, clap::Args)]
 #[command(verbatim_doc_comment)]
 pub struct Args {
@@ -81,6 +84,12 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         dir.display(),
         plots
     );
+    let mut errors: Vec<&str> = table.rows.iter().filter_map(|r| r.error.as_deref()).collect();
+    errors.sort_unstable();
+    errors.dedup();
+    for e in errors.iter().take(3) {
+        println!("  e.g. {e}");
+    }
     Ok(())
 }
 

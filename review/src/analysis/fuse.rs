@@ -667,9 +667,7 @@ pub struct SurveyMaterial {
     pub melting_point_k: f64,
     /// Latent heat of fusion, J/kg.
     pub latent_heat_j_kg: f64,
-    /// Ultimate tensile strength, Pa.
-    pub uts_pa: f64,
-    /// Young's modulus, Pa.
+    /// Young's modulus, Pa (the UTS is the row's `uts_pa`).
     pub youngs_modulus_pa: f64,
     /// Resistivity at 20 C, Ohm m.
     pub resistivity_20c_ohm_m: f64,
@@ -725,7 +723,6 @@ pub fn survey() -> Result<Survey, DesignError> {
                     specific_heat_j_kg_k: p.specific_heat_nominal_j_kg_k,
                     melting_point_k: p.melting_point_k,
                     latent_heat_j_kg: p.latent_heat_j_kg,
-                    uts_pa: p.uts_pa,
                     youngs_modulus_pa: p.youngs_modulus_pa,
                     resistivity_20c_ohm_m: p.resistivity.eval(293.15),
                     emissivity: p.emissivity,

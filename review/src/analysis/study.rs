@@ -468,8 +468,8 @@ fn spearman(a: &[f64], b: &[f64]) -> Option<f64> {
 /// Every sampled input of the study's runs with its Spearman rank correlation with the tip-off
 /// rate, largest |rho| first: what drives tip-off in this study. The inputs are those each run
 /// records (`mechanism::study::StudyRun`): release skew, each wire's release time, diameter and
-/// contact resistance, the CG offset and the mean spring rate (the mechanism crate records the
-/// mean of the sampled spring rates, not each spring's rate, nor the sampled free lengths).
+/// contact resistance, the CG offset, the mean spring rate and each spring's sampled rate and
+/// free length.
 /// Fewer runs give no drivers.
 pub fn tip_off_drivers(result: &StudyResult) -> Vec<Driver> {
     let runs = &result.runs;

@@ -198,7 +198,7 @@ pub(crate) fn run_chunks(
             if let Some(p) = progress {
                 p(n);
             }
-            Some(Partial { chunk, sums: acc })
+            Some(Partial { chunk, seed: config.seed, samples: config.samples, sums: acc })
         })
         .collect();
     partials.into_iter().map(|p| p.ok_or(stages.exhausted())).collect()
@@ -220,6 +220,27 @@ pub(crate) fn finish(
             name: "Monte Carlo shards (chunks merged)",
             value: partials.len() as u64,
             expected: format!("every chunk 0..{all} once"),
+        });
+    }
+    // Each shard must be of this run: its seed and size, the stack's shift, the target and the
+    // histogram's range and bins (a shard of another run would merge silently otherwise).
+    let shift = stages.delta_v_at_mean()?;
+    if let Some(p) = partials.iter().find(|p| {
+        let h = &p.sums.histogram;
+        p.seed != config.seed
+            || p.samples != config.samples
+            || p.sums.shift.to_bits() != shift.to_bits()
+            || p.sums.threshold.to_bits() != target.to_bits()
+            || h.counts.len() != config.bins
+            || config.range.is_some_and(|(a, b)| h.lower != a || h.upper != b)
+    }) {
+        return Err(AnalyticError::CountOutOfRange {
+            name: "Monte Carlo shard (chunk of another run)",
+            value: p.chunk,
+            expected: format!(
+                "chunks of this run: seed {}, {} samples, {} bins, the same stack and target",
+                config.seed, config.samples, config.bins
+            ),
         });
     }
     let mut total: Option<Accumulator> = None;
@@ -247,5 +268,9 @@ pub(crate) fn finish(
 pub struct Partial {
     /// The chunk (its ChaCha8 stream).
     pub chunk: u64,
+    /// The run's seed.
+    pub seed: u64,
+    /// The run's samples.
+    pub samples: u64,
     sums: Accumulator,
 }

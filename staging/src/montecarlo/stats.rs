@@ -97,16 +97,23 @@ impl Histogram {
 #[derive(Debug, Clone, PartialEq)]
 #[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub(crate) struct Accumulator {
-    shift: f64,
+    #[cfg_attr(feature = "serde", serde(rename = "shift_m_s"))]
+    pub(crate) shift: f64,
     n: u64,
+    #[cfg_attr(feature = "serde", serde(rename = "sum_m_s"))]
     sum: f64,
+    #[cfg_attr(feature = "serde", serde(rename = "sum_sq_m2_s2"))]
     sum_sq: f64,
+    #[cfg_attr(feature = "serde", serde(rename = "min_m_s"))]
     min: f64,
+    #[cfg_attr(feature = "serde", serde(rename = "max_m_s"))]
     max: f64,
-    threshold: f64,
+    #[cfg_attr(feature = "serde", serde(rename = "threshold_m_s"))]
+    pub(crate) threshold: f64,
     successes: u64,
+    #[cfg_attr(feature = "serde", serde(rename = "inv_width_s_per_m"))]
     inv_width: f64,
-    histogram: Histogram,
+    pub(crate) histogram: Histogram,
 }
 
 impl Accumulator {

@@ -442,13 +442,13 @@ pub fn fly_escape(p: &GuidanceProblem, c_factor: f64) -> Result<GuidanceResult, 
 #[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
 pub enum LqrModel {
     /// Exact Jacobian of eq 4.34 at the reference's current radius, gains scheduled along the
-    /// reference ([`fly_transfer`], [`fly_escape`]).
+    /// reference (`fly_transfer`, `fly_escape`).
     #[default]
     #[cfg_attr(feature = "serde", serde(rename = "exact"))]
     #[cfg_attr(feature = "clap", value(name = "exact"))]
     ExactJacobian,
     /// Thesis-literal: eqs 4.7-4.8 as printed at the initial orbit, one fixed gain
-    /// ([`super::thesis`]).
+    /// (`guidance::thesis`).
     #[cfg_attr(feature = "serde", serde(rename = "thesis"))]
     Thesis,
 }
