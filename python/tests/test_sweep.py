@@ -127,12 +127,14 @@ def test_dask_gives_the_local_table_bit_for_bit(local, client):
 
 
 def test_a_sharded_20000_run_study_equals_the_single_process_one(client):
-    options = {"runs": 20_000, "seed": 3}
+    # The last stage with a normal release scatter: half the time a run of the report's study
+    # (stage 1, a fuse transient per run) takes, the same shard and merge code.
+    options = {"runs": 20_000, "seed": 3, "stage": 8, "release": "sigma"}
     single = stagesim.analyse("study", None, raw=True, **options)
     sharded = stagesim.dask.study(client, None, raw=True, **options)
     assert json.dumps(sharded) == json.dumps(single)
-    # Shards of uneven sizes merge to the same study.
-    small = {"runs": 300, "seed": 4, "release": "sigma"}
+    # The report's study (stage 1, the fuse transient per run) in uneven shards.
+    small = {"runs": 300, "seed": 4}
     assert json.dumps(stagesim.dask.study(client, None, shards=7, raw=True, **small)) == json.dumps(
         stagesim.analyse("study", None, raw=True, **small)
     )
