@@ -16,8 +16,7 @@
 //!   Tecate PBL-4.0/5.4 (4 F, 5.4 V, <= 200 mOhm), whose datasheet rating it does not give: this
 //!   rating is an assumption for that part, and a scenario may give its own part's value.
 
-/// Joules in one watt-hour: capacitor energy densities are quoted in Wh/kg and Wh/L.
-pub const J_PER_WH: f64 = 3600.0;
+pub use units::J_PER_WH;
 
 /// Gravimetric specific energy of the family at the rated voltage, J/kg (2.4 Wh/kg).
 pub const SPECIFIC_ENERGY_J_PER_KG: f64 = 2.4 * J_PER_WH;

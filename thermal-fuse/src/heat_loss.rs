@@ -6,8 +6,7 @@ use crate::table::Table;
 /// Stefan-Boltzmann constant, W/(m^2 K^4) (CODATA 2018, exact in SI).
 pub const STEFAN_BOLTZMANN: f64 = 5.670_374_419e-8;
 
-/// Standard gravity, m/s^2.
-const G0: f64 = 9.806_65;
+use units::G0;
 
 /// Radiated heat flux from a grey surface at `t_k` to black surroundings at `t_amb_k`, W/m^2:
 /// `q = eps sigma (T^4 - T_amb^4)`.

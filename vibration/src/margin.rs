@@ -11,7 +11,7 @@ use crate::chain::{Boundary, Chain};
 use crate::error::VibrationError;
 use crate::interface::{Interface, StiffnessBound};
 use crate::miles::{miles_grms, validate_quality_factor};
-use crate::psd::{Psd, STANDARD_GRAVITY};
+use crate::psd::{G0, Psd};
 use crate::response::{BaseExcitation, RmsResponse};
 
 /// Settings of the check.
@@ -134,7 +134,7 @@ pub fn random_vibration_check(
     let interfaces: Vec<InterfaceMargin> = (0..chain.stages())
         .map(|i| {
             let supported: f64 = stage_masses_kg[i..].iter().sum();
-            let miles_load = miles_peak_g * STANDARD_GRAVITY * supported;
+            let miles_load = miles_peak_g * G0 * supported;
             let modal_load = settings.sigma_multiple * modal.interface_force_rms_n[i];
             let peak = interface.preload_n + miles_load.max(modal_load);
             let (ms_miles, ms_modal) = (ms(miles_load), ms(modal_load));

@@ -7,8 +7,8 @@
 
 use crate::error::VibrationError;
 
-/// Standard gravity, m/s^2 (1 g).
-pub const STANDARD_GRAVITY: f64 = 9.80665;
+/// Standard gravity, m/s^2 (1 g): a PSD in g^2/Hz times G0^2 is in (m/s^2)^2/Hz.
+pub use units::G0;
 
 /// An acceleration spectral density defined on `[first breakpoint, last breakpoint]` and zero
 /// outside.

@@ -18,7 +18,7 @@ use crate::chain::{Boundary, Chain};
 use crate::error::VibrationError;
 use crate::miles::validate_quality_factor;
 use crate::modes::Modes;
-use crate::psd::{Psd, STANDARD_GRAVITY};
+use crate::psd::{G0, Psd};
 
 /// Transfer functions of a fixed-base chain from base acceleration to stage accelerations and
 /// interface forces.
@@ -82,10 +82,7 @@ impl BaseExcitation {
                 (0..n)
                     .map(|j| {
                         let lower = s.lower_dof.map_or(0.0, |l| phi[(l, j)]);
-                        -STANDARD_GRAVITY
-                            * s.stiffness_n_per_m
-                            * (phi[(s.upper_dof, j)] - lower)
-                            * gamma[j]
+                        -G0 * s.stiffness_n_per_m * (phi[(s.upper_dof, j)] - lower) * gamma[j]
                     })
                     .collect()
             })

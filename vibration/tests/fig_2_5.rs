@@ -9,7 +9,7 @@
 use vibration::sweep::{SweepConfig, Verdict, first_mode_sweep};
 use vibration::{Boundary, Chain, Interface, StiffnessBound, WireSpring};
 
-const G0: f64 = 9.80665;
+use units::G0;
 
 fn ss304() -> WireSpring {
     WireSpring {

@@ -4,7 +4,7 @@
 
 use vibration::margin::{RandomSettings, random_vibration_check};
 use vibration::miles::miles_grms;
-use vibration::psd::{Psd, STANDARD_GRAVITY};
+use vibration::psd::{G0, Psd};
 use vibration::{BaseExcitation, Boundary, Chain, Interface, VibrationError, WireSpring};
 
 fn ss304() -> WireSpring {
@@ -47,7 +47,7 @@ fn miles_equals_numerical_sdof_integration_on_a_flat_psd() {
         let miles = miles_grms(f_n, q, s0);
         let resp = BaseExcitation::new(&chain, &modes, q).unwrap().rms(&psd);
         // Spring force / (m g0) is the pseudo-acceleration w_n^2 z: exactly Miles for white noise.
-        let pseudo = resp.interface_force_rms_n[0] / (m * STANDARD_GRAVITY);
+        let pseudo = resp.interface_force_rms_n[0] / (m * G0);
         assert!((pseudo / miles - 1.0).abs() < 5e-4, "Q={q}: {pseudo} vs Miles {miles}");
         // Absolute acceleration: Miles x sqrt(1 + 1/Q^2).
         let abs = resp.stage_acceleration_grms[0];
@@ -81,7 +81,7 @@ fn base_interface_force_is_srss_of_effective_mass_miles_for_separated_modes() {
         .frequencies_hz
         .iter()
         .zip(&modes.effective_mass_kg)
-        .map(|(&f, &me)| (me * STANDARD_GRAVITY * miles_grms(f, q, s0)).powi(2))
+        .map(|(&f, &me)| (me * G0 * miles_grms(f, q, s0)).powi(2))
         .sum::<f64>()
         .sqrt();
     let got = resp.interface_force_rms_n[0];
@@ -120,7 +120,7 @@ fn margin_of_safety_follows_its_definition_and_the_base_interface_governs() {
     let miles = miles_grms(chk.first_mode_hz, 10.0, 0.16);
     assert!((chk.miles_peak_g - 3.0 * miles).abs() < 1e-9);
     for im in &chk.interfaces {
-        let expect_miles = 3.0 * miles * STANDARD_GRAVITY * 0.2175 * (8 - im.stage) as f64;
+        let expect_miles = 3.0 * miles * G0 * 0.2175 * (8 - im.stage) as f64;
         assert!((im.miles_load_n - expect_miles).abs() < 1e-9 * expect_miles);
         let ms = 32.6 / (1.25 * (3.0 + im.miles_load_n.max(im.modal_load_n))) - 1.0;
         assert!((im.margin_of_safety - ms).abs() < 1e-12);

@@ -8,8 +8,8 @@ use crate::error::DesignError;
 use staging::constants::{HOUR, MU_EARTH, R_GEO};
 use staging::trajectory::reference::{ReferenceTrajectory, compare_with_propagation};
 
-/// The thesis' start: a circular medium Earth orbit of 20 000 km radius.
-const MEO_RADIUS_M: f64 = 20_000e3;
+use crate::analysis::guidance::MEO_RADIUS_M;
+
 /// Samples along the propagation: 2 an hour, 16 per revolution at 20 000 km (7.8 h) and more
 /// further out, so the error's once-a-revolution oscillation is drawn, not aliased.
 const SAMPLES_PER_HOUR: f64 = 2.0;
