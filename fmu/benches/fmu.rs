@@ -5,7 +5,7 @@
 //! - one fmi2DoStep with the orbit off (60 s steps across the whole mission);
 //! - 1 000 instantiate/free cycles: time per cycle and growth of resident memory (target: none).
 
-#[path = "../../cli/benches/common/mod.rs"]
+#[path = "../../benches/common/mod.rs"]
 mod common;
 #[path = "../tests/support/mod.rs"]
 mod support;

@@ -1,6 +1,7 @@
 //! `cargo xtask bench`: every benchmark of the project in one table.
 //!
-//! Benchmarks live in `cli/benches/*.rs` and `fmu/benches/fmu.rs` (harness = false), and in
+//! Benchmarks live in the crates they measure, `<crate>/benches/*.rs` (harness = false, sharing
+//! `benches/common/mod.rs`), and in
 //! `python/benches/dask_bench.py` (the Python package on a Dask LocalCluster). Each prints result
 //! lines of the form `BENCH<TAB>name<TAB>median<TAB>unit<TAB>threads<TAB>note`; this task packages
 //! the FMU (the FMU benchmark imports the packaged archive), runs the Rust ones in release mode,
@@ -11,14 +12,21 @@ use anyhow::{Context, Result, bail};
 use std::path::Path;
 use std::process::Stdio;
 
+/// The crates with benchmarks (`<crate>/benches/`).
+const BENCHED: [&str; 6] = ["staging", "thermal-fuse", "vibration", "mechanism", "review", "fmu"];
+
 /// Runs all benchmarks and prints the table.
 pub fn run(root: &Path) -> Result<()> {
     let env = provision::setup(root)?;
     crate::fmu::package(root, &env)?;
-    eprintln!("xtask: cargo bench -p stagesim -p fmu (release)");
+    let mut args = vec!["bench"];
+    for p in BENCHED {
+        args.extend(["-p", p]);
+    }
+    eprintln!("xtask: cargo {} (release)", args.join(" "));
     let out = env
         .cargo(root)
-        .args(["bench", "-p", "stagesim", "-p", "fmu"])
+        .args(&args)
         .stderr(Stdio::inherit())
         .output()
         .context("starting cargo bench")?;

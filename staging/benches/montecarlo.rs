@@ -3,6 +3,7 @@
 //! 5-stage exact Delta-V with burned fuel <= 0.06 s; hold-and-eject, both choices, 1e6 samples
 //! each <= 0.1 s; every closed form well under 1 us.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;

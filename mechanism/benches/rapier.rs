@@ -2,6 +2,7 @@
 //! time (model build included), for comparison with the MuJoCo figure of `benches/mechanism.rs`
 //! (MuJoCo target <= 50 ms).
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;

@@ -2,6 +2,7 @@
 //! release (<= 20 ms), the lumped model (<= 1 ms), and a 10 000-case Monte Carlo of the release
 //! skew under diameter and contact-resistance tolerances (<= 10 s on 2 cores).
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use thermal_fuse::{

@@ -2,6 +2,7 @@
 //! parallel on rayon (issue 24). The same table on a Dask cluster is timed by
 //! `python/benches/dask_bench.py`.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use review::Scenario;

@@ -4,6 +4,7 @@
 //! default. Targets from the design-synthesis issue: study <= 1 s, report <= 3 s and design <= 60 s
 //! on 2 cores.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::time::Instant;

@@ -1,6 +1,7 @@
 //! Speed of the mechanism crate: one MuJoCo ejection of 0.5 s simulated time (target <= 50 ms,
 //! model compile from MJCF included) and a 1000-run separation study (target <= 30 s on 2 cores).
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;

@@ -2,6 +2,7 @@
 //! Fig 2-5 sweep of 1..20 stages x 2 mechanism counts x 3 boundary conditions (target <= 20 ms),
 //! and the random-vibration check of the 8-stage baseline on the GEVS profile.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;

@@ -1,4 +1,5 @@
-//! Timing helper shared by the benchmarks in `cli/benches/` (run by `cargo xtask bench`).
+//! Timing helper shared by every crate's benchmarks (`<crate>/benches/*.rs` include it by path;
+//! `cargo xtask bench` runs them).
 //!
 //! A benchmark calls [`bench`] with a closure; the closure is run repeatedly (batched when it is
 //! very quick) and the median wall time per call is printed as a `BENCH` line that xtask collects

@@ -3,6 +3,7 @@
 //! revolutions) should take <= 2 ms single-threaded; SciPy's DOP853 needs ~70-90 ms and ~11 300
 //! right-hand-side evaluations for the same problem.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;

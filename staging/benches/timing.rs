@@ -2,6 +2,7 @@
 //! margins}`): each should be well under a microsecond except the exhaustive corner enumeration,
 //! which visits N 2^(N-1) LP corners and is the test oracle, not the production path.
 
+#[path = "../../benches/common/mod.rs"]
 mod common;
 
 use std::hint::black_box;
