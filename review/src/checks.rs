@@ -47,6 +47,8 @@ impl Verdict {
 pub struct Check {
     /// Stable identifier (`delta-v-capability`, ...).
     pub id: String,
+    /// The section whose analysis it judges (a key of [`crate::report::SECTIONS`]).
+    pub section: &'static str,
     /// What is checked.
     pub name: String,
     /// The verdict.
@@ -70,6 +72,8 @@ pub struct Check {
 
 struct Builder {
     out: Vec<Check>,
+    /// The section the rows pushed now judge.
+    section: &'static str,
 }
 
 impl Builder {
@@ -88,6 +92,7 @@ impl Builder {
     ) {
         self.out.push(Check {
             id: id.into(),
+            section: self.section,
             name: name.into(),
             verdict,
             value,
@@ -200,13 +205,20 @@ pub const RECONTACT_RUNS: usize = 300;
 
 /// Builds every check of the review from the typed results.
 pub fn checks(d: &Design, s: &Sections, o: &ReviewOptions) -> Vec<Check> {
-    let mut b = Builder { out: Vec::new() };
+    let mut b = Builder { out: Vec::new(), section: "" };
+    b.section = "mission";
     mission(d, s, &mut b);
+    b.section = "degrade";
     degrade(d, s, &mut b);
+    b.section = "simulate";
     simulate(d, s, &mut b);
+    b.section = "fuse";
     fuse(s, &mut b);
+    b.section = "eject";
     eject(d, s, o, &mut b);
+    b.section = "study";
     study(d, s, o, &mut b);
+    b.section = "modes";
     modes(d, s, &mut b);
     b.out
 }

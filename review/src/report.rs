@@ -2,14 +2,15 @@
 //! their typed results ([`crate::checks`]). The `stagesim report` command renders this as HTML,
 //! JSON and figures.
 
-use crate::analysis::degrade::{self, Degrade, DegradeOptions};
-use crate::analysis::eject::{self, Eject, EjectOptions};
-use crate::analysis::escape::{self, Escape, EscapeOptions};
-use crate::analysis::fuse::{self, Fuse, FuseOptions, SkewOptions};
-use crate::analysis::mission::{self, Mission, MissionOptions};
-use crate::analysis::modes::{self, ModesAnalysis, ModesOptions};
-use crate::analysis::simulate::{self, SimulateOptions, Simulation};
-use crate::analysis::study::{self, Study, StudyOptions};
+use crate::analysis::degrade::{Degrade, DegradeRequest};
+use crate::analysis::eject::{self, Eject, EjectOptions, EjectRequest};
+use crate::analysis::escape::{self, Escape, EscapeRequest};
+use crate::analysis::fuse::{self, Fuse, FuseOptions, FuseRequest};
+use crate::analysis::mission::{Mission, MissionOptions, MissionRequest};
+use crate::analysis::modes::{ModesAnalysis, ModesRequest};
+use crate::analysis::request::command_line;
+use crate::analysis::simulate::{SimulateRequest, Simulation};
+use crate::analysis::study::{Study, StudyRequest};
 use crate::checks::{self, Check};
 use crate::design::Design;
 use crate::error::DesignError;
@@ -129,123 +130,208 @@ pub struct Review {
     pub design: Design,
     /// The options.
     pub options: ReviewOptions,
+    /// Each analysis' request, as its command's flags.
+    pub plan: Plan,
     /// The analyses.
     pub sections: Sections,
     /// The verdicts.
     pub checks: Vec<Check>,
 }
 
-/// The analyses of the review, in order: key, title, what they rest on.
-pub const SECTIONS: [(&str, &str, &str); 8] = [
-    (
-        "mission",
-        "Mission sizing",
-        "paper eqs 1-16 (Delta-V, stages required, firing times, success probability); thesis \
-         eqs 3.39-3.47 (mass and volume); thesis 3.77-3.89 (stage timing); margins tables 5-11",
-    ),
-    (
-        "escape",
-        "Escape trajectory",
-        "paper section VI, eqs 23-29 and Table 2; thesis 3.3-3.7 (dynamics), A.12-A.15 \
-         (reference trajectory), 4.46-4.51 (thrust reduction factor)",
-    ),
-    (
-        "degrade",
-        "Degraded-stage policy",
-        "paper eqs 17-22 (hold-and-eject), thesis eqs 3.63-3.69; paper Fig 9 Monte Carlo \
-         (stage 1 drops to 75 % thrust after 100 h)",
-    ),
-    (
-        "fuse",
-        "Fuse-wire release transient",
-        "thesis 2.1 (fusing metric eqs 2.1-2.2, Figs 2-3/2-4), 2.1.1 (ultracapacitor ESR), \
-         2.4.1 (vacuum fusing test, Figs 2-13/2-14)",
-    ),
-    (
-        "simulate",
-        "Time-domain model (the FMU's behaviour)",
-        "staging::model as exported by the FMU: firing, capacitor charging, fusing (thermal-fuse), \
-         release with unburnt fuel, next stage; planar orbit with escape detection (thesis 3.3-3.7)",
-    ),
-    (
-        "eject",
-        "Stage ejection (nominal release)",
-        "thesis ch. 2 staging mechanism: wires released at their thermal-fuse times, \
-         compression springs; MuJoCo rigid-body model (models/mjcf), parry3d clearance, rapier3d \
-         cross-check",
-    ),
-    (
-        "study",
-        "Separation study (Monte Carlo)",
-        "spring rate and free-length tolerances, each wire's release time from the thermal-fuse \
-         transient of its sampled diameter and contact resistance, CG offset; MuJoCo ejection per \
-         run",
-    ),
-    (
-        "modes",
-        "Launch vibration",
-        "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD; MuJoCo \
-         ring-down of the modal model as a cross-check",
-    ),
+/// One section of the review: the registry every rendering looks up by key.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct Section {
+    /// Key: the analysis' `stagesim` subcommand, its field of [`Sections`] and [`Plan`], the
+    /// figures' sub-folder and the key in report.json; its checks carry it
+    /// ([`Check::section`]).
+    pub key: &'static str,
+    /// Title on the page.
+    pub title: &'static str,
+    /// The equations and papers it rests on.
+    pub sources: &'static str,
+    /// The catalogued figures it draws ([`crate::analysis::figures::lookup`]), with the
+    /// options of its request; its other figures are renderings of its result.
+    pub figures: &'static [&'static str],
+}
+
+/// The analyses of the review, in the order they run and appear.
+pub const SECTIONS: [Section; 8] = [
+    Section {
+        key: "mission",
+        title: "Mission sizing",
+        sources: "paper eqs 1-16 (Delta-V, stages required, firing times, success probability); \
+                  thesis eqs 3.39-3.47 (mass and volume); thesis 3.77-3.89 (stage timing); \
+                  margins tables 5-11",
+        figures: &crate::analysis::figures::MISSION_FIGURES,
+    },
+    Section {
+        key: "escape",
+        title: "Escape trajectory",
+        sources: "paper section VI, eqs 23-29 and Table 2; thesis 3.3-3.7 (dynamics), A.12-A.15 \
+                  (reference trajectory), 4.46-4.51 (thrust reduction factor)",
+        figures: &[],
+    },
+    Section {
+        key: "degrade",
+        title: "Degraded-stage policy",
+        sources: "paper eqs 17-22 (hold-and-eject), thesis eqs 3.63-3.69; paper Fig 9 Monte \
+                  Carlo (stage 1 drops to 75 % thrust after 100 h)",
+        figures: &[],
+    },
+    Section {
+        key: "fuse",
+        title: "Fuse-wire release transient",
+        sources: "thesis 2.1 (fusing metric eqs 2.1-2.2, Figs 2-3/2-4), 2.1.1 (ultracapacitor \
+                  ESR), 2.4.1 (vacuum fusing test, Figs 2-13/2-14)",
+        figures: &[],
+    },
+    Section {
+        key: "simulate",
+        title: "Time-domain model (the FMU's behaviour)",
+        sources: "staging::model as exported by the FMU: firing, capacitor charging, fusing \
+                  (thermal-fuse), release with unburnt fuel, next stage; planar orbit with escape \
+                  detection (thesis 3.3-3.7)",
+        figures: &[],
+    },
+    Section {
+        key: "eject",
+        title: "Stage ejection (nominal release)",
+        sources: "thesis ch. 2 staging mechanism: wires released at their thermal-fuse times, \
+                  compression springs; MuJoCo rigid-body model (models/mjcf), parry3d clearance, \
+                  rapier3d cross-check",
+        figures: &[],
+    },
+    Section {
+        key: "study",
+        title: "Separation study (Monte Carlo)",
+        sources: "spring rate and free-length tolerances, each wire's release time from the \
+                  thermal-fuse transient of its sampled diameter and contact resistance, CG \
+                  offset; MuJoCo ejection per run",
+        figures: &[],
+    },
+    Section {
+        key: "modes",
+        title: "Launch vibration",
+        sources: "thesis 2.1.2 (eq 2.3, Fig 2-5); Miles' equation on the GEVS qualification PSD; \
+                  MuJoCo ring-down of the modal model as a cross-check",
+        figures: &[],
+    },
 ];
 
-/// Options of each analysis as the review runs it (also what the "reproduce" lines show).
+/// The section of key `key`.
+pub fn section(key: &str) -> Option<&'static Section> {
+    SECTIONS.iter().find(|s| s.key == key)
+}
+
+/// Each analysis' options as the review runs them, in its command's flags: the review runs
+/// these requests (through their own `options`), and the "reproduce" lines are written from
+/// them ([`Plan::command_line`]), so a line always names what ran.
+#[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Plan {
     /// Mission, with its Delta-V Monte Carlo.
-    pub mission: MissionOptions,
-    /// Degraded stage 1, paper Fig 9 case.
-    pub degrade: DegradeOptions,
-    /// Fuse with the skew Monte Carlo.
-    pub fuse: FuseOptions,
-    /// Time-domain model, 6 h steps, to the design's horizon ([`simulate::horizon_s`]).
-    pub simulate: SimulateOptions,
-    /// Stage 1, with the cross-check.
-    pub eject: EjectOptions,
-    /// The separation study.
-    pub study: StudyOptions,
+    pub mission: MissionRequest,
     /// Escape, staged.
-    pub escape: EscapeOptions,
-    /// Modes, defaults.
-    pub modes: ModesOptions,
+    pub escape: EscapeRequest,
+    /// Degraded stage 1, paper Fig 9 case.
+    pub degrade: DegradeRequest,
+    /// Fuse with the skew Monte Carlo.
+    pub fuse: FuseRequest,
+    /// Time-domain model to the design's horizon ([`crate::analysis::simulate::horizon_s`]).
+    pub simulate: SimulateRequest,
+    /// Stage 1, with the cross-check.
+    pub eject: EjectRequest,
+    /// The separation study.
+    pub study: StudyRequest,
+    /// Modes, with the MuJoCo ring-down.
+    pub modes: ModesRequest,
+    /// A screening review ([`ReviewOptions::screen`]): what no flag asks (no fuse traces, the
+    /// ejection's contact phase only) is set on the options after the requests'.
+    #[serde(skip)]
+    screen: bool,
 }
 
 impl Plan {
-    /// The review's options for every analysis of `d`.
-    pub fn new(d: &Design, o: &ReviewOptions) -> Self {
+    /// The review's requests.
+    pub fn new(o: &ReviewOptions) -> Self {
         Plan {
-            mission: MissionOptions {
+            mission: MissionRequest {
                 seed: o.seed,
                 mc_samples: o.mission_samples(),
-                ..MissionOptions::default()
+                ..MissionRequest::default()
             },
-            degrade: DegradeOptions::paper_fig9(o.degrade_samples(), o.seed),
-            // Screening: no traces and no skew Monte Carlo (no check reads them).
-            fuse: FuseOptions {
-                skew: (!o.screen).then_some(SkewOptions {
-                    samples: o.skew_samples(),
-                    seed: o.seed,
-                    tolerances: d.tolerances.wire,
-                }),
-                solver: thermal_fuse::SolverOptions {
-                    record_traces: !o.screen,
-                    ..FuseOptions::default().solver
-                },
-                ..FuseOptions::default()
+            escape: EscapeRequest { staged: true, ..EscapeRequest::default() },
+            degrade: DegradeRequest {
+                samples: o.degrade_samples(),
+                seed: o.seed,
+                ..DegradeRequest::default()
             },
-            simulate: SimulateOptions::for_design(d),
-            // Screening: MuJoCo through the contact phase only, no rapier cross-check.
-            eject: if o.screen {
-                EjectOptions {
-                    span: Span::Separation,
-                    cross_check: false,
-                    ..EjectOptions::default()
-                }
-            } else {
-                EjectOptions::default()
+            // Screening: no skew Monte Carlo (no check reads it).
+            fuse: FuseRequest {
+                skew_samples: if o.screen { 0 } else { o.skew_samples() },
+                seed: o.seed,
+                ..FuseRequest::default()
             },
-            study: StudyOptions { runs: o.study_runs(), seed: o.seed, ..StudyOptions::default() },
-            escape: EscapeOptions::default(),
-            modes: ModesOptions { ring_down: !o.screen, ..ModesOptions::default() },
+            simulate: SimulateRequest::default(),
+            eject: EjectRequest { no_cross_check: o.screen, ..EjectRequest::default() },
+            study: StudyRequest { runs: o.study_runs(), seed: o.seed, ..StudyRequest::default() },
+            modes: ModesRequest { ring_down: !o.screen, ..ModesRequest::default() },
+            screen: o.screen,
+        }
+    }
+
+    /// The command line (after `stagesim` and the scenario's arguments) that reproduces
+    /// section `key`; `None` for a key not in [`SECTIONS`].
+    pub fn command_line(&self, key: &str) -> Option<String> {
+        Some(match key {
+            "mission" => command_line(&self.mission),
+            "escape" => command_line(&self.escape),
+            "degrade" => command_line(&self.degrade),
+            "fuse" => command_line(&self.fuse),
+            "simulate" => command_line(&self.simulate),
+            "eject" => command_line(&self.eject),
+            "study" => command_line(&self.study),
+            "modes" => command_line(&self.modes),
+            _ => return None,
+        })
+    }
+
+    fn fuse_options(&self, d: &Design) -> Result<FuseOptions, DesignError> {
+        let mut o = self.fuse.options(d)?;
+        // Screening: no traces (no check reads them).
+        o.solver.record_traces = !self.screen;
+        Ok(o)
+    }
+
+    fn eject_options(&self, d: &Design) -> EjectOptions {
+        let mut o = self.eject.options(d, false);
+        // Screening: MuJoCo through the contact phase only.
+        if self.screen {
+            o.span = Span::Separation;
+        }
+        o
+    }
+}
+
+impl Sections {
+    /// Section `key`'s typed result as JSON, or why it has none (`"not run"` when skipped).
+    pub fn json(&self, key: &str) -> Result<serde_json::Value, String> {
+        fn value<T: Serialize>(o: &Outcome<T>) -> Result<serde_json::Value, String> {
+            match o {
+                Outcome::Ran(v) => serde_json::to_value(v).map_err(|e| e.to_string()),
+                Outcome::Failed { error } => Err(error.clone()),
+                Outcome::Skipped => Err("not run".into()),
+            }
+        }
+        match key {
+            "mission" => value(&self.mission),
+            "escape" => value(&self.escape),
+            "degrade" => value(&self.degrade),
+            "fuse" => value(&self.fuse),
+            "simulate" => value(&self.simulate),
+            "eject" => value(&self.eject),
+            "study" => value(&self.study),
+            "modes" => value(&self.modes),
+            _ => Err(format!("no section `{key}`")),
         }
     }
 }
@@ -262,13 +348,13 @@ pub trait Observer: Sync {
 
 /// Runs every analysis of the review on `d` and judges them.
 pub fn review(d: &Design, o: &ReviewOptions, obs: &dyn Observer) -> Review {
-    review_sections(d, o, obs, &SECTIONS.map(|s| s.0))
+    review_sections(d, o, obs, &SECTIONS.map(|s| s.key))
 }
 
 /// The review with only the analyses whose keys are in `only` run (the others are
 /// [`Outcome::Skipped`], their rows N/A): what a search evaluates when it needs some rows.
 pub fn review_sections(d: &Design, o: &ReviewOptions, obs: &dyn Observer, only: &[&str]) -> Review {
-    let plan = Plan::new(d, o);
+    let plan = Plan::new(o);
     let mut i = 0;
     let mut timed = |key: &str| {
         let k = i;
@@ -291,15 +377,93 @@ pub fn review_sections(d: &Design, o: &ReviewOptions, obs: &dyn Observer, only: 
             }
         }};
     }
-    let mission = section!("mission", mission::mission(d, &plan.mission));
-    let escape = section!("escape", escape::escape(d, &plan.escape));
-    let degrade = section!("degrade", degrade::degrade(d, &plan.degrade, None));
-    let fuse = section!("fuse", fuse::fuse(d, &plan.fuse));
-    let simulate = section!("simulate", simulate::simulate(d, &plan.simulate));
-    let eject = section!("eject", eject::eject(d, &plan.eject));
-    let study = section!("study", study::study(d, &plan.study, &|n: usize| obs.study_progress(n)));
-    let modes = section!("modes", modes::modes(d, &plan.modes));
+    let mission = section!("mission", plan.mission.run(d));
+    let escape = section!("escape", escape::escape(d, &plan.escape.options()));
+    let degrade = section!("degrade", plan.degrade.run(d, None));
+    let fuse = section!("fuse", plan.fuse_options(d).and_then(|f| fuse::fuse(d, &f)));
+    let simulate = section!("simulate", plan.simulate.run(d));
+    let eject = section!("eject", eject::eject(d, &plan.eject_options(d)));
+    let study = section!("study", plan.study.run(d, &|n: usize| obs.study_progress(n)));
+    let modes = section!("modes", plan.modes.run(d, None));
     let sections = Sections { mission, escape, degrade, fuse, simulate, eject, study, modes };
     let checks = checks::checks(d, &sections, o);
-    Review { design: d.clone(), options: *o, sections, checks }
+    Review { design: d.clone(), options: *o, plan, sections, checks }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn skipped() -> Sections {
+        Sections {
+            mission: Outcome::Skipped,
+            escape: Outcome::Skipped,
+            degrade: Outcome::Skipped,
+            fuse: Outcome::Skipped,
+            simulate: Outcome::Skipped,
+            eject: Outcome::Skipped,
+            study: Outcome::Skipped,
+            modes: Outcome::Skipped,
+        }
+    }
+
+    #[test]
+    fn every_key_of_the_registry_has_a_result_a_command_and_a_folder() {
+        let plan = Plan::new(&ReviewOptions::new(true, 1));
+        let s = skipped();
+        for sec in &SECTIONS {
+            assert_eq!(section(sec.key), Some(sec));
+            assert_eq!(s.json(sec.key), Err("not run".to_string()), "{}", sec.key);
+            let line = plan.command_line(sec.key).unwrap();
+            assert_eq!(line.split(' ').next(), Some(sec.key), "{line}");
+        }
+        assert!(plan.command_line("nope").is_none());
+        assert!(s.json("nope").is_err());
+    }
+
+    #[test]
+    fn every_check_names_a_section_of_the_registry() {
+        let d = Design::resolve(&crate::Scenario::default_scenario()).unwrap();
+        let rows = checks::checks(&d, &skipped(), &ReviewOptions::new(true, 1));
+        assert!(rows.len() > 20, "{}", rows.len());
+        for c in &rows {
+            assert!(section(c.section).is_some(), "{}: section `{}`", c.id, c.section);
+        }
+        // Every section but the escape (which informs the mission target) is judged.
+        for sec in SECTIONS.iter().filter(|s| s.key != "escape") {
+            assert!(rows.iter().any(|c| c.section == sec.key), "{} has no check", sec.key);
+        }
+    }
+
+    /// The reproduce lines, parsed by the commands' own flags, give back the requests the review
+    /// ran: a line names exactly what ran, in full, quick and screening reviews.
+    #[cfg(feature = "clap")]
+    #[test]
+    fn the_reproduce_lines_parse_back_to_the_requests_that_ran() {
+        use crate::analysis::request::Request;
+        fn parse<R: Request + clap::Args + clap::FromArgMatches>(line: &str) -> R {
+            let mut words = line.split_whitespace();
+            assert_eq!(words.next(), Some(R::COMMAND), "{line}");
+            let m = R::augment_args(clap::Command::new(R::COMMAND))
+                .try_get_matches_from(std::iter::once(R::COMMAND).chain(words))
+                .unwrap_or_else(|e| panic!("{line}: {e}"));
+            R::from_arg_matches(&m).unwrap()
+        }
+        for o in [
+            ReviewOptions::new(false, 1),
+            ReviewOptions::new(true, 42),
+            ReviewOptions { screen: true, ..ReviewOptions::new(true, 3) },
+        ] {
+            let p = Plan::new(&o);
+            let line = |k| p.command_line(k).unwrap();
+            assert_eq!(parse::<MissionRequest>(&line("mission")), p.mission);
+            assert_eq!(parse::<EscapeRequest>(&line("escape")), p.escape);
+            assert_eq!(parse::<DegradeRequest>(&line("degrade")), p.degrade);
+            assert_eq!(parse::<FuseRequest>(&line("fuse")), p.fuse);
+            assert_eq!(parse::<SimulateRequest>(&line("simulate")), p.simulate);
+            assert_eq!(parse::<EjectRequest>(&line("eject")), p.eject);
+            assert_eq!(parse::<StudyRequest>(&line("study")), p.study);
+            assert_eq!(parse::<ModesRequest>(&line("modes")), p.modes);
+        }
+    }
 }

@@ -14,7 +14,7 @@ use crate::cmd;
 use crate::report::{self, files_in};
 use anyhow::{Context as _, Result, bail};
 use review::checks::Verdict;
-use review::report::{Observer, Outcome, Plan, Review, ReviewOptions, SECTIONS};
+use review::report::{Observer, Plan, Review, ReviewOptions, SECTIONS};
 use serde_json::{Value, json};
 use std::collections::{BTreeSet, HashMap};
 use std::path::{Component, Path, PathBuf};
@@ -114,23 +114,10 @@ impl Observer for Progress {
     }
 }
 
-/// The reproduce line of each section.
-fn commands(ctx: &Context, o: &ReviewOptions) -> [String; 8] {
-    let s = format!("stagesim{}", ctx.scenario_args());
-    let seed = o.seed;
-    [
-        format!("{s} mission --seed {seed}"),
-        format!("{s} escape --staged"),
-        format!(
-            "{s} degrade --stage 1 --after-h 100 --thrust-factor 0.75 --samples {} --seed {seed}",
-            o.degrade_samples()
-        ),
-        format!("{s} fuse --skew-samples {} --seed {seed}", o.skew_samples()),
-        format!("{s} simulate --step-h 6"),
-        format!("{s} eject"),
-        format!("{s} study --runs {} --seed {seed} --release fuse", o.study_runs()),
-        format!("{s} modes --ring-down"),
-    ]
+/// The command line that reproduces section `key`: `stagesim`, the scenario's arguments and
+/// the flags of the request the review ran ([`Plan::command_line`]).
+fn command(ctx: &Context, plan: &Plan, key: &str) -> String {
+    format!("stagesim{} {}", ctx.scenario_args(), plan.command_line(key).unwrap_or_default())
 }
 
 /// What `--help` says about the folder the report writes into.
@@ -154,7 +141,7 @@ fn owned_path(rel: &Path) -> bool {
         return false;
     }
     (parts.len() == 1 && rel != Path::new(MANIFEST))
-        || SECTIONS.iter().any(|(key, _, _)| parts[0].as_os_str() == *key)
+        || SECTIONS.iter().any(|s| parts[0].as_os_str() == s.key)
 }
 
 /// Deletes the files the previous report listed in `dir`'s manifest, then the folders that
@@ -224,7 +211,7 @@ fn snapshot(dir: &Path) -> HashMap<PathBuf, Stamp> {
             }
         }
     }
-    let mut stack: Vec<PathBuf> = SECTIONS.iter().map(|(key, _, _)| PathBuf::from(key)).collect();
+    let mut stack: Vec<PathBuf> = SECTIONS.iter().map(|s| PathBuf::from(s.key)).collect();
     while let Some(rel) = stack.pop() {
         let Ok(entries) = std::fs::read_dir(dir.join(&rel)) else { continue };
         for e in entries.flatten() {
@@ -287,7 +274,7 @@ fn write_manifest(dir: &Path, before: &HashMap<PathBuf, Stamp>) -> Result<()> {
 }
 
 /// Draws each section's figures into its sub-folder; a figure that cannot be drawn is a note.
-fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
+fn figures(dir: &Path, r: &Review) -> Vec<String> {
     let d = &r.design;
     let s = &r.sections;
     let mut notes = Vec::new();
@@ -302,12 +289,16 @@ fn figures(dir: &Path, r: &Review, plan: &Plan) -> Vec<String> {
         }
     };
     if s.mission.ok().is_some() {
-        draw("mission", &|p| {
-            cmd::mission::write_plots(p, d, &cmd::mission::MISSION_FIGURES, 200_000, r.options.seed)
-        });
+        // The catalogued figures with the mission request's Monte Carlo: what its reproduce line
+        // draws with --out.
+        let names = review::report::section("mission").map_or(&[][..], |x| x.figures);
+        let m = &r.plan.mission;
+        draw("mission", &|p| cmd::mission::write_plots(p, d, names, m.mc_samples, m.seed));
     }
     if s.escape.ok().is_some() {
-        draw("escape", &|p| cmd::escape::write_design_outputs(p, d, &plan.escape).map(|()| vec![]));
+        draw("escape", &|p| {
+            cmd::escape::write_design_outputs(p, d, &r.plan.escape.options()).map(|()| vec![])
+        });
     }
     if let Some(x) = s.degrade.ok() {
         draw("degrade", &|p| cmd::degrade::write_plot(p, x).map(|()| vec![]));
@@ -341,7 +332,7 @@ fn today_utc() -> String {
     let secs = std::time::SystemTime::now()
         .duration_since(std::time::UNIX_EPOCH)
         .map_or(0, |d| d.as_secs());
-    civil_date(i64::try_from(secs / staging::constants::DAY as u64).unwrap_or(0))
+    civil_date(i64::try_from(secs / review::units::DAY as u64).unwrap_or(0))
 }
 
 /// The proleptic Gregorian date of `days` since 1970-01-01.
@@ -356,14 +347,6 @@ fn civil_date(days: i64) -> String {
     let m = if mp < 10 { mp + 3 } else { mp - 9 };
     let y = yoe + era * 400 + i64::from(m <= 2);
     format!("{y:04}-{m:02}-{d:02}")
-}
-
-fn to_value<T: serde::Serialize>(o: &Outcome<T>) -> Result<Value, String> {
-    match o {
-        Outcome::Ran(v) => serde_json::to_value(v).map_err(|e| e.to_string()),
-        Outcome::Failed { error } => Err(error.clone()),
-        Outcome::Skipped => Err("not run".into()),
-    }
 }
 
 /// Runs the subcommand.
@@ -405,8 +388,7 @@ fn write(
         });
         bar.finish_and_clear();
     }
-    let plan = Plan::new(d, &options);
-    let notes = figures(dir, &review, &plan);
+    let notes = figures(dir, &review);
     for n in &notes {
         eprintln!("stagesim report: note: {n}");
     }
@@ -421,31 +403,18 @@ fn write(
         .with_context(|| format!("writing {}", scenario_file.display()))?;
 
     let seconds = progress.seconds.lock().map(|s| s.clone()).unwrap_or_default();
-    let cmds = commands(ctx, &options);
-    let s = &review.sections;
-    let results = [
-        to_value(&s.mission),
-        to_value(&s.escape),
-        to_value(&s.degrade),
-        to_value(&s.fuse),
-        to_value(&s.simulate),
-        to_value(&s.eject),
-        to_value(&s.study),
-        to_value(&s.modes),
-    ];
     let sections: Vec<Section> = SECTIONS
         .iter()
-        .zip(results)
         .enumerate()
-        .map(|(i, ((key, title, sources), result))| Section {
-            key,
-            title,
-            sources,
-            command: cmds[i].clone(),
+        .map(|(i, sec)| Section {
+            key: sec.key,
+            title: sec.title,
+            sources: sec.sources,
+            command: command(ctx, &review.plan, sec.key),
             seconds: seconds.get(i).copied().unwrap_or(f64::NAN),
-            result,
-            figures: ours(files_in(&dir.join(key), "png")),
-            data: ours(files_in(&dir.join(key), "csv")),
+            result: review.sections.json(sec.key),
+            figures: ours(files_in(&dir.join(sec.key), "png")),
+            data: ours(files_in(&dir.join(sec.key), "csv")),
         })
         .collect();
     let runtime = started.elapsed().as_secs_f64();

@@ -11,6 +11,7 @@ pub mod guidance;
 pub mod mission;
 pub mod modes;
 pub mod nea;
+pub mod request;
 pub mod simulate;
 pub mod study;
 pub mod success;

@@ -138,6 +138,7 @@ mod tests {
     fn row(verdict: Verdict, value: Option<f64>, limit: Option<f64>) -> Check {
         Check {
             id: "x".into(),
+            section: "mission",
             name: "x".into(),
             verdict,
             value,

@@ -282,6 +282,25 @@ const fn entry(
     Entry { name, aliases, figure, fuel, file_stem, shows }
 }
 
+/// The figures of the mission analysis (`stagesim mission --out`, the report's mission section):
+/// paper Figs 3 to 8 and 10, thesis Figs 3-16, 3-22 and 3-23.
+pub const MISSION_FIGURES: [&str; 10] = [
+    "paper-fig3",
+    "paper-fig4",
+    "paper-fig5",
+    "paper-fig6",
+    "paper-fig7",
+    "paper-fig8",
+    "paper-fig10",
+    "thesis-fig3-16",
+    "thesis-fig3-22",
+    "thesis-fig3-23",
+];
+
+/// The fuel-neglected twins `mission --no-fuel` adds: thesis Figs 3-8, 3-11, 3-13, 3-17 and 3-19.
+pub const NO_FUEL_FIGURES: [&str; 5] =
+    ["thesis-fig3-8", "thesis-fig3-11", "thesis-fig3-13", "thesis-fig3-17", "thesis-fig3-19"];
+
 /// The entry named `name` (or one of its aliases), case-insensitive.
 pub fn lookup(name: &str) -> Option<&'static Entry> {
     let n = name.trim().to_ascii_lowercase();
