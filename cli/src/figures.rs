@@ -182,7 +182,7 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
             .line(name(1), &t.points(1))
             .points(name(2), &t.points(2))
             .dashed(name(3), &t.points(3))
-            .vline(d.stack.lifetime_sigma_s / staging::constants::HOUR, "the design's sigma_L"),
+            .vline(d.stack.lifetime_sigma_s / review::units::HOUR, "the design's sigma_L"),
         Figure::MassVolume => Chart::new(&t.title, x, "mass (kg) / volume (U)")
             .integer_x()
             .line(header(t, 1), &t.points(1))

@@ -32,12 +32,18 @@ pub mod api;
 pub mod checks;
 pub mod design;
 pub mod error;
+pub mod findings;
 pub mod fix;
 pub mod format;
 pub mod report;
 pub mod scenario;
 pub mod sweep;
 pub mod synthesis;
+
+/// The model crates whose types the typed results hold, and `units` (the shared constants),
+/// re-exported so that callers (the `stagesim` renderers, the Python package) reach every type
+/// through this one API.
+pub use {mechanism, staging, thermal_fuse, units, vibration};
 
 pub use design::Design;
 pub use error::DesignError;

@@ -7,9 +7,9 @@ use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::degrade::{Degrade, DegradeRequest};
-use staging::analytic::{HoldRegime, MassAverage};
-use staging::constants::HOUR;
-use staging::montecarlo::MonteCarloResult;
+use review::staging::analytic::{HoldRegime, MassAverage};
+use review::staging::montecarlo::MonteCarloResult;
+use review::units::HOUR;
 
 /// Decide whether to eject a degraded stage now or hold it (paper eqs 17-22), and check both
 /// choices by Monte Carlo (paper Fig 9).

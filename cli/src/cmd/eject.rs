@@ -4,7 +4,7 @@
 //! books. `--out DIR` writes `eject_side_view.png` and `eject_clearance.png`.
 //!
 //! Every ejection of a scenario-generated model is also run in rapier3d-f64
-//! (`mechanism::rapier`, same design, timestep and release times) and reported beside MuJoCo's:
+//! (`review::mechanism::rapier`, same design, timestep and release times) and reported beside MuJoCo's:
 //! a second table and a `cross_check` object per ejection in the JSON (`--no-cross-check` skips
 //! it; an `--mjcf` file is MuJoCo only, the rapier model is built from the scenario).
 
@@ -12,9 +12,8 @@ use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use mechanism::EjectionResult;
-use mechanism::rapier::{CrossCheck, RapierResult};
-use review::analysis::eject::{Eject, EjectRequest, MjcfText};
+use review::analysis::eject::{Crossed, Eject, EjectRequest, MjcfText};
+use review::mechanism::EjectionResult;
 
 /// Spring ejection of one stage (or every stage in turn) in MuJoCo.
 #[derive(Debug, clap::Args)]
@@ -28,18 +27,15 @@ pub struct Args {
     pub mjcf: Option<std::path::PathBuf>,
 }
 
-/// One ejection as the tables read it: stage, MuJoCo result, rapier result and comparison.
-type Row<'a> = (usize, &'a EjectionResult, Option<(&'a RapierResult, &'a CrossCheck)>);
+/// One ejection as the tables read it: stage, MuJoCo result, and the cross-check.
+type Row<'a> = (usize, &'a EjectionResult, Option<&'a Crossed>);
 
 fn rows(e: &Eject) -> Vec<Row<'_>> {
-    e.ejections
-        .iter()
-        .map(|j| (j.stage, &j.result, j.cross_check.as_ref().map(|c| (&c.rapier, &c.comparison))))
-        .collect()
+    e.ejections.iter().map(|j| (j.stage, &j.result, j.cross_check.as_ref())).collect()
 }
 
 /// The MuJoCo-rapier table: both values and `rapier / MuJoCo - 1`.
-fn cross_check_table(results: &[Row<'_>], tip_limit_deg_s: f64) -> Table {
+fn cross_check_table(results: &[Row<'_>]) -> Table {
     let mut t = Table::new(
         "Cross-check: MuJoCo vs rapier3d-f64 (same design, timestep, release times)".to_string(),
         &[
@@ -56,7 +52,8 @@ fn cross_check_table(results: &[Row<'_>], tip_limit_deg_s: f64) -> Table {
         ],
     );
     for (k, _, cross) in results {
-        let Some((ra, c)) = cross else { continue };
+        let Some(x) = cross else { continue };
+        let (ra, c) = (&x.rapier, &x.comparison);
         t.row([
             format!("stage_{k}"),
             sig(c.separation_velocity_m_s[0], 6),
@@ -70,11 +67,7 @@ fn cross_check_table(results: &[Row<'_>], tip_limit_deg_s: f64) -> Table {
             },
             sig(ra.kinetic_energy_j / ra.spring_energy_j, 5),
             format!("{:.1e}", ra.momentum_error_rel),
-            if c.separation_agrees() && c.tip_off_agrees(tip_limit_deg_s) {
-                "yes".into()
-            } else {
-                "NO".into()
-            },
+            if x.separation_agrees && x.tip_off_agrees { "yes".into() } else { "NO".into() },
         ]);
     }
     t
@@ -106,7 +99,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if ctx.json {
         ctx.print_json(&e)?;
     } else {
-        print_tables(&e, args.mjcf.is_some());
+        print_tables(&e, args.mjcf.is_some(), d.requirements.tip_off_deg_s);
     }
     if let Some(dir) = ctx.out_dir()? {
         write_plots(dir, &e, d.requirements.min_clearance_m)?;
@@ -115,17 +108,16 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
 }
 
 /// The readable rendering of an [`Eject`] analysis.
-pub fn print_tables(e: &Eject, from_file: bool) {
+pub fn print_tables(e: &Eject, from_file: bool, tip_limit_deg_s: f64) {
     let results = rows(e);
     let source = e.release.source;
     let cross_check = e.options.cross_check && !from_file;
-    // The analysis' tolerance for a near-zero tip-off: 1 % of the design's tip-off limit.
+    // The analysis' tolerance for a near-zero tip-off (a fraction of the design's limit).
     let tip_tol = e
         .ejections
         .iter()
         .find_map(|j| j.cross_check.as_ref())
         .map_or(0.0, |c| c.tip_off_tolerance_abs_deg_s);
-    let tip_limit = tip_tol / mechanism::rapier::TIP_OFF_TOLERANCE_OF_LIMIT;
     {
         let mut t = Table::new(
             format!(
@@ -162,17 +154,17 @@ pub fn print_tables(e: &Eject, from_file: bool) {
         }
         t.print();
         if cross_check {
-            cross_check_table(&results, tip_limit).print();
+            cross_check_table(&results).print();
             for (k, _, cross) in &results {
-                if let Some((_, c)) = cross
-                    && !(c.separation_agrees() && c.tip_off_agrees(tip_limit))
+                if let Some(c) = cross
+                    && !(c.separation_agrees && c.tip_off_agrees)
                 {
                     println!(
                         "stage_{k}: MuJoCo and rapier DISAGREE beyond 1 % (separation velocity) or \
                          5 % (tip-off; for a near-zero tip-off {} deg/s per axis, 1 % of the {} \
                          deg/s limit): see the table above",
                         sig(tip_tol, 2),
-                        sig(tip_limit, 3)
+                        sig(tip_limit_deg_s, 3)
                     );
                 }
             }

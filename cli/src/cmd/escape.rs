@@ -11,15 +11,15 @@ use review::analysis::escape::{
     self, Escape, EscapeOptions, EscapeOutput, EscapeRequest, STable, Spiral,
 };
 use review::analysis::guidance::{self, LqrGuidance};
-use staging::constants::HOUR;
-use staging::trajectory::dynamics::MOON_ORBIT_RADIUS;
-use staging::trajectory::escape::EscapeResult;
-use staging::trajectory::guidance::lqr::LqrModel;
+use review::staging::trajectory::dynamics::MOON_ORBIT_RADIUS;
+use review::staging::trajectory::escape::EscapeResult;
+use review::staging::trajectory::guidance::lqr::LqrModel;
+use review::units::HOUR;
 use std::fmt::Write as _;
 use std::path::Path;
 
 /// The Earth drawn to scale in the spiral plots, km (its equatorial radius, the crate's one value).
-const EARTH_RADIUS_KM: f64 = staging::constants::R_EARTH / 1e3;
+const EARTH_RADIUS_KM: f64 = review::units::R_EARTH / 1e3;
 
 /// Escape spiral from the scenario's orbit: time, mass, Delta-V, revolutions, staging.
 ///
@@ -174,7 +174,7 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
     }
     if let (Some(ours), true) = (&rf.thrust_reduction_staged_physical, thesis_baseline) {
         const THESIS_STAGED_C: f64 = 0.6978;
-        let described = |x: &Option<staging::trajectory::reference::ThrustReduction>| {
+        let described = |x: &Option<review::staging::trajectory::reference::ThrustReduction>| {
             x.as_ref().map_or("no C".to_string(), |r| {
                 if r.fuel_shortfall > 0.0 {
                     format!(

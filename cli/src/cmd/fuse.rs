@@ -11,11 +11,11 @@ use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::fuse::{self, Fuse, FuseRequest};
-use staging::constants::{HOUR, J_PER_WH};
-use thermal_fuse::survey::{self, SurveyInputs};
-use thermal_fuse::{
+use review::thermal_fuse::survey::{self, SurveyInputs};
+use review::thermal_fuse::{
     Design, FuseOutcome, FuseStatus, Material, SolverOptions, ThermalModel, Topology,
 };
+use review::units::{HOUR, J_PER_WH};
 
 /// Fuse-wire release: when do the wires of one stage melt, and with what margins?
 #[derive(Debug, clap::Args)]
@@ -426,7 +426,7 @@ pub fn write_plots(
         .hline(design.wires[0].material.props().melting_point_k, "melting point")
         .save(&dir.join("fuse_esr_sweep_not_fused.png"))?;
     }
-    let rows = thermal_fuse::survey(&SurveyInputs::thesis()).context("material survey")?;
+    let rows = review::thermal_fuse::survey(&SurveyInputs::thesis()).context("material survey")?;
     survey_plots(dir, &SurveyInputs::thesis(), &rows, design)
 }
 
@@ -457,7 +457,7 @@ fn wire_load(circuit: &Design) -> (f64, f64) {
 fn survey_plots(
     dir: &std::path::Path,
     inputs: &SurveyInputs,
-    rows: &[thermal_fuse::SurveyRow],
+    rows: &[review::thermal_fuse::SurveyRow],
     circuit: &Design,
 ) -> Result<()> {
     // Fig 2-3: UTS vs fusing energy density, with the Gamma = 10 line through the origin.
@@ -482,7 +482,7 @@ fn survey_plots(
 /// the materials at their eq 2.2 energy for the thesis' load and length.
 fn fig2_4_chart(
     inputs: &SurveyInputs,
-    rows: &[thermal_fuse::SurveyRow],
+    rows: &[review::thermal_fuse::SurveyRow],
     circuit: &Design,
 ) -> Result<Chart> {
     let cap = &circuit.capacitor;
@@ -552,7 +552,7 @@ fn fig2_4_chart(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use thermal_fuse::{Capacitor, Environment, Wire};
+    use review::thermal_fuse::{Capacitor, Environment, Wire};
 
     #[test]
     fn fig2_4_draws_the_designs_capacitor_through_the_checks_available_energy() {
@@ -567,7 +567,7 @@ mod tests {
             Environment::Vacuum,
         );
         let inputs = SurveyInputs::thesis();
-        let rows = thermal_fuse::survey(&inputs).unwrap();
+        let rows = review::thermal_fuse::survey(&inputs).unwrap();
         let chart = fig2_4_chart(&inputs, &rows, &circuit).unwrap();
         let s = chart.series_list();
         assert_eq!(s[0].label, "this design: 4 F at 4.4 V = 38.7 J, ESR + harness 210 mOhm");
@@ -576,9 +576,9 @@ mod tests {
         assert_eq!(s[1].kind, Kind::Dashed);
         // The design's wires sit where the design check puts them: at their full-melt energy,
         // below the design's curve, which passes through the check's available energy there.
-        let check = thermal_fuse::check(
+        let check = review::thermal_fuse::check(
             &circuit,
-            &thermal_fuse::Requirements { stage_load_n: 20.0, load_safety_factor: 1.0 },
+            &review::thermal_fuse::Requirements { stage_load_n: 20.0, load_safety_factor: 1.0 },
             &SolverOptions::default(),
         )
         .unwrap();

@@ -15,7 +15,7 @@ use review::Design;
 use review::analysis::figures;
 use review::analysis::mission::{self, Mission};
 use review::scenario::Target;
-use staging::constants::{DAY, HOUR};
+use review::units::{DAY, HOUR};
 use std::path::Path;
 
 /// What the scenario's stack delivers against the mission target, and what the target needs.
@@ -33,9 +33,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let m = mission::mission(&d, &o).context("mission analysis")?;
     let mut notes = Vec::new();
     if let Some(dir) = ctx.out_dir()? {
-        notes = write_plots(dir, &d, &MISSION_FIGURES, r.mc_samples, r.seed)?;
+        notes = write_plots(dir, &d, &figures::MISSION_FIGURES, r.mc_samples, r.seed)?;
         if r.no_fuel {
-            notes.extend(write_plots(dir, &d, &NO_FUEL_FIGURES, r.mc_samples, r.seed)?);
+            notes.extend(write_plots(dir, &d, &figures::NO_FUEL_FIGURES, r.mc_samples, r.seed)?);
         }
     }
     if ctx.json {
@@ -410,7 +410,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         sig(100.0 * m.success.eq16_probability, 5),
         sig(m.success.eq15_sigma_m_s, 4),
         sig(m.success.delta_v_sigma_m_s, 4),
-        if m.success.delta_v_sigma_m_s < 0.95 * m.success.eq15_sigma_m_s {
+        if m.success.narrower_than_eq15 {
             ": the exact law is narrower, because a stage that outlives its tank stops, so the \
              normal upside is not there"
         } else {
@@ -499,8 +499,8 @@ pub fn print_tables(d: &Design, m: &Mission) {
                 },
                 mo.outage.days(),
                 match mo.coverage {
-                    staging::margins::Coverage::Partial85 => 85,
-                    staging::margins::Coverage::Full100 => 100,
+                    review::staging::margins::Coverage::Partial85 => 85,
+                    review::staging::margins::Coverage::Full100 => 100,
                 }
             ),
             &["quantity", "no margins", "with margins", "unit"],
@@ -614,10 +614,8 @@ fn fit_text(f: &mission::StackFit) -> String {
 /// The line that offers the fitting design when paper eq 7's rounded-up count does not fit the
 /// spacecraft but the exact count does.
 pub fn eq7_versus_exact(m: &Mission) -> Option<String> {
+    m.needs.exact_fits_where_eq7_does_not?;
     let (e7, ex) = (&m.needs.fits_eq7, m.needs.fits_exact.as_ref()?);
-    if e7.fits || !ex.fits || e7.stages == ex.stages {
-        return None;
-    }
     Some(format!(
         "paper eq 7 asks {} stages, which do not fit ({}; {}); the exact count {} fits ({}): \
          --set stages.count={} (or \"auto\")",
@@ -629,24 +627,6 @@ pub fn eq7_versus_exact(m: &Mission) -> Option<String> {
         ex.stages
     ))
 }
-
-/// The figures of the mission analysis: paper Figs 3 to 8 and 10, thesis Figs 3-16, 3-22 and 3-23.
-pub const MISSION_FIGURES: [&str; 10] = [
-    "paper-fig3",
-    "paper-fig4",
-    "paper-fig5",
-    "paper-fig6",
-    "paper-fig7",
-    "paper-fig8",
-    "paper-fig10",
-    "thesis-fig3-16",
-    "thesis-fig3-22",
-    "thesis-fig3-23",
-];
-
-/// The fuel-neglected twins `--no-fuel` adds: thesis Figs 3-8, 3-11, 3-13, 3-17 and 3-19.
-pub const NO_FUEL_FIGURES: [&str; 5] =
-    ["thesis-fig3-8", "thesis-fig3-11", "thesis-fig3-13", "thesis-fig3-17", "thesis-fig3-19"];
 
 /// Writes `names`' figures as PNG and CSV (`stagesim figure NAME --out DIR` writes the same
 /// files); a figure the design cannot give (five stages that do not fit, for paper Fig 8) is a

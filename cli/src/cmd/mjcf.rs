@@ -3,11 +3,11 @@
 
 use crate::Context;
 use anyhow::{Context as _, Result, bail};
-use mechanism::mjcf::{
+use review::mechanism::mjcf::{
     DEFAULT_WIRE_STIFFNESS_N_PER_M, EJECTION_TIMESTEP_S, MODAL_TIMESTEP_S, ejection_mjcf,
     modal_mjcf,
 };
-use mechanism::{EjectionModel, mjcf::read_ejection_layout};
+use review::mechanism::{EjectionModel, mjcf::read_ejection_layout};
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -46,7 +46,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         let identical = text == xml;
         let name = path.display().to_string();
         let found = if args.modal {
-            mechanism::eject::check_loads(&text, &name)?;
+            review::mechanism::eject::check_loads(&text, &name)?;
             json!({"loaded": true})
         } else {
             let l = read_ejection_layout(&text, &name)?;

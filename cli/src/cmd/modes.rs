@@ -13,11 +13,11 @@ use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use review::analysis::modes::{self, ModesAnalysis, ModesInputs, ModesRequest};
+use review::analysis::modes::{self, FirstMode, ModesAnalysis, ModesInputs, ModesRequest};
+use review::vibration::margin::RandomCheck;
+use review::vibration::sweep::Sweep;
+use review::vibration::{Boundary, Chain, Modes};
 use std::path::Path;
-use vibration::margin::RandomCheck;
-use vibration::sweep::Sweep;
-use vibration::{BaseExcitation, Boundary, Chain, Modes, StiffnessBound};
 
 /// Stack modes, first-mode check (thesis Fig 2-5) and random-vibration wire-load margin.
 #[derive(Debug, clap::Args)]
@@ -88,22 +88,17 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
 pub fn write_plots(dir: &Path, m: &ModesAnalysis) -> Result<()> {
     plot_sweep(&m.fig_2_5_sweep, m.inputs.requirement_hz, &dir.join("modes_fig_2_5.png"))?;
     plot_shapes(&m.chain, &m.modes, &dir.join("modes_shapes.png"))?;
-    plot_psd_response(&m.inputs, &m.random_vibration, &dir.join("modes_psd_response.png"))?;
+    plot_psd_response(m, &dir.join("modes_psd_response.png"))?;
     Ok(())
 }
 
 /// The readable rendering of a modes analysis.
 pub fn print_analysis(m: &ModesAnalysis) {
-    let checks: Vec<(Boundary, Option<f64>, Option<f64>)> = m
-        .first_mode_check
-        .iter()
-        .map(|c| (c.boundary, c.first_mode_hz, c.first_mode_with_casing_hz))
-        .collect();
     print_tables(
         &m.inputs,
         &m.modes,
         m.modes_with_casing.as_ref(),
-        &checks,
+        &m.first_mode_check,
         &m.fig_2_5_sweep,
         &m.random_vibration,
     );
@@ -113,7 +108,7 @@ fn print_tables(
     inp: &ModesInputs,
     modes: &Modes,
     casing: Option<&Modes>,
-    checks: &[(Boundary, Option<f64>, Option<f64>)],
+    checks: &[FirstMode],
     sweep: &Sweep,
     random: &RandomCheck,
 ) {
@@ -194,15 +189,13 @@ fn print_tables(
         ),
         &["boundary", "f1 tension-only (Hz)", "check", "f1 tension+casing (Hz)", "check"],
     );
-    for &(b, lo, hi) in checks {
-        let v = vibration::Verdict::judge(lo, inp.requirement_hz);
-        let vh = hi.map(|h| vibration::Verdict::judge(Some(h), inp.requirement_hz).label());
+    for c in checks {
         t.row([
-            boundary_text(b).to_string(),
-            opt_hz(lo),
-            v.label().to_string(),
-            opt_hz(hi),
-            vh.unwrap_or("-").to_string(),
+            boundary_text(c.boundary).to_string(),
+            opt_hz(c.first_mode_hz),
+            c.verdict.label().to_string(),
+            opt_hz(c.first_mode_with_casing_hz),
+            c.verdict_with_casing.map_or("-", |v| v.label()).to_string(),
         ]);
     }
     t.print();
@@ -377,29 +370,13 @@ fn plot_shapes(chain: &Chain, modes: &Modes, path: &Path) -> Result<()> {
     chart.save(path)
 }
 
-fn plot_psd_response(inp: &ModesInputs, random: &RandomCheck, path: &Path) -> Result<()> {
-    let chain = Chain::with_interface(
-        vec![inp.stage_mass_kg; inp.stages],
-        &inp.interface,
-        StiffnessBound::TensionOnly,
-        Boundary::FixedBase,
-    )?;
-    let modes = chain.modes()?;
-    let base = BaseExcitation::new(&chain, &modes, inp.settings.quality_factor)?;
-    let (lo, hi) = inp.psd.band_hz();
-    let n = 1500;
-    let mut freqs: Vec<f64> = (0..=n).map(|i| lo * (hi / lo).powf(i as f64 / n as f64)).collect();
-    freqs.extend(random.frequencies_hz.iter().copied().filter(|f| *f > lo && *f < hi));
-    freqs.sort_by(f64::total_cmp);
-    let input: Vec<(f64, f64)> = freqs.iter().map(|&f| (f, inp.psd.at(f))).collect();
-    let mut outer = Vec::new();
-    let mut inner = Vec::new();
-    for &f in &freqs {
-        let g = base.acceleration_gain2(f);
-        let s = inp.psd.at(f);
-        inner.push((f, g[0] * s));
-        outer.push((f, g[g.len() - 1] * s));
-    }
+fn plot_psd_response(m: &ModesAnalysis, path: &Path) -> Result<()> {
+    let (inp, random, r) = (&m.inputs, &m.random_vibration, &m.psd_response);
+    let pts = |y: &[f64]| -> Vec<(f64, f64)> {
+        r.frequencies_hz.iter().copied().zip(y.iter().copied()).collect()
+    };
+    let (input, inner, outer) =
+        (pts(&r.input_g2_per_hz), pts(&r.stage1_g2_per_hz), pts(&r.outer_stage_g2_per_hz));
     // Show three decades below the input's lowest level; deep anti-resonances are clipped.
     let fold = |pts: &[(f64, f64)], init: f64, pick: fn(f64, f64) -> f64| {
         pts.iter().map(|p| p.1).filter(|v| *v > 0.0).fold(init, pick)

@@ -6,7 +6,7 @@ use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::simulate::{self, SimulateRequest, Simulation, Snapshot};
-use staging::constants::{DAY, HOUR};
+use review::units::{DAY, HOUR};
 use std::fmt::Write as _;
 
 /// Run the time-domain model (the FMU's behaviour) on the design.

@@ -99,7 +99,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         println!(
             "  default experiment: 0 to {} s ({:.1} d) at {} s steps",
             experiment.stop,
-            experiment.stop / staging::constants::DAY,
+            experiment.stop / review::units::DAY,
             experiment.step
         );
     }
@@ -108,7 +108,9 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
 
 /// The FMU's start values as a JSON object by variable name: numbers, booleans, and
 /// enumerations by item name.
-fn start_values(p: &staging::model::Parameters) -> serde_json::Map<String, serde_json::Value> {
+fn start_values(
+    p: &review::staging::model::Parameters,
+) -> serde_json::Map<String, serde_json::Value> {
     use fmu::vars::Kind;
     fmu::start::values(p)
         .map(|(v, x)| {

@@ -10,9 +10,8 @@ use crate::Context;
 use crate::plot::Chart;
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
-use mechanism::study::Percentiles;
-use mechanism::{EjectionModel, EjectionSettings, Span};
-use review::analysis::study::{ReleaseScatter, Study, StudyRequest};
+use review::analysis::study::{self, ReleaseScatter, Study, StudyRequest};
+use review::mechanism::study::Percentiles;
 use std::fmt::Write as _;
 
 /// Monte Carlo separation study.
@@ -158,36 +157,8 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
     Chart::new("Tip-off vs release skew", "skew (ms)", "tip-off rate (deg/s)")
         .points("runs", &sc)
         .save(&dir.join("study_tip_off_vs_skew.png"))?;
-    // Side view of the nominal design: the release times of study run 0 (fuse transient), or a
-    // 1-sigma skew of wire b (given scatter).
-    let duration = st
-        .options
-        .duration_s
-        .max(st.nominal_release.times_s.iter().copied().fold(0.0, f64::max) + 0.05);
-    let (t1, what) = match (st.options.release, r.runs.first()) {
-        (ReleaseScatter::Fuse, Some(r0)) => {
-            (r0.release_times_s.clone(), "release times of study run 0")
-        }
-        (release, _) => {
-            let sigma_s = match release {
-                ReleaseScatter::Sigma { sigma_s } => sigma_s,
-                ReleaseScatter::Fuse => 0.0,
-            };
-            let mut t1 = st.nominal_release.times_s.clone();
-            if t1.len() > 1 {
-                t1[1] = (t1[1] + sigma_s).min(duration);
-            }
-            (t1, "1-sigma skew")
-        }
-    };
-    let design = d.stack_design()?;
-    let m = EjectionModel::from_design(&design, st.options.stage, r.timestep_s)?;
-    let one = m.run(&EjectionSettings {
-        release_times_s: t1,
-        duration_s: duration,
-        sample_every: 10,
-        span: Span::Full,
-    })?;
+    // Side view of the nominal design (study run 0's release, or a 1-sigma skew of wire b).
+    let (one, what) = study::side_view_run(d, st)?;
     let side: Vec<(f64, f64)> =
         one.trajectory.iter().map(|p| (p.stage_com_m[0] * 1e3, p.stage_com_m[2] * 1e3)).collect();
     Chart::new(format!("Side view, one run ({what})"), "x (mm)", "z (mm)")

@@ -61,7 +61,7 @@ pub fn html(
         d.stack.count,
         sig(d.propulsion.full_thrust_n * 1e3, 3),
         sig(d.propulsion.specific_impulse_s, 4),
-        sig(d.stack.lifetime_s / staging::constants::HOUR, 4),
+        sig(d.stack.lifetime_s / review::units::HOUR, 4),
         sig(d.spacecraft.initial_mass_kg, 3),
         match d.mission.target {
             Target::Escape => format!(

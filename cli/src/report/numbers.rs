@@ -5,7 +5,7 @@
 
 use review::format::sig_trim as sig;
 use review::report::Sections;
-use staging::constants::{DAY, HOUR};
+use review::units::{DAY, HOUR};
 
 /// One row: what it is (with its unit in the value) and the value as text.
 #[derive(Debug, Clone, PartialEq, Eq)]

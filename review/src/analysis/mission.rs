@@ -59,6 +59,9 @@ pub struct Needs {
     /// rounds up a count that can exceed the exact one (a LEO escape: 16 vs 14), so the paper's
     /// rule can say "does not fit" where the exact count fits.
     pub fits_exact: Option<StackFit>,
+    /// The exact count when it fits the spacecraft and paper eq 7's larger rounded-up count
+    /// does not: the design the paper's rule would miss.
+    pub exact_fits_where_eq7_does_not: Option<u32>,
 }
 
 /// A stage count of this stage design on this spacecraft: what it leaves for the payload.
@@ -809,6 +812,8 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             elapsed_time_s: [i.elapsed_time_s.0, i.elapsed_time_s.1],
         });
 
+    let fits_eq7 = stack_fit(d, n_eq7.rounded);
+    let fits_exact = n_exact.map(|n| stack_fit(d, n));
     Ok(Mission {
         delta_v_target_m_s: dv,
         delta_v_rule: d.mission.delta_v_rule.clone(),
@@ -832,8 +837,12 @@ pub fn mission(d: &Design, o: &MissionOptions) -> Result<Mission, DesignError> {
             stages_exact: n_exact,
             stages_no_fuel_eq3_36_raw: n_nofuel.raw,
             stages_no_fuel_eq3_36: n_nofuel.rounded,
-            fits_eq7: stack_fit(d, n_eq7.rounded),
-            fits_exact: n_exact.map(|n| stack_fit(d, n)),
+            fits_eq7: fits_eq7.clone(),
+            exact_fits_where_eq7_does_not: fits_exact
+                .as_ref()
+                .filter(|ex| ex.fits && !fits_eq7.fits && ex.stages != fits_eq7.stages)
+                .map(|ex| ex.stages),
+            fits_exact,
         },
         sizing: Sizing {
             stages: sz.stages,

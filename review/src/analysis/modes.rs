@@ -12,7 +12,9 @@ use crate::error::DesignError;
 use serde::{Deserialize, Serialize};
 use vibration::margin::{RandomCheck, RandomSettings, random_vibration_check};
 use vibration::sweep::{Sweep, SweepConfig, first_mode_sweep};
-use vibration::{Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring};
+use vibration::{
+    BaseExcitation, Boundary, Chain, Interface, Modes, Psd, StiffnessBound, WireSpring,
+};
 
 /// Which boundary the mode table is for (the check covers all three).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -247,6 +249,62 @@ pub struct FirstMode {
     pub first_mode_hz: Option<f64>,
     /// The same with the casing in parallel (upper bound), Hz.
     pub first_mode_with_casing_hz: Option<f64>,
+    /// The wires-alone first mode against the requirement.
+    pub verdict: vibration::Verdict,
+    /// The casing bound against the requirement (`None` without a casing stiffness).
+    pub verdict_with_casing: Option<vibration::Verdict>,
+}
+
+/// The acceleration PSD at the stack's ends on a fixed base (base excitation of the chain, the
+/// transfer functions behind Miles' equation): what the random-vibration margins rest on.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PsdResponse {
+    /// Frequencies, Hz: log-spaced over the PSD's band, with the chain's modes in it.
+    pub frequencies_hz: Vec<f64>,
+    /// The input PSD, g^2/Hz.
+    pub input_g2_per_hz: Vec<f64>,
+    /// Stage 1 (on the bus), g^2/Hz.
+    pub stage1_g2_per_hz: Vec<f64>,
+    /// The outer stage, g^2/Hz.
+    pub outer_stage_g2_per_hz: Vec<f64>,
+}
+
+/// [`PsdResponse`] of the design's wires-alone chain, fixed base, at `points + 1` log-spaced
+/// frequencies plus the modes.
+///
+/// # Errors
+/// [`DesignError::Vibration`] when the chain has no modes.
+fn psd_response(
+    inp: &ModesInputs,
+    random: &RandomCheck,
+    points: usize,
+) -> Result<PsdResponse, DesignError> {
+    let chain = Chain::with_interface(
+        vec![inp.stage_mass_kg; inp.stages],
+        &inp.interface,
+        StiffnessBound::TensionOnly,
+        Boundary::FixedBase,
+    )?;
+    let modes = chain.modes()?;
+    let base = BaseExcitation::new(&chain, &modes, inp.settings.quality_factor)?;
+    let (lo, hi) = inp.psd.band_hz();
+    let mut f: Vec<f64> =
+        (0..=points).map(|i| lo * (hi / lo).powf(i as f64 / points as f64)).collect();
+    f.extend(random.frequencies_hz.iter().copied().filter(|x| *x > lo && *x < hi));
+    f.sort_by(f64::total_cmp);
+    let mut r = PsdResponse {
+        input_g2_per_hz: f.iter().map(|&x| inp.psd.at(x)).collect(),
+        stage1_g2_per_hz: Vec::with_capacity(f.len()),
+        outer_stage_g2_per_hz: Vec::with_capacity(f.len()),
+        frequencies_hz: Vec::new(),
+    };
+    for (&x, s) in f.iter().zip(&r.input_g2_per_hz) {
+        let g = base.acceleration_gain2(x);
+        r.stage1_g2_per_hz.push(g[0] * s);
+        r.outer_stage_g2_per_hz.push(g[g.len() - 1] * s);
+    }
+    r.frequencies_hz = f;
+    Ok(r)
 }
 
 /// The MuJoCo ring-down of the design's modal model against the chain's fixed-base first mode
@@ -286,6 +344,8 @@ pub struct ModesAnalysis {
     pub fig_2_5_sweep: Sweep,
     /// Random-vibration wire loads and margins (fixed base).
     pub random_vibration: RandomCheck,
+    /// The input and response PSDs behind it.
+    pub psd_response: PsdResponse,
     /// The MuJoCo ring-down cross-check, when asked.
     pub ring_down: Option<RingDownCheck>,
     /// The chain at the chosen boundary (for mode-shape plots).
@@ -386,6 +446,8 @@ pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError>
             boundary: b,
             first_mode_hz: lo,
             first_mode_with_casing_hz: hi,
+            verdict: vibration::Verdict::judge(lo, inp.requirement_hz),
+            verdict_with_casing: hi.map(|h| vibration::Verdict::judge(Some(h), inp.requirement_hz)),
         });
     }
     let fig_2_5_sweep = first_mode_sweep(&SweepConfig {
@@ -400,6 +462,7 @@ pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError>
         requirement_hz: inp.requirement_hz,
     })?;
     let random_vibration = random_vibration_check(&masses, &inp.interface, &inp.psd, inp.settings)?;
+    let psd_response = psd_response(&inp, &random_vibration, 1500)?;
     let own_stack =
         !o.dry && o.stages.is_none() && o.mechanisms.is_none() && o.bus_mass_kg.is_none();
     let ring_down = match first_mode_check.first().and_then(|c| c.first_mode_hz) {
@@ -414,6 +477,7 @@ pub fn modes(d: &Design, o: &ModesOptions) -> Result<ModesAnalysis, DesignError>
         first_mode_check,
         fig_2_5_sweep,
         random_vibration,
+        psd_response,
         ring_down,
         chain,
     })

@@ -509,6 +509,48 @@ pub fn tip_off_drivers(result: &StudyResult) -> Vec<Driver> {
     out
 }
 
+/// One ejection of the study's stage, traced for the side-view figure: the release times of
+/// study run 0 with the fuse transient per run, else the nominal times with wire b late by the
+/// scatter's 1 sigma. Returns the traced ejection and what its release times are.
+///
+/// # Errors
+/// [`DesignError`] from the mechanism model.
+pub fn side_view_run(
+    d: &Design,
+    st: &Study,
+) -> Result<(mechanism::EjectionResult, &'static str), DesignError> {
+    let r = &st.result;
+    let duration = st
+        .options
+        .duration_s
+        .max(st.nominal_release.times_s.iter().copied().fold(0.0, f64::max) + 0.05);
+    let (times, what) = match (st.options.release, r.runs.first()) {
+        (ReleaseScatter::Fuse, Some(r0)) => {
+            (r0.release_times_s.clone(), "release times of study run 0")
+        }
+        (release, _) => {
+            let sigma_s = match release {
+                ReleaseScatter::Sigma { sigma_s } => sigma_s,
+                ReleaseScatter::Fuse => 0.0,
+            };
+            let mut t = st.nominal_release.times_s.clone();
+            if t.len() > 1 {
+                t[1] = (t[1] + sigma_s).min(duration);
+            }
+            (t, "1-sigma skew")
+        }
+    };
+    let m =
+        mechanism::EjectionModel::from_design(&d.stack_design()?, st.options.stage, r.timestep_s)?;
+    let run = m.run(&mechanism::EjectionSettings {
+        release_times_s: times,
+        duration_s: duration,
+        sample_every: 10,
+        span: Span::Full,
+    })?;
+    Ok((run, what))
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -51,6 +51,9 @@ pub struct Success {
     pub eq15_sigma_m_s: f64,
     /// Paper eq 16 with eqs 14-15: the paper's normal approximation of the probability.
     pub eq16_probability: f64,
+    /// Whether the exact law is markedly narrower than eq 15 (sigma below 95 % of it): stages
+    /// that outlive their tanks stop, so the normal law's upside is not there.
+    pub narrower_than_eq15: bool,
 }
 
 /// The text of the definition, stored with every result.
@@ -105,6 +108,7 @@ pub fn success_of(d: &Design, flying: u32) -> Result<Success, DesignError> {
         eq14_mean_m_s: eq.mean,
         eq15_sigma_m_s: eq.std_dev,
         eq16_probability: analytic::success_probability(&stack, MassAverage::WithFuel, target)?,
+        narrower_than_eq15: sigma < 0.95 * eq.std_dev,
     })
 }
 
