@@ -118,7 +118,7 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
         Figure::DeltaVVsWetMass => Chart::new(&t.title, x, "Delta-V (m/s)")
             .points(name(2), &t.points(2))
             .dashed(name(3), &t.points(3))
-            .hline(d.mission.delta_v_target_m_s, "mission Delta-V"),
+            .hline(d.mission().delta_v_target_m_s, "mission Delta-V"),
         Figure::ApproximationError | Figure::MassRatioError => {
             let mut c = Chart::new(&t.title, x, y_label(t, "error against exact"));
             for k in curves {
@@ -182,13 +182,13 @@ pub fn chart(t: &FigureTable, d: &Design) -> Chart {
             .line(name(1), &t.points(1))
             .points(name(2), &t.points(2))
             .dashed(name(3), &t.points(3))
-            .vline(d.stack.lifetime_sigma_s / review::units::HOUR, "the design's sigma_L"),
+            .vline(d.stack().lifetime_sigma_s / review::units::HOUR, "the design's sigma_L"),
         Figure::MassVolume => Chart::new(&t.title, x, "mass (kg) / volume (U)")
             .integer_x()
             .line(header(t, 1), &t.points(1))
             .line(header(t, 2), &t.points(2))
-            .hline(d.spacecraft.initial_mass_kg, "spacecraft mass (kg)")
-            .hline(d.spacecraft.volume_u, "spacecraft volume (U)"),
+            .hline(d.spacecraft().initial_mass_kg, "spacecraft mass (kg)")
+            .hline(d.spacecraft().volume_u, "spacecraft volume (U)"),
         Figure::OptimalFiringTimes => {
             let mut c =
                 Chart::new(&t.title, x, "firing time / lifetime (-)").y_range(0.0, 1.1).integer_x();

@@ -55,16 +55,16 @@ fn baseline_ejection_parameters_are_the_default_scenarios() {
 #[test]
 fn the_fmu_kick_matches_mujoco_for_the_first_and_the_last_ejection() {
     let d = Design::default_design();
-    let n = d.stack.count as usize;
+    let n = d.stack().count as usize;
     let run = nominal(&d, vec![1, n]);
     let s = study(&d, &StudyOptions { runs: 16, ..StudyOptions::default() }, &|_| {}).unwrap();
     let e = fmu_ejection(&d, &run, &s.result).unwrap();
     let p = Parameters { separation_energy: e.separation_energy_j, ..d.model_parameters() };
-    let wet = d.stack.stage_wet_mass_kg;
+    let wet = d.stack().stage_wet_mass_kg;
     for ej in &run.ejections {
         // The mechanism ejects wet stages from the rest of the stack (bus + inner stages).
         let inner = (n - ej.stage) as u32;
-        let rest = d.spacecraft.initial_mass_kg - (ej.stage as f64) * wet;
+        let rest = d.spacecraft().initial_mass_kg - (ej.stage as f64) * wet;
         let lateral = MassProperties::of(&p, inner, p.stage_fuel_mass).inertia[0];
         let (dv, _) = ejection_kick(&p, wet, rest, lateral);
         let mujoco = norm(ej.result.bus_delta_v_m_s);

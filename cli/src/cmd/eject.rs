@@ -99,10 +99,10 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if ctx.json {
         ctx.print_json(&e)?;
     } else {
-        print_tables(&e, args.mjcf.is_some(), d.requirements.tip_off_deg_s);
+        print_tables(&e, args.mjcf.is_some(), d.requirements().tip_off_deg_s);
     }
     if let Some(dir) = ctx.out_dir()? {
-        write_plots(dir, &e, d.requirements.min_clearance_m)?;
+        write_plots(dir, &e, d.requirements().min_clearance_m)?;
     }
     Ok(())
 }

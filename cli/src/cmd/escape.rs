@@ -64,7 +64,7 @@ pub fn print_tables(e: &Escape, d: &review::Design) {
         e.eq29_firing_time_ratio,
         e.firing_time_ratio_to_escape,
     );
-    let r0 = d.orbit.initial_radius_m;
+    let r0 = d.orbit().initial_radius_m;
     let title = format!(
         "Escape from r0 = {} km, {} pointing, {}",
         sig(r0 / 1e3, 6),

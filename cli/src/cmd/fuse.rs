@@ -75,7 +75,7 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     if ctx.json {
         return ctx.print_json(&f);
     }
-    print_tables(&f, d.release.charge_power_w);
+    print_tables(&f, d.release().charge_power_w);
     if req.thesis_test {
         // The published numbers are for the published setup; a modified test is the user's.
         if f.circuit == Design::thesis_vacuum_test(fuse::THESIS_HARNESS_OHM) {

@@ -181,8 +181,8 @@ fn print_fuel_neglected(m: &Mission, nf: &mission::FuelNeglected) {
 /// The readable rendering of [`Mission`].
 pub fn print_tables(d: &Design, m: &Mission) {
     let a = &m.achieves;
-    let target = match d.mission.target {
-        Target::Escape => format!("escape ({})", d.mission.delta_v_rule.text()),
+    let target = match d.mission().target {
+        Target::Escape => format!("escape ({})", d.mission().delta_v_rule.text()),
         Target::DeltaV => "Delta-V given (scenario or --delta-v)".to_string(),
     };
     let needs_exact = m.needs.stages_exact.map_or("unreachable".to_string(), |n| n.to_string());
@@ -241,7 +241,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
     }
     t.row(["fuel per stage", &sig(m.sizing.fuel_per_stage_kg, 4), "kg"])
         .row([
-            format!("stage height ({})", d.stack.height_rule.text()),
+            format!("stage height ({})", d.stack().height_rule.text()),
             sig(m.sizing.stage_height_m * 1e3, 4),
             "mm".into(),
         ])
@@ -258,7 +258,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         .row([
             format!(
                 "release capacitor, one for all stages ({})",
-                d.release.capacitor_mass_rule.text()
+                d.release().capacitor_mass_rule.text()
             ),
             format!(
                 "{} kg, {} U",
@@ -305,7 +305,7 @@ pub fn print_tables(d: &Design, m: &Mission) {
         .row([
             format!(
                 "success probability, exact law of the loaded stages (sigma_L = {} h)",
-                sig(d.stack.lifetime_sigma_s / HOUR, 3)
+                sig(d.stack().lifetime_sigma_s / HOUR, 3)
             ),
             format!(
                 "{} (error {:.0e})",
@@ -417,13 +417,13 @@ pub fn print_tables(d: &Design, m: &Mission) {
             ""
         }
     );
-    if d.propulsion.duty_cycle < 1.0 {
+    if d.propulsion().duty_cycle < 1.0 {
         println!(
             "times are on the mission clock: at duty cycle {} a stage's {} h of thruster-on life \
              last {} h (the thrust is averaged over the duty cycle, margins paper section 3)",
-            sig(d.propulsion.duty_cycle, 3),
-            sig(d.stack.lifetime_s / HOUR, 4),
-            sig(d.stack.lifetime_s / HOUR / d.propulsion.duty_cycle, 4)
+            sig(d.propulsion().duty_cycle, 3),
+            sig(d.stack().lifetime_s / HOUR, 4),
+            sig(d.stack().lifetime_s / HOUR / d.propulsion().duty_cycle, 4)
         );
     }
     let (tank, burn) = (m.sizing.fuel_per_stage_kg, m.sizing.fuel_burned_per_lifetime_kg);
@@ -472,16 +472,16 @@ pub fn print_tables(d: &Design, m: &Mission) {
             }
         );
     }
-    let p = &d.propulsion;
+    let p = &d.propulsion();
     let target_perf = (p.full_thrust_n - 2.56e-3).abs() < 1e-12
         && p.specific_impulse_s == 2500.0
-        && (d.stack.lifetime_s - 1000.0 * HOUR).abs() < 1e-6;
+        && (d.stack().lifetime_s - 1000.0 * HOUR).abs() < 1e-6;
     if target_perf {
         println!(
             "thesis Table 3.2 prints 1.3 kg for the target-performance stack; thesis eqs 3.39-3.42 \
              give {} kg with this {} kg stage dry mass (1.31 kg needs 0.2 kg)",
             sig(m.sizing.system_mass_eq3_40_kg, 3),
-            d.stack.dry_mass_kg
+            d.stack().dry_mass_kg
         );
     }
     if let Some(line) = eq7_versus_exact(m) {

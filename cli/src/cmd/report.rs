@@ -314,7 +314,7 @@ fn figures(dir: &Path, r: &Review) -> Vec<String> {
     }
     if let Some(x) = s.eject.ok() {
         draw("eject", &|p| {
-            cmd::eject::write_plots(p, x, d.requirements.min_clearance_m).map(|()| vec![])
+            cmd::eject::write_plots(p, x, d.requirements().min_clearance_m).map(|()| vec![])
         });
     }
     if let Some(x) = s.study.ok() {
@@ -480,7 +480,7 @@ fn write(
     // A one-stage design has no degraded-stage decision: its row is N/A, not a failure.
     let failed: Vec<&str> = sections
         .iter()
-        .filter(|s| s.result.is_err() && !(s.key == "degrade" && d.stack.count < 2))
+        .filter(|s| s.result.is_err() && !(s.key == "degrade" && d.stack().count < 2))
         .map(|s| s.title)
         .collect();
     if !failed.is_empty() {

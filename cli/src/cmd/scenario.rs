@@ -53,35 +53,35 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         format!("{name}: valid scenario, resolved design"),
         &["quantity", "value", "unit", "rule"],
     );
-    t.row(["stages", &d.stack.count.to_string(), "", d.stack.count_rule.text()])
-        .row(["fuel per stage", &sig(d.stack.fuel_mass_kg, 4), "kg", d.stack.fuel_rule.text()])
+    t.row(["stages", &d.stack().count.to_string(), "", d.stack().count_rule.text()])
+        .row(["fuel per stage", &sig(d.stack().fuel_mass_kg, 4), "kg", d.stack().fuel_rule.text()])
         .row([
             "stage height",
-            &sig(d.stack.stage_height_m * 1e3, 4),
+            &sig(d.stack().stage_height_m * 1e3, 4),
             "mm",
-            d.stack.height_rule.text(),
+            d.stack().height_rule.text(),
         ])
-        .row(["wet mass of the stages (without the PPU)", &sig(d.stack.wet_mass_kg, 4), "kg", ""])
-        .row(["spacecraft initial mass", &sig(d.spacecraft.initial_mass_kg, 4), "kg", ""])
+        .row(["wet mass of the stages (without the PPU)", &sig(d.stack().wet_mass_kg, 4), "kg", ""])
+        .row(["spacecraft initial mass", &sig(d.spacecraft().initial_mass_kg, 4), "kg", ""])
         .row([
             "average thrust F x throttle x duty",
-            &sig(d.propulsion.average_thrust_n * 1e3, 4),
+            &sig(d.propulsion().average_thrust_n * 1e3, 4),
             "mN",
             "",
         ])
-        .row(["exhaust velocity", &sig(d.propulsion.exhaust_velocity_m_s, 5), "m/s", ""])
+        .row(["exhaust velocity", &sig(d.propulsion().exhaust_velocity_m_s, 5), "m/s", ""])
         .row([
             "bus power to the thrusters",
-            &sig(d.propulsion.bus_power_w, 4),
+            &sig(d.propulsion().bus_power_w, 4),
             "W",
             "F_avg c / (2 thruster.efficiency thruster.ppu_efficiency): what the FMU's \
              power.available must cover",
         ])
         .row([
             "mission Delta-V",
-            &sig(d.mission.delta_v_target_m_s, 5),
+            &sig(d.mission().delta_v_target_m_s, 5),
             "m/s",
-            d.mission.delta_v_rule.text(),
+            d.mission().delta_v_rule.text(),
         ]);
     t.print();
     for note in review::findings::findings(&d) {

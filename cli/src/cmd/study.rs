@@ -149,8 +149,8 @@ pub fn write_outputs(dir: &std::path::Path, d: &review::Design, st: &Study) -> R
         .histogram("runs", &w, 30)
         .vline(r.tip_off_deg_s.p99, format!("p99 {} deg/s", sig(r.tip_off_deg_s.p99, 3)))
         .vline(
-            d.requirements.tip_off_deg_s,
-            format!("requirement {} deg/s", sig(d.requirements.tip_off_deg_s, 3)),
+            d.requirements().tip_off_deg_s,
+            format!("requirement {} deg/s", sig(d.requirements().tip_off_deg_s, 3)),
         )
         .save(&dir.join("study_tip_off_hist.png"))?;
     let sc: Vec<(f64, f64)> = r.runs.iter().map(|x| (x.skew_s * 1e3, x.tip_off_deg_s)).collect();

@@ -58,18 +58,18 @@ pub fn html(
          <header class=\"head\"><b>stagesim design review</b> · scenario: {scn} · stagesim \
          {ver} · {date} · seed {seed}{q}</header>\n<h1>stagesim design review</h1>\n<p class=\"lead\">{} stages of {} mN / {} s / {} h \
          thrusters on a {} kg spacecraft; mission: {}. <b>{} checks: {} FAIL, {} WARN.</b>{}</p>\n",
-        d.stack.count,
-        sig(d.propulsion.full_thrust_n * 1e3, 3),
-        sig(d.propulsion.specific_impulse_s, 4),
-        sig(d.stack.lifetime_s / review::units::HOUR, 4),
-        sig(d.spacecraft.initial_mass_kg, 3),
-        match d.mission.target {
+        d.stack().count,
+        sig(d.propulsion().full_thrust_n * 1e3, 3),
+        sig(d.propulsion().specific_impulse_s, 4),
+        sig(d.stack().lifetime_s / review::units::HOUR, 4),
+        sig(d.spacecraft().initial_mass_kg, 3),
+        match d.mission().target {
             Target::Escape => format!(
                 "escape from r0 = {} km ({} m/s)",
-                sig(d.orbit.initial_radius_m / 1e3, 6),
-                sig(d.mission.delta_v_target_m_s, 5)
+                sig(d.orbit().initial_radius_m / 1e3, 6),
+                sig(d.mission().delta_v_target_m_s, 5)
             ),
-            Target::DeltaV => format!("Delta-V {} m/s", sig(d.mission.delta_v_target_m_s, 5)),
+            Target::DeltaV => format!("Delta-V {} m/s", sig(d.mission().delta_v_target_m_s, 5)),
         },
         checks.len(),
         fails,

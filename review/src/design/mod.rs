@@ -247,25 +247,25 @@ pub struct Tolerances {
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Design {
     /// The spacecraft.
-    pub spacecraft: Spacecraft,
+    pub(crate) spacecraft: Spacecraft,
     /// The thrusters and the effective-thrust rule.
-    pub propulsion: Propulsion,
+    pub(crate) propulsion: Propulsion,
     /// The stack.
-    pub stack: Stack,
+    pub(crate) stack: Stack,
     /// The mission target.
-    pub mission: Mission,
+    pub(crate) mission: Mission,
     /// When a stage is released.
-    pub policy: staging::model::Policy,
+    pub(crate) policy: staging::model::Policy,
     /// The release circuit.
-    pub release: Release,
+    pub(crate) release: Release,
     /// Ejection springs and routing switch.
-    pub springs: Springs,
+    pub(crate) springs: Springs,
     /// The orbit.
-    pub orbit: Orbit,
+    pub(crate) orbit: Orbit,
     /// The limits.
-    pub requirements: Requirements,
+    pub(crate) requirements: Requirements,
     /// The hardware's tolerances.
-    pub tolerances: Tolerances,
+    pub(crate) tolerances: Tolerances,
     /// The validated scenario this design was resolved from (kept so that a variant is made by
     /// resolving again, [`Design::with_overrides`], never by editing resolved fields).
     #[serde(skip)]
@@ -273,6 +273,56 @@ pub struct Design {
 }
 
 impl Design {
+    /// The spacecraft.
+    pub fn spacecraft(&self) -> &Spacecraft {
+        &self.spacecraft
+    }
+
+    /// The thrusters and the effective-thrust rule.
+    pub fn propulsion(&self) -> &Propulsion {
+        &self.propulsion
+    }
+
+    /// The stack.
+    pub fn stack(&self) -> &Stack {
+        &self.stack
+    }
+
+    /// The mission target.
+    pub fn mission(&self) -> &Mission {
+        &self.mission
+    }
+
+    /// When a stage is released.
+    pub fn policy(&self) -> &staging::model::Policy {
+        &self.policy
+    }
+
+    /// The release circuit.
+    pub fn release(&self) -> &Release {
+        &self.release
+    }
+
+    /// Ejection springs and routing switch.
+    pub fn springs(&self) -> &Springs {
+        &self.springs
+    }
+
+    /// The orbit.
+    pub fn orbit(&self) -> &Orbit {
+        &self.orbit
+    }
+
+    /// The limits.
+    pub fn requirements(&self) -> &Requirements {
+        &self.requirements
+    }
+
+    /// The hardware's tolerances.
+    pub fn tolerances(&self) -> &Tolerances {
+        &self.tolerances
+    }
+
     /// Resolves a validated scenario once (module docs list the rules).
     ///
     /// # Errors
