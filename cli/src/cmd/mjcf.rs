@@ -3,11 +3,7 @@
 
 use crate::Context;
 use anyhow::{Context as _, Result, bail};
-use review::mechanism::mjcf::{
-    DEFAULT_WIRE_STIFFNESS_N_PER_M, EJECTION_TIMESTEP_S, MODAL_TIMESTEP_S, ejection_mjcf,
-    modal_mjcf,
-};
-use review::mechanism::{EjectionModel, mjcf::read_ejection_layout};
+use review::analysis::mjcf::MjcfRequest;
 use serde_json::json;
 use std::path::PathBuf;
 
@@ -21,55 +17,33 @@ pub struct Args {
     /// load it in MuJoCo, reporting the elements found.
     #[arg(long, value_name = "FILE")]
     check: Option<PathBuf>,
-    /// The modal model (bus fixed, wires as springs) instead of the ejection model.
-    #[arg(long)]
-    modal: bool,
-    /// Stage the ejection model ejects, 1 = outermost.
-    #[arg(long, default_value_t = 1, value_name = "K")]
-    stage: usize,
-    /// Wire stiffness A E / L of the modal model, N/m.
-    #[arg(long, default_value_t = DEFAULT_WIRE_STIFFNESS_N_PER_M, value_name = "N/M")]
-    wire_stiffness_n_per_m: f64,
+    #[command(flatten)]
+    request: MjcfRequest,
 }
 
 /// Runs the subcommand.
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
-    let d = ctx.design()?.stack_design()?;
-    let xml = if args.modal {
-        modal_mjcf(&d, args.wire_stiffness_n_per_m, MODAL_TIMESTEP_S)?
-    } else {
-        ejection_mjcf(&d, args.stage, EJECTION_TIMESTEP_S)?
-    };
+    let d = ctx.design()?;
+    let r = &args.request;
     if let Some(path) = &args.check {
         let text =
             std::fs::read_to_string(path).with_context(|| format!("reading {}", path.display()))?;
-        let identical = text == xml;
         let name = path.display().to_string();
-        let found = if args.modal {
-            review::mechanism::eject::check_loads(&text, &name)?;
-            json!({"loaded": true})
-        } else {
-            let l = read_ejection_layout(&text, &name)?;
-            EjectionModel::from_mjcf(&text, &name)?;
-            json!({"loaded": true, "stage": l.stage, "lower": l.lower, "wires": l.wires, "springs": l.springs,
-                   "plunger_travel_m": l.plunger_travel_m})
-        };
+        let c = r.check(d, &text, &name)?;
         if ctx.json {
-            ctx.print_json(
-                &json!({"file": name, "identical_to_generator": identical, "model": found}),
-            )?;
+            ctx.print_json(&c)?;
         } else {
             println!(
                 "{name}: loads in MuJoCo; {}",
-                if identical {
+                if c.identical_to_generator {
                     "byte-identical to the generator"
                 } else {
                     "DIFFERS from the generator (edited or another scenario)"
                 }
             );
-            println!("elements: {found}");
+            println!("elements: {}", serde_json::to_string(&c.model)?);
         }
-        if !identical {
+        if !c.identical_to_generator {
             bail!(
                 "{name} differs from the model the generator writes for {} (write it anew with \
                  `stagesim mjcf --write {name}`)",
@@ -78,31 +52,19 @@ pub fn run(args: &Args, ctx: &Context) -> Result<()> {
         }
         return Ok(());
     }
+    let m = r.run(d)?;
     match &args.write {
         Some(p) => {
-            std::fs::write(p, &xml).with_context(|| format!("writing {}", p.display()))?;
+            std::fs::write(p, &m.mjcf).with_context(|| format!("writing {}", p.display()))?;
             if !ctx.json {
-                println!("wrote {} ({} bytes)", p.display(), xml.len());
+                println!("wrote {} ({} bytes)", p.display(), m.bytes);
             } else {
-                ctx.print_json(&json!({"file": p.display().to_string(), "bytes": xml.len()}))?;
+                ctx.print_json(&json!({"file": p.display().to_string(), "bytes": m.bytes}))?;
             }
         }
-        None => {
-            if args.stage == 0 {
-                bail!("--stage must be >= 1");
-            }
-            if ctx.json {
-                // The model as a JSON string, with what it is a model of.
-                ctx.print_json(&json!({
-                    "model": if args.modal { "modal" } else { "ejection" },
-                    "stage": (!args.modal).then_some(args.stage),
-                    "bytes": xml.len(),
-                    "mjcf": xml,
-                }))?;
-            } else {
-                print!("{xml}");
-            }
-        }
+        // The model as a JSON string, with what it is a model of.
+        None if ctx.json => ctx.print_json(&m)?,
+        None => print!("{}", m.mjcf),
     }
     Ok(())
 }

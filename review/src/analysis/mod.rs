@@ -9,6 +9,7 @@ pub mod figures;
 pub mod fuse;
 pub mod guidance;
 pub mod mission;
+pub mod mjcf;
 pub mod modes;
 pub mod nea;
 pub mod request;

@@ -32,6 +32,7 @@ requests! {
     super::study::StudyRequest => "study";
     super::modes::ModesRequest => "modes";
     super::nea::NeaRequest => "nea";
+    super::mjcf::MjcfRequest => "mjcf";
     crate::synthesis::SynthesisRequest => "design";
 }
 
