@@ -50,11 +50,11 @@ impl BoxBody {
         // Triangle inequality of principal moments (a physical mass distribution).
         for (i, (p, q, r)) in [(ix, iy, iz), (iy, iz, ix), (iz, ix, iy)].into_iter().enumerate() {
             if p > q + r {
-                return Err(MechanismError::Parameter {
-                    name: format!("{name}.inertia_kg_m2[{i}]"),
-                    value: p,
-                    expected: format!("<= sum of the other two principal moments ({})", q + r),
-                });
+                return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                    format!("{name}.inertia_kg_m2[{i}]"),
+                    p,
+                    format!("<= sum of the other two principal moments ({})", q + r),
+                )));
             }
         }
         Ok(())
@@ -159,11 +159,11 @@ impl StackDesign {
     pub fn validate(&self) -> Result<(), MechanismError> {
         self.bus.validate("bus")?;
         if self.stages.is_empty() {
-            return Err(MechanismError::Parameter {
-                name: "stages.count".into(),
-                value: 0.0,
-                expected: ">= 1".into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "stages.count",
+                0.0,
+                ">= 1",
+            )));
         }
         for (i, s) in self.stages.iter().enumerate() {
             s.validate(&format!("stage_{}", i + 1))?;
@@ -172,21 +172,20 @@ impl StackDesign {
         check_positive("interface.standoff_m", it.standoff_m)?;
         check_positive("interface.plunger_travel_m", it.plunger_travel_m)?;
         if it.wire_positions_m.is_empty() {
-            return Err(MechanismError::Parameter {
-                name: "interface.wire_positions_m (count)".into(),
-                value: 0.0,
-                expected: ">= 1 fuse-wire mechanism".into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "interface.wire_positions_m (count)",
+                0.0,
+                ">= 1 fuse-wire mechanism",
+            )));
         }
         if it.springs.is_empty() {
             // The ejection model and the MJCF hang each stage's push on its springs' tendons.
-            return Err(MechanismError::Parameter {
-                name: "interface.springs (count)".into(),
-                value: 0.0,
-                expected: ">= 1 ejection spring: without springs nothing pushes a released stage \
-                           away"
-                    .into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "interface.springs (count)",
+                0.0,
+                ">= 1 ejection spring: without springs nothing pushes a released stage \
+                           away",
+            )));
         }
         let half = self.min_half_base_m();
         let in_base = |name: String, p: [f64; 2]| -> Result<(), MechanismError> {

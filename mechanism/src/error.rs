@@ -6,15 +6,8 @@ use thiserror::Error;
 #[derive(Debug, Error)]
 pub enum MechanismError {
     /// A design or settings parameter is outside its accepted range.
-    #[error("parameter `{name}` = {value} is out of range: {expected}")]
-    Parameter {
-        /// Dotted name of the parameter.
-        name: String,
-        /// The offending value (SI units).
-        value: f64,
-        /// What is accepted.
-        expected: String,
-    },
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// The MJCF text is not well-formed XML.
     #[error("MJCF `{file}`: malformed XML: {reason}")]
     Xml {
@@ -53,28 +46,28 @@ pub enum MechanismError {
     },
 }
 
-/// Check `lo <= value <= hi` (finite), else a [`MechanismError::Parameter`].
+/// Check `lo <= value <= hi` (finite), else a [`MechanismError::OutOfRange`].
 pub(crate) fn check_range(name: &str, value: f64, lo: f64, hi: f64) -> Result<(), MechanismError> {
     if value.is_finite() && value >= lo && value <= hi {
         Ok(())
     } else {
-        Err(MechanismError::Parameter {
-            name: name.to_string(),
+        Err(MechanismError::OutOfRange(units::OutOfRange::new(
+            name.to_string(),
             value,
-            expected: format!("finite, in [{lo}, {hi}]"),
-        })
+            format!("finite, in [{lo}, {hi}]"),
+        )))
     }
 }
 
-/// Check `value > 0` (finite), else a [`MechanismError::Parameter`].
+/// Check `value > 0` (finite), else a [`MechanismError::OutOfRange`].
 pub(crate) fn check_positive(name: &str, value: f64) -> Result<(), MechanismError> {
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(MechanismError::Parameter {
-            name: name.to_string(),
+        Err(MechanismError::OutOfRange(units::OutOfRange::new(
+            name.to_string(),
             value,
-            expected: "finite and > 0".to_string(),
-        })
+            "finite and > 0".to_string(),
+        )))
     }
 }

@@ -157,11 +157,11 @@ impl RapierEjection {
         let n_st = d.stage_count();
         let it = &d.interface;
         if settings.release_times_s.len() != it.wire_positions_m.len() {
-            return Err(MechanismError::Parameter {
-                name: "release_times_s (count)".into(),
-                value: settings.release_times_s.len() as f64,
-                expected: format!("one per wire: {}", it.wire_positions_m.len()),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "release_times_s (count)",
+                settings.release_times_s.len() as f64,
+                format!("one per wire: {}", it.wire_positions_m.len()),
+            )));
         }
         check_positive("duration_s", settings.duration_s)?;
         for (j, t) in settings.release_times_s.iter().enumerate() {
@@ -408,11 +408,11 @@ impl RapierEjection {
             }
         }
         if !released_any {
-            return Err(MechanismError::Parameter {
-                name: "release_times_s".into(),
-                value: t_first,
-                expected: "at least one release within the simulated span".into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "release_times_s",
+                t_first,
+                "at least one release within the simulated span",
+            )));
         }
         let (bs, bb) = (&w.bodies[hs], &w.bodies[hb]);
         let vs = bs.linvel();

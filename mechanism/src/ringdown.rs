@@ -103,14 +103,11 @@ pub fn ring_down(
         prev = s;
     }
     if crossings.len() < 3 {
-        return Err(MechanismError::Parameter {
-            name: "duration_s".into(),
-            value: duration_s,
-            expected: format!(
-                "long enough for >= 3 upward zero crossings (got {})",
-                crossings.len()
-            ),
-        });
+        return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+            "duration_s",
+            duration_s,
+            format!("long enough for >= 3 upward zero crossings (got {})", crossings.len()),
+        )));
     }
     let periods = (crossings.len() - 1) as f64;
     let f = periods / (crossings[crossings.len() - 1] - crossings[0]);

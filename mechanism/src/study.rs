@@ -179,16 +179,18 @@ impl StudyConfig {
         if let Some(f) = &self.fuse {
             let wires = design.interface.wire_positions_m.len();
             if f.circuit.wires.len() != wires {
-                return Err(MechanismError::Parameter {
-                    name: "fuse.circuit.wires (count)".into(),
-                    value: f.circuit.wires.len() as f64,
-                    expected: format!("one per fuse-wire mechanism of the interface: {wires}"),
-                });
+                return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                    "fuse.circuit.wires (count)",
+                    f.circuit.wires.len() as f64,
+                    format!("one per fuse-wire mechanism of the interface: {wires}"),
+                )));
             }
-            let fuse_err = |e: thermal_fuse::FuseError| MechanismError::Parameter {
-                name: "fuse".into(),
-                value: f64::NAN,
-                expected: format!("a valid fusing circuit and solver options ({e})"),
+            let fuse_err = |e: thermal_fuse::FuseError| {
+                MechanismError::OutOfRange(units::OutOfRange::new(
+                    "fuse",
+                    f64::NAN,
+                    format!("a valid fusing circuit and solver options ({e})"),
+                ))
             };
             f.circuit.validate().map_err(fuse_err)?;
             f.options.validate().map_err(fuse_err)?;
@@ -311,10 +313,12 @@ fn fuse_release_times(
     stage: usize,
     duration_s: f64,
 ) -> Result<Vec<f64>, MechanismError> {
-    let o = thermal_fuse::release(circuit, options).map_err(|e| MechanismError::Parameter {
-        name: format!("run {index}: thermal-fuse transient"),
-        value: f64::NAN,
-        expected: format!("a transient that solves ({e})"),
+    let o = thermal_fuse::release(circuit, options).map_err(|e| {
+        MechanismError::OutOfRange(units::OutOfRange::new(
+            format!("run {index}: thermal-fuse transient"),
+            f64::NAN,
+            format!("a transient that solves ({e})"),
+        ))
     })?;
     let mut times = Vec::with_capacity(o.wires.len());
     for (j, w) in o.wires.iter().enumerate() {
@@ -322,21 +326,21 @@ fn fuse_release_times(
         match w.release_time_s {
             Some(t) if o.status == FuseStatus::AllReleased => {
                 if !(0.0..=duration_s).contains(&t) {
-                    return Err(MechanismError::Parameter {
+                    return Err(MechanismError::OutOfRange(units::OutOfRange::new(
                         name,
-                        value: t,
-                        expected: format!(
+                        t,
+                        format!(
                             "within the simulated span [0, {duration_s}] s (lengthen the span)"
                         ),
-                    });
+                    )));
                 }
                 times.push(t);
             }
             _ => {
-                return Err(MechanismError::Parameter {
+                return Err(MechanismError::OutOfRange(units::OutOfRange::new(
                     name,
-                    value: w.peak_temperature_k,
-                    expected: format!(
+                    w.peak_temperature_k,
+                    format!(
                         "every wire fuses within {} s (sampled wire: {} m, {} Ohm contact; the \
                          value is its peak temperature, K; status {:?})",
                         options.time_limit_s,
@@ -344,7 +348,7 @@ fn fuse_release_times(
                         circuit.wires[j].contact_resistance_ohm,
                         o.status
                     ),
-                });
+                )));
             }
         }
     }
@@ -373,11 +377,11 @@ pub fn run_study_runs(
 ) -> Result<Vec<StudyRun>, MechanismError> {
     cfg.validate(design)?;
     if runs.start > runs.end || runs.end > cfg.runs {
-        return Err(MechanismError::Parameter {
-            name: "study: shard of runs".into(),
-            value: runs.end as f64,
-            expected: format!("a range {}..{} within 0..{}", runs.start, runs.end, cfg.runs),
-        });
+        return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+            "study: shard of runs",
+            runs.end as f64,
+            format!("a range {}..{} within 0..{}", runs.start, runs.end, cfg.runs),
+        )));
     }
     let done = AtomicUsize::new(0);
     // One compiled model per worker, retuned to each run's sample (the same model a compile of
@@ -388,11 +392,11 @@ pub fn run_study_runs(
         .map_init(compile, |model, i| {
             let r = match model {
                 Ok(m) => one_run(design, cfg, i, m),
-                Err(e) => Err(MechanismError::Parameter {
-                    name: "study: ejection model".into(),
-                    value: f64::NAN,
-                    expected: format!("a design that compiles ({e})"),
-                }),
+                Err(e) => Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                    "study: ejection model",
+                    f64::NAN,
+                    format!("a design that compiles ({e})"),
+                ))),
             };
             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
             r

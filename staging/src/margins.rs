@@ -19,16 +19,9 @@ use crate::sizing::{Envelope, SizingError, StageHardware, size_stack_with_height
 /// Errors of the margin functions.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum MarginsError {
-    /// A margin or schedule parameter is outside its accepted range.
-    #[error("{name} = {value} is out of range: expected {range}")]
-    InvalidParameter {
-        /// Parameter name, with unit.
-        name: &'static str,
-        /// Offending value.
-        value: f64,
-        /// Accepted range, in words.
-        range: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// A closed form or exact reference failed (e.g. the margined stack cannot reach the target).
     #[error(transparent)]
     Analytic(#[from] AnalyticError),
@@ -44,11 +37,11 @@ fn fraction(name: &'static str, value: f64, upper_inclusive: bool) -> Result<f64
     if ok {
         Ok(value)
     } else {
-        Err(MarginsError::InvalidParameter {
+        Err(MarginsError::OutOfRange(units::OutOfRange::new(
             name,
             value,
-            range: if upper_inclusive { "0..=1" } else { "0..1" },
-        })
+            if upper_inclusive { "0..=1" } else { "0..1" },
+        )))
     }
 }
 
@@ -145,18 +138,18 @@ pub fn missed_thrust_margins_for(
     coverage: f64,
 ) -> Result<(Outage, Coverage, MissedThrustMargins), MarginsError> {
     if !(outage_days.is_finite() && outage_days > 0.0 && outage_days <= 28.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "outage (days)",
-            value: outage_days,
-            range: "(0, 28] (margins table 5)",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "outage (days)",
+            outage_days,
+            "(0, 28] (margins table 5)",
+        )));
     }
     if !(coverage.is_finite() && coverage > 0.0 && coverage <= 1.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "coverage (fraction of the timeline)",
-            value: coverage,
-            range: "(0, 1]",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "coverage (fraction of the timeline)",
+            coverage,
+            "(0, 1]",
+        )));
     }
     let outage = if outage_days <= 7.0 {
         Outage::Days7
@@ -266,11 +259,11 @@ pub fn root_sum_square(fractions: &[f64]) -> f64 {
 /// III.C.1: one 8-hour DSN pass per week is the 5 % allocation).
 pub fn recurring_pass_loss(pass_s: f64, period_s: f64) -> Result<f64, MarginsError> {
     if !(period_s.is_finite() && period_s > 0.0 && pass_s.is_finite() && pass_s >= 0.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "pass and period (s)",
-            value: pass_s,
-            range: "pass >= 0, period > 0",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "pass and period (s)",
+            pass_s,
+            "pass >= 0, period > 0",
+        )));
     }
     fraction("pass / period", pass_s / period_s, true)
 }
@@ -288,11 +281,11 @@ pub fn residual_fraction(
     max_load_density: f64,
 ) -> Result<f64, MarginsError> {
     if !(max_load_density.is_finite() && max_load_density > 0.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "max_load_density (kg/m^3)",
-            value: max_load_density,
-            range: "> 0",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "max_load_density (kg/m^3)",
+            max_load_density,
+            "> 0",
+        )));
     }
     fraction(
         "end_of_life_density / max_load_density",
@@ -377,7 +370,7 @@ impl PropellantBudget {
             ("fill_error (kg)", self.fill_error_kg),
         ] {
             if !(v.is_finite() && v >= 0.0) {
-                return Err(MarginsError::InvalidParameter { name, value: v, range: ">= 0" });
+                return Err(MarginsError::OutOfRange(units::OutOfRange::new(name, v, ">= 0")));
             }
         }
         Ok(())
@@ -429,11 +422,11 @@ pub fn reduced_continuous_thrust(
 ) -> Result<StageStack, MarginsError> {
     stack.validate()?;
     if !(duty_cycle.is_finite() && duty_cycle > 0.0 && duty_cycle <= 1.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "duty_cycle",
-            value: duty_cycle,
-            range: "(0, 1]",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "duty_cycle",
+            duty_cycle,
+            "(0, 1]",
+        )));
     }
     let mut s = *stack;
     s.thrust = stack.thrust * duty_cycle;
@@ -498,20 +491,20 @@ pub fn compare_duty_cycle_models(
 ) -> Result<DutyCycleComparison, MarginsError> {
     stack.validate_with_stages()?;
     if !(duty_cycle.is_finite() && duty_cycle > 0.0 && duty_cycle <= 1.0) {
-        return Err(MarginsError::InvalidParameter {
-            name: "duty_cycle",
-            value: duty_cycle,
-            range: "(0, 1]",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "duty_cycle",
+            duty_cycle,
+            "(0, 1]",
+        )));
     }
     let total_on = f64::from(stack.stages) * stack.lifetime;
     let on_per_period = duty_cycle * period_s;
     if !(period_s.is_finite() && period_s > 0.0) || total_on / on_per_period > 1e7 {
-        return Err(MarginsError::InvalidParameter {
-            name: "period (s)",
-            value: period_s,
-            range: "> 0 and at most 1e7 on-periods over the stack's firing time",
-        });
+        return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+            "period (s)",
+            period_s,
+            "> 0 and at most 1e7 on-periods over the stack's firing time",
+        )));
     }
     let elapsed_continuous_s = total_on / duty_cycle;
     // Elapsed time at which the schedule's firing time reaches total_on.
@@ -598,11 +591,11 @@ impl MarginPolicy {
         fraction("power_margin", self.power_margin, false)?;
         let d = self.duty_cycle;
         if !(d.is_finite() && d > 0.0 && d <= 1.0) {
-            return Err(MarginsError::InvalidParameter {
-                name: "duty_cycle",
-                value: d,
-                range: "(0, 1]",
-            });
+            return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+                "duty_cycle",
+                d,
+                "(0, 1]",
+            )));
         }
         let mut s = *stack;
         s.thrust = stack.thrust * (1.0 - self.power_margin);
@@ -629,11 +622,11 @@ impl PropellantBudget {
     /// (commissioning, leakage, fill error) alone fill the tank.
     pub fn usable_kg(&self, tank_kg: f64) -> Result<f64, MarginsError> {
         if !(tank_kg.is_finite() && tank_kg >= 0.0) {
-            return Err(MarginsError::InvalidParameter {
-                name: "tank (kg)",
-                value: tank_kg,
-                range: ">= 0",
-            });
+            return Err(MarginsError::OutOfRange(units::OutOfRange::new(
+                "tank (kg)",
+                tank_kg,
+                ">= 0",
+            )));
         }
         let excess = |u: f64| self.reserve_kg(u).map(|r| u + r - tank_kg);
         if excess(0.0)? >= 0.0 {

@@ -5,7 +5,7 @@
 //! Stage count: the closed form of paper eq. 7 / thesis eq. 3.35 rounded up (from
 //! [`crate::analytic`]); the exact count from [`crate::exact`] is reported beside it.
 
-use crate::check::{OutOfRange, non_negative, positive};
+use crate::check::{non_negative, positive};
 use thiserror::Error;
 
 use crate::analytic::{self, AnalyticError, HOUR, Pointing, StageStack, StagesRequired};
@@ -18,16 +18,9 @@ pub const CUBESAT_UNIT_M3: f64 = 1e-3;
 /// Errors of the sizing functions.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum SizingError {
-    /// A hardware or spacecraft parameter is outside its accepted range.
-    #[error("{name} = {value} is out of range: expected {range}")]
-    InvalidParameter {
-        /// Parameter name, with unit.
-        name: &'static str,
-        /// Offending value.
-        value: f64,
-        /// Accepted range, in words.
-        range: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// A closed form or exact reference of the analytical framework failed.
     #[error(transparent)]
     Analytic(#[from] AnalyticError),
@@ -92,11 +85,11 @@ impl StageHardware {
         non_negative("tank_cap_height (m)", self.tank_cap_height_m)?;
         non_negative("thruster_head_height (m)", self.thruster_head_height_m)?;
         if self.tanks_per_stage == 0 {
-            return Err(SizingError::InvalidParameter {
-                name: "tanks_per_stage",
-                value: 0.0,
-                range: ">= 1",
-            });
+            return Err(SizingError::OutOfRange(units::OutOfRange::new(
+                "tanks_per_stage",
+                0.0,
+                ">= 1",
+            )));
         }
         positive("fuel_area_per_tank (m^2)", self.fuel_area_per_tank_m2)?;
         positive("propellant_density (kg/m^3)", self.propellant_density_kg_m3)?;
@@ -373,10 +366,4 @@ pub fn nea_table(
 /// Escape time quoted by thesis Table 3.2: the staged firing time `N_raw L` in days.
 pub fn firing_time_days(design: &MissionDesign) -> f64 {
     design.firing_time_s / (24.0 * HOUR)
-}
-
-impl From<OutOfRange> for SizingError {
-    fn from(e: OutOfRange) -> Self {
-        SizingError::InvalidParameter { name: e.name, value: e.value, range: e.expected }
-    }
 }

@@ -12,7 +12,7 @@
 //! the closed form is checked against, the conventional "fire each stage to end of life" schedule,
 //! and the savings the optimum gives (thesis Figs 3-22 and 3-23).
 
-use crate::check::{OutOfRange, non_negative, positive};
+use crate::check::{non_negative, positive};
 use thiserror::Error;
 
 /// Largest stack the exhaustive corner enumeration accepts (it visits `N 2^(N-1)` corners).
@@ -21,16 +21,9 @@ pub const MAX_ENUMERATED_STAGES: usize = 20;
 /// Errors of the stage-timing problem.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum TimingError {
-    /// A parameter is outside its accepted range.
-    #[error("{name} = {value} is out of range: expected {range}")]
-    InvalidParameter {
-        /// Parameter name.
-        name: &'static str,
-        /// Offending value (SI units).
-        value: f64,
-        /// Accepted range, in words.
-        range: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// The stack cannot give the requested Delta-V even with every stage fired to its lifetime.
     #[error(
         "delta_v = {delta_v_m_s} m/s is above the {capability_m_s} m/s the {stages}-stage stack gives with every stage fired to its lifetime"
@@ -108,20 +101,16 @@ impl TimingProblem {
         positive("thrust_n", self.thrust_n)?;
         positive("lifetime_s", self.lifetime_s)?;
         if self.stages == 0 {
-            return Err(TimingError::InvalidParameter {
-                name: "stages",
-                value: 0.0,
-                range: ">= 1",
-            });
+            return Err(TimingError::OutOfRange(units::OutOfRange::new("stages", 0.0, ">= 1")));
         }
         non_negative("delta_v_m_s", self.delta_v_m_s)?;
         let last = self.stage_mass_kg(self.stages);
         if last <= 0.0 {
-            return Err(TimingError::InvalidParameter {
-                name: "stage_dry_mass_kg",
-                value: self.stage_dry_mass_kg,
-                range: "< initial_mass_kg / (stages - 1) (spacecraft mass must stay positive)",
-            });
+            return Err(TimingError::OutOfRange(units::OutOfRange::new(
+                "stage_dry_mass_kg",
+                self.stage_dry_mass_kg,
+                "< initial_mass_kg / (stages - 1) (spacecraft mass must stay positive)",
+            )));
         }
         Ok(())
     }
@@ -160,12 +149,6 @@ impl TimingProblem {
             });
         }
         Ok(())
-    }
-}
-
-impl From<OutOfRange> for TimingError {
-    fn from(e: OutOfRange) -> Self {
-        TimingError::InvalidParameter { name: e.name, value: e.value, range: e.expected }
     }
 }
 
@@ -296,11 +279,11 @@ pub fn corner_enumeration_schedule(problem: &TimingProblem) -> Result<Schedule, 
 pub fn kkt_multipliers(problem: &TimingProblem, free: usize) -> Result<Vec<f64>, TimingError> {
     problem.validate()?;
     if free == 0 || free > problem.stages {
-        return Err(TimingError::InvalidParameter {
-            name: "free",
-            value: free as f64,
-            range: "1..=stages",
-        });
+        return Err(TimingError::OutOfRange(units::OutOfRange::new(
+            "free",
+            free as f64,
+            "1..=stages",
+        )));
     }
     let m_free = problem.stage_mass_kg(free);
     Ok((1..=problem.stages)
@@ -422,7 +405,7 @@ mod tests {
         zero.thrust_n = 0.0;
         assert!(matches!(
             optimal_schedule(&zero),
-            Err(TimingError::InvalidParameter { name: "thrust_n", .. })
+            Err(TimingError::OutOfRange(r)) if r.name == "thrust_n"
         ));
     }
 }

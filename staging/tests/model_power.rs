@@ -236,7 +236,7 @@ fn the_model_refuses_what_the_scenario_refuses() {
     let low = Parameters { orbit_initial_radius: 6_400e3, ..Parameters::baseline() };
     let e = Model::new(&low).unwrap_err();
     assert!(
-        matches!(e, ModelError::Parameter { name: "orbit.initialRadius", .. })
+        matches!(&e, ModelError::Parameter(r) if r.name == "orbit.initialRadius")
             && e.to_string().contains("6478137 m"),
         "{e}"
     );

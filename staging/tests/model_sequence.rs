@@ -191,7 +191,7 @@ fn bad_parameters_and_inputs_are_rejected_with_messages() {
     }
     let mut m = Model::new(&Parameters::baseline()).unwrap();
     let e = m.set_inputs(&Inputs { throttle: f64::NAN, ..Inputs::default() }).unwrap_err();
-    assert!(matches!(e, ModelError::Input { name: "throttle", .. }), "{e}");
+    assert!(matches!(&e, ModelError::Input(r) if r.name == "throttle"), "{e}");
     assert!(m.step(5.0, 1.0).is_err());
     assert!(m.step(0.0, -1.0).is_err());
     assert!(m.step(0.0, f64::INFINITY).is_err());

@@ -64,19 +64,19 @@ pub fn charge(
         positive("source.current_limit_a", i)?;
     }
     if !(source.efficiency > 0.0 && source.efficiency <= 1.0) {
-        return Err(FuseError::OutOfRange {
-            field: "source.efficiency",
-            value: source.efficiency,
-            expected: "in (0, 1]",
-        });
+        return Err(FuseError::OutOfRange(units::OutOfRange::new(
+            "source.efficiency",
+            source.efficiency,
+            "in (0, 1]",
+        )));
     }
     non_negative("from_v", from_v)?;
     if !(to_v.is_finite() && to_v > from_v) {
-        return Err(FuseError::OutOfRange {
-            field: "to_v",
-            value: to_v,
-            expected: "finite and > from_v",
-        });
+        return Err(FuseError::OutOfRange(units::OutOfRange::new(
+            "to_v",
+            to_v,
+            "finite and > from_v",
+        )));
     }
     let c = capacitor.capacitance_f;
     let esr = capacitor.esr_ohm;
@@ -98,11 +98,11 @@ pub fn charge(
         let i = current(vc);
         let net = i - vc * g_leak;
         if net <= 0.0 || !net.is_finite() {
-            return Err(FuseError::OutOfRange {
-                field: "to_v",
-                value: to_v,
-                expected: "below the voltage at which leakage balances the charging current",
-            });
+            return Err(FuseError::OutOfRange(units::OutOfRange::new(
+                "to_v",
+                to_v,
+                "below the voltage at which leakage balances the charging current",
+            )));
         }
         let dt_dv = c / net;
         let w = if k == 0 || k == INTERVALS {

@@ -262,11 +262,11 @@ impl Design {
         self.capacitor.validate()?;
         non_negative("harness_resistance_ohm", self.harness_resistance_ohm)?;
         if self.wires.is_empty() || self.wires.len() > 64 {
-            return Err(FuseError::CountOutOfRange {
-                field: "wires",
-                value: self.wires.len(),
-                expected: "1..=64",
-            });
+            return Err(FuseError::OutOfRange(units::OutOfRange::new(
+                "wires",
+                self.wires.len() as f64,
+                "1..=64",
+            )));
         }
         for w in &self.wires {
             w.validate()?;
@@ -278,11 +278,11 @@ impl Design {
             .map(|w| w.material.props().melting_point_k)
             .fold(f64::INFINITY, f64::min);
         if !(t.is_finite() && t > 0.0 && t < t_min_melt) {
-            return Err(FuseError::OutOfRange {
-                field: "ambient_temperature_k",
-                value: t,
-                expected: "> 0 K and below the wires' melting point",
-            });
+            return Err(FuseError::OutOfRange(units::OutOfRange::new(
+                "ambient_temperature_k",
+                t,
+                "> 0 K and below the wires' melting point",
+            )));
         }
         Ok(())
     }

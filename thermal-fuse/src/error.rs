@@ -8,26 +8,9 @@ use thiserror::Error;
 /// [`crate::FuseOutcome`] with the peak temperature reached.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum FuseError {
-    /// A numeric input is outside its physical range.
-    #[error("{field} = {value} is out of range: expected {expected}")]
-    OutOfRange {
-        /// Name of the offending field, e.g. `capacitor.esr_ohm`.
-        field: &'static str,
-        /// The value supplied.
-        value: f64,
-        /// The accepted range in words, e.g. `finite and >= 0`.
-        expected: &'static str,
-    },
-    /// A count is outside its accepted range.
-    #[error("{field} = {value} is out of range: expected {expected}")]
-    CountOutOfRange {
-        /// Name of the offending field, e.g. `wires`.
-        field: &'static str,
-        /// The count supplied.
-        value: usize,
-        /// The accepted range in words.
-        expected: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// A material name that is not in the table.
     #[error("unknown material `{name}`: expected one of {expected}")]
     UnknownMaterial {
@@ -70,7 +53,7 @@ pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64, FuseError
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(FuseError::OutOfRange { field, value, expected: "finite and > 0" })
+        Err(FuseError::OutOfRange(units::OutOfRange::new(field, value, "finite and > 0")))
     }
 }
 
@@ -79,6 +62,6 @@ pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64, FuseE
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(FuseError::OutOfRange { field, value, expected: "finite and >= 0" })
+        Err(FuseError::OutOfRange(units::OutOfRange::new(field, value, "finite and >= 0")))
     }
 }

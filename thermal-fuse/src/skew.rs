@@ -85,7 +85,7 @@ pub fn skew_monte_carlo(
         tolerances.contact_resistance_sigma_ohm,
     )?;
     if samples == 0 {
-        return Err(FuseError::CountOutOfRange { field: "samples", value: 0, expected: ">= 1" });
+        return Err(FuseError::OutOfRange(units::OutOfRange::new("samples", 0 as f64, ">= 1")));
     }
     let results: Result<Vec<SkewSample>, FuseError> = (0..samples)
         .into_par_iter()

@@ -192,11 +192,7 @@ pub fn available_energy_curve(
     positive("r_min_ohm", r_min_ohm)?;
     positive("r_max_ohm", r_max_ohm)?;
     if points < 2 {
-        return Err(FuseError::CountOutOfRange {
-            field: "points",
-            value: points,
-            expected: ">= 2",
-        });
+        return Err(FuseError::OutOfRange(units::OutOfRange::new("points", points as f64, ">= 2")));
     }
     let (a, b) = (r_min_ohm.ln(), r_max_ohm.ln());
     (0..points)

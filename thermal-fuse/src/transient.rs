@@ -98,11 +98,11 @@ impl SolverOptions {
         if let ThermalModel::FiniteVolume { cells } = self.model
             && !(1..=2000).contains(&cells)
         {
-            return Err(FuseError::CountOutOfRange {
-                field: "options.model.cells",
-                value: cells,
-                expected: "1..=2000",
-            });
+            return Err(FuseError::OutOfRange(units::OutOfRange::new(
+                "options.model.cells",
+                cells as f64,
+                "1..=2000",
+            )));
         }
         Ok(())
     }

@@ -85,11 +85,11 @@ impl Chain {
     ) -> Result<Self, VibrationError> {
         let n = stage_masses_kg.len();
         if !(1..=MAX_STAGES).contains(&n) {
-            return Err(VibrationError::CountOutOfRange {
-                name: "number of stages",
-                value: n,
-                expected: "1..=2000",
-            });
+            return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+                "number of stages",
+                n as f64,
+                "1..=2000",
+            )));
         }
         if interface_stiffness_n_per_m.len() != n {
             return Err(VibrationError::LengthMismatch {
@@ -119,11 +119,11 @@ impl Chain {
         boundary: Boundary,
     ) -> Result<Self, VibrationError> {
         if !(1..=MAX_STAGES).contains(&n) {
-            return Err(VibrationError::CountOutOfRange {
-                name: "number of stages",
-                value: n,
-                expected: "1..=2000",
-            });
+            return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+                "number of stages",
+                n as f64,
+                "1..=2000",
+            )));
         }
         Self::new(vec![stage_mass_kg; n], vec![stiffness_n_per_m; n], boundary)
     }

@@ -6,26 +6,9 @@ use thiserror::Error;
 /// Everything that can go wrong building or solving a stack model.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum VibrationError {
-    /// A scalar parameter is outside its accepted range (or not finite).
-    #[error("{name} = {value} is out of range: expected {expected}")]
-    OutOfRange {
-        /// Parameter name, with its unit.
-        name: &'static str,
-        /// The rejected value.
-        value: f64,
-        /// The accepted range, in words.
-        expected: &'static str,
-    },
-    /// An integer count (stages, mechanisms, table rows) is outside its accepted range.
-    #[error("{name} = {value} is out of range: expected {expected}")]
-    CountOutOfRange {
-        /// Parameter name.
-        name: &'static str,
-        /// The rejected count.
-        value: usize,
-        /// The accepted range, in words.
-        expected: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// Two lists that must match in length do not.
     #[error("{name} has {len} entries, expected {expected} (one per stage)")]
     LengthMismatch {

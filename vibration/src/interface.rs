@@ -87,21 +87,21 @@ impl Interface {
     pub fn validate(&self) -> Result<(), VibrationError> {
         self.wire.validate()?;
         if !(1..=64).contains(&self.mechanisms) {
-            return Err(VibrationError::CountOutOfRange {
-                name: "mechanisms per stage",
-                value: self.mechanisms as usize,
-                expected: "1..=64",
-            });
+            return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+                "mechanisms per stage",
+                self.mechanisms as usize as f64,
+                "1..=64",
+            )));
         }
         if let Some(k) = self.casing_stiffness_per_mechanism_n_per_m {
             positive("casing compression stiffness (N/m)", k)?;
         }
         if !(self.preload_n.is_finite() && self.preload_n >= 0.0) {
-            return Err(VibrationError::OutOfRange {
-                name: "interface preload (N)",
-                value: self.preload_n,
-                expected: "finite and >= 0",
-            });
+            return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+                "interface preload (N)",
+                self.preload_n,
+                "finite and >= 0",
+            )));
         }
         Ok(())
     }
@@ -133,7 +133,7 @@ pub(crate) fn positive(name: &'static str, value: f64) -> Result<(), VibrationEr
     if value.is_finite() && value > 0.0 {
         Ok(())
     } else {
-        Err(VibrationError::OutOfRange { name, value, expected: "finite and > 0" })
+        Err(VibrationError::OutOfRange(units::OutOfRange::new(name, value, "finite and > 0")))
     }
 }
 
@@ -181,7 +181,7 @@ mod tests {
         w.diameter_m = -1.0;
         assert!(matches!(
             w.validate(),
-            Err(VibrationError::OutOfRange { name: "wire diameter (m)", .. })
+            Err(VibrationError::OutOfRange(r)) if r.name == "wire diameter (m)"
         ));
         let i = Interface {
             wire: ss304(),
@@ -189,6 +189,6 @@ mod tests {
             casing_stiffness_per_mechanism_n_per_m: None,
             preload_n: 0.0,
         };
-        assert!(matches!(i.validate(), Err(VibrationError::CountOutOfRange { value: 0, .. })));
+        assert!(matches!(i.validate(), Err(VibrationError::OutOfRange(r)) if r.value == 0.0));
     }
 }

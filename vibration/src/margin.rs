@@ -102,19 +102,19 @@ pub fn random_vibration_check(
         && settings.sigma_multiple > 0.0
         && settings.sigma_multiple <= 10.0)
     {
-        return Err(VibrationError::OutOfRange {
-            name: "peak-to-RMS multiple (sigma)",
-            value: settings.sigma_multiple,
-            expected: "0 < sigma <= 10",
-        });
+        return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+            "peak-to-RMS multiple (sigma)",
+            settings.sigma_multiple,
+            "0 < sigma <= 10",
+        )));
     }
     if !(settings.factor_of_safety.is_finite() && (1.0..=10.0).contains(&settings.factor_of_safety))
     {
-        return Err(VibrationError::OutOfRange {
-            name: "factor of safety",
-            value: settings.factor_of_safety,
-            expected: "1..=10",
-        });
+        return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+            "factor of safety",
+            settings.factor_of_safety,
+            "1..=10",
+        )));
     }
     let chain = Chain::with_interface(
         stage_masses_kg.to_vec(),

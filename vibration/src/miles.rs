@@ -20,11 +20,11 @@ pub fn validate_quality_factor(q: f64) -> Result<(), VibrationError> {
     if q.is_finite() && (Q_RANGE.0..=Q_RANGE.1).contains(&q) {
         Ok(())
     } else {
-        Err(VibrationError::OutOfRange {
-            name: "quality factor Q",
-            value: q,
-            expected: "1..=1000 (Q = 1/(2 damping ratio))",
-        })
+        Err(VibrationError::OutOfRange(units::OutOfRange::new(
+            "quality factor Q",
+            q,
+            "1..=1000 (Q = 1/(2 damping ratio))",
+        )))
     }
 }
 

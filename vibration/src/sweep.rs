@@ -173,18 +173,18 @@ pub fn first_mode_sweep(cfg: &SweepConfig) -> Result<Sweep, VibrationError> {
     positive("bus mass (kg)", cfg.bus_mass_kg)?;
     positive("first-mode requirement (Hz)", cfg.requirement_hz)?;
     if !(1..=MAX_SWEEP_STAGES).contains(&cfg.max_stages) {
-        return Err(VibrationError::CountOutOfRange {
-            name: "maximum number of stages",
-            value: cfg.max_stages,
-            expected: "1..=200",
-        });
+        return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+            "maximum number of stages",
+            cfg.max_stages as f64,
+            "1..=200",
+        )));
     }
     if cfg.mechanisms.is_empty() {
-        return Err(VibrationError::CountOutOfRange {
-            name: "number of mechanism counts to sweep",
-            value: 0,
-            expected: ">= 1",
-        });
+        return Err(VibrationError::OutOfRange(units::OutOfRange::new(
+            "number of mechanism counts to sweep",
+            0 as f64,
+            ">= 1",
+        )));
     }
     let boundaries = [
         Boundary::FixedBase,

@@ -163,7 +163,7 @@ fn bad_random_settings_are_named_errors() {
     let bad = RandomSettings { factor_of_safety: 0.5, ..RandomSettings::default() };
     assert!(matches!(
         random_vibration_check(&[0.2], &i, &psd, bad),
-        Err(VibrationError::OutOfRange { name: "factor of safety", .. })
+        Err(VibrationError::OutOfRange(r)) if r.name == "factor of safety"
     ));
     let bad = RandomSettings { quality_factor: f64::INFINITY, ..RandomSettings::default() };
     assert!(random_vibration_check(&[0.2], &i, &psd, bad).is_err());

@@ -223,11 +223,11 @@ impl EjectionModel {
     pub fn run(&self, settings: &EjectionSettings) -> Result<EjectionResult, MechanismError> {
         let l = &self.layout;
         if settings.release_times_s.len() != l.wires.len() {
-            return Err(MechanismError::Parameter {
-                name: "release_times_s (count)".into(),
-                value: settings.release_times_s.len() as f64,
-                expected: format!("one per wire: {}", l.wires.len()),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "release_times_s (count)",
+                settings.release_times_s.len() as f64,
+                format!("one per wire: {}", l.wires.len()),
+            )));
         }
         for (w, t) in l.wires.iter().zip(&settings.release_times_s) {
             check_range(&format!("release_times_s[{w}]"), *t, 0.0, settings.duration_s)?;
@@ -485,11 +485,11 @@ impl EjectionModel {
             }
         }
         if !released_any {
-            return Err(MechanismError::Parameter {
-                name: "release_times_s".into(),
-                value: t_first,
-                expected: "at least one release within the simulated span".into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "release_times_s",
+                t_first,
+                "at least one release within the simulated span",
+            )));
         }
         if free_flight_from.is_some() {
             // The flight's end state is in `d`: read it out as the last MuJoCo step would.

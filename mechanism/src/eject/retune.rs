@@ -110,11 +110,11 @@ impl EjectionModel {
     pub fn retune(&mut self, design: &StackDesign) -> Result<(), MechanismError> {
         let stage = self.layout.stage;
         let Some(original) = &self.design else {
-            return Err(MechanismError::Parameter {
-                name: "retune".into(),
-                value: f64::NAN,
-                expected: "a model generated from a design (EjectionModel::from_design)".into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "retune",
+                f64::NAN,
+                "a model generated from a design (EjectionModel::from_design)",
+            )));
         };
         // Everything else must be as compiled.
         let mut same = design.clone();
@@ -128,13 +128,12 @@ impl EjectionModel {
             same.stages[stage - 1].cg_offset_m = original.stages[stage - 1].cg_offset_m;
         }
         if &same != original {
-            return Err(MechanismError::Parameter {
-                name: "retune: design".into(),
-                value: f64::NAN,
-                expected: "the compiled design with only spring rates, free lengths and the \
-                           ejected stage's CG changed (compile a new model for anything else)"
-                    .into(),
-            });
+            return Err(MechanismError::OutOfRange(units::OutOfRange::new(
+                "retune: design",
+                f64::NAN,
+                "the compiled design with only spring rates, free lengths and the \
+                           ejected stage's CG changed (compile a new model for anything else)",
+            )));
         }
         let xml = ejection_mjcf(design, stage, self.model.opt().timestep)?;
         let values = values(&xml)?;

@@ -8,26 +8,9 @@ use thiserror::Error;
 /// caller can show it to a user unchanged.
 #[derive(Debug, Clone, PartialEq, Error)]
 pub enum AnalyticError {
-    /// A parameter is outside its physical range (or not finite).
-    #[error("{name} = {value} is out of range: expected {expected}")]
-    OutOfRange {
-        /// Parameter name, with its unit.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The accepted range, in words.
-        expected: &'static str,
-    },
-    /// A count (stages, samples, a stage index) is outside its range.
-    #[error("{name} = {value} is out of range: expected {expected}")]
-    CountOutOfRange {
-        /// Parameter name.
-        name: &'static str,
-        /// The value given.
-        value: u64,
-        /// The accepted range, in words.
-        expected: String,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// The (time-averaged or remaining) spacecraft mass would be zero or negative: the stack as
     /// described cannot exist or the mass-averaging approximation breaks down.
     #[error(
@@ -56,9 +39,3 @@ pub enum AnalyticError {
 }
 
 pub(crate) use crate::check::{finite, non_negative, positive};
-
-impl From<crate::check::OutOfRange> for AnalyticError {
-    fn from(e: crate::check::OutOfRange) -> Self {
-        AnalyticError::OutOfRange { name: e.name, value: e.value, expected: e.expected }
-    }
-}

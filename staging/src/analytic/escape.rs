@@ -57,11 +57,11 @@ pub fn escape_delta_v(mu: f64, r0: f64, accel: f64, s: f64) -> Result<f64, Analy
     let gamma = acceleration_ratio(mu, r0, accel)?;
     let factor = 1.0 - s * gamma.powf(0.25);
     if factor <= 0.0 {
-        return Err(AnalyticError::OutOfRange {
-            name: "S gamma^(1/4)",
-            value: 1.0 - factor,
-            expected: "< 1 (low thrust); the spiral approximation does not hold",
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "S gamma^(1/4)",
+            1.0 - factor,
+            "< 1 (low thrust); the spiral approximation does not hold",
+        )));
     }
     Ok(v0 * factor)
 }

@@ -82,27 +82,27 @@ pub fn hold_and_eject(
     non_negative("time_before_drop (s)", degradation.time_before_drop)?;
     let zeta = degradation.thrust_factor;
     if !(zeta > 0.0 && zeta <= 1.0) {
-        return Err(AnalyticError::OutOfRange {
-            name: "thrust_factor",
-            value: zeta,
-            expected: "0 < zeta <= 1",
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "thrust_factor",
+            zeta,
+            "0 < zeta <= 1",
+        )));
     }
     let big_n = stack.stages;
     let n = degradation.stage;
     if n == 0 || n > big_n {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "degraded stage",
-            value: u64::from(n),
-            expected: format!("1..={big_n}"),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "degraded stage",
+            u64::from(n) as f64,
+            format!("1..={big_n}"),
+        )));
     }
     if degradation.previous_firing_times.len() != (n - 1) as usize {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "previous_firing_times (entries)",
-            value: degradation.previous_firing_times.len() as u64,
-            expected: format!("{} (one per stage before stage {n})", n - 1),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "previous_firing_times (entries)",
+            degradation.previous_firing_times.len() as u64 as f64,
+            format!("{} (one per stage before stage {n})", n - 1),
+        )));
     }
     let f = stack.thrust;
     let m0 = stack.initial_mass;

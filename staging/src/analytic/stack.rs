@@ -99,11 +99,9 @@ impl StageStack {
     pub fn validate_with_stages(&self) -> Result<(), AnalyticError> {
         self.validate()?;
         if self.stages == 0 {
-            return Err(AnalyticError::CountOutOfRange {
-                name: "stages",
-                value: 0,
-                expected: ">= 1".into(),
-            });
+            return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+                "stages", 0 as f64, ">= 1",
+            )));
         }
         Ok(())
     }

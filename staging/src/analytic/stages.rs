@@ -19,11 +19,11 @@ pub struct StagesRequired {
 impl StagesRequired {
     fn from_raw(raw: f64) -> Result<Self, AnalyticError> {
         if !(raw.is_finite() && raw > 0.0 && raw < f64::from(u32::MAX)) {
-            return Err(AnalyticError::OutOfRange {
-                name: "stages required",
-                value: raw,
-                expected: "a finite positive count",
-            });
+            return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+                "stages required",
+                raw,
+                "a finite positive count",
+            )));
         }
         Ok(Self { raw, rounded: (raw.ceil() as u32).max(1) })
     }

@@ -77,16 +77,16 @@ impl Inputs {
     pub fn validate(&self) -> Result<(), ModelError> {
         for (name, v) in [("throttle", self.throttle), ("thrustFactor", self.thrust_factor)] {
             if !(v.is_finite() && (0.0..=1.0).contains(&v)) {
-                return Err(ModelError::Input { name, value: v, range: "[0, 1]" });
+                return Err(ModelError::Input(units::OutOfRange::new(name, v, "[0, 1]")));
             }
         }
         let v = self.power_available;
         if !(v.is_finite() && v >= 0.0) {
-            return Err(ModelError::Input {
-                name: "power.available",
-                value: v,
-                range: "[0, inf) W, finite",
-            });
+            return Err(ModelError::Input(units::OutOfRange::new(
+                "power.available",
+                v,
+                "[0, inf) W, finite",
+            )));
         }
         Ok(())
     }

@@ -362,18 +362,14 @@ impl Model {
     /// [`ModelError::Orbit`] if the embedded orbit integrator fails.
     pub fn step(&mut self, t: f64, dt: f64) -> Result<StepReport, ModelError> {
         if !(t.is_finite() && (t - self.t).abs() <= 1e-9 * self.t.abs().max(1.0)) {
-            return Err(ModelError::Step {
-                name: "t",
-                value: t,
-                range: format!("the model time {} s", self.t),
-            });
+            return Err(ModelError::Step(units::OutOfRange::new(
+                "t",
+                t,
+                format!("the model time {} s", self.t),
+            )));
         }
         if !(dt.is_finite() && dt >= 0.0) {
-            return Err(ModelError::Step {
-                name: "dt",
-                value: dt,
-                range: "finite and >= 0 s".into(),
-            });
+            return Err(ModelError::Step(units::OutOfRange::new("dt", dt, "finite and >= 0 s")));
         }
         let t_end = self.t + dt;
         let mut report = StepReport::default();
@@ -398,11 +394,11 @@ impl Model {
             }
             guard += 1;
             if guard > MAX_EVENTS_PER_STEP {
-                return Err(ModelError::Step {
-                    name: "dt",
-                    value: dt,
-                    range: format!("a step resolving at most {MAX_EVENTS_PER_STEP} events"),
-                });
+                return Err(ModelError::Step(units::OutOfRange::new(
+                    "dt",
+                    dt,
+                    format!("a step resolving at most {MAX_EVENTS_PER_STEP} events"),
+                )));
             }
             report.events += 1;
             self.t = t_ev;

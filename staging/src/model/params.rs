@@ -233,7 +233,11 @@ pub const BASELINE_ANGULAR_IMPULSE_N_M_S: f64 = 0.001_957_796_094_703_411_7;
 
 /// Range check helper: `lo <= v <= hi` (or strict ends), finite.
 fn check(name: &'static str, value: f64, ok: bool, range: &'static str) -> Result<(), ModelError> {
-    if value.is_finite() && ok { Ok(()) } else { Err(ModelError::Parameter { name, value, range }) }
+    if value.is_finite() && ok {
+        Ok(())
+    } else {
+        Err(ModelError::Parameter(units::OutOfRange::new(name, value, range)))
+    }
 }
 
 impl Parameters {
@@ -317,11 +321,11 @@ impl Parameters {
         let p = self;
         check("spacecraft.initialMass", p.initial_mass, p.initial_mass > 0.0, "(0, inf) kg")?;
         if !(1..=MAX_STAGES).contains(&p.stage_count) {
-            return Err(ModelError::Parameter {
-                name: "stage.count",
-                value: f64::from(p.stage_count),
-                range: "1..=100",
-            });
+            return Err(ModelError::Parameter(units::OutOfRange::new(
+                "stage.count",
+                f64::from(p.stage_count),
+                "1..=100",
+            )));
         }
         check("stage.dryMass", p.stage_dry_mass, p.stage_dry_mass > 0.0, "(0, inf) kg")?;
         check("stage.fuelMass", p.stage_fuel_mass, p.stage_fuel_mass >= 0.0, "[0, inf) kg")?;
@@ -354,11 +358,11 @@ impl Parameters {
         check("staging.wireDiameter", p.wire_diameter, p.wire_diameter > 0.0, "(0, inf) m")?;
         check("staging.wireLength", p.wire_length, p.wire_length > 0.0, "(0, inf) m")?;
         if !(1..=MAX_WIRES_PER_STAGE).contains(&p.wires_per_stage) {
-            return Err(ModelError::Parameter {
-                name: "staging.wiresPerStage",
-                value: f64::from(p.wires_per_stage),
-                range: "1..=16",
-            });
+            return Err(ModelError::Parameter(units::OutOfRange::new(
+                "staging.wiresPerStage",
+                f64::from(p.wires_per_stage),
+                "1..=16",
+            )));
         }
         check("orbit.mu", p.orbit_mu, p.orbit_mu > 0.0, "(0, inf) m^3/s^2")?;
         check(
@@ -404,28 +408,28 @@ impl Parameters {
         // Combination: the bus must keep a positive mass after every stage (dry + fuel) is gone.
         let stack_mass = f64::from(p.stage_count) * (p.stage_dry_mass + p.stage_fuel_mass);
         if stack_mass >= p.initial_mass {
-            return Err(ModelError::Parameter {
-                name: "spacecraft.initialMass",
-                value: p.initial_mass,
-                range: "greater than stage.count x (stage.dryMass + stage.fuelMass)",
-            });
+            return Err(ModelError::Parameter(units::OutOfRange::new(
+                "spacecraft.initialMass",
+                p.initial_mass,
+                "greater than stage.count x (stage.dryMass + stage.fuelMass)",
+            )));
         }
         // The initial orbit: the scenario's limits, one source (`super::limits`).
         if let Some(limit) = super::limits::orbit_limit(p.orbit_mu, p.orbit_initial_radius) {
-            return Err(ModelError::Parameter {
-                name: "orbit.initialRadius",
-                value: p.orbit_initial_radius,
-                range: limit.accepted(),
-            });
+            return Err(ModelError::Parameter(units::OutOfRange::new(
+                "orbit.initialRadius",
+                p.orbit_initial_radius,
+                limit.accepted(),
+            )));
         }
         // The normal lifetime model needs sigma well below the mean (0.13 % of draws negative at
         // a third), the same limit a scenario has.
         if p.lifetime_sigma > MAX_LIFETIME_SIGMA_FRACTION * p.lifetime {
-            return Err(ModelError::Parameter {
-                name: "stage.lifetimeSigma",
-                value: p.lifetime_sigma,
-                range: "at most stage.lifetime / 3",
-            });
+            return Err(ModelError::Parameter(units::OutOfRange::new(
+                "stage.lifetimeSigma",
+                p.lifetime_sigma,
+                "at most stage.lifetime / 3",
+            )));
         }
         Ok(())
     }

@@ -67,9 +67,9 @@ pub fn plan(p: &Parameters, out: &mut [f64]) -> Result<(), ModelError> {
         }
         later += dv_j;
     }
-    Err(ModelError::Parameter {
-        name: "mission.deltaVTarget",
-        value: p.delta_v_target,
-        range: "at most the Delta-V of every stage fired to its lifetime (backloaded policy)",
-    })
+    Err(ModelError::Parameter(units::OutOfRange::new(
+        "mission.deltaVTarget",
+        p.delta_v_target,
+        "at most the Delta-V of every stage fired to its lifetime (backloaded policy)",
+    )))
 }

@@ -164,19 +164,19 @@ pub(crate) fn run_chunks(
 ) -> Result<Vec<Partial>, AnalyticError> {
     config.validate()?;
     if !(range.0.is_finite() && range.1.is_finite() && range.1 > range.0) {
-        return Err(AnalyticError::OutOfRange {
-            name: "histogram range upper edge (m/s)",
-            value: range.1,
-            expected: "finite and above the lower edge",
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "histogram range upper edge (m/s)",
+            range.1,
+            "finite and above the lower edge",
+        )));
     }
     let all = config.samples.div_ceil(CHUNK_SAMPLES);
     if chunks.start > chunks.end || chunks.end > all {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "Monte Carlo shard (chunks)",
-            value: chunks.end,
-            expected: format!("a range within 0..{all} (chunks of {CHUNK_SAMPLES} samples)"),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "Monte Carlo shard (chunks)",
+            chunks.end as f64,
+            format!("a range within 0..{all} (chunks of {CHUNK_SAMPLES} samples)"),
+        )));
     }
     let shift = stages.delta_v_at_mean()?;
     let k = stages.stages as usize;
@@ -216,11 +216,11 @@ pub(crate) fn finish(
     partials.sort_by_key(|p| p.chunk);
     if partials.len() as u64 != all || partials.iter().enumerate().any(|(i, p)| p.chunk != i as u64)
     {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "Monte Carlo shards (chunks merged)",
-            value: partials.len() as u64,
-            expected: format!("every chunk 0..{all} once"),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "Monte Carlo shards (chunks merged)",
+            partials.len() as u64 as f64,
+            format!("every chunk 0..{all} once"),
+        )));
     }
     // Each shard must be of this run: its seed and size, the stack's shift, the target and the
     // histogram's range and bins (a shard of another run would merge silently otherwise).
@@ -234,14 +234,14 @@ pub(crate) fn finish(
             || h.counts.len() != config.bins
             || config.range.is_some_and(|(a, b)| h.lower != a || h.upper != b)
     }) {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "Monte Carlo shard (chunk of another run)",
-            value: p.chunk,
-            expected: format!(
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "Monte Carlo shard (chunk of another run)",
+            p.chunk as f64,
+            format!(
                 "chunks of this run: seed {}, {} samples, {} bins, the same stack and target",
                 config.seed, config.samples, config.bins
             ),
-        });
+        )));
     }
     let mut total: Option<Accumulator> = None;
     for p in partials {

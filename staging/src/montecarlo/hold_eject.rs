@@ -32,25 +32,25 @@ fn tail(
     non_negative("hold_time (s)", hold_time)?;
     non_negative("time_before_drop (s)", d.time_before_drop)?;
     if !(d.thrust_factor > 0.0 && d.thrust_factor <= 1.0) {
-        return Err(AnalyticError::OutOfRange {
-            name: "thrust_factor",
-            value: d.thrust_factor,
-            expected: "0 < zeta <= 1",
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "thrust_factor",
+            d.thrust_factor,
+            "0 < zeta <= 1",
+        )));
     }
     if d.stage == 0 || d.stage > stack.stages {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "degraded stage",
-            value: u64::from(d.stage),
-            expected: format!("1..={}", stack.stages),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "degraded stage",
+            u64::from(d.stage) as f64,
+            format!("1..={}", stack.stages),
+        )));
     }
     if d.previous_firing_times.len() != (d.stage - 1) as usize {
-        return Err(AnalyticError::CountOutOfRange {
-            name: "previous_firing_times (entries)",
-            value: d.previous_firing_times.len() as u64,
-            expected: format!("{} (one per stage before stage {})", d.stage - 1, d.stage),
-        });
+        return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+            "previous_firing_times (entries)",
+            d.previous_firing_times.len() as u64 as f64,
+            format!("{} (one per stage before stage {})", d.stage - 1, d.stage),
+        )));
     }
     let f = stack.thrust;
     let c = stack.exhaust_velocity();

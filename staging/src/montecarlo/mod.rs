@@ -65,18 +65,16 @@ impl MonteCarloConfig {
 
     fn validate(&self) -> Result<(), AnalyticError> {
         if self.samples == 0 {
-            return Err(AnalyticError::CountOutOfRange {
-                name: "samples",
-                value: 0,
-                expected: ">= 1".into(),
-            });
+            return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+                "samples", 0 as f64, ">= 1",
+            )));
         }
         if self.bins == 0 || self.bins > 1_000_000 {
-            return Err(AnalyticError::CountOutOfRange {
-                name: "histogram bins",
-                value: self.bins as u64,
-                expected: "1..=1000000".into(),
-            });
+            return Err(AnalyticError::OutOfRange(units::OutOfRange::new(
+                "histogram bins",
+                self.bins as u64 as f64,
+                "1..=1000000",
+            )));
         }
         Ok(())
     }

@@ -3,16 +3,9 @@
 /// What can go wrong setting up or propagating a trajectory.
 #[derive(Debug, Clone, PartialEq, thiserror::Error)]
 pub enum TrajectoryError {
-    /// A parameter is outside its accepted range.
-    #[error("{name} = {value} is out of range: expected {range}")]
-    InvalidParameter {
-        /// Field or parameter name.
-        name: &'static str,
-        /// The value given.
-        value: f64,
-        /// The accepted range, in words.
-        range: &'static str,
-    },
+    /// A parameter or a count outside its accepted range (or not finite).
+    #[error(transparent)]
+    OutOfRange(#[from] units::OutOfRange),
     /// The right-hand side became non-finite (e.g. the orbit reached r = 0).
     #[error("the equations of motion are not finite at t = {t} s")]
     NonFinite {
@@ -43,15 +36,9 @@ pub enum TrajectoryError {
     },
 }
 
-impl From<crate::check::OutOfRange> for TrajectoryError {
-    fn from(e: crate::check::OutOfRange) -> Self {
-        Self::InvalidParameter { name: e.name, value: e.value, range: e.expected }
-    }
-}
-
 impl TrajectoryError {
-    /// Shorthand for [`TrajectoryError::InvalidParameter`].
+    /// Shorthand for [`TrajectoryError::OutOfRange`].
     pub(crate) fn invalid(name: &'static str, value: f64, range: &'static str) -> Self {
-        Self::InvalidParameter { name, value, range }
+        Self::OutOfRange(units::OutOfRange::new(name, value, range))
     }
 }

@@ -223,7 +223,7 @@ pub struct EscapeResult {
 /// Propagates an escape spiral.
 ///
 /// # Errors
-/// [`TrajectoryError::InvalidParameter`] for a bad problem, or an integrator error.
+/// [`TrajectoryError::OutOfRange`] for a bad problem, or an integrator error.
 pub fn propagate_escape(problem: &EscapeProblem) -> Result<EscapeResult, TrajectoryError> {
     propagate_escape_observed(problem, &mut |_, _, _| {})
 }

@@ -41,7 +41,7 @@ impl Tolerances {
     /// Tolerances `rtol`, `atol` with no step limit, events located to 1e-6 s, at most 10^7 steps.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] unless `1e-15 <= rtol < 1` and `atol > 0` (finite).
+    /// [`TrajectoryError::OutOfRange`] unless `1e-15 <= rtol < 1` and `atol > 0` (finite).
     pub fn new(rtol: f64, atol: f64) -> Result<Self, TrajectoryError> {
         if !(rtol.is_finite() && (1e-15..1.0).contains(&rtol)) {
             return Err(TrajectoryError::invalid("rtol", rtol, "[1e-15, 1)"));
@@ -61,7 +61,7 @@ impl Tolerances {
     /// The same tolerances with a largest step `max_step` (s).
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] unless `max_step > 0`.
+    /// [`TrajectoryError::OutOfRange`] unless `max_step > 0`.
     pub fn with_max_step(mut self, max_step: f64) -> Result<Self, TrajectoryError> {
         if max_step.is_nan() || max_step <= 0.0 {
             return Err(TrajectoryError::invalid("max_step", max_step, "(0, inf]"));
@@ -73,7 +73,7 @@ impl Tolerances {
     /// The same tolerances with event times located to `tol` seconds.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] unless `tol > 0` and finite.
+    /// [`TrajectoryError::OutOfRange`] unless `tol > 0` and finite.
     pub fn with_event_time_tol(mut self, tol: f64) -> Result<Self, TrajectoryError> {
         if !(tol.is_finite() && tol > 0.0) {
             return Err(TrajectoryError::invalid("event_time_tol", tol, "(0, inf)"));
@@ -169,7 +169,7 @@ impl<const N: usize> Dop853<N> {
     /// Starts at time `t0` (s) and state `y0`, estimating the first step size.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] if `t0` or any component of `y0` is not finite, or
+    /// [`TrajectoryError::OutOfRange`] if `t0` or any component of `y0` is not finite, or
     /// [`TrajectoryError::NonFinite`] if the right-hand side is not finite at the start.
     pub fn new<S: OdeSystem<N>>(
         system: &S,
@@ -303,7 +303,7 @@ impl<const N: usize> Dop853<N> {
     /// derivative. The step-size estimate is kept; dense output of the previous step is dropped.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] for a non-finite `t` or `y`,
+    /// [`TrajectoryError::OutOfRange`] for a non-finite `t` or `y`,
     /// [`TrajectoryError::NonFinite`] when the derivative is not finite.
     pub fn reset<S: OdeSystem<N>>(
         &mut self,
@@ -368,7 +368,7 @@ impl<const N: usize> Dop853<N> {
     ///
     /// # Errors
     /// [`TrajectoryError::StepSizeTooSmall`] when the step underflows, or
-    /// [`TrajectoryError::InvalidParameter`] if `t_limit` is not after the current time.
+    /// [`TrajectoryError::OutOfRange`] if `t_limit` is not after the current time.
     pub fn step<S: OdeSystem<N>>(
         &mut self,
         system: &S,

@@ -31,7 +31,7 @@ impl ReferenceTrajectory {
     /// A reference from radius `r0` (m) with acceleration `a_p` (m/s^2), starting at `theta = 0`.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] unless `mu`, `r0`, `a_p` are positive and finite.
+    /// [`TrajectoryError::OutOfRange`] unless `mu`, `r0`, `a_p` are positive and finite.
     pub fn new(mu: f64, r0: f64, a_p: f64) -> Result<Self, TrajectoryError> {
         for (name, v) in [("mu", mu), ("r0", r0), ("a_p", a_p)] {
             crate::check::positive(name, v)?;
@@ -323,7 +323,7 @@ impl ReductionProblem {
     /// The largest `C` in (0, 1] satisfying thesis eq 4.51, by bisection to 1e-10.
     ///
     /// # Errors
-    /// [`TrajectoryError::InvalidParameter`] for non-positive inputs or when no `C` in
+    /// [`TrajectoryError::OutOfRange`] for non-positive inputs or when no `C` in
     /// [1e-4, 1] is feasible.
     pub fn solve(&self) -> Result<ThrustReduction, TrajectoryError> {
         for (name, v) in [

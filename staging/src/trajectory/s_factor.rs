@@ -37,7 +37,7 @@ pub struct SFactor {
 /// Propagates the constant-acceleration escape for `gamma` and returns `S` (paper eq 24).
 ///
 /// # Errors
-/// [`TrajectoryError::InvalidParameter`] unless `1e-7 <= gamma <= 0.1` (the circular-orbit spiral
+/// [`TrajectoryError::OutOfRange`] unless `1e-7 <= gamma <= 0.1` (the circular-orbit spiral
 /// exists and fits the step budget), or `rtol` is invalid.
 pub fn s_factor(gamma: f64, pointing: PointingLaw, rtol: f64) -> Result<SFactor, TrajectoryError> {
     if !(1e-7..=0.1).contains(&gamma) {

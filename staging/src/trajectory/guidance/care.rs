@@ -54,7 +54,7 @@ fn lyapunov(acl: &DMatrix<f64>, c: &DMatrix<f64>) -> Option<DMatrix<f64>> {
 /// Solves the CARE for `A` (n x n), `B` (n x m), `Q` (n x n, symmetric PSD), `R` (m x m, SPD).
 ///
 /// # Errors
-/// [`TrajectoryError::InvalidParameter`] for mismatched shapes, [`TrajectoryError::Riccati`] when
+/// [`TrajectoryError::OutOfRange`] for mismatched shapes, [`TrajectoryError::Riccati`] when
 /// `R` is singular, the Hamiltonian has eigenvalues on the imaginary axis (not stabilisable or
 /// detectable), or the residual stays above [`MAX_RESIDUAL`].
 pub fn solve_care(
