@@ -2,8 +2,10 @@
 //! error. Random scenarios are drawn across the validated ranges of the keys that shape the work
 //! (thrust, Isp, throttle, duty cycle, lifetime and its spread, stage count, dry mass, fuel,
 //! capacitor, ESR, wire diameter, mechanisms, springs, orbit radius, target); each runs
-//! `mission`, `simulate`, `escape --staged`, `fuse`, `modes`, `degrade`, `eject`, `study` and
-//! `report --quick`. Each command must exit 0 with JSON free of NaN and infinities
+//! every command: `mission`, `figure`, `simulate`, `escape` (spiral, Table 2, LQR guidance),
+//! `fuse` (and its survey), `modes`, `degrade`, `eject`, `study`, `nea`, `mjcf`, `scenario
+//! --check` and `report --quick`, and every eighth case a small `design` search, `ssp` and a
+//! `sweep`. Each command must exit 0 with JSON free of NaN and infinities
 //! (`STAGESIM_STRICT_JSON` makes the binary refuse them by path), or exit non-zero with a
 //! `stagesim: error:` line; never panic, never take more than 60 s.
 //!
@@ -138,13 +140,37 @@ fn stagesim(sets: &[String], args: &[&str]) -> Result<Ran, String> {
     Ok(Ran { success: status.success(), stdout: read(&out_path), stderr: read(&err_path), seconds })
 }
 
-/// The commands of one case (the report writes into `report_dir`).
-fn commands(report_dir: &str) -> Vec<Vec<String>> {
+/// Every [`HEAVY_EVERY`]-th case also runs the commands that take seconds each (a design
+/// search, the SSP package with its 1000-run study, a sweep), so that every command is covered
+/// and the test stays within its share of CI.
+const HEAVY_EVERY: usize = 8;
+
+/// The sweep spec of the heavy cases: two stage counts through the mission and the fuse.
+const SWEEP_SPEC: &str = r#"analyses = ["mission", "fuse"]
+[options.mission]
+mc_samples = 2000
+[vary]
+"stages.count" = [2, 3]
+"#;
+
+/// The commands of one case (the report, the sweep and the SSP package write into `out_dir`,
+/// the sweep reads its spec from `sweep_spec`); the heavy ones when `heavy`.
+fn commands(out_dir: &str, sweep_spec: &str, heavy: bool) -> Vec<Vec<String>> {
     let words = |s: &str| s.split_whitespace().map(String::from).collect::<Vec<_>>();
-    let mut report = words("--out");
-    report.push(report_dir.to_string());
-    report.extend(words("report --quick"));
-    vec![
+    let out = |rest: &str| {
+        let mut w = vec!["--out".to_string(), out_dir.to_string()];
+        w.extend(words(rest));
+        w
+    };
+    let report = out("report --quick");
+    let mut heavy_commands = vec![
+        words("design --quick --particles 4 --iterations 2 --restarts 1 --verify 1"),
+        out("ssp"),
+    ];
+    let mut sweep = out("sweep");
+    sweep.push(sweep_spec.to_string());
+    heavy_commands.push(sweep);
+    let mut all = vec![
         words("mission --no-fuel"),
         words("figure all --mc-samples 20000"),
         words("simulate"),
@@ -162,7 +188,11 @@ fn commands(report_dir: &str) -> Vec<Vec<String>> {
         words("escape --guidance lqr"),
         words("fuse --survey"),
         report,
-    ]
+    ];
+    if heavy {
+        all.extend(heavy_commands);
+    }
+    all
 }
 
 /// Statistics over the whole run.
@@ -189,9 +219,14 @@ fn every_command_ends_with_a_result_or_a_clear_error() {
     let report_dir =
         std::env::temp_dir().join(format!("stagesim-property-report-{}", std::process::id()));
     let report_dir_text = report_dir.display().to_string();
+    std::fs::create_dir_all(&report_dir).unwrap();
+    let spec = report_dir.join("sweep.toml");
+    std::fs::write(&spec, SWEEP_SPEC).unwrap();
+    let spec_text = spec.display().to_string();
     let result = runner.run(&scenario(), |sets| {
         let mut resolved = true;
-        for args in commands(&report_dir_text) {
+        let heavy = stats.lock().unwrap().cases % HEAVY_EVERY == 0;
+        for args in commands(&report_dir_text, &spec_text, heavy) {
             let argv: Vec<&str> = args.iter().map(String::as_str).collect();
             let what = format!(
                 "stagesim --json {} (case: --set {})",
