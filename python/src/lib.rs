@@ -98,7 +98,7 @@ mod _stagesim {
 
     /// The analyses `analyse` runs, by the `stagesim` subcommand that prints them.
     #[pymodule_export]
-    const ANALYSES: [&str; 10] = api::ANALYSES;
+    const ANALYSES: [&str; 11] = api::ANALYSES;
 
     /// The embedded default scenario (paper Table 1 baseline), as JSON.
     #[pyfunction]

@@ -35,6 +35,7 @@ CASES = [
      ["--runs", "40", "--seed", "7", "--release", "sigma", "--release-sigma-ms", "1"]),
     ("simulate", {"input": ["0:power.available=3"], "step_h": 12.0}, ["--input", "0:power.available=3", "--step-h", "12"]),
     ("nea", {"dry_mass_kg": 0.2}, ["--dry-mass-kg", "0.2"]),
+    ("mjcf", {"modal": True, "wire_stiffness_n_per_m": 5e5}, ["--modal", "--wire-stiffness-n-per-m", "500000"]),
     ("design", {"quick": True, "particles": 4, "iterations": 2, "restarts": 1, "verify": 1},
      ["--quick", "--particles", "4", "--iterations", "2", "--restarts", "1", "--verify", "1"]),
 ]

@@ -3,15 +3,16 @@
 //! `mc_samples`), the typed result as JSON. Each analysis is the same request struct and
 //! function the `stagesim` command calls, so its numbers equal the command's `--json`.
 
-use crate::analysis::{degrade, eject, escape, fuse, mission, modes, nea, simulate, study};
+use crate::analysis::{degrade, eject, escape, fuse, mission, mjcf, modes, nea, simulate, study};
 use crate::synthesis::{SynthesisError, SynthesisRequest};
 use crate::{Design, DesignError};
 use serde::de::DeserializeOwned;
 use serde_json::Value;
 
 /// The analyses [`analyse`] runs, by the `stagesim` subcommand that prints them.
-pub const ANALYSES: [&str; 10] = [
-    "mission", "degrade", "fuse", "modes", "escape", "eject", "study", "simulate", "nea", "design",
+pub const ANALYSES: [&str; 11] = [
+    "mission", "degrade", "fuse", "modes", "escape", "eject", "study", "simulate", "nea", "mjcf",
+    "design",
 ];
 
 /// Inputs a command line takes as files, given as text (the library reads no files).
@@ -85,6 +86,7 @@ pub fn check_options(name: &str, options: &Value) -> Result<(), ApiError> {
         "study" => request::<study::StudyRequest>(analysis, options).map(drop),
         "simulate" => request::<simulate::SimulateRequest>(analysis, options).map(drop),
         "nea" => request::<nea::NeaRequest>(analysis, options).map(drop),
+        "mjcf" => request::<mjcf::MjcfRequest>(analysis, options).map(drop),
         "design" => request::<SynthesisRequest>(analysis, options).map(drop),
         _ => Err(ApiError::Unknown { name: name.to_string() }),
     }
@@ -150,6 +152,7 @@ pub fn analyse(
             serde_json::to_value(request::<simulate::SimulateRequest>(analysis, options)?.run(d)?)?
         }
         "nea" => serde_json::to_value(nea::nea(d, &request(analysis, options)?)?)?,
+        "mjcf" => serde_json::to_value(request::<mjcf::MjcfRequest>(analysis, options)?.run(d)?)?,
         "design" => {
             serde_json::to_value(request::<SynthesisRequest>(analysis, options)?.run(d, &|_| ())?)?
         }

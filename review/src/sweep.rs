@@ -119,6 +119,7 @@ pub fn default_collect(analysis: &str) -> &'static [&'static str] {
         "escape" => {
             &["unstaged.escape_time_s", "unstaged.run.delta_v_m_s", "unstaged.run.final_mass_kg"]
         }
+        "mjcf" => &["bytes"],
         "nea" => &[
             "rows.0.minimum.stages",
             "rows.0.minimum.payload_mass_kg",
