@@ -689,3 +689,34 @@ fn a_study_says_what_its_sample_can_sign() {
     assert!(upper > hits as f64 / 400.0 && upper < 1.0, "{upper}");
     assert_eq!(c["runs_for_percentile_intervals"], 368);
 }
+
+// ---- navigation (thesis 4.2.2) ----
+
+#[test]
+fn the_guidance_flown_on_the_ekf_estimate_follows_and_its_errors_sit_inside_3_sigma() {
+    let r = json(&[], &["escape", "--guidance", "lqr", "--navigation", "ekf", "--seed", "3"]);
+    let n = &r["navigation"];
+    assert_eq!(n["assumptions"]["seed"], 3);
+    for run in ["escape_reduced_reference", "meo_to_geo", "leo_to_geo"] {
+        let x = &n[run];
+        assert_eq!(x["outcome"], "followed", "{run}: {x}");
+        let (e, b) = (
+            x["final_position_error_m"].as_f64().unwrap(),
+            x["final_position_3sigma_m"].as_f64().unwrap(),
+        );
+        assert!(e.is_finite() && b > 0.0 && e < b, "{run}: error {e} m vs 3 sigma {b} m");
+        // A consistent filter's NEES averages 5 (five states); one run scatters about it.
+        let nees = x["mean_nees"].as_f64().unwrap();
+        assert!((2.5..10.0).contains(&nees), "{run}: mean NEES {nees}");
+    }
+    // The transfers end at GEO as on the true state: within a degree of the reference.
+    for run in ["meo_to_geo", "leo_to_geo"] {
+        let a = n[run]["final_angle_error_deg"].as_f64().unwrap();
+        assert!(a.abs() < 1.0, "{run}: {a} deg");
+    }
+    // Without it, no navigation block; without guidance, a clear error.
+    let plain = json(&[], &["escape", "--guidance", "lqr"]);
+    assert!(plain.get("navigation").is_none());
+    let e = error(&[], &["escape", "--navigation", "ekf"]);
+    assert!(e.contains("--navigation") && e.contains("--guidance lqr"), "{e}");
+}

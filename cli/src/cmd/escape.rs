@@ -328,6 +328,9 @@ pub fn write_design_outputs(dir: &Path, d: &review::Design, o: &EscapeOptions) -
 fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<()> {
     if let Some(dir) = ctx.out_dir()? {
         write_guidance_plots(dir, g, d)?;
+        if let Some(n) = &g.navigation {
+            write_navigation_plot(dir, n)?;
+        }
     }
     if ctx.json {
         return ctx.print_json(g);
@@ -336,8 +339,8 @@ fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<
         "LQR guidance (thesis 4.2.3-4.2.4): exact Jacobian (scheduled) vs thesis eq 4.7 (fixed gain)",
         &["run", "model", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
     );
-    let outcome = |r: &guidance::Run| -> String {
-        match r.outcome {
+    let outcome = |o: &guidance::Outcome| -> String {
+        match *o {
             guidance::Outcome::Crashed => "crashed (fell inward)".into(),
             guidance::Outcome::Diverged { radius_error_m } => format!(
                 "diverged {} (r off by {} km)",
@@ -362,13 +365,77 @@ fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<
                 sig(run.end_time_h, 5),
                 format!("{:.4}", run.final_angle_error_deg),
                 format!("{:.3}", run.final_radius_error_m / 1e3),
-                outcome(run),
+                outcome(&run.outcome),
                 (*thesis_says).into(),
             ]);
         }
     }
     t.print();
+    if let Some(n) = &g.navigation {
+        let mut t = Table::new(
+            format!(
+                "LQR (exact model) on the EKF estimate (thesis 4.2.2): measurements each {} s, seed {}",
+                sig(n.assumptions.sample_s, 3),
+                n.assumptions.seed
+            ),
+            &[
+                "run",
+                "end (h)",
+                "angle error (deg)",
+                "radius error (km)",
+                "outcome",
+                "position estimate error (km)",
+                "3-sigma (km)",
+                "mean NEES (5)",
+            ],
+        );
+        for (i, run) in
+            [&n.escape_reduced_reference, &n.meo_to_geo, &n.leo_to_geo].iter().enumerate()
+        {
+            t.row([
+                runs[i].0.clone(),
+                sig(run.end_time_h, 5),
+                format!("{:.4}", run.final_angle_error_deg),
+                format!("{:.3}", run.final_radius_error_m / 1e3),
+                outcome(&run.outcome),
+                sig(run.final_position_error_m / 1e3, 3),
+                sig(run.final_position_3sigma_m / 1e3, 3),
+                sig(run.mean_nees, 3),
+            ]);
+        }
+        t.print();
+        println!(
+            "navigation noise (assumed; the thesis gives none): Earth angular diameter {} deg, \
+             angular position {} deg (1 sigma), acceleration noise {} m^2/s^3",
+            sig(n.assumptions.noise.horizon_sigma_rad.to_degrees(), 2),
+            sig(n.assumptions.noise.angle_sigma_rad.to_degrees(), 2),
+            sig(n.assumptions.noise.acceleration_psd_m2_s3, 2)
+        );
+    }
     Ok(())
+}
+
+/// The MEO->GEO run on the estimate: the size of the position estimation error (radial and
+/// along-track) against the filter's 3-sigma bounds.
+fn write_navigation_plot(dir: &Path, n: &guidance::Navigated) -> Result<()> {
+    let s = &n.meo_to_geo.samples;
+    let pts = |f: &dyn Fn(&review::staging::trajectory::navigation::NavigationSample) -> f64| -> Vec<(f64, f64)> {
+        s.iter().map(|x| (x.t_s / HOUR, f(x))).collect()
+    };
+    let e_r = pts(&|x| ((x.truth[0] - x.estimate[0]) / 1e3).abs());
+    let e_t = pts(&|x| (x.estimate[0] * (x.truth[1] - x.estimate[1]) / 1e3).abs());
+    let b_r = pts(&|x| 3.0 * x.sigma[0] / 1e3);
+    let b_t = pts(&|x| 3.0 * x.estimate[0] * x.sigma[1] / 1e3);
+    Chart::new(
+        "EKF position estimation error, MEO -> GEO flown on the estimate (thesis 4.2.2)",
+        "time (h)",
+        "|error| and 3-sigma bound (km)",
+    )
+    .line("radial |error|", &e_r)
+    .dashed("radial 3 sigma", &b_r)
+    .line("along-track |r dtheta|", &e_t)
+    .dashed("along-track 3 sigma", &b_t)
+    .save(&dir.join("escape_navigation_error.png"))
 }
 
 /// The LQR figures of the plotted model: the escape's radius against the reduced reference,

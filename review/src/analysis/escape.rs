@@ -286,6 +286,15 @@ pub enum Guidance {
     Lqr,
 }
 
+/// Navigation the guidance flies on (`stagesim escape --navigation`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+#[cfg_attr(feature = "clap", derive(clap::ValueEnum))]
+pub enum Navigation {
+    /// The extended Kalman filter of thesis 4.2.2 on the optical measurements of eq 4.36.
+    Ekf,
+}
+
 /// What `stagesim escape` asks, in its flags' names and units.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[cfg_attr(feature = "clap", derive(clap::Args))]
@@ -320,6 +329,16 @@ pub struct EscapeRequest {
     #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = LqrModel::ExactJacobian, value_name = "MODEL"))]
     pub lqr_model: LqrModel,
 
+    /// With `--guidance lqr`: also fly the exact-model runs on a navigation filter's estimate
+    /// instead of the true state (`ekf`: thesis 4.2.2, the Earth's angular diameter and the
+    /// angular position sampled each minute; noise levels are stated assumptions).
+    #[cfg_attr(feature = "clap", arg(long, value_enum))]
+    pub navigation: Option<Navigation>,
+
+    /// Seed of the navigation runs' sensor, process and initial-error noise.
+    #[cfg_attr(feature = "clap", arg(long, default_value_t = EscapeRequest::default().seed))]
+    pub seed: u64,
+
     /// Also give the reference escape time (thesis eq 4.47) at this thrust reduction factor C
     /// (repeatable; the thesis' 1, 0.8, 0.6978 and 0.4323 are always shown).
     #[cfg_attr(feature = "clap", arg(long, value_name = "C"))]
@@ -339,6 +358,8 @@ impl Default for EscapeRequest {
             s_table: false,
             guidance: None,
             lqr_model: LqrModel::ExactJacobian,
+            navigation: None,
+            seed: 1,
             thrust_reduction: Vec::new(),
             rtol: 1e-10,
         }
@@ -377,9 +398,19 @@ impl EscapeRequest {
         if self.s_table {
             return Ok(EscapeOutput::STable(s_table(self.rtol)?));
         }
+        if self.navigation.is_some() && self.guidance.is_none() {
+            return Err(DesignError::Option {
+                name: "--navigation",
+                value: "ekf".into(),
+                accepted: "with --guidance lqr (the navigation feeds the guidance)".into(),
+            });
+        }
         if self.guidance == Some(Guidance::Lqr) {
             let mut g = super::guidance::lqr(d)?;
             g.plotted_model = self.lqr_model;
+            if self.navigation == Some(Navigation::Ekf) {
+                g.navigation = Some(super::guidance::navigated(d, self.seed)?);
+            }
             return Ok(EscapeOutput::Guidance(Box::new(g)));
         }
         Ok(EscapeOutput::Spiral(Box::new(escape(d, &self.options())?)))

@@ -7,8 +7,11 @@ use crate::{Design, DesignError};
 use serde::Serialize;
 use staging::trajectory::dynamics::{self, PolarState, THETA, VR, VTHETA};
 use staging::trajectory::guidance::lqr::{
-    GuidanceProblem, GuidanceResult, GuidedReference, LqrModel, LqrWeights, fly_escape_with,
-    fly_transfer_with,
+    GuidanceProblem, GuidanceResult, GuidedReference, LqrController, LqrModel, LqrWeights,
+    escape_controller, fly_escape_with, fly_transfer_with, transfer_controller,
+};
+use staging::trajectory::navigation::{
+    NavigationNoise, NavigationProblem, NavigationSample, fly_navigation,
 };
 use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
 
@@ -174,6 +177,145 @@ pub struct LqrGuidance {
     pub thesis: Published,
     /// The model whose runs the figures show.
     pub plotted_model: LqrModel,
+    /// The exact-model runs flown on the navigation filter's estimate, when asked.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub navigation: Option<Navigated>,
+}
+
+/// What the navigation runs assume (the thesis publishes no noise levels).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NavigationAssumptions {
+    /// The filter.
+    pub filter: &'static str,
+    /// Sensor and process noise (1 sigma, spectral densities), the truth's and the filter's.
+    pub noise: NavigationNoise,
+    /// Measurement interval, s.
+    pub sample_s: f64,
+    /// 1-sigma of the initial estimate's error: r (m), theta (rad), v_r, v_theta (m/s), m (kg).
+    pub initial_sigma: [f64; 5],
+    /// The seed of every draw.
+    pub seed: u64,
+}
+
+/// One exact-model run flown on the estimate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct NavigatedRun {
+    /// When it ended, h.
+    pub end_time_h: f64,
+    /// The true angle to the reference at the end, deg.
+    pub final_angle_error_deg: f64,
+    /// The true radius minus the reference's at the end, m.
+    pub final_radius_error_m: f64,
+    /// The true orbit fell to the Earth.
+    pub crashed: bool,
+    /// How it ended (as the runs on the true state).
+    pub outcome: Outcome,
+    /// Estimation error of the position at the end, m (`sqrt(e_r^2 + (r e_theta)^2)`).
+    pub final_position_error_m: f64,
+    /// Its 3-sigma bound from the filter's covariance, m (`3 sqrt(P_rr + r^2 P_thth)`).
+    pub final_position_3sigma_m: f64,
+    /// Mean normalised estimation error squared over the run (5 for a consistent filter).
+    pub mean_nees: f64,
+    /// Samples (not in the JSON).
+    #[serde(skip)]
+    pub samples: Vec<NavigationSample>,
+}
+
+/// The three runs on the estimate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Navigated {
+    /// What they assume.
+    pub assumptions: NavigationAssumptions,
+    /// Escape along the reduced reference.
+    pub escape_reduced_reference: NavigatedRun,
+    /// MEO (20 000 km) -> GEO at 10x thrust.
+    pub meo_to_geo: NavigatedRun,
+    /// LEO (7000 km) -> GEO at 10x thrust.
+    pub leo_to_geo: NavigatedRun,
+}
+
+/// Measurement interval of the navigation runs, s.
+pub const NAVIGATION_SAMPLE_S: f64 = 60.0;
+/// Initial estimate error, 1 sigma: 1 km, 0.01 deg, 0.1 m/s, 0.1 m/s, 10 g (a ground-determined
+/// orbit at hand-over).
+pub const NAVIGATION_INITIAL_SIGMA: [f64; 5] = [1e3, 1.745_329_251_994_33e-4, 0.1, 0.1, 0.01];
+
+fn navigated_run(
+    base: &GuidanceProblem,
+    controller: &LqrController,
+    t_end: f64,
+    seed: u64,
+) -> Result<NavigatedRun, DesignError> {
+    let p = NavigationProblem {
+        mu: base.mu,
+        exhaust_velocity: base.exhaust_velocity,
+        truth0: dynamics::circular_state(base.mu, base.r0, base.m0),
+        sigma0: NAVIGATION_INITIAL_SIGMA,
+        noise: NavigationNoise::default(),
+        sample_s: NAVIGATION_SAMPLE_S,
+        duration_s: t_end,
+    };
+    let run = fly_navigation(&p, seed, &|t, x| controller.command(t, x))?;
+    let Some(last) = run.samples.last() else {
+        return Err(DesignError::Trajectory(staging::trajectory::TrajectoryError::OutOfRange(
+            units::OutOfRange::new("navigation run length (s)", t_end, "at least one sample"),
+        )));
+    };
+    let x_ref = controller.reference.state(last.t_s);
+    let radius_error = last.truth[0] - x_ref[0];
+    let outcome = if run.crashed {
+        Outcome::Crashed
+    } else if radius_error.abs() > 0.01 * x_ref[0] {
+        Outcome::Diverged { radius_error_m: radius_error }
+    } else {
+        Outcome::Followed
+    };
+    let r = last.estimate[0];
+    let (e_r, e_t) = (last.truth[0] - last.estimate[0], last.truth[THETA] - last.estimate[THETA]);
+    Ok(NavigatedRun {
+        end_time_h: last.t_s / staging::constants::HOUR,
+        final_angle_error_deg: (last.truth[THETA] - x_ref[1]).to_degrees(),
+        final_radius_error_m: radius_error,
+        crashed: run.crashed,
+        outcome,
+        final_position_error_m: e_r.hypot(r * e_t),
+        final_position_3sigma_m: 3.0 * last.sigma[0].hypot(r * last.sigma[THETA]),
+        mean_nees: run.samples.iter().map(|s| s.nees).sum::<f64>() / run.samples.len() as f64,
+        samples: run.samples,
+    })
+}
+
+/// The exact-model runs of [`lqr`] flown on the EKF's estimate (thesis 4.2.2), with `seed`.
+///
+/// # Errors
+/// [`DesignError::Trajectory`] when a Riccati solve fails or the filter diverges.
+pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
+    let base = base_problem(d);
+    let (c, _) = reduced_reference(d)?;
+    let ten = GuidanceProblem { f_max: TRANSFER_THRUST_MULTIPLE * base.f_max, ..base };
+    let transfer = |r0: f64, seed: u64| -> Result<NavigatedRun, DesignError> {
+        let g = GuidanceProblem { r0, ..ten };
+        let (ctl, t_end) = transfer_controller(
+            &g,
+            dynamics::R_GEO,
+            TRANSFER_REFERENCE_FRACTION,
+            TRANSFER_HOLD_ORBITS,
+        )?;
+        navigated_run(&g, &ctl, t_end, seed)
+    };
+    let (esc, t_esc) = escape_controller(&base, c)?;
+    Ok(Navigated {
+        assumptions: NavigationAssumptions {
+            filter: "continuous-discrete EKF on thesis eq 4.34 (eqs 4.27-4.33), measurements eq 4.36 sampled each 60 s; the LQR of the exact model commands on the estimate, held until the next sample",
+            noise: NavigationNoise::default(),
+            sample_s: NAVIGATION_SAMPLE_S,
+            initial_sigma: NAVIGATION_INITIAL_SIGMA,
+            seed,
+        },
+        escape_reduced_reference: navigated_run(&base, &esc, t_esc, seed)?,
+        meo_to_geo: transfer(MEO_RADIUS_M, seed.wrapping_add(1))?,
+        leo_to_geo: transfer(LEO_RADIUS_M, seed.wrapping_add(2))?,
+    })
 }
 
 /// The problem every run starts from: the design's orbit, mass, average thrust and exhaust
@@ -287,5 +429,6 @@ pub fn lqr(d: &Design) -> Result<LqrGuidance, DesignError> {
             leo_to_geo: "LQR fails, spacecraft falls inward",
         },
         plotted_model: LqrModel::ExactJacobian,
+        navigation: None,
     })
 }

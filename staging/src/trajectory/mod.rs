@@ -10,6 +10,8 @@
 //!   (4.39-4.44) and thrust reduction factor C (4.46-4.51).
 //! - [`inclination`]: inclination change approximation A.31 against 3-D propagation.
 //! - [`guidance`]: Riccati solver and LQR tracking with thrust saturation (thesis 4.2-4.10).
+//! - [`navigation`]: the extended Kalman filter on eq 4.34 with the optical measurements of eq
+//!   4.36 (thesis 4.2.2), and runs that fly a thrust law on its estimate.
 
 pub mod dynamics;
 pub mod error;
@@ -17,6 +19,7 @@ pub mod escape;
 pub mod guidance;
 pub mod inclination;
 pub mod integrator;
+pub mod navigation;
 pub mod pointing;
 pub mod reference;
 pub mod s_factor;

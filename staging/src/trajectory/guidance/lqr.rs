@@ -387,11 +387,13 @@ pub(super) fn propagate<L: ThrustLaw>(
     })
 }
 
-fn fly(
+/// The scheduled-gain controller tracking `reference` up to `t_end` (s), and the largest
+/// Riccati residual of its schedule.
+fn controller(
     p: &GuidanceProblem,
     reference: GuidedReference,
     t_end: f64,
-) -> Result<GuidanceResult, TrajectoryError> {
+) -> Result<(LqrController, f64), TrajectoryError> {
     check_problem(p)?;
     if p.schedule_points < 2 {
         return Err(TrajectoryError::invalid("schedule_points", p.schedule_points as f64, "2.."));
@@ -406,8 +408,45 @@ fn fly(
         max_res = max_res.max(g.residual);
         schedule.push((t, g));
     }
-    let controller = LqrController { reference, schedule, f_max: p.f_max };
-    propagate(p, controller, &reference, t_end, max_res)
+    Ok((LqrController { reference, schedule, f_max: p.f_max }, max_res))
+}
+
+fn fly(
+    p: &GuidanceProblem,
+    reference: GuidedReference,
+    t_end: f64,
+) -> Result<GuidanceResult, TrajectoryError> {
+    let (c, max_res) = controller(p, reference, t_end)?;
+    propagate(p, c, &reference, t_end, max_res)
+}
+
+/// The controller [`fly_transfer`] flies and the run's planned end (s): for flying it on
+/// another state, such as a navigation filter's estimate
+/// ([`crate::trajectory::navigation::fly_navigation`]).
+///
+/// # Errors
+/// Invalid inputs or Riccati failures.
+pub fn transfer_controller(
+    p: &GuidanceProblem,
+    r_final: f64,
+    reference_fraction: f64,
+    hold_orbits: f64,
+) -> Result<(LqrController, f64), TrajectoryError> {
+    let (guided, t_end) = transfer_reference(p, r_final, reference_fraction, hold_orbits)?;
+    Ok((controller(p, guided, t_end)?.0, t_end))
+}
+
+/// The controller [`fly_escape`] flies and the reference escape time (s), as
+/// [`transfer_controller`].
+///
+/// # Errors
+/// Invalid inputs or Riccati failures.
+pub fn escape_controller(
+    p: &GuidanceProblem,
+    c_factor: f64,
+) -> Result<(LqrController, f64), TrajectoryError> {
+    let (guided, t_end) = escape_reference(p, c_factor)?;
+    Ok((controller(p, guided, t_end)?.0, t_end))
 }
 
 /// Circle-to-circle transfer from `p.r0` to `r_final` (m) with the reference thrust
