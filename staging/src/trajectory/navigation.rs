@@ -447,6 +447,27 @@ mod tests {
         }
     }
 
+    /// The MPC's error dynamics (thesis eq 4.19) as printed are this Jacobian at `u = (0, F)`,
+    /// entry for entry. Its `B` (eq 4.20) is printed with six rows for five states: the fourth,
+    /// `[1/m, 0]`, repeats the third; without it `B` is `d f / d u` of eq 4.34 at `u = (0, F)`.
+    #[test]
+    fn eq_4_19_as_printed_is_the_jacobian_at_the_feedforward_thrust() {
+        let (r, vr, vt, m, f) = (2.3e7, 12.0, 4100.0, 3.8, 1e-3);
+        let x = [r, 0.4, vr, vt, m];
+        let a = dynamics_jacobian(&x, [0.0, f], MU_EARTH);
+        let mut printed = Matrix5::zeros();
+        printed[(0, 2)] = 1.0;
+        printed[(1, 0)] = -vt / (r * r);
+        printed[(1, 3)] = 1.0 / r;
+        printed[(2, 0)] = -vt * vt / (r * r) + 2.0 * MU_EARTH / (r * r * r);
+        printed[(2, 3)] = 2.0 * vt / r;
+        printed[(3, 0)] = vr * vt / (r * r);
+        printed[(3, 2)] = -vt / r;
+        printed[(3, 3)] = -vr / r;
+        printed[(3, 4)] = -f / (m * m);
+        assert_eq!(a, printed);
+    }
+
     #[test]
     fn a_noise_free_update_at_the_truth_changes_nothing() {
         let x = circular_state(MU_EARTH, 2e7, 4.0);
