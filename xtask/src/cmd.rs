@@ -50,13 +50,33 @@ pub fn test(root: &Path) -> Result<()> {
     // its bindgen) switch on features of shared crates (syn, typenum, ...), and without them the
     // Python package below builds on what this step compiled instead of compiling most of the
     // workspace again (4.5 min on 2 cores). fmu's tests run after it.
-    cargo(root, &env, &["test", "--workspace", "--exclude", "fmu"], "cargo test")?;
+    rust_tests(root, &env)?;
     // The Python package, built on what `cargo test` compiled, is what python/tests imports
     // (and installs into a fresh venv).
     let wheel = crate::wheel::build(root, &env, crate::wheel::Profile::Dev)?;
     crate::wheel::install(&env, &wheel)?;
     cargo(root, &env, &["test", "-p", "fmu"], "cargo test -p fmu")?;
     pytest(root, &env, &fmu, &wheel)
+}
+
+/// The workspace's Rust tests but fmu's. With cargo-nextest (on every machine this project
+/// targets) the test binaries run side by side, each test in its own process, so the slow
+/// single-threaded ones (the property test, the fix search) overlap instead of queueing;
+/// nextest runs no doc-tests, so `cargo test --doc` follows. Without it, `cargo test`.
+fn rust_tests(root: &Path, env: &Provisioned) -> Result<()> {
+    let nextest =
+        env.cargo(root).args(["nextest", "--version"]).output().is_ok_and(|o| o.status.success());
+    if !nextest {
+        eprintln!("xtask: cargo-nextest not found; the tests run one binary at a time");
+        return cargo(root, env, &["test", "--workspace", "--exclude", "fmu"], "cargo test");
+    }
+    cargo(
+        root,
+        env,
+        &["nextest", "run", "--workspace", "--exclude", "fmu", "--no-fail-fast"],
+        "cargo nextest run",
+    )?;
+    cargo(root, env, &["test", "--workspace", "--exclude", "fmu", "--doc"], "cargo test --doc")
 }
 
 /// The Python co-simulation tests; "no tests collected" (exit 5) is not a failure while the
