@@ -41,6 +41,20 @@ pub enum Outcome {
     },
 }
 
+impl Outcome {
+    /// The judgement of a run that ended `radius_error_m` off a reference at
+    /// `reference_radius_m`: crashed, off by more than 1 %, or followed.
+    fn of(crashed: bool, radius_error_m: f64, reference_radius_m: f64) -> Self {
+        if crashed {
+            Outcome::Crashed
+        } else if radius_error_m.abs() > 0.01 * reference_radius_m {
+            Outcome::Diverged { radius_error_m }
+        } else {
+            Outcome::Followed
+        }
+    }
+}
+
 /// The polar state in named SI fields.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 pub struct State {
@@ -95,13 +109,7 @@ pub struct Run {
 
 impl From<GuidanceResult> for Run {
     fn from(r: GuidanceResult) -> Self {
-        let outcome = if r.crashed {
-            Outcome::Crashed
-        } else if r.radius_error.abs() > 0.01 * r.final_reference[0] {
-            Outcome::Diverged { radius_error_m: r.radius_error }
-        } else {
-            Outcome::Followed
-        };
+        let outcome = Outcome::of(r.crashed, r.radius_error, r.final_reference[0]);
         Self {
             end_time_h: r.t_end / staging::constants::HOUR,
             final_angle_error_deg: r.angle_error_deg,
@@ -263,13 +271,7 @@ fn navigated_run(
     };
     let x_ref = controller.reference.state(last.t_s);
     let radius_error = last.truth[0] - x_ref[0];
-    let outcome = if run.crashed {
-        Outcome::Crashed
-    } else if radius_error.abs() > 0.01 * x_ref[0] {
-        Outcome::Diverged { radius_error_m: radius_error }
-    } else {
-        Outcome::Followed
-    };
+    let outcome = Outcome::of(run.crashed, radius_error, x_ref[0]);
     let r = last.estimate[0];
     let (e_r, e_t) = (last.truth[0] - last.estimate[0], last.truth[THETA] - last.estimate[THETA]);
     Ok(NavigatedRun {
