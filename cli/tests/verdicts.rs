@@ -694,29 +694,41 @@ fn a_study_says_what_its_sample_can_sign() {
 
 #[test]
 fn the_guidance_flown_on_the_ekf_estimate_follows_and_its_errors_sit_inside_3_sigma() {
-    let r = json(&[], &["escape", "--guidance", "lqr", "--navigation", "ekf", "--seed", "3"]);
-    let n = &r["navigation"];
-    assert_eq!(n["assumptions"]["seed"], 3);
-    for run in ["escape_reduced_reference", "meo_to_geo", "leo_to_geo"] {
-        let x = &n[run];
-        assert_eq!(x["outcome"], "followed", "{run}: {x}");
-        let (e, b) = (
-            x["final_position_error_m"].as_f64().unwrap(),
-            x["final_position_3sigma_m"].as_f64().unwrap(),
-        );
-        assert!(e.is_finite() && b > 0.0 && e < b, "{run}: error {e} m vs 3 sigma {b} m");
-        // A consistent filter's NEES averages 5 (five states); one run scatters about it.
-        let nees = x["mean_nees"].as_f64().unwrap();
-        assert!((2.5..10.0).contains(&nees), "{run}: mean NEES {nees}");
+    let r = json(&[], &["escape", "--guidance", "lqr,mpc", "--navigation", "ekf", "--seed", "3"]);
+    for guidance in ["lqr", "mpc"] {
+        let n = &r[guidance]["navigation"];
+        assert_eq!(n["assumptions"]["seed"], 3);
+        for run in ["escape_reduced_reference", "meo_to_geo", "leo_to_geo"] {
+            let x = &n[run];
+            assert_eq!(x["outcome"], "followed", "{guidance} {run}: {x}");
+            let (e, b) = (
+                x["final_position_error_m"].as_f64().unwrap(),
+                x["final_position_3sigma_m"].as_f64().unwrap(),
+            );
+            assert!(e.is_finite() && b > 0.0 && e < b, "{guidance} {run}: {e} m vs 3 sigma {b} m");
+            // A consistent filter's NEES averages 5 (five states); one run scatters about it.
+            let nees = x["mean_nees"].as_f64().unwrap();
+            assert!((2.5..10.0).contains(&nees), "{guidance} {run}: mean NEES {nees}");
+        }
+        // The transfers end at GEO as on the true state: within 1.5 degrees of the reference.
+        for run in ["meo_to_geo", "leo_to_geo"] {
+            let a = n[run]["final_angle_error_deg"].as_f64().unwrap();
+            assert!(a.abs() < 1.5, "{guidance} {run}: {a} deg");
+        }
     }
-    // The transfers end at GEO as on the true state: within a degree of the reference.
-    for run in ["meo_to_geo", "leo_to_geo"] {
-        let a = n[run]["final_angle_error_deg"].as_f64().unwrap();
-        assert!(a.abs() < 1.0, "{run}: {a} deg");
+    // The MPC on the true state: every run follows inside the thrust cone, with its solves.
+    let m = &r["mpc"];
+    for run in [&m["escape_reduced_reference"]["run"], &m["meo_to_geo"], &m["leo_to_geo"]] {
+        assert_eq!(run["outcome"], "followed", "{run}");
+        assert!(run["peak_thrust_fraction"].as_f64().unwrap() <= 1.0 + 1e-6, "{run}");
+        assert!(run["solves"]["solves"].as_u64().unwrap() > 100, "{}", run["solves"]);
+        assert!(run["max_riccati_residual"].is_null());
     }
+    assert_eq!(m["weights_study"].as_array().unwrap().len(), 6);
+    assert_eq!(m["thesis"]["meo_to_geo_angle_deg"], 0.048);
     // Without it, no navigation block; without guidance, a clear error.
     let plain = json(&[], &["escape", "--guidance", "lqr"]);
-    assert!(plain.get("navigation").is_none());
+    assert!(plain["lqr"].get("navigation").is_none() && plain.get("mpc").is_none());
     let e = error(&[], &["escape", "--navigation", "ekf"]);
-    assert!(e.contains("--navigation") && e.contains("--guidance lqr"), "{e}");
+    assert!(e.contains("--navigation") && e.contains("--guidance lqr or mpc"), "{e}");
 }

@@ -44,7 +44,7 @@ fn summary(name: &str, res: &GuidanceResult) {
         res.radius_error / 1e3,
         min_radius(res) / 1e3,
         res.final_state[0] / 1e3,
-        res.max_riccati_residual
+        res.max_riccati_residual.unwrap_or(f64::NAN)
     );
 }
 
@@ -152,7 +152,7 @@ fn leo_to_geo_thesis_model_falls_inward_and_crashes() {
     assert!((thesis.final_state[0] - R_EARTH).abs() < 1.0);
     assert!(thesis.final_reference[0] > p.r0, "the reference kept climbing");
     assert!(braking.is_finite() && braking < thesis.t_end);
-    assert!(thesis.max_riccati_residual < 1e-9);
+    assert!(thesis.max_riccati_residual.is_some_and(|r| r < 1e-9));
     assert!(!exact.crashed && (exact.final_state[0] / R_GEO - 1.0).abs() < 1e-2);
 }
 
@@ -168,7 +168,7 @@ fn meo_to_geo_thesis_model_with_default_weights() {
     let exact = fly_transfer_with(LqrModel::ExactJacobian, &p, R_GEO, 0.75, 3.0).unwrap();
     summary("MEO->GEO thesis", &thesis);
     summary("MEO->GEO exact", &exact);
-    assert!(thesis.max_riccati_residual < 1e-9);
+    assert!(thesis.max_riccati_residual.is_some_and(|r| r < 1e-9));
     assert!(thesis.radius_error < -1000e3, "did not fall inward: {}", thesis.radius_error);
     assert!(exact.angle_error_deg.abs() < 0.2 && exact.radius_error.abs() < 10e3);
 }
@@ -237,7 +237,7 @@ fn escape_with_reduced_reference_both_models() {
             res.escaped
         );
         assert!(!res.crashed);
-        assert!(res.max_riccati_residual < 1e-9);
+        assert!(res.max_riccati_residual.is_some_and(|r| r < 1e-9));
         let f_peak = res.samples.iter().map(|s| s.2[0].hypot(s.2[1])).fold(0.0, f64::max);
         assert!(f_peak <= 0.64e-3 * (1.0 + 1e-12));
     }

@@ -35,11 +35,10 @@ fn problem(duration_s: f64) -> NavigationProblem {
 fn the_filter_is_consistent_on_a_100_run_monte_carlo() {
     let runs = 100;
     let p = problem(12.0 * 3600.0);
-    let law = |_t: f64, _x: &[f64; 5]| [0.0, 1e-3];
     let all: Vec<Vec<f64>> = (0..runs as u64)
         .into_par_iter()
         .map(|seed| {
-            fly_navigation(&p, seed, &law)
+            fly_navigation(&p, seed, &mut |_t, _x| Ok([0.0, 1e-3]))
                 .unwrap()
                 .samples
                 .iter()
@@ -73,7 +72,7 @@ fn the_filter_is_consistent_on_a_100_run_monte_carlo() {
 #[test]
 fn the_filter_converges_from_its_initial_error() {
     let p = problem(24.0 * 3600.0);
-    let run = fly_navigation(&p, 7, &|_t, _x| [0.0, 1e-3]).unwrap().samples;
+    let run = fly_navigation(&p, 7, &mut |_t, _x| Ok([0.0, 1e-3])).unwrap().samples;
     let first = run[0].sigma;
     let last = run.last().unwrap();
     // The measured states and the velocities tighten well below their start.
@@ -107,7 +106,7 @@ fn lqr_on_the_estimate_still_follows_the_meo_to_geo_reference() {
         duration_s: t_end,
         ..problem(t_end)
     };
-    let nav = fly_navigation(&p, 11, &|t, x| controller.command(t, x)).unwrap();
+    let nav = fly_navigation(&p, 11, &mut |t, x| Ok(controller.command(t, x))).unwrap();
     assert!(!nav.crashed);
     let run = nav.samples;
     let last = run.last().unwrap();

@@ -76,10 +76,10 @@ fn meo_to_geo_closed_loop() {
         res.t_end / HOUR,
         res.angle_error_deg,
         res.radius_error / 1e3,
-        res.max_riccati_residual
+        res.max_riccati_residual.unwrap_or(f64::NAN)
     );
     assert!(!res.crashed);
-    assert!(res.max_riccati_residual < 1e-9);
+    assert!(res.max_riccati_residual.is_some_and(|r| r < 1e-9));
     assert!(res.radius_error.abs() < 10e3, "{}", res.radius_error);
     assert!(res.angle_error_deg.abs() < 0.2, "{}", res.angle_error_deg);
 }
@@ -104,7 +104,7 @@ fn leo_to_geo_closed_loop() {
     );
     assert!(!res.crashed && min_r > R_EARTH);
     assert!((res.final_state[0] / R_GEO - 1.0).abs() < 1e-2);
-    assert!(res.max_riccati_residual < 1e-9);
+    assert!(res.max_riccati_residual.is_some_and(|r| r < 1e-9));
 }
 
 /// Thesis 4.2.4: escape from GEO with the reduced reference (C from 4.46-4.51): the spacecraft

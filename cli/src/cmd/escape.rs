@@ -8,12 +8,14 @@ use crate::plot::{Chart, Kind};
 use crate::table::{Table, sig};
 use anyhow::{Context as _, Result};
 use review::analysis::escape::{
-    self, Escape, EscapeOptions, EscapeOutput, EscapeRequest, STable, Spiral,
+    self, Escape, EscapeOptions, EscapeOutput, EscapeRequest, Guided, STable, Spiral,
 };
 use review::analysis::guidance::{self, LqrGuidance};
+use review::analysis::mpc::MpcGuidance;
 use review::staging::trajectory::dynamics::MOON_ORBIT_RADIUS;
 use review::staging::trajectory::escape::EscapeResult;
 use review::staging::trajectory::guidance::lqr::LqrModel;
+use review::staging::trajectory::guidance::mpc::SolveStats;
 use review::units::HOUR;
 use std::fmt::Write as _;
 use std::path::Path;
@@ -324,62 +326,128 @@ pub fn write_design_outputs(dir: &Path, d: &review::Design, o: &EscapeOptions) -
     Ok(())
 }
 
-/// `--guidance lqr`: the thesis 4.2.3-4.2.4 closed-loop runs with both LQR models.
-fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<()> {
+/// The words of an outcome.
+fn outcome(o: &guidance::Outcome) -> String {
+    match *o {
+        guidance::Outcome::Crashed => "crashed (fell inward)".into(),
+        guidance::Outcome::Diverged { radius_error_m } => format!(
+            "diverged {} (r off by {} km)",
+            if radius_error_m < 0.0 { "inward" } else { "outward" },
+            sig(radius_error_m / 1e3, 3)
+        ),
+        guidance::Outcome::Followed => "followed".into(),
+    }
+}
+
+/// The three runs' names, in the tables' order.
+fn run_names(c: f64) -> [String; 3] {
+    [
+        format!("escape, reduced reference C = {}", sig(c, 4)),
+        "MEO -> GEO, 10x thrust".to_string(),
+        "LEO -> GEO, 10x thrust".to_string(),
+    ]
+}
+
+/// `--guidance lqr|mpc`: the thesis 4.2.3-4.2.4 closed-loop runs, every guidance asked for in one
+/// table (LQR with both models, MPC with its solver statistics), the MPC weights study, and the
+/// runs on the EKF's estimate.
+fn print_guidance(g: &Guided, d: &review::Design, ctx: &Context) -> Result<()> {
     if let Some(dir) = ctx.out_dir()? {
-        write_guidance_plots(dir, g, d)?;
-        if let Some(n) = &g.navigation {
-            write_navigation_plot(dir, n)?;
+        if let Some(l) = &g.lqr {
+            write_guidance_plots(dir, l, d)?;
+            if let Some(n) = &l.navigation {
+                write_navigation_plot(dir, n, "LQR", "escape_navigation_error.png")?;
+            }
+        }
+        if let Some(m) = &g.mpc {
+            write_mpc_plots(dir, m, d)?;
+            if let Some(n) = &m.navigation {
+                write_navigation_plot(dir, n, "MPC", "escape_mpc_navigation_error.png")?;
+            }
         }
     }
     if ctx.json {
         return ctx.print_json(g);
     }
-    let mut t = Table::new(
-        "LQR guidance (thesis 4.2.3-4.2.4): exact Jacobian (scheduled) vs thesis eq 4.7 (fixed gain)",
-        &["run", "model", "end (h)", "angle error (deg)", "radius error (km)", "outcome", "thesis"],
+    let c = g.lqr.as_ref().map_or_else(
+        || g.mpc.as_ref().map_or(f64::NAN, |m| m.escape_reduced_reference.c),
+        |l| l.exact.escape_reduced_reference.c,
     );
-    let outcome = |o: &guidance::Outcome| -> String {
-        match *o {
-            guidance::Outcome::Crashed => "crashed (fell inward)".into(),
-            guidance::Outcome::Diverged { radius_error_m } => format!(
-                "diverged {} (r off by {} km)",
-                if radius_error_m < 0.0 { "inward" } else { "outward" },
-                sig(radius_error_m / 1e3, 3)
-            ),
-            guidance::Outcome::Followed => "followed".into(),
-        }
+    let names = run_names(c);
+    let mut t = Table::new(
+        "Closed-loop guidance (thesis 4.2.3-4.2.4): LQR (exact Jacobian, scheduled; thesis eq 4.7, fixed gain) and MPC",
+        &[
+            "run",
+            "guidance",
+            "end (h)",
+            "angle error (deg)",
+            "radius error (km)",
+            "outcome",
+            "peak |F|/F_max",
+            "mean |F|/F_max",
+            "MPC solves",
+            "median solve (ms)",
+            "p99 solve (ms)",
+            "thesis",
+        ],
+    );
+    let thesis_lqr = ["follows the reference", "1.7 deg", "fails, falls inward"];
+    let thesis_mpc = ["(no MPC escape)", "0.048 deg", "0.20 deg, follows"];
+    let row = |t: &mut Table,
+               i: usize,
+               who: &str,
+               run: &guidance::Run,
+               mpc: Option<&SolveStats>,
+               thesis: &str| {
+        let ms = |v: f64| sig(1e3 * v, 3);
+        t.row([
+            names[i].clone(),
+            who.into(),
+            sig(run.end_time_h, 5),
+            format!("{:.4}", run.final_angle_error_deg),
+            format!("{:.3}", run.final_radius_error_m / 1e3),
+            outcome(&run.outcome),
+            format!("{:.3}", run.peak_thrust_fraction),
+            format!("{:.3}", run.mean_thrust_fraction),
+            mpc.map_or_else(|| "-".into(), |s| s.solves.to_string()),
+            mpc.map_or_else(|| "-".into(), |s| ms(s.median_s)),
+            mpc.map_or_else(|| "-".into(), |s| ms(s.p99_s)),
+            thesis.into(),
+        ]);
     };
-    let c = g.exact.escape_reduced_reference.c;
-    let runs = [
-        (format!("escape, reduced reference C = {}", sig(c, 4)), "follows the reference"),
-        ("MEO -> GEO, 10x thrust".to_string(), "1.7 deg"),
-        ("LEO -> GEO, 10x thrust".to_string(), "fails, falls inward"),
-    ];
-    for (i, (name, thesis_says)) in runs.iter().enumerate() {
-        for (model, r) in [("exact", &g.exact), ("thesis", &g.thesis_model)] {
-            let run = [&r.escape_reduced_reference.run, &r.meo_to_geo, &r.leo_to_geo][i];
-            t.row([
-                name.clone(),
-                model.into(),
-                sig(run.end_time_h, 5),
-                format!("{:.4}", run.final_angle_error_deg),
-                format!("{:.3}", run.final_radius_error_m / 1e3),
-                outcome(&run.outcome),
-                (*thesis_says).into(),
-            ]);
+    for i in 0..3 {
+        if let Some(l) = &g.lqr {
+            for (model, r) in [("LQR exact", &l.exact), ("LQR thesis eq 4.7", &l.thesis_model)] {
+                let run = [&r.escape_reduced_reference.run, &r.meo_to_geo, &r.leo_to_geo][i];
+                row(&mut t, i, model, run, None, thesis_lqr[i]);
+            }
+        }
+        if let Some(m) = &g.mpc {
+            let run = [&m.escape_reduced_reference.run, &m.meo_to_geo, &m.leo_to_geo][i];
+            row(&mut t, i, "MPC", &run.run, Some(&run.solves), thesis_mpc[i]);
         }
     }
     t.print();
-    if let Some(n) = &g.navigation {
+    if let Some(m) = &g.mpc {
+        print_mpc_study(m);
+    }
+    let navigated: Vec<(&str, &guidance::Navigated)> = [
+        g.lqr.as_ref().and_then(|l| l.navigation.as_ref()).map(|n| ("LQR exact", n)),
+        g.mpc.as_ref().and_then(|m| m.navigation.as_ref()).map(|n| ("MPC", n)),
+    ]
+    .into_iter()
+    .flatten()
+    .collect();
+    if let Some((_, first)) = navigated.first() {
         let mut t = Table::new(
             format!(
-                "LQR (exact model) on the EKF estimate (thesis 4.2.2): measurements each {} s, seed {}",
-                sig(n.assumptions.sample_s, 3),
-                n.assumptions.seed
+                "Guidance on the EKF estimate (thesis 4.2.2): measurements each {} s, seed {}",
+                sig(first.assumptions.sample_s, 3),
+                first.assumptions.seed
             ),
             &[
                 "run",
+                "guidance",
                 "end (h)",
                 "angle error (deg)",
                 "radius error (km)",
@@ -389,35 +457,69 @@ fn print_guidance(g: &LqrGuidance, d: &review::Design, ctx: &Context) -> Result<
                 "mean NEES (5)",
             ],
         );
-        for (i, run) in
-            [&n.escape_reduced_reference, &n.meo_to_geo, &n.leo_to_geo].iter().enumerate()
-        {
-            t.row([
-                runs[i].0.clone(),
-                sig(run.end_time_h, 5),
-                format!("{:.4}", run.final_angle_error_deg),
-                format!("{:.3}", run.final_radius_error_m / 1e3),
-                outcome(&run.outcome),
-                sig(run.final_position_error_m / 1e3, 3),
-                sig(run.final_position_3sigma_m / 1e3, 3),
-                sig(run.mean_nees, 3),
-            ]);
+        for (i, name) in names.iter().enumerate() {
+            for (who, n) in &navigated {
+                let run = [&n.escape_reduced_reference, &n.meo_to_geo, &n.leo_to_geo][i];
+                t.row([
+                    name.clone(),
+                    (*who).into(),
+                    sig(run.end_time_h, 5),
+                    format!("{:.4}", run.final_angle_error_deg),
+                    format!("{:.3}", run.final_radius_error_m / 1e3),
+                    outcome(&run.outcome),
+                    sig(run.final_position_error_m / 1e3, 3),
+                    sig(run.final_position_3sigma_m / 1e3, 3),
+                    sig(run.mean_nees, 3),
+                ]);
+            }
         }
         t.print();
         println!(
             "navigation noise (assumed; the thesis gives none): Earth angular diameter {} deg, \
              angular position {} deg (1 sigma), acceleration noise {} m^2/s^3",
-            sig(n.assumptions.noise.horizon_sigma_rad.to_degrees(), 2),
-            sig(n.assumptions.noise.angle_sigma_rad.to_degrees(), 2),
-            sig(n.assumptions.noise.acceleration_psd_m2_s3, 2)
+            sig(first.assumptions.noise.horizon_sigma_rad.to_degrees(), 2),
+            sig(first.assumptions.noise.angle_sigma_rad.to_degrees(), 2),
+            sig(first.assumptions.noise.acceleration_psd_m2_s3, 2)
         );
     }
     Ok(())
 }
 
+/// The MPC's assumptions and its MEO->GEO weights study.
+fn print_mpc_study(m: &MpcGuidance) {
+    let mut t = Table::new(
+        "MPC MEO -> GEO against its weights and GEO horizon (the thesis publishes neither; it uses a fifth of a period)",
+        &[
+            "Q factor",
+            "GEO horizon (periods)",
+            "angle error (deg)",
+            "radius error (km)",
+            "outcome",
+            "mean |F|/F_max",
+        ],
+    );
+    for r in &m.weights_study {
+        t.row([
+            sig(r.state_weight_factor, 3),
+            sig(r.arrived_horizon_orbits, 3),
+            format!("{:.4}", r.final_angle_error_deg),
+            format!("{:.3}", r.final_radius_error_m / 1e3),
+            outcome(&r.outcome),
+            format!("{:.3}", r.mean_thrust_fraction),
+        ]);
+    }
+    t.print();
+    let a = &m.assumptions;
+    println!("MPC model: {}", a.linearisation);
+    println!("MPC cost: {}", a.cost);
+    println!("MPC thrust limit: {}", a.thrust_limit);
+    println!("MPC solver: {}", a.solver);
+    println!("MPC horizons: {}", a.horizons);
+}
+
 /// The MEO->GEO run on the estimate: the size of the position estimation error (radial and
 /// along-track) against the filter's 3-sigma bounds.
-fn write_navigation_plot(dir: &Path, n: &guidance::Navigated) -> Result<()> {
+fn write_navigation_plot(dir: &Path, n: &guidance::Navigated, who: &str, file: &str) -> Result<()> {
     let s = &n.meo_to_geo.samples;
     let pts = |f: &dyn Fn(&review::staging::trajectory::navigation::NavigationSample) -> f64| -> Vec<(f64, f64)> {
         s.iter().map(|x| (x.t_s / HOUR, f(x))).collect()
@@ -427,7 +529,7 @@ fn write_navigation_plot(dir: &Path, n: &guidance::Navigated) -> Result<()> {
     let b_r = pts(&|x| 3.0 * x.sigma[0] / 1e3);
     let b_t = pts(&|x| 3.0 * x.estimate[0] * x.sigma[1] / 1e3);
     Chart::new(
-        "EKF position estimation error, MEO -> GEO flown on the estimate (thesis 4.2.2)",
+        format!("EKF position estimation error, MEO -> GEO, {who} on the estimate (thesis 4.2.2)"),
         "time (h)",
         "|error| and 3-sigma bound (km)",
     )
@@ -435,7 +537,7 @@ fn write_navigation_plot(dir: &Path, n: &guidance::Navigated) -> Result<()> {
     .dashed("radial 3 sigma", &b_r)
     .line("along-track |r dtheta|", &e_t)
     .dashed("along-track 3 sigma", &b_t)
-    .save(&dir.join("escape_navigation_error.png"))
+    .save(&dir.join(file))
 }
 
 /// The LQR figures of the plotted model: the escape's radius against the reduced reference,
@@ -484,5 +586,59 @@ fn write_guidance_plots(dir: &Path, g: &LqrGuidance, d: &review::Design) -> Resu
     .line("LEO -> GEO", &radius(&runs.leo_to_geo))
     .dashed("LEO reference", &reference_radius(guidance::LEO_RADIUS_M, &runs.leo_to_geo)?)
     .save(&dir.join("escape_lqr_transfers.png"))?;
+    Ok(())
+}
+
+/// The MPC figures: each transfer in the orbit plane against its reference with the final
+/// positions marked (thesis Figs 4-8, 4-14) and its thrust components over the maximum (Figs 4-9,
+/// 4-15).
+fn write_mpc_plots(dir: &Path, m: &MpcGuidance, d: &review::Design) -> Result<()> {
+    let f_max = guidance::TRANSFER_THRUST_MULTIPLE * m.thrust_n;
+    for (run, r0, name, figs) in [
+        (&m.meo_to_geo, guidance::MEO_RADIUS_M, "meo", ("4-8", "4-9")),
+        (&m.leo_to_geo, guidance::LEO_RADIUS_M, "leo", ("4-14", "4-15")),
+    ] {
+        let reference = guidance::transfer_reference(d, r0)?;
+        let xy = |r: f64, th: f64| (r * th.cos() / 1e3, r * th.sin() / 1e3);
+        let s = &run.run.samples;
+        let actual: Vec<(f64, f64)> = s.iter().map(|(_, y, _)| xy(y[0], y[1])).collect();
+        let refxy: Vec<(f64, f64)> = s
+            .iter()
+            .map(|(t, _, _)| {
+                let x = reference.state(*t);
+                xy(x[0], x[1])
+            })
+            .collect();
+        let label = if name == "meo" { "MEO" } else { "LEO" };
+        let extent = 1.05 * review::units::R_GEO / 1e3;
+        Chart::new(
+            format!(
+                "MPC {label} -> GEO at 10x thrust (thesis Fig {}): final angle to the reference {:.3} deg",
+                figs.0, run.run.final_angle_error_deg
+            ),
+            "x (km)",
+            "y (km)",
+        )
+        .line("spacecraft", &actual)
+        .companion_points(&actual[actual.len().saturating_sub(1)..])
+        .dashed("reference", &refxy)
+        .companion_points(&refxy[refxy.len().saturating_sub(1)..])
+        .x_range(-extent, extent)
+        .y_range(-extent, extent)
+        .equal_aspect()
+        .note("markers: final positions")
+        .save(&dir.join(format!("escape_mpc_{name}_trajectory.png")))?;
+        let fr: Vec<(f64, f64)> = s.iter().map(|(t, _, u)| (t / HOUR, u[0] / f_max)).collect();
+        let ft: Vec<(f64, f64)> = s.iter().map(|(t, _, u)| (t / HOUR, u[1] / f_max)).collect();
+        Chart::new(
+            format!("MPC control thrust, {label} -> GEO (thesis Fig {})", figs.1),
+            "time (h)",
+            "thrust / F_max",
+        )
+        .line("angular F_theta / F_max", &ft)
+        .line("radial F_r / F_max", &fr)
+        .y_range(-1.05, 1.05)
+        .save(&dir.join(format!("escape_mpc_{name}_thrust.png")))?;
+    }
     Ok(())
 }

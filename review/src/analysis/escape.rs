@@ -284,6 +284,27 @@ pub fn escape(d: &Design, o: &EscapeOptions) -> Result<Escape, DesignError> {
 pub enum Guidance {
     /// Infinite-horizon LQR with thrust saturation (thesis 4.2.1).
     Lqr,
+    /// Model predictive control with direct transcription under the thrust cone (thesis 4.2.1,
+    /// eqs 4.11-4.22).
+    Mpc,
+}
+
+/// A list field that also takes one bare value (`"lqr"` as `["lqr"]`), as the flag does.
+fn one_or_many<'de, D, T>(d: D) -> Result<Vec<T>, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: Deserialize<'de>,
+{
+    #[derive(Deserialize)]
+    #[serde(untagged)]
+    enum OneOrMany<T> {
+        One(T),
+        Many(Vec<T>),
+    }
+    Ok(match OneOrMany::deserialize(d)? {
+        OneOrMany::One(t) => vec![t],
+        OneOrMany::Many(v) => v,
+    })
 }
 
 /// Navigation the guidance flies on (`stagesim escape --navigation`).
@@ -318,10 +339,13 @@ pub struct EscapeRequest {
     #[cfg_attr(feature = "clap", arg(long))]
     pub s_table: bool,
 
-    /// Also fly LQR guidance (thesis 4.2.3-4.2.4): escape along the reduced reference (C from eq
-    /// 4.51, physical mass flow), and the MEO->GEO and LEO->GEO transfers at 10x thrust.
-    #[cfg_attr(feature = "clap", arg(long, value_enum))]
-    pub guidance: Option<Guidance>,
+    /// Also fly closed-loop guidance (thesis 4.2.3-4.2.4): escape along the reduced reference (C
+    /// from eq 4.51, physical mass flow), and the MEO->GEO and LEO->GEO transfers at 10x thrust.
+    /// `lqr` (both LQR models), `mpc` (model predictive control, with a weights study), or both
+    /// (`--guidance lqr,mpc`, compared in one table).
+    #[cfg_attr(feature = "clap", arg(long, value_enum, value_delimiter = ','))]
+    #[serde(deserialize_with = "one_or_many")]
+    pub guidance: Vec<Guidance>,
 
     /// With `--guidance lqr`: the model whose runs are plotted under `--out` (the table and JSON
     /// always show both): `exact` (exact Jacobian, scheduled gains) or `thesis` (eqs 4.7-4.8 as
@@ -329,9 +353,10 @@ pub struct EscapeRequest {
     #[cfg_attr(feature = "clap", arg(long, value_enum, default_value_t = LqrModel::ExactJacobian, value_name = "MODEL"))]
     pub lqr_model: LqrModel,
 
-    /// With `--guidance lqr`: also fly the exact-model runs on a navigation filter's estimate
-    /// instead of the true state (`ekf`: thesis 4.2.2, the Earth's angular diameter and the
-    /// angular position sampled each minute; noise levels are stated assumptions).
+    /// With `--guidance`: also fly the runs (the LQR's exact model, the MPC) on a navigation
+    /// filter's estimate instead of the true state (`ekf`: thesis 4.2.2, the Earth's angular
+    /// diameter and the angular position sampled each minute; noise levels are stated
+    /// assumptions).
     #[cfg_attr(feature = "clap", arg(long, value_enum))]
     pub navigation: Option<Navigation>,
 
@@ -356,7 +381,7 @@ impl Default for EscapeRequest {
             staged: false,
             constant_acceleration: false,
             s_table: false,
-            guidance: None,
+            guidance: Vec::new(),
             lqr_model: LqrModel::ExactJacobian,
             navigation: None,
             seed: 1,
@@ -375,7 +400,18 @@ pub enum EscapeOutput {
     /// `s_table`.
     STable(STable),
     /// `guidance`.
-    Guidance(Box<super::guidance::LqrGuidance>),
+    Guidance(Box<Guided>),
+}
+
+/// The guidance runs asked for.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Guided {
+    /// `--guidance lqr`: both LQR models.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub lqr: Option<super::guidance::LqrGuidance>,
+    /// `--guidance mpc`.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub mpc: Option<super::mpc::MpcGuidance>,
 }
 
 impl EscapeRequest {
@@ -390,28 +426,46 @@ impl EscapeRequest {
         }
     }
 
-    /// Paper Table 2 with `s_table`, the LQR runs with `guidance`, else the spiral.
+    /// Paper Table 2 with `s_table`, the guidance runs with `guidance`, else the spiral.
     ///
     /// # Errors
-    /// As [`s_table`], [`super::guidance::lqr`] and [`escape`].
+    /// As [`s_table`], [`super::guidance::lqr`], [`super::mpc::mpc`] and [`escape`].
     pub fn run(&self, d: &Design) -> Result<EscapeOutput, DesignError> {
         if self.s_table {
             return Ok(EscapeOutput::STable(s_table(self.rtol)?));
         }
-        if self.navigation.is_some() && self.guidance.is_none() {
+        if self.navigation.is_some() && self.guidance.is_empty() {
             return Err(DesignError::Option {
                 name: "--navigation",
                 value: "ekf".into(),
-                accepted: "with --guidance lqr (the navigation feeds the guidance)".into(),
+                accepted: "with --guidance lqr or mpc (the navigation feeds the guidance)".into(),
             });
         }
-        if self.guidance == Some(Guidance::Lqr) {
-            let mut g = super::guidance::lqr(d)?;
-            g.plotted_model = self.lqr_model;
-            if self.navigation == Some(Navigation::Ekf) {
-                g.navigation = Some(super::guidance::navigated(d, self.seed)?);
-            }
-            return Ok(EscapeOutput::Guidance(Box::new(g)));
+        if !self.guidance.is_empty() {
+            let ekf = self.navigation == Some(Navigation::Ekf);
+            let lqr = || -> Result<_, DesignError> {
+                if !self.guidance.contains(&Guidance::Lqr) {
+                    return Ok(None);
+                }
+                let mut g = super::guidance::lqr(d)?;
+                g.plotted_model = self.lqr_model;
+                if ekf {
+                    g.navigation = Some(super::guidance::navigated(d, self.seed)?);
+                }
+                Ok(Some(g))
+            };
+            let mpc = || -> Result<_, DesignError> {
+                if !self.guidance.contains(&Guidance::Mpc) {
+                    return Ok(None);
+                }
+                let mut g = super::mpc::mpc(d)?;
+                if ekf {
+                    g.navigation = Some(super::mpc::navigated(d, self.seed)?);
+                }
+                Ok(Some(g))
+            };
+            let (lqr, mpc) = rayon::join(lqr, mpc);
+            return Ok(EscapeOutput::Guidance(Box::new(Guided { lqr: lqr?, mpc: mpc? })));
         }
         Ok(EscapeOutput::Spiral(Box::new(escape(d, &self.options())?)))
     }

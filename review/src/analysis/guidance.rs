@@ -5,13 +5,14 @@
 
 use crate::{Design, DesignError};
 use serde::Serialize;
+use staging::trajectory::TrajectoryError;
 use staging::trajectory::dynamics::{self, PolarState, THETA, VR, VTHETA};
 use staging::trajectory::guidance::lqr::{
     GuidanceProblem, GuidanceResult, GuidedReference, LqrController, LqrModel, LqrWeights,
     escape_controller, fly_escape_with, fly_transfer_with, transfer_controller,
 };
 use staging::trajectory::navigation::{
-    NavigationNoise, NavigationProblem, NavigationSample, fly_navigation,
+    NavigationLaw, NavigationNoise, NavigationProblem, NavigationSample, fly_navigation,
 };
 use staging::trajectory::reference::{ReductionMassFlow, ReductionProblem, ReferenceTrajectory};
 
@@ -97,19 +98,32 @@ pub struct Run {
     pub min_radius_m: f64,
     /// The state at the end.
     pub final_state: State,
-    /// Largest residual of the Riccati solves (the gain's accuracy).
-    pub max_riccati_residual: f64,
+    /// Largest residual of the Riccati solves (the gain's accuracy; none for MPC).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub max_riccati_residual: Option<f64>,
     /// How it ended.
     pub outcome: Outcome,
+    /// Largest thrust magnitude over the maximum thrust, `max |F| / F_max`.
+    pub peak_thrust_fraction: f64,
+    /// Time-averaged `|F| / F_max`.
+    pub mean_thrust_fraction: f64,
     /// The run's samples: time (s), state, thrust (radial, tangential) in N (not in the JSON:
     /// the figures' data).
     #[serde(skip)]
     pub samples: Vec<(f64, PolarState, [f64; 2])>,
 }
 
-impl From<GuidanceResult> for Run {
-    fn from(r: GuidanceResult) -> Self {
+impl Run {
+    /// The run `r` flown with maximum thrust `f_max_n` (N).
+    pub fn of(r: GuidanceResult, f_max_n: f64) -> Self {
         let outcome = Outcome::of(r.crashed, r.radius_error, r.final_reference[0]);
+        let fraction = |u: &[f64; 2]| u[0].hypot(u[1]) / f_max_n;
+        // Each sample's thrust holds until the next one (the integrator's accepted steps).
+        let (mut impulse, mut span) = (0.0, 0.0);
+        for w in r.samples.windows(2) {
+            impulse += fraction(&w[0].2) * (w[1].0 - w[0].0);
+            span += w[1].0 - w[0].0;
+        }
         Self {
             end_time_h: r.t_end / staging::constants::HOUR,
             final_angle_error_deg: r.angle_error_deg,
@@ -119,6 +133,8 @@ impl From<GuidanceResult> for Run {
             final_state: (&r.final_state).into(),
             max_riccati_residual: r.max_riccati_residual,
             outcome,
+            peak_thrust_fraction: r.samples.iter().map(|s| fraction(&s.2)).fold(0.0, f64::max),
+            mean_thrust_fraction: if span > 0.0 { impulse / span } else { 0.0 },
             samples: r.samples,
         }
     }
@@ -242,17 +258,33 @@ pub struct Navigated {
     pub leo_to_geo: NavigatedRun,
 }
 
+impl NavigationAssumptions {
+    /// The defaults with `seed`, the filter text left to the guidance that flies on it.
+    pub(crate) fn new(seed: u64) -> Self {
+        Self {
+            filter: "",
+            noise: NavigationNoise::default(),
+            sample_s: NAVIGATION_SAMPLE_S,
+            initial_sigma: NAVIGATION_INITIAL_SIGMA,
+            seed,
+        }
+    }
+}
+
 /// Measurement interval of the navigation runs, s.
 pub const NAVIGATION_SAMPLE_S: f64 = 60.0;
 /// Initial estimate error, 1 sigma: 1 km, 0.01 deg, 0.1 m/s, 0.1 m/s, 10 g (a ground-determined
 /// orbit at hand-over).
 pub const NAVIGATION_INITIAL_SIGMA: [f64; 5] = [1e3, 1.745_329_251_994_33e-4, 0.1, 0.1, 0.01];
 
-fn navigated_run(
+/// One run of `law` on the estimate from `base`'s circular orbit up to `t_end` (s), measured
+/// against `reference`.
+pub(crate) fn navigated_run(
     base: &GuidanceProblem,
-    controller: &LqrController,
+    reference: &GuidedReference,
     t_end: f64,
     seed: u64,
+    law: &mut NavigationLaw<'_>,
 ) -> Result<NavigatedRun, DesignError> {
     let p = NavigationProblem {
         mu: base.mu,
@@ -263,13 +295,15 @@ fn navigated_run(
         sample_s: NAVIGATION_SAMPLE_S,
         duration_s: t_end,
     };
-    let run = fly_navigation(&p, seed, &|t, x| controller.command(t, x))?;
+    let run = fly_navigation(&p, seed, law)?;
     let Some(last) = run.samples.last() else {
-        return Err(DesignError::Trajectory(staging::trajectory::TrajectoryError::OutOfRange(
-            units::OutOfRange::new("navigation run length (s)", t_end, "at least one sample"),
-        )));
+        return Err(DesignError::Trajectory(TrajectoryError::OutOfRange(units::OutOfRange::new(
+            "navigation run length (s)",
+            t_end,
+            "at least one sample",
+        ))));
     };
-    let x_ref = controller.reference.state(last.t_s);
+    let x_ref = reference.state(last.t_s);
     let radius_error = last.truth[0] - x_ref[0];
     let outcome = Outcome::of(run.crashed, radius_error, x_ref[0]);
     let r = last.estimate[0];
@@ -285,6 +319,22 @@ fn navigated_run(
         mean_nees: run.samples.iter().map(|s| s.nees).sum::<f64>() / run.samples.len() as f64,
         samples: run.samples,
     })
+}
+
+/// `run` on an LQR controller's commands.
+fn navigated_lqr(
+    base: &GuidanceProblem,
+    controller: &LqrController,
+    t_end: f64,
+    seed: u64,
+) -> Result<NavigatedRun, DesignError> {
+    navigated_run(
+        base,
+        &controller.reference,
+        t_end,
+        seed,
+        &mut |t, x| Ok(controller.command(t, x)),
+    )
 }
 
 /// The exact-model runs of [`lqr`] flown on the EKF's estimate (thesis 4.2.2), with `seed`.
@@ -303,18 +353,15 @@ pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
             TRANSFER_REFERENCE_FRACTION,
             TRANSFER_HOLD_ORBITS,
         )?;
-        navigated_run(&g, &ctl, t_end, seed)
+        navigated_lqr(&g, &ctl, t_end, seed)
     };
     let (esc, t_esc) = escape_controller(&base, c)?;
     Ok(Navigated {
         assumptions: NavigationAssumptions {
             filter: "continuous-discrete EKF on thesis eq 4.34 (eqs 4.27-4.33), measurements eq 4.36 sampled each 60 s; the LQR of the exact model commands on the estimate, held until the next sample",
-            noise: NavigationNoise::default(),
-            sample_s: NAVIGATION_SAMPLE_S,
-            initial_sigma: NAVIGATION_INITIAL_SIGMA,
-            seed,
+            ..NavigationAssumptions::new(seed)
         },
-        escape_reduced_reference: navigated_run(&base, &esc, t_esc, seed)?,
+        escape_reduced_reference: navigated_lqr(&base, &esc, t_esc, seed)?,
         meo_to_geo: transfer(MEO_RADIUS_M, seed.wrapping_add(1))?,
         leo_to_geo: transfer(LEO_RADIUS_M, seed.wrapping_add(2))?,
     })
@@ -396,10 +443,10 @@ pub fn lqr(d: &Design) -> Result<LqrGuidance, DesignError> {
             assumptions,
             escape_reduced_reference: ReducedEscape {
                 c,
-                run: fly_escape_with(model, &base, c)?.into(),
+                run: Run::of(fly_escape_with(model, &base, c)?, base.f_max),
             },
-            meo_to_geo: transfer(MEO_RADIUS_M)?.into(),
-            leo_to_geo: transfer(LEO_RADIUS_M)?.into(),
+            meo_to_geo: Run::of(transfer(MEO_RADIUS_M)?, ten.f_max),
+            leo_to_geo: Run::of(transfer(LEO_RADIUS_M)?, ten.f_max),
         })
     };
     let weights = "Bryson: 100 km, 1 deg, 10 m/s, 10 m/s; R = I / F_max^2";

@@ -11,6 +11,7 @@ pub mod guidance;
 pub mod mission;
 pub mod mjcf;
 pub mod modes;
+pub mod mpc;
 pub mod nea;
 pub mod request;
 pub mod simulate;

@@ -34,6 +34,14 @@ pub enum TrajectoryError {
         /// What failed.
         reason: &'static str,
     },
+    /// A model-predictive-control horizon problem has no solution.
+    #[error("MPC horizon problem at t = {t} s not solved: {reason}")]
+    Mpc {
+        /// Time (s).
+        t: f64,
+        /// What failed.
+        reason: &'static str,
+    },
 }
 
 impl TrajectoryError {

@@ -311,6 +311,9 @@ pub struct NavigationSample {
     pub thrust_n: [f64; 2],
 }
 
+/// A thrust law on the estimate: `(t, estimate) -> thrust (N)`, fallible (an MPC solve can fail).
+pub type NavigationLaw<'a> = dyn FnMut(f64, &PolarState) -> Result<[f64; 2], TrajectoryError> + 'a;
+
 /// A navigation run: the filter at every sample, and whether the truth fell to the Earth (the
 /// run stops there).
 #[derive(Clone, Debug, PartialEq)]
@@ -322,16 +325,16 @@ pub struct NavigationRun {
 }
 
 /// Flies `p` with seed `seed`; `law(t, estimate)` gives the thrust (N) held until the next
-/// sample. The truth is propagated with fourth-order Runge-Kutta at [`MAX_SUBSTEP_S`] with a
+/// sample (a law may hold it longer itself, as the MPC does over its control step). The truth is propagated with fourth-order Runge-Kutta at [`MAX_SUBSTEP_S`] with a
 /// piecewise-constant acceleration noise of density [`NavigationNoise::acceleration_psd_m2_s3`]
 /// (each substep `h` draws `N(0, q / h)`), the process the filter's `Q` describes.
 ///
 /// # Errors
-/// [`TrajectoryError`] for invalid inputs or a diverged filter.
+/// [`TrajectoryError`] for invalid inputs, a diverged filter or a failing law.
 pub fn fly_navigation(
     p: &NavigationProblem,
     seed: u64,
-    law: &dyn Fn(f64, &PolarState) -> [f64; 2],
+    law: &mut NavigationLaw<'_>,
 ) -> Result<NavigationRun, TrajectoryError> {
     crate::check::positive("sample interval (s)", p.sample_s)?;
     crate::check::positive("duration (s)", p.duration_s)?;
@@ -349,7 +352,7 @@ pub fn fly_navigation(
     let mut out = Vec::with_capacity(steps);
     let mut t = 0.0;
     for _ in 0..steps {
-        let u = law(t, &ekf.x);
+        let u = law(t, &ekf.x)?;
         for _ in 0..sub {
             let w = [
                 0.0,

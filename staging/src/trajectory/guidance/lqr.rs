@@ -25,14 +25,19 @@ use nalgebra::DMatrix;
 
 /// Bryson's-rule scales: the error in each state that costs as much as full thrust.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct LqrWeights {
     /// Radius error scale (m).
+    #[cfg_attr(feature = "serde", serde(rename = "r_m"))]
     pub r: f64,
     /// Angular position error scale (rad).
+    #[cfg_attr(feature = "serde", serde(rename = "theta_rad"))]
     pub theta: f64,
     /// Radial velocity error scale (m/s).
+    #[cfg_attr(feature = "serde", serde(rename = "v_r_m_s"))]
     pub v_r: f64,
     /// Angular velocity error scale (m/s).
+    #[cfg_attr(feature = "serde", serde(rename = "v_theta_m_s"))]
     pub v_theta: f64,
 }
 
@@ -165,6 +170,15 @@ impl GuidedReference {
         }
     }
 
+    /// Last time (s) the reference is defined: its escape time for the escape (A.12 has a pole
+    /// there), `inf` for a transfer (the circular hold goes on).
+    pub fn end_time(&self) -> f64 {
+        match self {
+            Self::Transfer { .. } => f64::INFINITY,
+            Self::Escape { reference } => reference.escape_time(),
+        }
+    }
+
     /// Feed-forward thrust `u0` (N) at `t` (s) for mass `m` (kg).
     pub fn feedforward(&self, t: f64, m: f64) -> [f64; 2] {
         match self {
@@ -290,8 +304,8 @@ pub struct GuidanceResult {
     pub crashed: bool,
     /// Specific energy reached zero.
     pub escaped: bool,
-    /// Largest Riccati residual of the gain schedule.
-    pub max_riccati_residual: f64,
+    /// Largest Riccati residual of the gain schedule (`None` for MPC, which solves none).
+    pub max_riccati_residual: Option<f64>,
     /// `(t, state, command)` after every accepted step.
     pub samples: Vec<(f64, PolarState, [f64; 2])>,
 }
@@ -371,20 +385,40 @@ pub(super) fn propagate<L: ThrustLaw>(
     let stop = integ.advance_observed(&dynamics, t_end, &events, &mut |t, y| {
         samples.push((t, *y, law.thrust(t, y)));
     })?;
-    let y = *integ.y();
-    let t = integ.t();
+    let crashed = matches!(stop, Stop::Event { index: 0, .. });
+    Ok(guidance_result(
+        p,
+        reference,
+        integ.t(),
+        *integ.y(),
+        crashed,
+        Some(max_riccati_residual),
+        samples,
+    ))
+}
+
+/// The result of a run that ended at `t` (s) in state `y`, measured against `reference`.
+pub(super) fn guidance_result(
+    p: &GuidanceProblem,
+    reference: &GuidedReference,
+    t: f64,
+    y: PolarState,
+    crashed: bool,
+    max_riccati_residual: Option<f64>,
+    samples: Vec<(f64, PolarState, [f64; 2])>,
+) -> GuidanceResult {
     let x_ref = reference.state(t);
-    Ok(GuidanceResult {
+    GuidanceResult {
         t_end: t,
         final_state: y,
         final_reference: x_ref,
         angle_error_deg: (y[THETA] - x_ref[1]).to_degrees(),
         radius_error: y[R] - x_ref[0],
-        crashed: matches!(stop, Stop::Event { index: 0, .. }),
+        crashed,
         escaped: specific_energy(p.mu, &y) >= 0.0,
         max_riccati_residual,
         samples,
-    })
+    }
 }
 
 /// The scheduled-gain controller tracking `reference` up to `t_end` (s), and the largest

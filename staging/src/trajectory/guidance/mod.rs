@@ -1,8 +1,9 @@
-//! Guidance along the analytical reference: the Riccati solver and LQR tracking (thesis 4.2.1),
+//! Guidance along the analytical reference (thesis 4.2.1): the Riccati solver and LQR tracking,
 //! designed either on the exact Jacobian with scheduled gains ([`lqr`]) or on the thesis' printed
-//! eq 4.7 with one fixed gain ([`thesis`]); [`lqr::LqrModel`] selects between them.
-//! MPC and EKF navigation are later work.
+//! eq 4.7 with one fixed gain ([`thesis`]), [`lqr::LqrModel`] selecting between them; and model
+//! predictive control with direct transcription under the thrust cone ([`mpc`]).
 
 pub mod care;
 pub mod lqr;
+pub mod mpc;
 pub mod thesis;
