@@ -55,8 +55,31 @@ pub fn test(root: &Path) -> Result<()> {
     // (and installs into a fresh venv).
     let wheel = crate::wheel::build(root, &env, crate::wheel::Profile::Dev)?;
     crate::wheel::install(&env, &wheel)?;
-    cargo(root, &env, &["test", "-p", "fmu"], "cargo test -p fmu")?;
-    pytest(root, &env, &fmu, &wheel)
+    // fmu's tests compile much of the workspace again (its importer's feature set, above), while
+    // pytest runs mostly on one core: side by side they take the longer of the two, not the sum.
+    // The fmu run's output is kept in a log and printed once pytest is done.
+    let log_path = env.target_dir(root).join("xtask-fmu-tests.log");
+    let log = std::fs::File::create(&log_path)
+        .with_context(|| format!("creating {}", log_path.display()))?;
+    eprintln!("xtask: cargo test -p fmu (beside pytest; output in {})", log_path.display());
+    let mut fmu_tests = env
+        .cargo(root)
+        .args(["test", "-p", "fmu"])
+        .stdout(log.try_clone().context("the fmu test log")?)
+        .stderr(log)
+        .spawn()
+        .context("starting cargo test -p fmu")?;
+    let python = pytest(root, &env, &fmu, &wheel);
+    let status = fmu_tests.wait().context("waiting for cargo test -p fmu")?;
+    let text = std::fs::read_to_string(&log_path).unwrap_or_default();
+    eprintln!("xtask: cargo test -p fmu output:\n{text}");
+    if !status.success() {
+        bail!(
+            "cargo test -p fmu failed ({status}); its output is above and in {}",
+            log_path.display()
+        );
+    }
+    python
 }
 
 /// The workspace's Rust tests but fmu's. With cargo-nextest (on every machine this project

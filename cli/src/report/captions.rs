@@ -69,6 +69,30 @@ pub const CAPTIONS: &[(&str, &str)] = &[
         "LQR-guided MEO-to-GEO and LEO-to-GEO transfers at ten times the thrust, with their references (thesis Figs 4-6, 4-12). Each radius should follow its reference and settle on GEO.",
     ),
     (
+        "escape_navigation_error.png",
+        "Position estimation error of the EKF while the LQR flies MEO to GEO on its estimate, radial and along-track, against the filter's own 3-sigma bounds (thesis 4.2.2). A consistent filter keeps each error under its bound nearly all the time.",
+    ),
+    (
+        "escape_mpc_meo_trajectory.png",
+        "MPC-guided MEO-to-GEO transfer at ten times the thrust in the orbit plane, with its reference and both final positions marked (thesis Fig 4-8). The title gives the final angle between them; the spiral should lie on the reference.",
+    ),
+    (
+        "escape_mpc_meo_thrust.png",
+        "Radial and angular thrust the MPC applies on the MEO-to-GEO transfer, over the maximum (thesis Fig 4-9). The angular share carries the spiral; the spikes at the start and at arrival are the controller locking on; nothing may pass +-1.",
+    ),
+    (
+        "escape_mpc_leo_trajectory.png",
+        "MPC-guided LEO-to-GEO transfer with a four-orbit horizon, against its reference, final positions marked (thesis Fig 4-14). Where the thesis' LQR falls inward, this run should stay on the reference to GEO.",
+    ),
+    (
+        "escape_mpc_leo_thrust.png",
+        "Radial and angular thrust of the MPC on the LEO-to-GEO transfer, over the maximum (thesis Fig 4-15). The angular thrust should stay positive through the transfer (the thesis' LQR brakes and falls inward).",
+    ),
+    (
+        "escape_mpc_navigation_error.png",
+        "Position estimation error of the EKF while the MPC flies MEO to GEO on its estimate, radial and along-track, against the filter's 3-sigma bounds (thesis 4.2.2).",
+    ),
+    (
         "degrade_fig9.png",
         "Total Delta-V density after the stage degrades (paper Fig 9): ejecting the degraded stage at once against holding it, then ejecting. The area right of the target line is the probability of success; the better policy has more of it.",
     ),
