@@ -37,7 +37,17 @@ pub struct Args {
 pub fn run(args: &Args, ctx: &Context) -> Result<()> {
     let d = ctx.design()?;
     let req = &args.request;
-    let out = req.run(d).context("escape analysis")?;
+    // The guidance runs take minutes (the MPC's thousands of solves): a bar in percent of their
+    // simulated time.
+    let bar = match req.observed_runs() {
+        0 => indicatif::ProgressBar::hidden(),
+        n => crate::progress::bar(100, &format!("{n} guidance runs"), "%", ctx.json),
+    };
+    let out = req
+        .run_observed(d, &|done, total| bar.set_position((100 * done / total.max(1)) as u64))
+        .context("escape analysis");
+    bar.finish_and_clear();
+    let out = out?;
     let e = match out {
         EscapeOutput::STable(t) => return print_s_table(&t, ctx),
         EscapeOutput::Guidance(g) => return print_guidance(&g, d, ctx),

@@ -431,6 +431,28 @@ impl EscapeRequest {
     /// # Errors
     /// As [`s_table`], [`super::guidance::lqr`], [`super::mpc::mpc`] and [`escape`].
     pub fn run(&self, d: &Design) -> Result<EscapeOutput, DesignError> {
+        self.run_observed(d, &|_, _| {})
+    }
+
+    /// How many long runs (the MPC's, those on the estimate) [`EscapeRequest::run_observed`]
+    /// reports on.
+    pub fn observed_runs(&self) -> usize {
+        let lqr = self.guidance.contains(&Guidance::Lqr);
+        let mpc = self.guidance.contains(&Guidance::Mpc);
+        let navigated = if self.navigation.is_some() { super::guidance::NAVIGATED_RUNS } else { 0 };
+        usize::from(mpc) * super::mpc::MPC_RUNS + (usize::from(lqr) + usize::from(mpc)) * navigated
+    }
+
+    /// [`EscapeRequest::run`], with `progress(done, total)` as the long guidance runs go (in
+    /// thousandths of a run; [`EscapeRequest::observed_runs`] of them).
+    ///
+    /// # Errors
+    /// As [`EscapeRequest::run`].
+    pub fn run_observed(
+        &self,
+        d: &Design,
+        progress: &(dyn Fn(usize, usize) + Sync),
+    ) -> Result<EscapeOutput, DesignError> {
         if self.s_table {
             return Ok(EscapeOutput::STable(s_table(self.rtol)?));
         }
@@ -443,6 +465,8 @@ impl EscapeRequest {
         }
         if !self.guidance.is_empty() {
             let ekf = self.navigation == Some(Navigation::Ekf);
+            let progress = super::guidance::Progress::new(self.observed_runs(), progress);
+            let progress = &progress;
             let lqr = || -> Result<_, DesignError> {
                 if !self.guidance.contains(&Guidance::Lqr) {
                     return Ok(None);
@@ -450,7 +474,7 @@ impl EscapeRequest {
                 let mut g = super::guidance::lqr(d)?;
                 g.plotted_model = self.lqr_model;
                 if ekf {
-                    g.navigation = Some(super::guidance::navigated(d, self.seed)?);
+                    g.navigation = Some(super::guidance::navigated(d, self.seed, progress)?);
                 }
                 Ok(Some(g))
             };
@@ -458,9 +482,9 @@ impl EscapeRequest {
                 if !self.guidance.contains(&Guidance::Mpc) {
                     return Ok(None);
                 }
-                let mut g = super::mpc::mpc(d)?;
+                let mut g = super::mpc::mpc(d, progress)?;
                 if ekf {
-                    g.navigation = Some(super::mpc::navigated(d, self.seed)?);
+                    g.navigation = Some(super::mpc::navigated(d, self.seed, progress)?);
                 }
                 Ok(Some(g))
             };

@@ -271,6 +271,42 @@ impl NavigationAssumptions {
     }
 }
 
+/// Progress of the long guidance runs (the MPC's, those on the estimate), each as the fraction
+/// of its planned simulated time, reported as `(done, total)` in thousandths of a run.
+pub struct Progress<'a> {
+    slots: Vec<std::sync::atomic::AtomicUsize>,
+    next: std::sync::atomic::AtomicUsize,
+    report: &'a (dyn Fn(usize, usize) + Sync),
+}
+
+impl<'a> Progress<'a> {
+    /// Thousandths of a run.
+    const PER_RUN: usize = 1000;
+
+    /// For `runs` runs, calling `report(done, total)`.
+    pub fn new(runs: usize, report: &'a (dyn Fn(usize, usize) + Sync)) -> Self {
+        Self {
+            slots: (0..runs).map(|_| std::sync::atomic::AtomicUsize::new(0)).collect(),
+            next: std::sync::atomic::AtomicUsize::new(0),
+            report,
+        }
+    }
+
+    /// A run's reporter: `fraction` of it done (a run past the count reports nothing).
+    pub(crate) fn run(&self) -> impl Fn(f64) + '_ {
+        use std::sync::atomic::Ordering::Relaxed;
+        let slot = self.next.fetch_add(1, Relaxed);
+        move |fraction: f64| {
+            let Some(s) = self.slots.get(slot) else { return };
+            let now = (fraction.clamp(0.0, 1.0) * Self::PER_RUN as f64) as usize;
+            if s.swap(now, Relaxed) != now {
+                let done = self.slots.iter().map(|s| s.load(Relaxed)).sum();
+                (self.report)(done, self.slots.len() * Self::PER_RUN);
+            }
+        }
+    }
+}
+
 /// Measurement interval of the navigation runs, s.
 pub const NAVIGATION_SAMPLE_S: f64 = 60.0;
 /// Initial estimate error, 1 sigma: 1 km, 0.01 deg, 0.1 m/s, 0.1 m/s, 10 g (a ground-determined
@@ -285,6 +321,7 @@ pub(crate) fn navigated_run(
     t_end: f64,
     seed: u64,
     law: &mut NavigationLaw<'_>,
+    progress: &dyn Fn(f64),
 ) -> Result<NavigatedRun, DesignError> {
     let p = NavigationProblem {
         mu: base.mu,
@@ -295,7 +332,10 @@ pub(crate) fn navigated_run(
         sample_s: NAVIGATION_SAMPLE_S,
         duration_s: t_end,
     };
-    let run = fly_navigation(&p, seed, law)?;
+    let run = fly_navigation(&p, seed, &mut |t, x| {
+        progress(t / t_end);
+        law(t, x)
+    })?;
     let Some(last) = run.samples.last() else {
         return Err(DesignError::Trajectory(TrajectoryError::OutOfRange(units::OutOfRange::new(
             "navigation run length (s)",
@@ -327,21 +367,21 @@ fn navigated_lqr(
     controller: &LqrController,
     t_end: f64,
     seed: u64,
+    progress: &Progress<'_>,
 ) -> Result<NavigatedRun, DesignError> {
-    navigated_run(
-        base,
-        &controller.reference,
-        t_end,
-        seed,
-        &mut |t, x| Ok(controller.command(t, x)),
-    )
+    let law = &mut |t, x: &PolarState| Ok(controller.command(t, x));
+    navigated_run(base, &controller.reference, t_end, seed, law, &progress.run())
 }
 
-/// The exact-model runs of [`lqr`] flown on the EKF's estimate (thesis 4.2.2), with `seed`.
+/// Runs [`navigated`] flies.
+pub const NAVIGATED_RUNS: usize = 3;
+
+/// The exact-model runs of [`lqr`] flown on the EKF's estimate (thesis 4.2.2), with `seed`,
+/// each reporting to `progress`.
 ///
 /// # Errors
 /// [`DesignError::Trajectory`] when a Riccati solve fails or the filter diverges.
-pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
+pub fn navigated(d: &Design, seed: u64, progress: &Progress<'_>) -> Result<Navigated, DesignError> {
     let base = base_problem(d);
     let (c, _) = reduced_reference(d)?;
     let ten = GuidanceProblem { f_max: TRANSFER_THRUST_MULTIPLE * base.f_max, ..base };
@@ -353,7 +393,7 @@ pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
             TRANSFER_REFERENCE_FRACTION,
             TRANSFER_HOLD_ORBITS,
         )?;
-        navigated_lqr(&g, &ctl, t_end, seed)
+        navigated_lqr(&g, &ctl, t_end, seed, progress)
     };
     let (esc, t_esc) = escape_controller(&base, c)?;
     Ok(Navigated {
@@ -361,7 +401,7 @@ pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
             filter: "continuous-discrete EKF on thesis eq 4.34 (eqs 4.27-4.33), measurements eq 4.36 sampled each 60 s; the LQR of the exact model commands on the estimate, held until the next sample",
             ..NavigationAssumptions::new(seed)
         },
-        escape_reduced_reference: navigated_lqr(&base, &esc, t_esc, seed)?,
+        escape_reduced_reference: navigated_lqr(&base, &esc, t_esc, seed, progress)?,
         meo_to_geo: transfer(MEO_RADIUS_M, seed.wrapping_add(1))?,
         leo_to_geo: transfer(LEO_RADIUS_M, seed.wrapping_add(2))?,
     })

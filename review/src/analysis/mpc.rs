@@ -5,8 +5,8 @@
 //! horizon at GEO (the thesis publishes neither weights nor step counts).
 
 use super::guidance::{
-    LEO_RADIUS_M, MEO_RADIUS_M, Navigated, NavigatedRun, NavigationAssumptions, Outcome, Run,
-    TRANSFER_HOLD_ORBITS, TRANSFER_REFERENCE_FRACTION, TRANSFER_THRUST_MULTIPLE, base_problem,
+    LEO_RADIUS_M, MEO_RADIUS_M, Navigated, NavigatedRun, NavigationAssumptions, Outcome, Progress,
+    Run, TRANSFER_HOLD_ORBITS, TRANSFER_REFERENCE_FRACTION, TRANSFER_THRUST_MULTIPLE, base_problem,
     navigated_run, reduced_reference,
 };
 use crate::{Design, DesignError};
@@ -15,8 +15,8 @@ use serde::Serialize;
 use staging::trajectory::dynamics;
 use staging::trajectory::guidance::lqr::GuidanceProblem;
 use staging::trajectory::guidance::mpc::{
-    MpcController, MpcResult, MpcSettings, SolveStats, escape_mpc, fly_escape_mpc,
-    fly_transfer_mpc, transfer_mpc,
+    MpcController, MpcResult, MpcSettings, SolveStats, escape_mpc, fly_escape_mpc_observed,
+    fly_transfer_mpc_observed, transfer_mpc,
 };
 
 /// One MPC run.
@@ -124,26 +124,33 @@ fn run_of(res: MpcResult, f_max: f64, settings: MpcSettings) -> Result<MpcRun, D
     Ok(MpcRun { run: Run::of(res.run, f_max), settings, solves })
 }
 
-/// Flies the three runs and the weights study, side by side on the machine's cores.
+/// Runs [`mpc`] flies: the three and the weights study's others.
+pub const MPC_RUNS: usize = 3 + WEIGHT_FACTORS.len() * ARRIVED_HORIZONS.len() - 1;
+
+/// Flies the three runs and the weights study, side by side on the machine's cores, each
+/// reporting to `progress`.
 ///
 /// # Errors
 /// [`DesignError::Trajectory`] when a horizon problem or the integrator fails.
-pub fn mpc(d: &Design) -> Result<MpcGuidance, DesignError> {
+pub fn mpc(d: &Design, progress: &Progress<'_>) -> Result<MpcGuidance, DesignError> {
     let base = base_problem(d);
     let (c, _) = reduced_reference(d)?;
     let ten = GuidanceProblem { f_max: TRANSFER_THRUST_MULTIPLE * base.f_max, ..base };
     let thesis = MpcSettings::half_orbit();
     let fly = |flight: Flight, s: MpcSettings| -> Result<MpcRun, DesignError> {
+        let report = progress.run();
+        let on_step = &mut |f: f64| report(f);
         match flight {
-            Flight::Escape => run_of(fly_escape_mpc(&base, c, s)?, base.f_max, s),
+            Flight::Escape => run_of(fly_escape_mpc_observed(&base, c, s, on_step)?, base.f_max, s),
             Flight::Transfer(r0) => {
                 let p = GuidanceProblem { r0, ..ten };
-                let res = fly_transfer_mpc(
+                let res = fly_transfer_mpc_observed(
                     &p,
                     dynamics::R_GEO,
                     TRANSFER_REFERENCE_FRACTION,
                     TRANSFER_HOLD_ORBITS,
                     s,
+                    on_step,
                 )?;
                 run_of(res, ten.f_max, s)
             }
@@ -224,17 +231,19 @@ fn navigated_mpc_run(
     mut ctl: MpcController,
     t_end: f64,
     seed: u64,
+    progress: &Progress<'_>,
 ) -> Result<NavigatedRun, DesignError> {
     let reference = ctl.reference;
-    navigated_run(base, &reference, t_end, seed, &mut |t, x| ctl.command(t, x))
+    let law = &mut |t, x: &_| ctl.command(t, x);
+    navigated_run(base, &reference, t_end, seed, law, &progress.run())
 }
 
 /// The three MPC runs of [`mpc`] flown on the EKF's estimate (thesis 4.2.2), with `seed` (the
-/// same draws as the LQR's on the estimate).
+/// same draws as the LQR's on the estimate), each reporting to `progress`.
 ///
 /// # Errors
 /// [`DesignError::Trajectory`] when a horizon problem fails or the filter diverges.
-pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
+pub fn navigated(d: &Design, seed: u64, progress: &Progress<'_>) -> Result<Navigated, DesignError> {
     let base = base_problem(d);
     let (c, _) = reduced_reference(d)?;
     let ten = GuidanceProblem { f_max: TRANSFER_THRUST_MULTIPLE * base.f_max, ..base };
@@ -242,7 +251,7 @@ pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
         match flight {
             Flight::Escape => {
                 let (ctl, t_end) = escape_mpc(&base, c, MpcSettings::half_orbit())?;
-                navigated_mpc_run(&base, ctl, t_end, seed)
+                navigated_mpc_run(&base, ctl, t_end, seed, progress)
             }
             Flight::Transfer(r0) => {
                 let g = GuidanceProblem { r0, ..ten };
@@ -259,7 +268,7 @@ pub fn navigated(d: &Design, seed: u64) -> Result<Navigated, DesignError> {
                     TRANSFER_HOLD_ORBITS,
                     s,
                 )?;
-                navigated_mpc_run(&g, ctl, t_end, seed.wrapping_add(offset))
+                navigated_mpc_run(&g, ctl, t_end, seed.wrapping_add(offset), progress)
             }
         }
     };

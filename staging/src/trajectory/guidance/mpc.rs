@@ -560,6 +560,7 @@ fn fly(
     p: &GuidanceProblem,
     mut ctl: MpcController,
     t_end: f64,
+    progress: &mut dyn FnMut(f64),
 ) -> Result<MpcResult, TrajectoryError> {
     let dynamics = |u| PlanarDynamics {
         mu: p.mu,
@@ -588,6 +589,7 @@ fn fly(
         if integ.t() >= t_end {
             break;
         }
+        progress(integ.t() / t_end);
         let y = *integ.y();
         u = ctl.command(integ.t(), &y)?;
         integ.reset(&dynamics(u), integ.t(), y)?;
@@ -636,8 +638,24 @@ pub fn fly_transfer_mpc(
     hold_orbits: f64,
     settings: MpcSettings,
 ) -> Result<MpcResult, TrajectoryError> {
+    fly_transfer_mpc_observed(p, r_final, reference_fraction, hold_orbits, settings, &mut |_| {})
+}
+
+/// [`fly_transfer_mpc`], calling `progress(fraction)` with the fraction of the planned time flown
+/// after every control step (for a progress bar: a run is thousands of steps).
+///
+/// # Errors
+/// As [`fly_transfer_mpc`].
+pub fn fly_transfer_mpc_observed(
+    p: &GuidanceProblem,
+    r_final: f64,
+    reference_fraction: f64,
+    hold_orbits: f64,
+    settings: MpcSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<MpcResult, TrajectoryError> {
     let (ctl, t_end) = transfer_mpc(p, r_final, reference_fraction, hold_orbits, settings)?;
-    fly(p, ctl, t_end)
+    fly(p, ctl, t_end, progress)
 }
 
 /// The escape along the reduced reference of [`super::lqr::fly_escape`] under MPC.
@@ -649,6 +667,19 @@ pub fn fly_escape_mpc(
     c_factor: f64,
     settings: MpcSettings,
 ) -> Result<MpcResult, TrajectoryError> {
+    fly_escape_mpc_observed(p, c_factor, settings, &mut |_| {})
+}
+
+/// [`fly_escape_mpc`] with `progress`, as [`fly_transfer_mpc_observed`].
+///
+/// # Errors
+/// As [`fly_escape_mpc`].
+pub fn fly_escape_mpc_observed(
+    p: &GuidanceProblem,
+    c_factor: f64,
+    settings: MpcSettings,
+    progress: &mut dyn FnMut(f64),
+) -> Result<MpcResult, TrajectoryError> {
     let (ctl, t_end) = escape_mpc(p, c_factor, settings)?;
-    fly(p, ctl, t_end)
+    fly(p, ctl, t_end, progress)
 }
