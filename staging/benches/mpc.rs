@@ -9,22 +9,14 @@ mod common;
 use std::hint::black_box;
 
 use staging::constants::HOUR;
-use staging::trajectory::dynamics::{G0, MU_EARTH, R_GEO};
-use staging::trajectory::guidance::lqr::{GuidanceProblem, LqrWeights};
+use staging::trajectory::dynamics::R_GEO;
+use staging::trajectory::guidance::lqr::GuidanceProblem;
 use staging::trajectory::guidance::mpc::{
     HorizonSolver, MpcSettings, SolveStats, fly_transfer_mpc, transfer_mpc,
 };
 
 fn main() {
-    let p = GuidanceProblem {
-        mu: MU_EARTH,
-        r0: 20_000e3,
-        m0: 4.0,
-        f_max: 6.4e-3,
-        exhaust_velocity: 1000.0 * G0,
-        weights: LqrWeights::default(),
-        schedule_points: 400,
-    };
+    let p = GuidanceProblem::thesis_transfer();
     for (name, r0, settings) in [
         ("MEO->GEO, 20 nodes", 20_000e3, MpcSettings::half_orbit()),
         ("LEO->GEO, 40 nodes", 7000e3, MpcSettings::four_orbits()),

@@ -5,23 +5,15 @@
 
 use nalgebra::{SMatrix, SVector};
 use staging::constants::HOUR;
-use staging::trajectory::dynamics::{G0, MU_EARTH, R_GEO};
-use staging::trajectory::guidance::lqr::{GuidanceProblem, LqrWeights};
+use staging::trajectory::dynamics::R_GEO;
+use staging::trajectory::guidance::lqr::GuidanceProblem;
 use staging::trajectory::guidance::mpc::{
     HorizonProblem, HorizonSolver, MpcResult, MpcSettings, SolveStats, fly_escape_mpc,
     fly_transfer_mpc, transfer_mpc,
 };
 
 fn ten_x_minimum() -> GuidanceProblem {
-    GuidanceProblem {
-        mu: MU_EARTH,
-        r0: 20_000e3,
-        m0: 4.0,
-        f_max: 6.4e-3,
-        exhaust_velocity: 1000.0 * G0,
-        weights: LqrWeights::default(),
-        schedule_points: 400,
-    }
+    GuidanceProblem::thesis_transfer()
 }
 
 /// A MEO->GEO horizon problem 30 h into the transfer, the spacecraft 50 km high, 0.05 deg

@@ -51,15 +51,7 @@ fn orbital_lqr_residual_and_closed_loop_stability() {
 }
 
 fn ten_x_minimum() -> GuidanceProblem {
-    GuidanceProblem {
-        mu: MU_EARTH,
-        r0: 20_000e3,
-        m0: 4.0,
-        f_max: 6.4e-3,
-        exhaust_velocity: 1000.0 * G0,
-        weights: LqrWeights::default(),
-        schedule_points: 400,
-    }
+    GuidanceProblem::thesis_transfer()
 }
 
 /// Thesis 4.2.3 MEO->GEO: 4 kg, 10x the minimum thrust, reference at 75 % of it, three GEO orbits

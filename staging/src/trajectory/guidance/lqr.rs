@@ -310,6 +310,22 @@ pub struct GuidanceResult {
     pub samples: Vec<(f64, PolarState, [f64; 2])>,
 }
 
+impl GuidanceProblem {
+    /// Thesis 4.2.3's transfer spacecraft: 4 kg, 10x the 0.64 mN minimum thrust of a 3U iEPS
+    /// system, Isp 1000 s, from the 20 000 km MEO orbit; Bryson weights, 400 schedule points.
+    pub fn thesis_transfer() -> Self {
+        Self {
+            mu: super::super::dynamics::MU_EARTH,
+            r0: 20_000e3,
+            m0: 4.0,
+            f_max: 6.4e-3,
+            exhaust_velocity: 1000.0 * crate::constants::G0,
+            weights: LqrWeights::default(),
+            schedule_points: 400,
+        }
+    }
+}
+
 fn check_problem(p: &GuidanceProblem) -> Result<(), TrajectoryError> {
     for (name, v) in [
         ("mu", p.mu),
