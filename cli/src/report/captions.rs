@@ -90,7 +90,7 @@ pub const CAPTIONS: &[(&str, &str)] = &[
     ),
     (
         "escape_mpc_navigation_error.png",
-        "Position estimation error of the EKF while the MPC flies MEO to GEO on its estimate, radial and along-track, against the filter's 3-sigma bounds (thesis 4.2.2).",
+        "Position estimation error of the EKF while the MPC flies MEO to GEO on its estimate, radial and along-track, against the filter's 3-sigma bounds (thesis 4.2.2). As under LQR, each error should stay under its bound nearly all the time (a brief excursion is expected: a 3-sigma bound is not a hard limit).",
     ),
     (
         "degrade_fig9.png",

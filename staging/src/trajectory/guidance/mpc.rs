@@ -302,6 +302,11 @@ impl HorizonSolver {
         for q in h.q {
             crate::check::positive("Q diagonal", q)?;
         }
+        // The solver takes only finite data (a diverged state or reference would reach it here).
+        let data = h.ad.iter().chain(h.bd.iter()).chain(&h.x0).chain(h.u0.iter().flatten());
+        for &v in data {
+            crate::check::finite("horizon problem data (A_d, B_d, x0, u0)", v)?;
+        }
         let c = conic(h);
         let q = vec![0.0; 6 * n];
         let fail = |reason| TrajectoryError::Mpc { t, reason };
