@@ -289,21 +289,22 @@ pub enum Guidance {
     Mpc,
 }
 
-/// A list field that also takes one bare value (`"lqr"` as `["lqr"]`), as the flag does.
-fn one_or_many<'de, D, T>(d: D) -> Result<Vec<T>, D::Error>
-where
-    D: serde::Deserializer<'de>,
-    T: Deserialize<'de>,
-{
+/// The guidance list as a request file writes it: a list, one bare name (`"lqr"` as `["lqr"]`,
+/// as the flag takes it), or `null` (none, as the field's earlier optional form wrote it).
+fn guidance_list<'de, D: serde::Deserializer<'de>>(d: D) -> Result<Vec<Guidance>, D::Error> {
     #[derive(Deserialize)]
     #[serde(untagged)]
-    enum OneOrMany<T> {
-        One(T),
-        Many(Vec<T>),
+    enum OneOrMany {
+        One(Guidance),
+        Many(Vec<Guidance>),
     }
-    Ok(match OneOrMany::deserialize(d)? {
-        OneOrMany::One(t) => vec![t],
-        OneOrMany::Many(v) => v,
+    let v = Option::<OneOrMany>::deserialize(d).map_err(|_| {
+        serde::de::Error::custom(r#"guidance: expected "lqr", "mpc" or a list of them"#)
+    })?;
+    Ok(match v {
+        None => Vec::new(),
+        Some(OneOrMany::One(g)) => vec![g],
+        Some(OneOrMany::Many(v)) => v,
     })
 }
 
@@ -344,7 +345,7 @@ pub struct EscapeRequest {
     /// `lqr` (both LQR models), `mpc` (model predictive control, with a weights study), or both
     /// (`--guidance lqr,mpc`, compared in one table).
     #[cfg_attr(feature = "clap", arg(long, value_enum, value_delimiter = ','))]
-    #[serde(deserialize_with = "one_or_many")]
+    #[serde(deserialize_with = "guidance_list")]
     pub guidance: Vec<Guidance>,
 
     /// With `--guidance lqr`: the model whose runs are plotted under `--out` (the table and JSON
@@ -646,4 +647,23 @@ pub fn trajectory(d: &Design, o: &EscapeOptions) -> Result<Vec<Sample>, DesignEr
             }
         })
         .collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn guidance_takes_one_name_a_list_or_none() {
+        let r = |text: &str| serde_json::from_str::<EscapeRequest>(text).map(|r| r.guidance);
+        assert_eq!(r(r#"{"guidance": "mpc"}"#).unwrap(), vec![Guidance::Mpc]);
+        assert_eq!(
+            r(r#"{"guidance": ["lqr", "mpc"]}"#).unwrap(),
+            vec![Guidance::Lqr, Guidance::Mpc]
+        );
+        assert_eq!(r(r#"{"guidance": null}"#).unwrap(), vec![]);
+        assert_eq!(r("{}").unwrap(), vec![]);
+        let e = r(r#"{"guidance": "pid"}"#).unwrap_err().to_string();
+        assert!(e.contains(r#"expected "lqr", "mpc" or a list"#), "{e}");
+    }
 }
